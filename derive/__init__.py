@@ -1,0 +1,1 @@
+"""Frame file → symbolic model → emitted code."""

@@ -1,0 +1,100 @@
+"""Symbolic checks of the paper's printed equations against the derivation (conventions.md §5)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+from quadsym.derive import kinematics, mixer
+from quadsym.derive.model import SymbolicModel
+
+
+@dataclass(frozen=True)
+class Finding:
+    label: str  # e.g. "eq. 5/17"
+    agrees: bool
+    detail: str
+
+
+def convention_findings() -> list[Finding]:
+    """Erratum 1: the printed eq. 17 and eq. 5 disagree; the derived B agrees with R."""
+    kin = kinematics.euler_kinematics()
+    phi, theta, psi = kin.angles
+    printed = kinematics.check_convention(
+        kinematics.paper_eq17_rotation(phi, theta, psi), kinematics.paper_eq5_rate_map(phi, theta), kin.angles
+    )
+    derived = kinematics.check_convention(kin.rotation, kin.rate_map, kin.angles)
+    same_b = (kin.rate_map - kinematics.paper_eq5_rate_map(phi, theta)).applyfunc(sp.expand) == sp.zeros(3, 3)
+    return [
+        Finding("eq. 5 with eq. 17 (erratum 1)", printed.agrees,
+                "skew(B·η̇) ≠ Rᵀ·Ṙ: eq. 17's R_y is the transpose of the standard one" if not printed.agrees
+                else "consistent"),
+        Finding("derived B with R = Rz·Ry·Rx", derived.agrees and same_b,
+                "skew(B·η̇) = Rᵀ·Ṙ; the derived B equals eq. 5's printed matrix, eq. 6 its inverse"),
+    ]
+
+
+def allocation_findings(model: SymbolicModel) -> list[Finding]:
+    """Eq. 20 against the derived mixer, and erratum 3: eq. 37 is not its inverse."""
+    if model.frame.spins != (-1, 1, -1, 1):
+        return []
+    d, h = sp.symbols("d h", positive=True)
+    at = mixer.paper_positions(model, d, h)
+    k_f, k_m = model.params["k_F"], model.params["k_m"]
+    derived = mixer.mixer(model).subs(at)
+    eq20 = sp.simplify(derived - mixer.paper_eq20(d, k_f, k_m)) == sp.zeros(4, 4)
+    alloc = mixer.allocation(model, at)
+    eq37 = sp.simplify(alloc - mixer.paper_eq37(d, k_m)) == sp.zeros(4, 4)
+    return [
+        Finding("eq. 20 (mixer)", eq20, "derived from Σ r_i × F_i and the drag torques"),
+        Finding("eq. 37 (allocation, erratum 3)", eq37,
+                "not the inverse of eq. 20: roll/pitch columns want 1/(2d), yaw k_F/(4·k_m)" if not eq37
+                else "the inverse of eq. 20"),
+    ]
+
+
+def friction_finding(model: SymbolicModel) -> Finding:
+    """Erratum 4: eq. 33 as printed spins a resting rotor backwards; the derived model does not."""
+    p = model.params
+    printed_at_rest = -(p["M_dry"] + p["eta"] * 0) / p["I_rot"]
+    names = [q.name for q in model.states]
+    rest = {s: 0 for s in model.x}
+    rest[model.state("qw")[0]] = 1
+    derived_at_rest = model.f[names.index("omega_1")].subs(rest)
+    return Finding(
+        "eq. 32-33 dry friction (erratum 4)", printed_at_rest == 0,
+        f"printed: dΩ/dt = {printed_at_rest} at rest (backwards); derived: {sp.simplify(derived_at_rest)}",
+    )
+
+
+def gyroscopic_finding(model: SymbolicModel) -> Finding:
+    """Eq. 25 against ω × (the rotors' spin momentum) from the Lagrangian."""
+    if model.frame.spins != (-1, 1, -1, 1):
+        return Finding("eq. 25 (gyroscopic moments)", False, "eq. 25 is written for the paper's spins only")
+    i_rot = model.params["I_rot"]
+    wx, wy, _ = model.state("w")
+    o1, o2, o3, o4 = model.state("omega_")
+    eq25 = sp.Matrix([i_rot * wy * (o1 - o2 + o3 - o4), i_rot * wx * (o2 - o1 + o4 - o3)])
+    derived = -model.body_rate.gyroscopic[3:5, 0]  # moved to the right-hand side, as eq. 26
+    return Finding("eq. 25 (gyroscopic moments)", sp.expand(derived - eq25) == sp.zeros(2, 1),
+                   "derived from the rotors' angular momentum in the Lagrangian")
+
+
+def inertia_rotor_finding(model: SymbolicModel) -> Finding:
+    """Erratum 5: I_rot ≈ m_i·r²/3 does not give Table 1's I_rot."""
+    m_i = model.frame.rotors[0].mass
+    r = model.frame.propeller["radius"]
+    estimate = m_i * r**2 / 3
+    table = model.frame.propeller["I_rot"]
+    return Finding("I_rot ≈ m_i·r²/3 (erratum 5)", abs(estimate - table) < 0.1 * table,
+                   f"m_i·r²/3 = {estimate:.3g} kg·m² against the table's {table:.3g}; the table's value is used")
+
+
+def all_findings(model: SymbolicModel) -> list[Finding]:
+    return [
+        *convention_findings(),
+        *allocation_findings(model),
+        gyroscopic_finding(model),
+        friction_finding(model),
+        inertia_rotor_finding(model),
+    ]

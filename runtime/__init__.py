@@ -1,0 +1,1 @@
+"""Runs generated code: loaders, controller, scenarios, plots."""

@@ -1,0 +1,29 @@
+"""The `quadsym` command."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from quadsym.derive import cli as derive_cli
+from quadsym.derive.errors import InputError
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(prog="quadsym", description=__doc__)
+    sub = top.add_subparsers(dest="command", required=True)
+    derive_cli.register(sub)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.handler(args)
+    except InputError as exc:
+        print(f"quadsym: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
