@@ -1,1 +1,3 @@
 """Frame file → symbolic model → emitted code."""
+
+__version__ = "0.1.0"

@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import time
+from pathlib import Path
 
 from quadsym.derive.frame import load_frame
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
+
+GENERATED = Path(__file__).resolve().parent.parent / "generated"
 
 
 def add_model_argument(parser: argparse.ArgumentParser, default: str = "full") -> None:
@@ -19,6 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     derive.add_argument("frame", nargs="?", help="frame TOML file (default: the paper's frame)")
     add_model_argument(derive)
     derive.set_defaults(handler=run_derive)
+    register_generate(sub)
 
 
 def run_derive(args: argparse.Namespace) -> int:
@@ -26,4 +31,35 @@ def run_derive(args: argparse.Namespace) -> int:
 
     model = derive_model(load_frame(args.frame), Variant(args.model))
     print(summary(model))
+    return 0
+
+
+def register_generate(sub: argparse._SubParsersAction) -> None:
+    gen = sub.add_parser("generate", help="emit CasADi functions, C sources and manifest.json for a frame")
+    gen.add_argument("frame", nargs="?", help="frame TOML file (default: the paper's frame)")
+    gen.add_argument("--model", choices=[v.value for v in Variant], help="one variant (default: both)")
+    gen.add_argument("--out", default=None, help="output folder (default: the package's generated/)")
+    gen.add_argument("--check", action="store_true",
+                     help="write nothing; exit 1 naming the files that differ from a fresh generation")
+    gen.set_defaults(handler=run_generate)
+
+
+def run_generate(args: argparse.Namespace) -> int:
+    from quadsym.derive.codegen import emit
+
+    variants = [Variant(args.model)] if args.model else list(Variant)
+    out = Path(args.out) if args.out else GENERATED
+    if args.check:
+        differ = emit.check(args.frame, variants, out)
+        for path in differ:
+            print(f"out of date: {path}")
+        if differ:
+            print("regenerate with: quadsym generate" + (f" {args.frame}" if args.frame else ""))
+            return 1
+        print(f"{out}: in sync")
+        return 0
+    start = time.perf_counter()
+    for folder in emit.generate(args.frame, variants, out):
+        print(f"wrote {folder}")
+    print(f"generated in {time.perf_counter() - start:.2f} s")
     return 0

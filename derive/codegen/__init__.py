@@ -1,0 +1,1 @@
+"""Code generation: SymPy model → CasADi functions → C sources, manifest and `.casadi` files."""
