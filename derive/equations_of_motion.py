@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+from quadsym.derive.identities import trig_reduce
 from quadsym.derive.generalized_forces import generalized_forces, rotor_loads, virtual_power
 from quadsym.derive.kinematics import EulerKinematics, t
 from quadsym.derive.lagrangian import kinetic_energy, potential_energy
@@ -120,6 +121,42 @@ def lagrange_form(
     full_inertial = sp.hessian(energy, qd) * sp.Matrix(qdd)
     coriolis = sp.expand(lhs - full_inertial).applyfunc(lambda e: e.subs({a: 0 for a in qdd}))
     if variant is Variant.PAPER:  # each rotor equation stands alone: no body-rate terms
-        coriolis[6:, 0] = sp.zeros(n, 1)
+        coriolis = sp.Matrix.vstack(coriolis[:6, 0], sp.zeros(n, 1))
     gravity = sp.Matrix([potential.diff(c) for c in q])
     return LagrangeForm(q, lagrangian, mm, sp.expand(coriolis), gravity, forces)
+
+
+def prove_equivalence(p: Parameters, spins: tuple[int, ...], variant: Variant) -> bool:
+    """Symbolic proof that the Lagrange form in (q, q̇) and the body-rate form are one system:
+    with ω = B·η̇, ω̇ = Ḃ·η̇ + B·η̈, the angle rows equal Bᵀ times the body rows, and the
+    translation and rotor rows agree, identically in sin and cos of the angles."""
+    from quadsym.derive.kinematics import euler_kinematics
+
+    kin = euler_kinematics()
+    n = len(spins)
+    currents = list(sp.symbols(f"i1:{n + 1}", real=True))
+    lag = lagrange_form(p, spins, kin, currents, variant)
+    q = lag.coordinates
+    qd = [c.diff(t) for c in q]
+    qdd = [c.diff(t) for c in qd]
+    plain_q = list(sp.symbols(f"q0:{len(q)}", real=True))
+    plain_qd = list(sp.symbols(f"qd0:{len(q)}", real=True))
+    plain_qdd = list(sp.symbols(f"qdd0:{len(q)}", real=True))
+    to_plain = {**dict(zip(qdd, plain_qdd)), **dict(zip(qd, plain_qd)), **dict(zip(q, plain_q))}
+    residual_q = (lag.mass_matrix * sp.Matrix(qdd) + lag.coriolis + lag.gravity - lag.forces).subs(to_plain)
+
+    angles = plain_q[3:6]
+    on_angles = dict(zip(kin.angles, angles))
+    b = kin.rate_map.subs(on_angles)
+    b_dot = sum((b.diff(a) * r for a, r in zip(angles, plain_qd[3:6])), sp.zeros(3, 3))
+    omega = b * sp.Matrix(plain_qd[3:6])
+    omega_dot = b_dot * sp.Matrix(plain_qd[3:6]) + b * sp.Matrix(plain_qdd[3:6])
+    rates = plain_qd[6:]
+    body_rates = sp.Matrix(sp.symbols("wx wy wz", real=True))
+    form = body_rate_form(p, spins, kin.rotation.subs(on_angles), sp.Matrix(plain_qd[:3]), body_rates, rates,
+                          currents, variant)
+    accel = sp.Matrix([*plain_qdd[:3], *omega_dot, *plain_qdd[6:]])
+    residual_b = form.residual(accel).subs(dict(zip(body_rates, omega)))
+    mapped = sp.Matrix.vstack(residual_b[:3, 0], b.T * residual_b[3:6, 0], residual_b[6:, 0])
+    difference = residual_q - mapped
+    return all(trig_reduce(sp.expand(e), angles) == 0 for e in difference)

@@ -5,9 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.physics.mechanics import dynamicsymbols
 from quadsym.derive.identities import trig_reduce
 
-t = sp.Symbol("t", real=True)
+t = dynamicsymbols._t  # the time of sympy.physics.mechanics
 
 
 def rot_x(angle: sp.Expr) -> sp.Matrix:
