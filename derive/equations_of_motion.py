@@ -6,8 +6,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
-from quadsym.derive.identities import trig_reduce
 from quadsym.derive.generalized_forces import generalized_forces, rotor_loads, virtual_power
+from quadsym.derive.identities import trig_reduce
 from quadsym.derive.kinematics import EulerKinematics, t
 from quadsym.derive.lagrangian import kinetic_energy, potential_energy
 from quadsym.derive.model_variant import Variant

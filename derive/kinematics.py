@@ -5,8 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
-from sympy.physics.mechanics import dynamicsymbols
 from quadsym.derive.identities import trig_reduce
+from sympy.physics.mechanics import dynamicsymbols
 
 t = dynamicsymbols._t  # the time of sympy.physics.mechanics
 

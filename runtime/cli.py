@@ -7,12 +7,14 @@ import sys
 
 from quadsym.derive import cli as derive_cli
 from quadsym.derive.errors import InputError
+from quadsym.runtime import cli_simulate
 
 
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="quadsym", description=__doc__)
     sub = top.add_subparsers(dest="command", required=True)
     derive_cli.register(sub)
+    cli_simulate.register(sub)
     return top
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import casadi as ca
 import jinja2
 import sympy as sp
-from quadsym.derive import __version__
+from quadsym.derive import __version__, controller
 from quadsym.derive.codegen.c import printer as c_printer
 from quadsym.derive.codegen.c.config import FAST_FLAGS, STRICT_FLAGS, CConfig
 from quadsym.derive.codegen.functions import build_functions
@@ -50,7 +50,9 @@ def render(model: SymbolicModel) -> dict[str, bytes]:
         "flags": [*STRICT_FLAGS, *FAST_FLAGS], "nx": len(model.states), "nu": len(model.inputs),
         "np": len(model.params.quantities), "states": model.states, "inputs": model.inputs,
         "params": model.params.quantities, "defaults": model.defaults,
-        "kernels": kernels, "kernel_code": kernel_code,
+        "kernels": kernels, "kernel_code": kernel_code, "gains": controller.GAINS,
+        "nxc": len(controller.CONTROLLER_STATES), "nref": len(controller.REFERENCES), "nk": len(controller.GAINS),
+        "controller_states": controller.CONTROLLER_STATES, "references": controller.REFERENCES,
         "functions": [_describe(name, e.function, e.doc) for name, e in functions.items()],
     }
     c_env = _environment(HERE / "c" / "templates")

@@ -8,6 +8,7 @@ import casadi as ca
 import sympy as sp
 from quadsym.derive import mixer, trim
 from quadsym.derive.codegen.casadi_printer import CasadiPrinter, sx_symbols
+from quadsym.derive.controller import ControllerParts, build_controller
 from quadsym.derive.model import SymbolicModel
 
 
@@ -70,6 +71,10 @@ def build_functions(model: SymbolicModel) -> dict[str, Emitted]:
                                     ["x_next"]), "one RK4 step of length dt with u held"),
     }
     out.update(_actuation_functions(model, s))
+    parts = ControllerParts(out["allocation"].function, out["thrust_to_command"].function,
+                            s.printer.expr(model.params["m"]), s.printer.expr(model.params["g"]))
+    out["controller"] = Emitted(build_controller(parts, p, model.n_rotors, [q.name for q in model.states]),
+                                "the paper's cascaded controller (eqs. 35-38): ESC commands and next controller state")
     return out
 
 

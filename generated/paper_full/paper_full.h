@@ -12,6 +12,9 @@ extern "C" {
 #define PAPER_FULL_NX 25  /* states */
 #define PAPER_FULL_NU 4  /* inputs: ESC commands in [0, 1] */
 #define PAPER_FULL_NP 32  /* parameters */
+#define PAPER_FULL_NXC 1  /* controller states */
+#define PAPER_FULL_NREF 4  /* controller references */
+#define PAPER_FULL_NK 17  /* controller gains and limits */
 
 /* State indices */
 #define PAPER_FULL_X_X 0  /* m, position x, world ENU */
@@ -91,9 +94,41 @@ int paper_full_allocation(const double *wrench, const double *p, double *F);
 int paper_full_hover_trim(const double *p, double *x, double *u);
 /* steady-state ESC command for each rotor's wanted thrust (N) */
 int paper_full_thrust_to_command(const double *F, const double *p, double *u);
+/* the paper's cascaded controller (eqs. 35-38): ESC commands and next controller state */
+int paper_full_controller(const double *x, const double *xc, const double *ref, const double *p, const double *k, double *u, double *xc_next);
+
+/* Controller gains and limits, in the order of k */
+#define PAPER_FULL_K_KP_H 0  /* N/m, altitude proportional gain (k_p of eq. 35) */
+#define PAPER_FULL_K_KI_H 1  /* N/(m·s), altitude integral gain (printed as k_D in eq. 35, erratum 2) */
+#define PAPER_FULL_K_KD_H 2  /* N·s/m, altitude derivative gain (printed as k_I in eq. 35, erratum 2) */
+#define PAPER_FULL_K_INTEGRAL_LIMIT 3  /* m·s, anti-windup bound of the altitude error integral */
+#define PAPER_FULL_K_INTEGRAL_BAND 4  /* m, anti-windup: the integral runs only while |altitude error| < this */
+#define PAPER_FULL_K_K_PHI1 5  /* 1/s, roll angle → rate gain (eq. 36) */
+#define PAPER_FULL_K_K_PHI2 6  /* N·m·s/rad, roll rate → moment gain (eq. 36) */
+#define PAPER_FULL_K_K_THETA1 7  /* 1/s, pitch angle → rate gain (eq. 36) */
+#define PAPER_FULL_K_K_THETA2 8  /* N·m·s/rad, pitch rate → moment gain (eq. 36) */
+#define PAPER_FULL_K_K_PSI1 9  /* 1/s, yaw angle → rate gain (eq. 36) */
+#define PAPER_FULL_K_K_PSI2 10  /* N·m·s/rad, yaw rate → moment gain (eq. 36) */
+#define PAPER_FULL_K_RATE_LIMIT_RP 11  /* rad/s, largest commanded roll and pitch rate */
+#define PAPER_FULL_K_RATE_LIMIT_YAW 12  /* rad/s, largest commanded yaw rate */
+#define PAPER_FULL_K_YAW_MOMENT_LIMIT 13  /* N·m, largest yaw moment asked of the allocation */
+#define PAPER_FULL_K_THRUST_MAX 14  /* N, one rotor's steady thrust at u = 1 (eq. 38) */
+#define PAPER_FULL_K_TILT_COMPENSATION 15  /* 1, 1 divides the collective thrust by cos φ·cos θ; 0 follows eq. 35 as printed */
+#define PAPER_FULL_K_PERIOD 16  /* s, controller sample period (zero-order hold) */
 
 /* One classical RK4 step of length dt with u held: x is overwritten by the state at t + dt. */
 int paper_full_step(double *x, const double *u, const double *p, double dt);
+
+/* Closed loop: every k[PAPER_FULL_K_PERIOD] s the controller runs on the state (zero-order hold) and the
+ * dynamics take `substeps` RK4 steps. refs: n_periods × NREF, row-major (the commands of each period).
+ * xs: (n_periods + 1) × NX states at the period boundaries; us: n_periods × NU commands. With ground != 0
+ * the vehicle cannot sink below z = 0. Returns 0, or 1 + the period in which a state became non-finite. */
+int paper_full_simulate(const double *x0, const double *xc0, const double *refs, int n_periods, int substeps,
+                          const double *p, const double *k, int ground, double *xs, double *us);
+
+/* Open loop: us (n_periods × NU) held over each period of length `period`; xs as for simulate. */
+int paper_full_replay(const double *x0, const double *us, int n_periods, int substeps, double period,
+                        const double *p, int ground, double *xs);
 
 #ifdef __cplusplus
 }

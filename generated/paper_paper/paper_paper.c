@@ -22,7 +22,10 @@
 #define casadi_f4 paper_paper_f4
 #define casadi_f5 paper_paper_f5
 #define casadi_f6 paper_paper_f6
+#define casadi_f7 paper_paper_f7
+#define casadi_fabs paper_paper_fabs
 #define casadi_fmax paper_paper_fmax
+#define casadi_fmin paper_paper_fmin
 #define casadi_sq paper_paper_sq
 
 static casadi_real casadi_sq(casadi_real x) { return x*x;}
@@ -33,6 +36,24 @@ static casadi_real casadi_fmax(casadi_real x, casadi_real y) {
   return x>y ? x : y;
 #else
   return fmax(x, y);
+#endif
+}
+
+static casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+static casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
 #endif
 }
 
@@ -2410,6 +2431,542 @@ static int paper_paper_kernel_thrust_to_command(const casadi_real** arg, casadi_
   return casadi_f6(arg, res, iw, w, mem);
 }
 
+/* paper_paper_kernel_controller:(x[25],xc,ref[4],p[32],k[17])->(u[4],xc_next) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40;
+  a00=5.0000000000000000e-01;
+  a01=arg[4]? arg[4][15] : 0;
+  a01=(a00<a01);
+  a02=arg[3]? arg[3][0] : 0;
+  a03=arg[3]? arg[3][31] : 0;
+  a02=(a02*a03);
+  a03=arg[4]? arg[4][0] : 0;
+  a04=arg[2]? arg[2][0] : 0;
+  a05=arg[0]? arg[0][2] : 0;
+  a04=(a04-a05);
+  a03=(a03*a04);
+  a02=(a02+a03);
+  a03=arg[4]? arg[4][2] : 0;
+  a05=arg[0]? arg[0][5] : 0;
+  a03=(a03*a05);
+  a02=(a02-a03);
+  a03=arg[4]? arg[4][1] : 0;
+  a05=arg[1]? arg[1][0] : 0;
+  a03=(a03*a05);
+  a02=(a02+a03);
+  a03=arg[0]? arg[0][8] : 0;
+  a06=arg[0]? arg[0][9] : 0;
+  a07=(a03*a06);
+  a08=arg[0]? arg[0][6] : 0;
+  a09=arg[0]? arg[0][7] : 0;
+  a10=(a08*a09);
+  a07=(a07+a10);
+  a07=(2.*a07);
+  a10=1.;
+  a11=casadi_sq(a09);
+  a12=casadi_sq(a03);
+  a11=(a11+a12);
+  a11=(2.*a11);
+  a11=(a10-a11);
+  a07=atan2(a07,a11);
+  a11=cos(a07);
+  a12=(a08*a03);
+  a13=(a09*a06);
+  a12=(a12-a13);
+  a12=(2.*a12);
+  a13=-1.;
+  a12=casadi_fmax(a12,a13);
+  a12=casadi_fmin(a12,a10);
+  a12=asin(a12);
+  a13=cos(a12);
+  a11=(a11*a13);
+  a11=casadi_fmax(a11,a00);
+  a11=(a02/a11);
+  a11=(a01?a11:0);
+  a01=(!a01);
+  a01=(a01?a02:0);
+  a11=(a11+a01);
+  a01=0.;
+  a02=casadi_fmax(a11,a01);
+  a00=4.;
+  a13=arg[4]? arg[4][14] : 0;
+  a00=(a00*a13);
+  a02=casadi_fmin(a02,a00);
+  a14=arg[3]? arg[3][8] : 0;
+  a15=casadi_sq(a14);
+  a15=(a10+a15);
+  a16=arg[3]? arg[3][7] : 0;
+  a17=casadi_sq(a16);
+  a15=(a15+a17);
+  a17=arg[3]? arg[3][20] : 0;
+  a18=arg[3]? arg[3][19] : 0;
+  a19=(a17/a18);
+  a20=casadi_sq(a19);
+  a15=(a15+a20);
+  a15=sqrt(a15);
+  a20=(a02/a15);
+  a14=(a14/a15);
+  a21=arg[4]? arg[4][6] : 0;
+  a22=arg[4]? arg[4][5] : 0;
+  a23=arg[2]? arg[2][1] : 0;
+  a23=(a23-a07);
+  a22=(a22*a23);
+  a23=arg[4]? arg[4][11] : 0;
+  a07=(-a23);
+  a22=casadi_fmax(a22,a07);
+  a22=casadi_fmin(a22,a23);
+  a07=arg[0]? arg[0][10] : 0;
+  a22=(a22-a07);
+  a21=(a21*a22);
+  a22=(a14*a21);
+  a20=(a20+a22);
+  a16=(a16/a15);
+  a22=arg[4]? arg[4][8] : 0;
+  a07=arg[4]? arg[4][7] : 0;
+  a24=arg[2]? arg[2][2] : 0;
+  a24=(a24-a12);
+  a07=(a07*a24);
+  a24=(-a23);
+  a07=casadi_fmax(a07,a24);
+  a07=casadi_fmin(a07,a23);
+  a23=arg[0]? arg[0][11] : 0;
+  a07=(a07-a23);
+  a22=(a22*a07);
+  a07=(a16*a22);
+  a20=(a20-a07);
+  a07=(1./a15);
+  a23=arg[3]? arg[3][17] : 0;
+  a24=(a23*a14);
+  a24=(a07+a24);
+  a12=arg[3]? arg[3][16] : 0;
+  a25=(a12*a16);
+  a24=(a24+a25);
+  a25=(a17/a18);
+  a19=(a19/a15);
+  a26=(a25*a19);
+  a24=(a24-a26);
+  a26=(a24/a15);
+  a26=(a10-a26);
+  a27=arg[3]? arg[3][11] : 0;
+  a28=(a27*a14);
+  a28=(a07+a28);
+  a29=arg[3]? arg[3][10] : 0;
+  a30=(a29*a16);
+  a28=(a28+a30);
+  a30=(a17/a18);
+  a31=(a30*a19);
+  a28=(a28-a31);
+  a31=(a28/a15);
+  a31=(a10-a31);
+  a32=casadi_sq(a31);
+  a33=(a28*a14);
+  a27=(a27-a33);
+  a33=casadi_sq(a27);
+  a32=(a32+a33);
+  a33=(a28*a16);
+  a33=(a33-a29);
+  a29=casadi_sq(a33);
+  a32=(a32+a29);
+  a29=(a28*a19);
+  a30=(a30+a29);
+  a29=casadi_sq(a30);
+  a32=(a32+a29);
+  a32=sqrt(a32);
+  a31=(a31/a32);
+  a29=(a26*a31);
+  a34=(a24*a14);
+  a23=(a23-a34);
+  a27=(a27/a32);
+  a34=(a23*a27);
+  a29=(a29+a34);
+  a34=(a24*a16);
+  a34=(a34-a12);
+  a33=(a33/a32);
+  a12=(a34*a33);
+  a29=(a29+a12);
+  a12=(a24*a19);
+  a25=(a25+a12);
+  a30=(a30/a32);
+  a12=(a25*a30);
+  a29=(a29+a12);
+  a12=(a29*a31);
+  a26=(a26-a12);
+  a12=arg[3]? arg[3][14] : 0;
+  a35=(a12*a14);
+  a07=(a07+a35);
+  a35=arg[3]? arg[3][13] : 0;
+  a36=(a35*a16);
+  a07=(a07+a36);
+  a36=(a17/a18);
+  a37=(a36*a19);
+  a07=(a07+a37);
+  a37=(a07/a15);
+  a37=(a10-a37);
+  a38=(a37*a31);
+  a14=(a07*a14);
+  a12=(a12-a14);
+  a14=(a12*a27);
+  a38=(a38+a14);
+  a16=(a07*a16);
+  a16=(a16-a35);
+  a35=(a16*a33);
+  a38=(a38+a35);
+  a35=(a07*a19);
+  a36=(a36-a35);
+  a35=(a36*a30);
+  a38=(a38-a35);
+  a35=(a38*a31);
+  a37=(a37-a35);
+  a35=casadi_sq(a37);
+  a14=(a38*a27);
+  a12=(a12-a14);
+  a14=casadi_sq(a12);
+  a35=(a35+a14);
+  a14=(a38*a33);
+  a16=(a16-a14);
+  a14=casadi_sq(a16);
+  a35=(a35+a14);
+  a14=(a38*a30);
+  a36=(a36+a14);
+  a14=casadi_sq(a36);
+  a35=(a35+a14);
+  a35=sqrt(a35);
+  a37=(a37/a35);
+  a14=(a26*a37);
+  a39=(a29*a27);
+  a23=(a23-a39);
+  a12=(a12/a35);
+  a39=(a23*a12);
+  a14=(a14+a39);
+  a39=(a29*a33);
+  a34=(a34-a39);
+  a16=(a16/a35);
+  a39=(a34*a16);
+  a14=(a14+a39);
+  a39=(a29*a30);
+  a39=(a39-a25);
+  a36=(a36/a35);
+  a25=(a39*a36);
+  a14=(a14+a25);
+  a25=(a14*a37);
+  a26=(a26-a25);
+  a25=casadi_sq(a26);
+  a40=(a14*a12);
+  a23=(a23-a40);
+  a40=casadi_sq(a23);
+  a25=(a25+a40);
+  a40=(a14*a16);
+  a34=(a34-a40);
+  a40=casadi_sq(a34);
+  a25=(a25+a40);
+  a40=(a14*a36);
+  a39=(a39-a40);
+  a40=casadi_sq(a39);
+  a25=(a25+a40);
+  a25=sqrt(a25);
+  a26=(a26/a25);
+  a26=(a26*a02);
+  a23=(a23/a25);
+  a23=(a23*a21);
+  a26=(a26+a23);
+  a34=(a34/a25);
+  a34=(a34*a22);
+  a26=(a26+a34);
+  a26=(a26/a25);
+  a34=(a24*a26);
+  a20=(a20-a34);
+  a37=(a37*a02);
+  a12=(a12*a21);
+  a37=(a37+a12);
+  a16=(a16*a22);
+  a37=(a37+a16);
+  a16=(a14*a26);
+  a37=(a37-a16);
+  a37=(a37/a35);
+  a16=(a07*a37);
+  a20=(a20-a16);
+  a31=(a31*a02);
+  a27=(a27*a21);
+  a31=(a31+a27);
+  a33=(a33*a22);
+  a31=(a31+a33);
+  a33=(a29*a26);
+  a31=(a31-a33);
+  a33=(a38*a37);
+  a31=(a31-a33);
+  a31=(a31/a32);
+  a33=(a28*a31);
+  a20=(a20-a33);
+  a20=(a20/a15);
+  a33=arg[4]? arg[4][10] : 0;
+  a22=arg[4]? arg[4][9] : 0;
+  a27=arg[2]? arg[2][3] : 0;
+  a09=(a09*a03);
+  a08=(a08*a06);
+  a09=(a09+a08);
+  a09=(2.*a09);
+  a03=casadi_sq(a03);
+  a06=casadi_sq(a06);
+  a03=(a03+a06);
+  a03=(2.*a03);
+  a03=(a10-a03);
+  a09=atan2(a09,a03);
+  a27=(a27-a09);
+  a09=sin(a27);
+  a27=cos(a27);
+  a09=atan2(a09,a27);
+  a22=(a22*a09);
+  a09=arg[4]? arg[4][12] : 0;
+  a27=(-a09);
+  a22=casadi_fmax(a22,a27);
+  a22=casadi_fmin(a22,a09);
+  a09=arg[0]? arg[0][12] : 0;
+  a22=(a22-a09);
+  a33=(a33*a22);
+  a22=arg[4]? arg[4][13] : 0;
+  a09=(-a22);
+  a39=(a39/a25);
+  a39=(a39/a25);
+  a24=(a24*a39);
+  a19=(a19-a24);
+  a14=(a14*a39);
+  a36=(a36-a14);
+  a36=(a36/a35);
+  a07=(a07*a36);
+  a19=(a19-a07);
+  a29=(a29*a39);
+  a30=(a30+a29);
+  a38=(a38*a36);
+  a30=(a30+a38);
+  a30=(a30/a32);
+  a28=(a28*a30);
+  a19=(a19+a28);
+  a19=(a19/a15);
+  a15=(a01<a19);
+  a28=(a20/a19);
+  a28=(-a28);
+  a32=(a15?a28:0);
+  a15=(!a15);
+  a38=(a13-a20);
+  a38=(a38/a19);
+  a15=(a15?a38:0);
+  a32=(a32+a15);
+  a09=casadi_fmax(a09,a32);
+  a32=(-a30);
+  a15=(a01<a32);
+  a29=(a31/a30);
+  a07=(a15?a29:0);
+  a15=(!a15);
+  a35=(a13-a31);
+  a35=(a35/a30);
+  a35=(-a35);
+  a15=(a15?a35:0);
+  a07=(a07+a15);
+  a09=casadi_fmax(a09,a07);
+  a07=(a01<a36);
+  a15=(a37/a36);
+  a15=(-a15);
+  a14=(a07?a15:0);
+  a07=(!a07);
+  a24=(a13-a37);
+  a24=(a24/a36);
+  a07=(a07?a24:0);
+  a14=(a14+a07);
+  a09=casadi_fmax(a09,a14);
+  a14=(a01<a39);
+  a07=(a26/a39);
+  a07=(-a07);
+  a25=(a14?a07:0);
+  a14=(!a14);
+  a27=(a13-a26);
+  a27=(a27/a39);
+  a14=(a14?a27:0);
+  a25=(a25+a14);
+  a09=casadi_fmax(a09,a25);
+  a09=casadi_fmin(a09,a01);
+  a33=casadi_fmax(a33,a09);
+  a09=(a01<a19);
+  a38=(a09?a38:0);
+  a09=(!a09);
+  a09=(a09?a28:0);
+  a38=(a38+a09);
+  a22=casadi_fmin(a22,a38);
+  a32=(a01<a32);
+  a35=(a32?a35:0);
+  a32=(!a32);
+  a32=(a32?a29:0);
+  a35=(a35+a32);
+  a22=casadi_fmin(a22,a35);
+  a35=(a01<a36);
+  a24=(a35?a24:0);
+  a35=(!a35);
+  a35=(a35?a15:0);
+  a24=(a24+a35);
+  a22=casadi_fmin(a22,a24);
+  a24=(a01<a39);
+  a27=(a24?a27:0);
+  a24=(!a24);
+  a24=(a24?a07:0);
+  a27=(a27+a24);
+  a22=casadi_fmin(a22,a27);
+  a22=casadi_fmax(a22,a01);
+  a33=casadi_fmin(a33,a22);
+  a19=(a33*a19);
+  a20=(a20+a19);
+  a20=casadi_fmax(a20,a01);
+  a20=casadi_fmin(a20,a13);
+  a20=casadi_fmax(a20,a01);
+  a19=sqrt(a20);
+  a22=sqrt(a18);
+  a27=(a19/a22);
+  a24=arg[3]? arg[3][29] : 0;
+  a27=(a27/a24);
+  a07=arg[3]? arg[3][24] : 0;
+  a35=arg[3]? arg[3][22] : 0;
+  a15=arg[3]? arg[3][26] : 0;
+  a32=(a35*a15);
+  a29=arg[3]? arg[3][25] : 0;
+  a32=(a32/a29);
+  a32=(a07+a32);
+  a38=(a35*a17);
+  a38=(a38*a19);
+  a38=(a38/a22);
+  a38=(a38/a29);
+  a32=(a32+a38);
+  a38=arg[3]? arg[3][27] : 0;
+  a22=(a38*a35);
+  a22=(a22/a29);
+  a19=arg[3]? arg[3][28] : 0;
+  a09=casadi_sq(a19);
+  a20=(a20/a18);
+  a09=(a09+a20);
+  a09=sqrt(a09);
+  a22=(a22/a09);
+  a32=(a32+a22);
+  a27=(a27*a32);
+  a27=casadi_fmax(a27,a01);
+  a27=casadi_fmin(a27,a10);
+  if (res[0]!=0) res[0][0]=a27;
+  a30=(a33*a30);
+  a31=(a31-a30);
+  a31=casadi_fmax(a31,a01);
+  a31=casadi_fmin(a31,a13);
+  a31=casadi_fmax(a31,a01);
+  a30=sqrt(a31);
+  a27=sqrt(a18);
+  a32=(a30/a27);
+  a32=(a32/a24);
+  a22=(a35*a15);
+  a22=(a22/a29);
+  a22=(a07+a22);
+  a09=(a35*a17);
+  a09=(a09*a30);
+  a09=(a09/a27);
+  a09=(a09/a29);
+  a22=(a22+a09);
+  a09=(a38*a35);
+  a09=(a09/a29);
+  a27=casadi_sq(a19);
+  a31=(a31/a18);
+  a27=(a27+a31);
+  a27=sqrt(a27);
+  a09=(a09/a27);
+  a22=(a22+a09);
+  a32=(a32*a22);
+  a32=casadi_fmax(a32,a01);
+  a32=casadi_fmin(a32,a10);
+  if (res[0]!=0) res[0][1]=a32;
+  a36=(a33*a36);
+  a37=(a37+a36);
+  a37=casadi_fmax(a37,a01);
+  a37=casadi_fmin(a37,a13);
+  a37=casadi_fmax(a37,a01);
+  a36=sqrt(a37);
+  a32=sqrt(a18);
+  a22=(a36/a32);
+  a22=(a22/a24);
+  a09=(a35*a15);
+  a09=(a09/a29);
+  a09=(a07+a09);
+  a27=(a35*a17);
+  a27=(a27*a36);
+  a27=(a27/a32);
+  a27=(a27/a29);
+  a09=(a09+a27);
+  a27=(a38*a35);
+  a27=(a27/a29);
+  a32=casadi_sq(a19);
+  a37=(a37/a18);
+  a32=(a32+a37);
+  a32=sqrt(a32);
+  a27=(a27/a32);
+  a09=(a09+a27);
+  a22=(a22*a09);
+  a22=casadi_fmax(a22,a01);
+  a22=casadi_fmin(a22,a10);
+  if (res[0]!=0) res[0][2]=a22;
+  a33=(a33*a39);
+  a26=(a26+a33);
+  a26=casadi_fmax(a26,a01);
+  a26=casadi_fmin(a26,a13);
+  a26=casadi_fmax(a26,a01);
+  a13=sqrt(a26);
+  a33=sqrt(a18);
+  a39=(a13/a33);
+  a39=(a39/a24);
+  a15=(a35*a15);
+  a15=(a15/a29);
+  a07=(a07+a15);
+  a17=(a35*a17);
+  a17=(a17*a13);
+  a17=(a17/a33);
+  a17=(a17/a29);
+  a07=(a07+a17);
+  a38=(a38*a35);
+  a38=(a38/a29);
+  a19=casadi_sq(a19);
+  a26=(a26/a18);
+  a19=(a19+a26);
+  a19=sqrt(a19);
+  a38=(a38/a19);
+  a07=(a07+a38);
+  a39=(a39*a07);
+  a39=casadi_fmax(a39,a01);
+  a39=casadi_fmin(a39,a10);
+  if (res[0]!=0) res[0][3]=a39;
+  a00=(a00<=a11);
+  a39=(a11<=a01);
+  a00=(a00||a39);
+  a11=(a11-a02);
+  a11=(a04*a11);
+  a01=(a01<a11);
+  a00=(a00&&a01);
+  a01=arg[4]? arg[4][4] : 0;
+  a11=casadi_fabs(a04);
+  a01=(a01<=a11);
+  a00=(a00||a01);
+  a00=(!a00);
+  a01=arg[4]? arg[4][16] : 0;
+  a04=(a04*a01);
+  a00=(a00?a04:0);
+  a05=(a05+a00);
+  a00=arg[4]? arg[4][3] : 0;
+  a04=(-a00);
+  a05=casadi_fmax(a05,a04);
+  a05=casadi_fmin(a05,a00);
+  if (res[1]!=0) res[1][0]=a05;
+  return 0;
+}
+
+static int paper_paper_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
 /* ---- API ---- */
 const double paper_paper_p_default[PAPER_PAPER_NP] = {
   5.6,  /* m */
@@ -2525,6 +3082,21 @@ int paper_paper_thrust_to_command(const double *F, const double *p, double *u) {
   return paper_paper_kernel_thrust_to_command(arg, res, iw, w, 0);
 }
 
+int paper_paper_controller(const double *x, const double *xc, const double *ref, const double *p, const double *k, double *u, double *xc_next) {
+  const double *arg[5];
+  double *res[2];
+  int iw[1];
+  double w[41];
+  arg[0] = x;
+  arg[1] = xc;
+  arg[2] = ref;
+  arg[3] = p;
+  arg[4] = k;
+  res[0] = u;
+  res[1] = xc_next;
+  return paper_paper_kernel_controller(arg, res, iw, w, 0);
+}
+
 int paper_paper_step(double *x, const double *u, const double *p, double dt) {
   double k[4][PAPER_PAPER_NX], tmp[PAPER_PAPER_NX];
   int i, stage;
@@ -2535,5 +3107,59 @@ int paper_paper_step(double *x, const double *u, const double *p, double dt) {
     if (paper_paper_dynamics(tmp, u, p, k[stage + 1])) return 1;
   }
   for (i = 0; i < PAPER_PAPER_NX; ++i) x[i] += dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+  return 0;
+}
+
+static void paper_paper_ground(double *x) {
+  if (x[PAPER_PAPER_X_Z] < 0.0) {
+    x[PAPER_PAPER_X_Z] = 0.0;
+    if (x[PAPER_PAPER_X_VZ] < 0.0) x[PAPER_PAPER_X_VZ] = 0.0;
+    x[PAPER_PAPER_X_VX] = 0.0;
+    x[PAPER_PAPER_X_VY] = 0.0;
+  }
+}
+
+static int paper_paper_finite(const double *x) {
+  int i;
+  for (i = 0; i < PAPER_PAPER_NX; ++i) if (!isfinite(x[i])) return 0;
+  return 1;
+}
+
+static int paper_paper_advance(double *x, const double *u, const double *p, double period, int substeps,
+                                int ground) {
+  int s;
+  const double dt = period / substeps;
+  for (s = 0; s < substeps; ++s) {
+    if (paper_paper_step(x, u, p, dt)) return 1;
+    if (ground) paper_paper_ground(x);
+  }
+  return !paper_paper_finite(x);
+}
+
+int paper_paper_simulate(const double *x0, const double *xc0, const double *refs, int n_periods, int substeps,
+                          const double *p, const double *k, int ground, double *xs, double *us) {
+  double x[PAPER_PAPER_NX], xc[PAPER_PAPER_NXC], xc_next[PAPER_PAPER_NXC];
+  int i, j;
+  for (i = 0; i < PAPER_PAPER_NX; ++i) xs[i] = x[i] = x0[i];
+  for (i = 0; i < PAPER_PAPER_NXC; ++i) xc[i] = xc0[i];
+  for (j = 0; j < n_periods; ++j) {
+    double *u = us + j * PAPER_PAPER_NU;
+    if (paper_paper_controller(x, xc, refs + j * PAPER_PAPER_NREF, p, k, u, xc_next)) return j + 1;
+    for (i = 0; i < PAPER_PAPER_NXC; ++i) xc[i] = xc_next[i];
+    if (paper_paper_advance(x, u, p, k[PAPER_PAPER_K_PERIOD], substeps, ground)) return j + 1;
+    for (i = 0; i < PAPER_PAPER_NX; ++i) xs[(j + 1) * PAPER_PAPER_NX + i] = x[i];
+  }
+  return 0;
+}
+
+int paper_paper_replay(const double *x0, const double *us, int n_periods, int substeps, double period,
+                        const double *p, int ground, double *xs) {
+  double x[PAPER_PAPER_NX];
+  int i, j;
+  for (i = 0; i < PAPER_PAPER_NX; ++i) xs[i] = x[i] = x0[i];
+  for (j = 0; j < n_periods; ++j) {
+    if (paper_paper_advance(x, us + j * PAPER_PAPER_NU, p, period, substeps, ground)) return j + 1;
+    for (i = 0; i < PAPER_PAPER_NX; ++i) xs[(j + 1) * PAPER_PAPER_NX + i] = x[i];
+  }
   return 0;
 }

@@ -1,0 +1,71 @@
+"""Figures: a Fig. 5-style flight plot and a 3D path."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from quadsym.runtime.flight import Flight  # noqa: E402
+
+
+def save_atomically(fig: plt.Figure, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=110)
+        os.replace(tmp, path)
+    finally:
+        Path(tmp).unlink(missing_ok=True)
+        plt.close(fig)
+    return path
+
+
+def figure5(flight: Flight, path: str | Path, title: str = "") -> Path:
+    """Rotor speeds, altitude, yaw, roll and pitch with their commands (pitch nose-up positive)."""
+    fig, axes = plt.subplots(5, 1, figsize=(8, 12), sharex=True)
+    t = flight.t
+    rotors = [n for n in flight.state_names if n.startswith("omega_")]
+    for name in rotors:
+        axes[0].plot(t, flight[name], label=name.replace("omega_", "ω"))
+    axes[0].set_ylabel("rotor speed, rad/s")
+    axes[0].legend(ncol=len(rotors), fontsize=8)
+    axes[1].plot(t, flight["z"], label="altitude")
+    euler = np.degrees(flight.euler)
+    panels = [
+        (axes[1], flight["z"], "altitude_cmd", 1.0, "altitude, m"),
+        (axes[2], euler[:, 2], "psi_cmd", np.degrees(1), "yaw ψ, °"),
+        (axes[3], euler[:, 0], "phi_cmd", np.degrees(1), "roll φ, ° (right side down +)"),
+        (axes[4], -euler[:, 1], "theta_cmd", -np.degrees(1), "pitch, ° (nose up +, = −θ, as the paper)"),
+    ]
+    for ax, values, ref, scale, label in panels:
+        if ax is not axes[1]:
+            ax.plot(t, values, label="model")
+        if flight.refs is not None:
+            ax.plot(t, flight[ref] * scale, "--", color="gray", label="command")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+    axes[-1].set_xlabel("t, s")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(title or f"quadsym flight ({flight.model} model)")
+    fig.tight_layout()
+    return save_atomically(fig, path)
+
+
+def path3d(flight: Flight, path: str | Path) -> Path:
+    fig = plt.figure(figsize=(7, 6))
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(flight["x"], flight["y"], flight["z"])
+    ax.set_xlabel("x east, m")
+    ax.set_ylabel("y north, m")
+    ax.set_zlabel("z up, m")
+    ax.set_title("path")
+    return save_atomically(fig, path)
