@@ -3139,15 +3139,16 @@ static int paper_paper_advance(double *x, const double *u, const double *p, doub
 int paper_paper_simulate(const double *x0, const double *xc0, const double *refs, int n_periods, int substeps,
                           const double *p, const double *k, int ground, double *xs, double *us) {
   double x[PAPER_PAPER_NX], xc[PAPER_PAPER_NXC], xc_next[PAPER_PAPER_NXC];
-  int i, j;
+  int i, j, status;
   for (i = 0; i < PAPER_PAPER_NX; ++i) xs[i] = x[i] = x0[i];
   for (i = 0; i < PAPER_PAPER_NXC; ++i) xc[i] = xc0[i];
   for (j = 0; j < n_periods; ++j) {
     double *u = us + j * PAPER_PAPER_NU;
     if (paper_paper_controller(x, xc, refs + j * PAPER_PAPER_NREF, p, k, u, xc_next)) return j + 1;
     for (i = 0; i < PAPER_PAPER_NXC; ++i) xc[i] = xc_next[i];
-    if (paper_paper_advance(x, u, p, k[PAPER_PAPER_K_PERIOD], substeps, ground)) return j + 1;
+    status = paper_paper_advance(x, u, p, k[PAPER_PAPER_K_PERIOD], substeps, ground);
     for (i = 0; i < PAPER_PAPER_NX; ++i) xs[(j + 1) * PAPER_PAPER_NX + i] = x[i];
+    if (status) return j + 1;
   }
   return 0;
 }
@@ -3155,11 +3156,12 @@ int paper_paper_simulate(const double *x0, const double *xc0, const double *refs
 int paper_paper_replay(const double *x0, const double *us, int n_periods, int substeps, double period,
                         const double *p, int ground, double *xs) {
   double x[PAPER_PAPER_NX];
-  int i, j;
+  int i, j, status;
   for (i = 0; i < PAPER_PAPER_NX; ++i) xs[i] = x[i] = x0[i];
   for (j = 0; j < n_periods; ++j) {
-    if (paper_paper_advance(x, us + j * PAPER_PAPER_NU, p, period, substeps, ground)) return j + 1;
+    status = paper_paper_advance(x, us + j * PAPER_PAPER_NU, p, period, substeps, ground);
     for (i = 0; i < PAPER_PAPER_NX; ++i) xs[(j + 1) * PAPER_PAPER_NX + i] = x[i];
+    if (status) return j + 1;
   }
   return 0;
 }
