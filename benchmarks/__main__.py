@@ -1,0 +1,21 @@
+"""python -m benchmarks [calls|scenario|all]"""
+
+from __future__ import annotations
+
+import sys
+
+from benchmarks import calls, scenario
+
+
+def main(argv: list[str]) -> int:
+    which = argv[0] if argv else "all"
+    sections = {"calls": calls.report, "scenario": scenario.report}
+    for name, report in sections.items():
+        if which in (name, "all"):
+            for line in report():
+                print(line, flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

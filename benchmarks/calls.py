@@ -1,0 +1,78 @@
+"""ns per `dynamics` call: generated C (CasADi kernels), SymPy-printed C, CasADi, lambdified NumPy."""
+
+from __future__ import annotations
+
+import subprocess
+import tempfile
+import time
+import timeit
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+from quadsym.derive.cli import GENERATED
+from quadsym.derive.model import derive_model
+from quadsym.derive.model_variant import Variant
+from quadsym.runtime.c_library import compiler
+from quadsym.runtime.casadi_functions import load_functions
+
+from benchmarks.sympy_c import sympy_dynamics_source
+
+DRIVER = Path(__file__).with_name("dynamics_driver.c")
+FLAGS = ["-O3", "-fno-math-errno"]  # the flags the runtime builds the library with
+
+
+def c_ns(sources: list[Path], symbol: str, defaults: str, nx: int, nu: int, n: int = 2_000_000) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        exe = Path(tmp) / "bench"
+        subprocess.run([compiler(), *FLAGS, f"-DMODEL_DYNAMICS={symbol}", f"-DMODEL_P_DEFAULT={defaults}",
+                        "-o", str(exe), str(DRIVER), *map(str, sources), "-lm"], check=True)
+        out = subprocess.run([str(exe), str(nx), str(nu), str(n)], check=True, capture_output=True, text=True)
+    return float(out.stdout.split()[0])
+
+
+def python_ns(call, number: int) -> float:
+    return min(timeit.repeat(call, number=number, repeat=5)) / number * 1e9
+
+
+def measure(variant: Variant) -> dict[str, float]:
+    folder = GENERATED / f"paper_{variant.value}"
+    prefix = f"paper_{variant.value}"
+    model = derive_model(variant=variant)
+    nx, nu = len(model.states), len(model.inputs)
+    row = {"C (CasADi kernels)": c_ns([folder / f"{prefix}.c"], f"{prefix}_dynamics", f"{prefix}_p_default", nx, nu)}
+    with tempfile.TemporaryDirectory() as tmp:
+        source = Path(tmp) / "sympy_dynamics.c"
+        source.write_text(sympy_dynamics_source(model, "sympy_dynamics"))
+        row["C (SymPy printer + CSE)"] = c_ns([source], "sympy_dynamics", "sympy_dynamics_p_default", nx, nu)
+    f = load_functions(folder)["dynamics"]
+    x = np.zeros(nx)
+    x[6], x[13:17] = 1.0, 524.0
+    u, p = np.full(nu, 0.58), np.array(model.default_vector)
+    row["CasADi Function call"] = python_ns(lambda: f(x, u, p), 2000)
+    lam = sp.lambdify([list(model.x), list(model.u), list(model.p)], list(model.f), "numpy", cse=True)
+    row["lambdified NumPy"] = python_ns(lambda: lam(x, u, p), 2000)
+    return row
+
+
+def generate_seconds() -> float:
+    """Frame file to compiled library, both variants, in a fresh process and an empty cache."""
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        subprocess.run(["quadsym", "generate", "--out", tmp], check=True, capture_output=True)
+        code = ("from quadsym.runtime.c_library import GeneratedModel;import sys;"
+                "[GeneratedModel(f) for f in sys.argv[1:]]")
+        subprocess.run(["python", "-c", code, f"{tmp}/paper_full", f"{tmp}/paper_paper"], check=True,
+                       env={**__import__("os").environ, "QUADSYM_CACHE": f"{tmp}/cache"})
+        return time.perf_counter() - start
+
+
+def report() -> list[str]:
+    lines = ["dynamics call, ns (lower is better)"]
+    for variant in Variant:
+        row = measure(variant)
+        lines.append(f"  {variant.value:5s} " + "  ".join(f"{k}: {v:,.0f}" for k, v in row.items()))
+        base = row["C (CasADi kernels)"]
+        lines.append("        ratios to C (CasADi): " + "  ".join(f"{k}: {v / base:,.1f}×" for k, v in row.items()))
+    lines.append(f"quadsym generate + compile, both variants: {generate_seconds():.2f} s (goal ≤ 15 s)")
+    return lines

@@ -1,0 +1,35 @@
+/* Times one generated dynamics function: MODEL_DYNAMICS(x, u, p, xdot) is defined by the compiler's -D. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+int MODEL_DYNAMICS(const double *x, const double *u, const double *p, double *xdot);
+extern const double MODEL_P_DEFAULT[];
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int main(int argc, char **argv) {
+  const int nx = atoi(argv[1]), nu = atoi(argv[2]), n = atoi(argv[3]);
+  double x[64] = {0}, u[16] = {0}, xdot[64], sink = 0.0, best = 1e30;
+  int i, k, round;
+  for (i = 0; i < nx; ++i) x[i] = 0.01 * (i + 1);
+  x[6] = 1.0;
+  for (i = 13; i < 17; ++i) x[i] = 520.0 + i;
+  for (i = 0; i < nu; ++i) u[i] = 0.58;
+  for (round = 0; round < 5; ++round) {
+    double start = now();
+    for (k = 0; k < n; ++k) {
+      x[0] = 1e-9 * k; /* defeat hoisting */
+      MODEL_DYNAMICS(x, u, MODEL_P_DEFAULT, xdot);
+      sink += xdot[10];
+    }
+    double ns = (now() - start) / n * 1e9;
+    if (ns < best) best = ns;
+  }
+  printf("%.2f %g\n", best, sink);
+  return 0;
+}
