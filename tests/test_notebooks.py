@@ -1,0 +1,65 @@
+"""Every notebook runs top to bottom, and its key printed numbers are right."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+from nbclient import NotebookClient
+
+NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+
+
+def run(name: str) -> str:
+    book = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
+    assert all(not c.get("outputs") for c in book.cells if c.cell_type == "code"), "stored with outputs"
+    NotebookClient(book, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(NOTEBOOKS)}}).execute()
+    texts = []
+    for cell in book.cells:
+        for out in cell.get("outputs", []):
+            texts.append(out.get("text", "") or out.get("data", {}).get("text/plain", ""))
+    return "\n".join(texts)
+
+
+def number(text: str, pattern: str) -> float:
+    found = re.search(pattern, text)
+    assert found, f"{pattern!r} not in the notebook's output"
+    return float(found.group(1))
+
+
+@pytest.mark.slow
+def test_derivation_notebook() -> None:
+    out = run("01_derivation")
+    assert "Ixx, Iyy, Izz = [0.493, 0.5665, 0.9065]" in out
+    assert "eq. 9 reproduced: True" in out
+    assert "paper's eq. 17 with eq. 5 agree: False" in out and "derived (R, B) agree: True" in out
+    assert "Lagrange form ≡ body-rate form: True" in out
+    assert number(out, r"hover: Omega = ([\d.]+)") == pytest.approx(524.10, abs=0.005)
+    assert number(out, r"u = ([\d.]+)") == pytest.approx(0.5874, abs=5e-5)
+    assert "ERRATUM eq. 37" in out
+
+
+@pytest.mark.slow
+def test_frame_change_notebook() -> None:
+    out = run("03_frame_change")
+    fit = re.search(r"Ixx\(h\) fit: \[\s*([-\d.e]+)\s+([-\d.e]+)\s+([-\d.e]+)\]", out)
+    assert fit and float(fit.group(1)) == pytest.approx(3.2, rel=1e-6) and abs(float(fit.group(2))) < 1e-9
+    assert float(fit.group(3)) == pytest.approx(0.029 + 0.8 * 0.49, rel=1e-6)
+    assert "Izz independent of h: True" in out
+    rows = re.findall(r"Ixx = ([\d.]+) kg·m², roll 0.3 s after the command ([\d.]+)°", out)
+    assert len(rows) == 3
+    ixx, early = ([float(row[k]) for row in rows] for k in (0, 1))
+    assert ixx[0] < ixx[1] < ixx[2]
+    assert early[0] > early[1] > early[2]  # more inertia: a slower start for the same moment
+
+
+@pytest.mark.slow
+def test_export_c_notebook() -> None:
+    out = run("04_export_c")
+    assert number(out, r"hover rotor speed ([\d.]+)") == pytest.approx(524.10, abs=0.005)
+    c_program = re.search(r"after 1 s: z = ([-\d.]+) m, wz = ([-\d.]+)", out)
+    python = re.findall(r"after 1 s: z = ([-\d.]+) m, wz = ([-\d.]+)", out)[-1]
+    assert c_program and c_program.groups() == python  # the C program and Python ran the same library
+    assert abs(number(out, r"roll after 2 s: ([-\d.]+)") - 10.0) < 0.5
