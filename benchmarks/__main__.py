@@ -1,15 +1,15 @@
-"""python -m benchmarks [calls|scenario|all]"""
+"""python -m benchmarks [calls|scenario|work_precision|all]"""
 
 from __future__ import annotations
 
 import sys
 
-from benchmarks import calls, scenario
+from benchmarks import calls, scenario, work_precision
 
 
 def main(argv: list[str]) -> int:
     which = argv[0] if argv else "all"
-    sections = {"calls": calls.report, "scenario": scenario.report}
+    sections = {"calls": calls.report, "scenario": scenario.report, "work_precision": work_precision.report}
     for name, report in sections.items():
         if which in (name, "all"):
             for line in report():

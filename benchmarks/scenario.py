@@ -17,7 +17,12 @@ from scipy.integrate import solve_ivp
 
 
 def scipy_closed_loop(vehicle: Vehicle, t_final: float, rtol: float, method: str = "LSODA") -> np.ndarray:
-    """The same closed loop in plain Python: one solve_ivp per controller period."""
+    """The same closed loop in plain Python: one solve_ivp per controller period; the final state."""
+    return scipy_closed_loop_states(vehicle, t_final, rtol, method)[-1]
+
+
+def scipy_closed_loop_states(vehicle: Vehicle, t_final: float, rtol: float, method: str = "LSODA") -> np.ndarray:
+    """The states at every controller period."""
     scenario = load_scenario()
     model = derive_model(variant=Variant(vehicle.c.manifest["model"]))
     rhs = sp.lambdify([list(model.x), list(model.u), list(model.p)], list(model.f), "numpy", cse=True)
@@ -25,13 +30,15 @@ def scipy_closed_loop(vehicle: Vehicle, t_final: float, rtol: float, method: str
     n = round(t_final / scenario.period)
     refs, k = references(scenario, n), vehicle.gains(scenario)
     x, xc, p = initial_state(vehicle, scenario), np.zeros(1), vehicle.p
+    out = [x]
     for j in range(n):
         u, xc = (np.array(v).ravel() for v in controller(x, xc, refs[j], p, k))
         sol = solve_ivp(lambda _t, y, u=u: rhs(y, u, p), (0.0, scenario.period), x, method=method, rtol=rtol,
                         atol=rtol * 1e-2)
         x = sol.y[:, -1].copy()
         _ground(x, vehicle.state_names)
-    return x
+        out.append(x)
+    return np.array(out)
 
 
 def errors(x: np.ndarray, reference: np.ndarray) -> tuple[float, float]:

@@ -3480,8 +3480,9 @@ static int paper_full_advance(double *x, const double *u, const double *p, doubl
   const double dt = period / substeps;
   for (s = 0; s < substeps; ++s) {
     if (paper_full_step(x, u, p, dt)) return 1;
-    if (ground) paper_full_ground(x);
   }
+  /* once a period, so that the system does not depend on the integrator's step */
+  if (ground) paper_full_ground(x);
   return !paper_full_finite(x);
 }
 

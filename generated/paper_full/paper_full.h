@@ -122,7 +122,7 @@ int paper_full_step(double *x, const double *u, const double *p, double dt);
 /* Closed loop: every k[PAPER_FULL_K_PERIOD] s the controller runs on the state (zero-order hold) and the
  * dynamics take `substeps` RK4 steps. refs: n_periods × NREF, row-major (the commands of each period).
  * xs: (n_periods + 1) × NX states at the period boundaries; us: n_periods × NU commands. With ground != 0
- * the vehicle cannot sink below z = 0. Returns 0, or 1 + the period in which a state became non-finite. */
+ * the vehicle cannot sink below z = 0: at the end of each period it is put back on the ground, at rest. Returns 0, or 1 + the period in which a state became non-finite. */
 int paper_full_simulate(const double *x0, const double *xc0, const double *refs, int n_periods, int substeps,
                           const double *p, const double *k, int ground, double *xs, double *us);
 

@@ -3131,8 +3131,9 @@ static int paper_paper_advance(double *x, const double *u, const double *p, doub
   const double dt = period / substeps;
   for (s = 0; s < substeps; ++s) {
     if (paper_paper_step(x, u, p, dt)) return 1;
-    if (ground) paper_paper_ground(x);
   }
+  /* once a period, so that the system does not depend on the integrator's step */
+  if (ground) paper_paper_ground(x);
   return !paper_paper_finite(x);
 }
 

@@ -1,0 +1,163 @@
+"""Work-precision: the 20 s paper scenario on every integrator, error against a tight CVODES
+reference, wall time measured in this one run; and batch throughput on all cores."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import time
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+from benchmarks.scenario import scipy_closed_loop_states
+from quadsym.derive.model_variant import Variant
+from quadsym.runtime.flight import euler_from_quaternion
+from quadsym.runtime.scenario import Scenario, load_scenario
+from quadsym.runtime.simulate import Vehicle, _ground, initial_state, references, simulate
+
+
+@dataclasses.dataclass
+class Row:
+    method: str
+    setting: str
+    seconds: float
+    position_error: float  # m, at the end
+    attitude_error: float  # °, largest over the run
+
+
+def attitude(xs: np.ndarray) -> np.ndarray:
+    return np.unwrap(euler_from_quaternion(xs[:, 6:10]), axis=0)
+
+
+def compare(name: str, setting: str, run: Callable[[], np.ndarray], reference: np.ndarray) -> Row:
+    start = time.perf_counter()
+    xs = run()
+    seconds = time.perf_counter() - start
+    every = (len(xs) - 1) // (len(reference) - 1)
+    xs = xs[::every]
+    position = float(np.abs(xs[-1, :3] - reference[-1, :3]).max())
+    angles = float(np.degrees(np.abs(attitude(xs) - attitude(reference))).max())
+    return Row(name, setting, seconds, position, angles)
+
+
+def casadi_rk(vehicle: Vehicle, scenario: Scenario, t_final: float, substeps: int) -> np.ndarray:
+    """CasADi's own fixed-step integrator on the same SX function, called once per period."""
+    f = vehicle.casadi["dynamics"]
+    x = ca.SX.sym("x", vehicle.c.nx)
+    up = ca.SX.sym("up", vehicle.c.nu + vehicle.c.np)
+    stepper = ca.integrator("rk", "rk", {"x": x, "p": up, "ode": f(x, up[: vehicle.c.nu], up[vehicle.c.nu :])},
+                            0.0, scenario.period, {"number_of_finite_elements": substeps})
+    n = round(t_final / scenario.period)
+    refs, k = references(scenario, n), vehicle.gains(scenario)
+    state, xc = initial_state(vehicle, scenario), np.zeros(1)
+    out = [state]
+    for j in range(n):
+        u, xc = (np.array(v).ravel() for v in vehicle.casadi["controller"](state, xc, refs[j], vehicle.p, k))
+        state = np.array(stepper(x0=state, p=np.concatenate([u, vehicle.p]))["xf"]).ravel()
+        _ground(state, vehicle.state_names)
+        out.append(state)
+    return np.array(out)
+
+
+def study(t_final: float = 20.0, scipy_horizon: float = 20.0) -> list[Row]:
+    vehicle = Vehicle.load(None, Variant.FULL)
+    scenario = load_scenario()
+    full = dataclasses.replace(scenario, sample=scenario.period)
+
+    def states(method: str, t: float = t_final, **kw: float) -> Callable[[], np.ndarray]:
+        return lambda: simulate(vehicle, full, t_final=t, method=method, **kw).x
+
+    reference = simulate(vehicle, scenario, t_final=t_final, method="cvodes", rtol=1e-12, atol=1e-12).x
+    rows = []
+    for substeps in (1, 2, 5, 10, 20):
+        sc = dataclasses.replace(full, substeps=substeps)
+        rows.append(compare("quadsym compiled RK4", f"h = {scenario.period / substeps:.0e} s",
+                            lambda sc=sc: simulate(vehicle, sc, t_final=t_final).x, reference))
+    for tol in (1e-6, 1e-8, 1e-10):
+        rows.append(compare("quadsym CVODES", f"tol {tol:.0e}", states("cvodes", rtol=tol, atol=tol), reference))
+    rows.append(compare("CasADi rk integrator", "h = 1e-04 s", lambda: casadi_rk(vehicle, scenario, t_final, 10),
+                        reference))
+    ref_short = reference[: round(scipy_horizon / scenario.sample) + 1]
+    for method in ("RK45", "LSODA", "Radau"):
+        for rtol in (1e-5, 1e-8):
+            rows.append(compare(f"SciPy {method} (lambdified)", f"rtol {rtol:.0e}, {scipy_horizon:g} s",
+                                lambda m=method, r=rtol: scipy_closed_loop_states(vehicle, scipy_horizon, r, m),
+                                ref_short))
+    return rows
+
+
+_VEHICLE: list[Vehicle] = []  # one per process
+
+
+def _one_run(mass: float) -> float:
+    if not _VEHICLE:
+        _VEHICLE.append(Vehicle.load(None, Variant.FULL))
+    vehicle = _VEHICLE[0]
+    names = vehicle.c.names("parameters")
+    vehicle.p[names.index("m")] = mass
+    flight = simulate(vehicle, load_scenario())
+    return float(flight["z"][-1])
+
+
+def batch(n: int = 16) -> tuple[float, float, int]:
+    """Runs per second: one after another, and spread over the machine's cores."""
+    masses = np.linspace(5.0, 6.2, n)
+    _one_run(5.6)
+    start = time.perf_counter()
+    serial = [_one_run(m) for m in masses]
+    one = n / (time.perf_counter() - start)
+    workers = os.cpu_count() or 1
+    with ProcessPoolExecutor(workers) as pool:
+        list(pool.map(_one_run, masses[:workers]))  # start the workers
+        start = time.perf_counter()
+        parallel = list(pool.map(_one_run, masses))
+        many = n / (time.perf_counter() - start)
+    assert np.allclose(serial, parallel)
+    return one, many, workers
+
+
+def plot(rows: list[Row], path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for method in dict.fromkeys(r.method for r in rows):
+        mine = [r for r in rows if r.method == method]
+        ax.loglog([r.seconds for r in mine], [max(r.attitude_error, 1e-16) for r in mine], "o-", label=method)
+    ax.set_xlabel("wall time, s")
+    ax.set_ylabel("largest attitude error, °")
+    ax.set_title("paper scenario: error against wall time")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def report(out: Path = Path("results/work_precision.png")) -> list[str]:
+    rows = study()
+    lines = ["work-precision, 20 s paper scenario, error against CVODES at 1e-12",
+             f"  {'method':30s} {'setting':22s} {'wall s':>9s} {'pos err m':>10s} {'att err °':>10s}"]
+    for r in rows:
+        lines.append(f"  {r.method:30s} {r.setting:22s} {r.seconds:9.4f} {r.position_error:10.1e} "
+                     f"{r.attitude_error:10.1e}")
+    compiled = [r for r in rows if r.method.startswith("quadsym compiled")]
+    for r in rows:
+        if r.method.startswith("SciPy"):
+            peers = [c for c in compiled if c.attitude_error <= r.attitude_error] or compiled
+            best = min(peers, key=lambda c: c.seconds)
+            lines.append(f"  {r.method} {r.setting}: compiled RK4 at equal or better accuracy is "
+                         f"{r.seconds / best.seconds:,.0f}× faster")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    lines.append(f"  plot: {plot(rows, out)}")
+    one, many, workers = batch()
+    lines.append(f"batch: {one:.1f} runs/s one after another, {many:.1f} runs/s on {workers} cores "
+                 f"({many / one:.2f}×; ideal {workers}×)")
+    return lines
