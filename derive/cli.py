@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 
 from quadsym.derive.errors import InputError
-from quadsym.derive.frame import load_frame
+from quadsym.derive.frame import PAPER_FRAME, load_frame
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
 
@@ -58,7 +58,8 @@ def register_generate(sub: argparse._SubParsersAction) -> None:
     gen = sub.add_parser("generate", help="emit CasADi functions, C sources and manifest.json for a frame")
     gen.add_argument("frame", nargs="?", help="frame TOML file (default: the paper's frame)")
     gen.add_argument("--model", choices=[v.value for v in Variant], help="one variant (default: both)")
-    gen.add_argument("--out", default=None, help="output folder (default: the package's generated/)")
+    gen.add_argument("--out", default=None,
+                     help="output folder (default: the package's generated/ for the paper frame, else ./generated)")
     gen.add_argument("--check", action="store_true",
                      help="write nothing; exit 1 naming the files that differ from a fresh generation")
     gen.set_defaults(handler=run_generate)
@@ -68,7 +69,10 @@ def run_generate(args: argparse.Namespace) -> int:
     from quadsym.derive.codegen import emit
 
     variants = [Variant(args.model)] if args.model else list(Variant)
-    out = Path(args.out) if args.out else GENERATED
+    bundled = args.frame is None or Path(args.frame).resolve() == PAPER_FRAME.resolve()
+    out = Path(args.out) if args.out else (GENERATED if bundled else Path("generated"))
+    if out.exists() and not out.is_dir():
+        raise InputError(f"argument --out {out}", "--out", "is a file, not a folder")
     if args.check:
         differ = emit.check(args.frame, variants, out)
         for path in differ:
@@ -79,7 +83,11 @@ def run_generate(args: argparse.Namespace) -> int:
         print(f"{out}: in sync")
         return 0
     start = time.perf_counter()
-    for folder in emit.generate(args.frame, variants, out):
+    try:
+        written = emit.generate(args.frame, variants, out)
+    except (NotADirectoryError, FileExistsError, PermissionError) as exc:
+        raise InputError(f"argument --out {out}", "--out", f"cannot write there ({exc.strerror})") from None
+    for folder in written:
         print(f"wrote {folder}")
     print(f"generated in {time.perf_counter() - start:.2f} s")
     return 0

@@ -67,10 +67,10 @@ def friction_finding(model: SymbolicModel) -> Finding:
     )
 
 
-def gyroscopic_finding(model: SymbolicModel) -> Finding:
+def gyroscopic_finding(model: SymbolicModel) -> Finding | None:
     """Eq. 25 against ω × (the rotors' spin momentum) from the Lagrangian."""
     if model.frame.spins != (-1, 1, -1, 1):
-        return Finding("eq. 25 (gyroscopic moments)", False, "eq. 25 is written for the paper's spins only")
+        return None  # eq. 25 is written for the paper's spins only
     i_rot = model.params["I_rot"]
     wx, wy, _ = model.state("w")
     o1, o2, o3, o4 = model.state("omega_")
@@ -91,10 +91,11 @@ def inertia_rotor_finding(model: SymbolicModel) -> Finding:
 
 
 def all_findings(model: SymbolicModel) -> list[Finding]:
-    return [
+    found = [
         *convention_findings(),
         *allocation_findings(model),
         gyroscopic_finding(model),
         friction_finding(model),
         inertia_rotor_finding(model),
     ]
+    return [f for f in found if f is not None]

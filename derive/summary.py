@@ -27,7 +27,10 @@ def summary(model: SymbolicModel) -> str:
         f"  mass               {d['m']:.6g} kg",
         f"  centre of mass     [{com[0]:.4g}, {com[1]:.4g}, {com[2]:.4g}] m from the body centre"
         f" ({np.linalg.norm(com):.4f} m off)",
-        f"  reference point    {where}",
+        f"  reference point    {where}"
+        + ("" if frame.reference == "centre_of_mass" or np.linalg.norm(com) < 1e-12 else
+           " (treated as the centre of mass, as the paper does: gravity acts there, and the offset above"
+           " is left out of the dynamics)"),
         "  inertia tensor (kg·m², eq. 9)" + (" — measured override from the frame file" if frame.inertia_override
                                              else f", about {where}"),
         *_matrix(tensor),

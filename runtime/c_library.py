@@ -82,6 +82,9 @@ class GeneratedModel:
 
     def call(self, name: str, *args: np.ndarray) -> list[np.ndarray]:
         """Call `{prefix}_{name}`; matrices come back column-major as the shapes in the manifest."""
+        if name == "step":  # in place in C: x is overwritten, dt is a number
+            x, u, p, dt = args
+            return [self.step(x, u, p, float(np.asarray(dt).ravel()[0]))]
         sig = self.signatures[name]
         ins = [np.ascontiguousarray(a, dtype=float).ravel() for a in args]
         for (arg_name, n), value in zip(sig.inputs, ins, strict=True):

@@ -1,0 +1,116 @@
+"""Session-wide fixtures: the derived models of the paper frame (both variants), a second frame with a
+payload, numeric versions of f, the committed generated folders and their compiled C libraries."""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+from quadsym.derive.cli import GENERATED
+from quadsym.derive.frame import Frame, load_frame
+from quadsym.derive.model import SymbolicModel, derive_model
+from quadsym.derive.model_variant import Variant
+from quadsym.runtime import c_library
+from support import NumericF, lambdify_f, paper_frame_text, paper_numbers, replace_once, write_frame
+
+VARIANTS = [v.value for v in Variant]
+
+
+@pytest.fixture(scope="session", autouse=True)
+def c_cache(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
+    """Compiled libraries go where QUADSYM_CACHE says, else to a folder of this session (not ~/.cache)."""
+    if os.environ.get("QUADSYM_CACHE"):
+        yield c_library.CACHE
+        return
+    folder = tmp_path_factory.mktemp("quadsym-cache")
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(c_library, "CACHE", folder)
+        yield folder
+
+
+@pytest.fixture(scope="session")
+def paper_raw() -> dict:
+    return paper_numbers()
+
+
+@pytest.fixture(scope="session")
+def paper_frame() -> Frame:
+    return load_frame()
+
+
+@pytest.fixture(scope="session")
+def model_full(paper_frame: Frame) -> SymbolicModel:
+    return derive_model(paper_frame, Variant.FULL)
+
+
+@pytest.fixture(scope="session")
+def model_paper(paper_frame: Frame) -> SymbolicModel:
+    return derive_model(paper_frame, Variant.PAPER)
+
+
+@pytest.fixture(scope="session")
+def models(model_full: SymbolicModel, model_paper: SymbolicModel) -> dict[str, SymbolicModel]:
+    return {"full": model_full, "paper": model_paper}
+
+
+@pytest.fixture(params=VARIANTS)
+def variant(request: pytest.FixtureRequest) -> str:
+    return request.param
+
+
+@pytest.fixture
+def model(models: dict[str, SymbolicModel], variant: str) -> SymbolicModel:
+    return models[variant]
+
+
+@pytest.fixture(scope="session")
+def numeric_f(models: dict[str, SymbolicModel]) -> dict[str, NumericF]:
+    return {name: lambdify_f(m) for name, m in models.items()}
+
+
+# ---- a second frame: longer arms, raised rotors, an off-centre payload ------------------------------------
+
+PAYLOAD = {"name": "camera", "position": [0.2, -0.1, -0.1], "mass": 0.5}
+ARM = 0.45  # m, half the rotor spacing (the paper's d/2 = 0.35)
+HEIGHT = 0.25  # m (the paper's h = 0.15)
+
+
+def payload_frame_text() -> str:
+    text = replace_once(paper_frame_text(), r'^name = "paper"$', 'name = "payload_frame"')
+    for old_x, old_y in ((-0.35, 0.35), (0.35, 0.35), (0.35, -0.35), (-0.35, -0.35)):
+        new = f"position = [{ARM * np.sign(old_x)}, {ARM * np.sign(old_y)}, {HEIGHT}]"
+        text = replace_once(text, rf"^position = \[{old_x}, {old_y}, 0\.15\]", new)
+    text = replace_once(text, r'^reference = "body_centre"', 'reference = "centre_of_mass"')
+    x, y, z = PAYLOAD["position"]
+    return text + f'\n[[payload]]\nname = "{PAYLOAD["name"]}"\nposition = [{x}, {y}, {z}]\nmass = {PAYLOAD["mass"]}\n'
+
+
+@pytest.fixture(scope="session")
+def payload_frame_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return write_frame(tmp_path_factory.mktemp("frames"), "payload_frame", payload_frame_text())
+
+
+@pytest.fixture(scope="session")
+def payload_raw(payload_frame_path: Path) -> dict:
+    return tomllib.loads(payload_frame_path.read_text(encoding="utf-8"))
+
+
+@pytest.fixture(scope="session")
+def payload_model(payload_frame_path: Path) -> SymbolicModel:
+    return derive_model(load_frame(payload_frame_path), Variant.FULL)
+
+
+# ---- generated code -----------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="session")
+def generated_root() -> Path:
+    return Path(GENERATED)
+
+
+@pytest.fixture(scope="session")
+def c_models(generated_root: Path, c_cache: Path) -> dict[str, c_library.GeneratedModel]:
+    return {v: c_library.GeneratedModel(generated_root / f"paper_{v}") for v in VARIANTS}

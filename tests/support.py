@@ -1,0 +1,225 @@
+"""Helpers shared by the tests: independent numerics (rotations, quaternions, inertia by hand),
+random states, and frame files written for a test.
+
+Nothing here imports the code under test's formulas: these are the references it is checked against.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import tomllib
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+import sympy as sp
+
+if TYPE_CHECKING:
+    from quadsym.derive.model import SymbolicModel
+
+NumericF = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+PAPER_FRAME = Path(__file__).resolve().parent.parent / "derive" / "paper_frame.toml"
+
+
+def paper_frame_text() -> str:
+    return PAPER_FRAME.read_text(encoding="utf-8")
+
+
+def paper_numbers() -> dict:
+    """The bundled paper frame read with tomllib directly, not through quadsym."""
+    return tomllib.loads(paper_frame_text())
+
+
+def write_frame(folder: Path, name: str, text: str) -> Path:
+    path = folder / f"{name}.toml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def replace_once(text: str, pattern: str, replacement: str) -> str:
+    """Replace exactly one regular-expression match (line-anchored patterns use re.M)."""
+    new, count = re.subn(pattern, replacement, text, count=1, flags=re.M)
+    assert count == 1, f"pattern {pattern!r} not found in the frame text"
+    return new
+
+
+# ---- rotations and quaternions, from the conventions (conventions.md §1) ----------------------------
+
+def rx(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def ry(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rz(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def rot_zyx(phi: float, theta: float, psi: float) -> np.ndarray:
+    return rz(psi) @ ry(theta) @ rx(phi)
+
+
+def hamilton(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Hamilton product of scalar-first quaternions."""
+    pw, pv = p[0], np.asarray(p[1:])
+    qw, qv = q[0], np.asarray(q[1:])
+    return np.concatenate([[pw * qw - pv @ qv], pw * qv + qw * pv + np.cross(pv, qv)])
+
+
+def axis_quaternion(axis: int, angle: float) -> np.ndarray:
+    q = np.zeros(4)
+    q[0] = math.cos(angle / 2)
+    q[1 + axis] = math.sin(angle / 2)
+    return q
+
+
+def quat_from_zyx(phi: float, theta: float, psi: float) -> np.ndarray:
+    """The body→world quaternion of R = Rz(ψ)·Ry(θ)·Rx(φ)."""
+    return hamilton(hamilton(axis_quaternion(2, psi), axis_quaternion(1, theta)), axis_quaternion(0, phi))
+
+
+def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """q ⊗ (0, v) ⊗ q*: the rotation of the unit quaternion q applied to v."""
+    conj = q * np.array([1.0, -1.0, -1.0, -1.0])
+    return hamilton(hamilton(q, np.concatenate([[0.0], v])), conj)[1:]
+
+
+def skew(v: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+# ---- inertia by hand: Huygens–Steiner with numpy -------------------------------------------------------
+
+def point_tensor(mass: float, r: np.ndarray) -> np.ndarray:
+    r = np.asarray(r, dtype=float)
+    return mass * ((r @ r) * np.eye(3) - np.outer(r, r))
+
+
+def cuboid_tensor(mass: float, a: float, b: float, c: float) -> np.ndarray:
+    return mass / 12.0 * np.diag([b * b + c * c, a * a + c * c, a * a + b * b])
+
+
+@dataclass(frozen=True)
+class HandMass:
+    mass: float
+    centre: np.ndarray  # about the body centre
+    tensor_body_centre: np.ndarray
+    tensor_centre_of_mass: np.ndarray
+
+
+def hand_mass_properties(raw: dict) -> HandMass:
+    """Mass properties of a frame's raw TOML data, computed independently of quadsym."""
+    body = raw["body"]
+    points = [(r["mass"], np.array(r["position"], dtype=float)) for r in raw["rotor"]]
+    points += [(p["mass"], np.array(p["position"], dtype=float)) for p in raw.get("payload", [])]
+    mass = body["mass"] + sum(m for m, _ in points)
+    centre = sum((m * r for m, r in points), np.zeros(3)) / mass
+    tensor = cuboid_tensor(body["mass"], body["a"], body["b"], body["c"])
+    tensor = tensor + sum((point_tensor(m, r) for m, r in points), np.zeros((3, 3)))
+    return HandMass(mass, centre, tensor, tensor - point_tensor(mass, centre))
+
+
+# ---- random states ---------------------------------------------------------------------------------------
+
+def random_states(names: list[str], n: int, rng: np.random.Generator, rate_low: float = 0.0) -> np.ndarray:
+    """n random states (columns) in the ranges of the issue: rotor speeds rate_low..800 rad/s, currents
+    −10..100 A, voltages 0..22 V, small body rates, random unit quaternions."""
+    x = np.zeros((len(names), n))
+    q = rng.normal(size=(4, n))
+    q /= np.linalg.norm(q, axis=0)
+    for k, name in enumerate(names):
+        if name in ("x", "y", "z"):
+            x[k] = rng.uniform(-10, 10, n)
+        elif name in ("vx", "vy", "vz"):
+            x[k] = rng.uniform(-5, 5, n)
+        elif name in ("qw", "qx", "qy", "qz"):
+            x[k] = q["wxyz".index(name[1])]
+        elif name in ("wx", "wy", "wz"):
+            x[k] = rng.uniform(-2, 2, n)
+        elif name.startswith("omega_"):
+            x[k] = rng.uniform(rate_low, 800, n)
+        elif name.startswith("i_"):
+            x[k] = rng.uniform(-10, 100, n)
+        elif name.startswith("U_"):
+            x[k] = rng.uniform(0, 22, n)
+        else:
+            raise KeyError(name)
+    return x
+
+
+def rows_agree(a: np.ndarray, b: np.ndarray, rtol: float) -> tuple[bool, float]:
+    """Row-wise (per state, over all samples) inf-norm relative error with a floor of 1:
+    max_k |a_ik − b_ik| ≤ rtol·(max_k |a_ik| + 1) for every row i. Returns (ok, worst ratio)."""
+    err = np.abs(a - b).max(axis=1)
+    scale = np.abs(a).max(axis=1) + 1.0
+    ratio = float((err / scale).max())
+    return ratio <= rtol, ratio
+
+
+def columns_agree(a: np.ndarray, b: np.ndarray, rtol: float) -> tuple[bool, float]:
+    """Per sample (column) norm-wise: ‖a_k − b_k‖ ≤ rtol·(‖a_k‖ + 1)."""
+    ratio = float((np.linalg.norm(a - b, axis=0) / (np.linalg.norm(a, axis=0) + 1.0)).max())
+    return ratio <= rtol, ratio
+
+
+# ---- broken frame files: (id, how the paper frame is broken, the key the error must name) ---------------
+
+@dataclass(frozen=True)
+class Broken:
+    id: str
+    pattern: str | None  # a line of the paper frame (regular expression, re.M) to replace; None: whole file
+    replacement: str
+    key: str  # "" where the file as a whole is wrong
+
+    def text(self) -> str:
+        if self.pattern is None:
+            return self.replacement
+        return replace_once(paper_frame_text(), self.pattern, self.replacement)
+
+
+BROKEN_FRAMES = [
+    Broken("missing_key", r"^k_t = .*$", "", "motor.k_t"),
+    Broken("missing_table", r"^\[environment\]\ng = .*$", "", "environment"),
+    Broken("unknown_table", r"^\[esc\]", "[esc_typo]", "esc_typo"),
+    Broken("unknown_key", r"^\[body\].*$", "[body]\ncolour = 3", "body.colour"),
+    Broken("unknown_rotor_key", r"^spin = 1$", "spin = 1\ntilt = 0.1", "rotor[2].tilt"),
+    Broken("negative_mass", r"^mass = 2\.4 ", "mass = -2.4 ", "body.mass"),
+    Broken("negative_rotor_mass", r"^mass = 0\.8 ", "mass = -0.8 ", "rotor[1].mass"),
+    Broken("zero_length", r"^a = 0\.7 ", "a = 0.0 ", "body.a"),
+    Broken("nan", r"^c = 0\.15 ", "c = nan ", "body.c"),
+    Broken("infinite", r"^k_F = 5e-5 ", "k_F = inf ", "propeller.k_F"),
+    Broken("nan_position", r"^position = \[-0\.35, 0\.35, 0\.15\]", "position = [nan, 0.35, 0.15]",
+           "rotor[1].position"),
+    Broken("two_rotors_one_place", r"^position = \[0\.35, 0\.35, 0\.15\]", "position = [-0.35, 0.35, 0.15]",
+           "rotor[2].position"),
+    Broken("spin_0", r"^spin = -1$", "spin = 0", "rotor[1].spin"),
+    Broken("spin_2", r"^spin = -1$", "spin = 2", "rotor[1].spin"),
+    Broken("inertia_not_positive_definite", r"^# tensor = .*$",
+           "tensor = [[0.5, 0, 0], [0, -0.57, 0], [0, 0, 0.9]]", "inertia.tensor"),
+    Broken("inertia_singular", r"^# tensor = .*$", "tensor = [[0.5, 0, 0], [0, 0.0, 0], [0, 0, 0.5]]",
+           "inertia.tensor"),
+    Broken("not_toml", None, "this is [not toml\nmass = = 3\n", ""),
+]
+
+
+# ---- f with NumPy ----------------------------------------------------------------------------------------------
+
+def lambdify_f(m: SymbolicModel) -> NumericF:
+    """f(x, u, p) with NumPy; x and u may be matrices of column samples, the result is NX × samples."""
+    fn = sp.lambdify((list(m.x), list(m.u), list(m.p)), list(m.f), "numpy", cse=True)
+
+    def f(x: np.ndarray, u: np.ndarray, p: np.ndarray) -> np.ndarray:
+        x, u, p = np.asarray(x, float), np.asarray(u, float), np.asarray(p, float)
+        shape = x.shape[1:]
+        p = p.reshape(p.shape[0], *([1] * len(shape)))
+        return np.array([np.broadcast_to(np.asarray(r, float), shape) for r in fn(x, u, p)])
+
+    return f
