@@ -7,7 +7,7 @@ import sys
 
 from quadsym.derive import cli as derive_cli
 from quadsym.derive.errors import InputError
-from quadsym.runtime import cli_simulate
+from quadsym.runtime import cli_simulate, cli_verify
 
 
 def parser() -> argparse.ArgumentParser:
@@ -15,6 +15,7 @@ def parser() -> argparse.ArgumentParser:
     sub = top.add_subparsers(dest="command", required=True)
     derive_cli.register(sub)
     cli_simulate.register(sub)
+    cli_verify.register(sub)
     return top
 
 

@@ -1,0 +1,109 @@
+"""Figures of the physics-engine check: Fig. 8 (both models and their difference, per angle) and Fig. 7 (the
+physical model's attitude at key times, drawn from the MJCF's own geoms)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
+from quadsym.runtime.flight import Flight  # noqa: E402
+from quadsym.runtime.physics_engine import PhysicsEngine  # noqa: E402
+from quadsym.runtime.plots import save_atomically  # noqa: E402
+from quadsym.runtime.verify import ANGLES, paper_angles, paper_commands  # noqa: E402
+
+LABELS = {"yaw": "yaw ψ, °", "roll": "roll φ, ° (right side down +)", "pitch": "pitch, ° (nose up +, = −θ)"}
+
+
+def figure8(analytical: Flight, engine: Flight, path: str | Path, window: tuple[float, float] | None = None,
+            title: str = "") -> Path:
+    """Per angle: the analytical model (solid), MuJoCo (dashed), the command, and their difference (dash-dot, on
+    the right-hand axis, which has its own scale: the two models agree to round-off)."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
+    a, b = paper_angles(analytical), paper_angles(engine)
+    commands = paper_commands(analytical) if analytical.refs is not None else None
+    for k, (ax, name) in enumerate(zip(axes, ANGLES, strict=True)):
+        ax.plot(analytical.t, a[:, k], "-", color="C0", label=f"analytical ({analytical.model})")
+        ax.plot(engine.t, b[:, k], "--", color="C1", label="MuJoCo (physical model)")
+        if commands is not None:
+            ax.plot(analytical.t, commands[:, k], ":", color="gray", label="command")
+        if window is not None:
+            ax.axvspan(*window, color="0.92", zorder=0)
+        ax.set_ylabel(LABELS[name])
+        ax.grid(alpha=0.3)
+        twin = ax.twinx()
+        twin.plot(analytical.t, a[:, k] - b[:, k], "-.", color="C3", lw=0.9, label="difference (right axis)")
+        twin.set_ylabel("analytical − MuJoCo, °", color="C3")
+        twin.tick_params(axis="y", colors="C3")
+        twin.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
+        lines = ax.get_legend_handles_labels()
+        more = twin.get_legend_handles_labels()
+        ax.legend(lines[0] + more[0], lines[1] + more[1], fontsize=8, loc="best")
+    axes[-1].set_xlabel("t, s")
+    fig.suptitle(title or "Fig. 8: analytical model against the physical model (MuJoCo)")
+    fig.tight_layout()
+    return save_atomically(fig, path)
+
+
+def _draw_vehicle(ax: plt.Axes, engine: PhysicsEngine, quaternion: np.ndarray) -> None:
+    m, d = engine.model, engine.data
+    mujoco.mj_resetData(m, d)
+    d.qpos[engine.root_qpos + 3 : engine.root_qpos + 7] = quaternion / np.linalg.norm(quaternion)
+    mujoco.mj_kinematics(m, d)
+    for g in range(m.ngeom):
+        centre, rotation, size = d.geom_xpos[g], d.geom_xmat[g].reshape(3, 3), m.geom_size[g]
+        rgba = m.geom_rgba[g]
+        if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
+            signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+            corners = centre + (signs * size) @ rotation.T
+            faces = [[0, 1, 3, 2], [4, 5, 7, 6], [0, 1, 5, 4], [2, 3, 7, 6], [0, 2, 6, 4], [1, 3, 7, 5]]
+            ax.add_collection3d(Poly3DCollection([corners[f] for f in faces], facecolor=rgba[:3], alpha=0.55,
+                                                 edgecolor="k", linewidth=0.4))
+        elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE:
+            half = rotation[:, 2] * size[1]
+            ends = np.array([centre - half, centre + half])
+            ax.plot(*ends.T, color=rgba[:3], lw=3)
+        elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CYLINDER:
+            angle = np.linspace(0, 2 * np.pi, 40)
+            ring = centre + size[0] * (np.outer(np.cos(angle), rotation[:, 0]) + np.outer(np.sin(angle),
+                                                                                            rotation[:, 1]))
+            ax.add_collection3d(Poly3DCollection([ring], facecolor=rgba[:3], alpha=0.35, edgecolor=rgba[:3]))
+    body = engine.body
+    rotation = d.xmat[body].reshape(3, 3)
+    reach = 0.9 * np.abs(m.geom_size[:, 0]).max() + np.abs(engine.model.body_pos).max()
+    ax.quiver(0, 0, 0, *(rotation[:, 0] * reach), color="k", arrow_length_ratio=0.15, lw=1.2)  # the nose, body x
+    ax.text(*(rotation[:, 0] * reach * 1.1), "x_b", fontsize=7)
+
+
+def snapshots(engine: PhysicsEngine, flight: Flight, times: tuple[float, ...], path: str | Path,
+              title: str = "") -> Path:
+    """Fig. 7: the vehicle's attitude (position left out) at each time, world axes ENU."""
+    times = tuple(t for t in times if flight.t[0] - 1e-9 <= t <= flight.t[-1] + 1e-9) or (float(flight.t[-1]),)
+    fig = plt.figure(figsize=(4 * len(times), 4.8))
+    i = flight.state_names.index("qw")
+    angles = paper_angles(flight)
+    reach = float(np.abs(engine.model.body_pos).max() + engine.model.geom_size[:, 0].max())
+    for k, t in enumerate(times):
+        row = int(np.argmin(np.abs(flight.t - t)))
+        ax = fig.add_subplot(1, len(times), k + 1, projection="3d")
+        _draw_vehicle(ax, engine, flight.x[row, i : i + 4])
+        ax.set_xlim(-reach, reach)
+        ax.set_ylim(-reach, reach)
+        ax.set_zlim(-reach, reach)
+        ax.set_box_aspect((1, 1, 1))
+        ax.set_xlabel("x east, m", fontsize=7)
+        ax.set_ylabel("y north, m", fontsize=7)
+        ax.set_zlabel("z up, m", fontsize=7)
+        ax.tick_params(labelsize=6)
+        yaw, roll, pitch = np.round(angles[row], 1) + 0.0  # no "-0.0"
+        ax.set_title(f"{chr(ord('a') + k)}: t = {flight.t[row]:g} s\nyaw {yaw:.1f}°, roll {roll:.1f}°, "
+                     f"pitch {pitch:.1f}°", fontsize=9)
+        ax.view_init(elev=22, azim=-60)
+    fig.suptitle(title or "Fig. 7: attitude of the physical model (MuJoCo) at key times")
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
+    return save_atomically(fig, path)
