@@ -63,3 +63,16 @@ def test_export_c_notebook() -> None:
     python = re.findall(r"after 1 s: z = ([-\d.]+) m, wz = ([-\d.]+)", out)[-1]
     assert c_program and c_program.groups() == python  # the C program and Python ran the same library
     assert abs(number(out, r"roll after 2 s: ([-\d.]+)") - 10.0) < 0.5
+
+
+@pytest.mark.slow
+def test_paper_reproduction_notebook() -> None:
+    out = run("02_paper_reproduction")
+    assert number(out, r"before the yaw command: ([\d.]+) rad/s") == pytest.approx(524.1, abs=0.5)
+    assert number(out, r"altitude at 6 s: ([\d.]+) m") == pytest.approx(5.0, abs=0.25)
+    assert number(out, r"yaw at 8 s: ([\d.]+)°") == pytest.approx(90.0, abs=1.0)
+    differences = re.search(r"full − MuJoCo: yaw ([\d.e+-]+)°, roll ([\d.e+-]+)°, pitch ([\d.e+-]+)°", out)
+    assert differences and max(float(v) for v in differences.groups()) <= 1e-4
+    assert "Table 2 over [11, 15] s" in out
+    rotor = re.search(r"rotor_coupling\s+yaw ([\d.e+-]+)°", out)
+    assert rotor and float(rotor.group(1)) > 0.1  # `paper` against `full`: the rotors' share of the yaw inertia
