@@ -25,8 +25,20 @@ FLAGS = ["-O3", "-fno-math-errno"]  # the flags the runtime builds the library w
 def c_ns(sources: list[Path], symbol: str, defaults: str, nx: int, nu: int, n: int = 2_000_000) -> float:
     with tempfile.TemporaryDirectory() as tmp:
         exe = Path(tmp) / "bench"
-        subprocess.run([compiler(), *FLAGS, f"-DMODEL_DYNAMICS={symbol}", f"-DMODEL_P_DEFAULT={defaults}",
-                        "-o", str(exe), str(DRIVER), *map(str, sources), "-lm"], check=True)
+        subprocess.run(
+            [
+                compiler(),
+                *FLAGS,
+                f"-DMODEL_DYNAMICS={symbol}",
+                f"-DMODEL_P_DEFAULT={defaults}",
+                "-o",
+                str(exe),
+                str(DRIVER),
+                *map(str, sources),
+                "-lm",
+            ],
+            check=True,
+        )
         out = subprocess.run([str(exe), str(nx), str(nu), str(n)], check=True, capture_output=True, text=True)
     return float(out.stdout.split()[0])
 
@@ -60,10 +72,14 @@ def generate_seconds() -> float:
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
         subprocess.run(["quadsym", "generate", "--out", tmp], check=True, capture_output=True)
-        code = ("from quadsym.runtime.c_library import GeneratedModel;import sys;"
-                "[GeneratedModel(f) for f in sys.argv[1:]]")
-        subprocess.run(["python", "-c", code, f"{tmp}/paper_full", f"{tmp}/paper_paper"], check=True,
-                       env={**__import__("os").environ, "QUADSYM_CACHE": f"{tmp}/cache"})
+        code = (
+            "from quadsym.runtime.c_library import GeneratedModel;import sys;[GeneratedModel(f) for f in sys.argv[1:]]"
+        )
+        subprocess.run(
+            ["python", "-c", code, f"{tmp}/paper_full", f"{tmp}/paper_paper"],
+            check=True,
+            env={**__import__("os").environ, "QUADSYM_CACHE": f"{tmp}/cache"},
+        )
         return time.perf_counter() - start
 
 

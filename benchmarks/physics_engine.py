@@ -18,8 +18,9 @@ from quadsym.runtime.simulate import Vehicle, replay
 from quadsym.runtime.verify import engine_for, fly_engine, max_difference, paper_angles
 
 TIMES = np.array([0.0, 0.5, 1.0, 1.5])
-DELTA = np.array([[0.01, -0.01, 0.01, -0.01], [0.005, 0.005, -0.005, -0.005], [-0.005, 0.005, 0.005, -0.005],
-                  [0.0, 0.0, 0.0, 0.0]])
+DELTA = np.array(
+    [[0.01, -0.01, 0.01, -0.01], [0.005, 0.005, -0.005, -0.005], [-0.005, 0.005, 0.005, -0.005], [0.0, 0.0, 0.0, 0.0]]
+)
 
 
 def open_loop(vehicle: Vehicle, substeps: int, coupling: str, t_final: float = 2.0, period: float = 1e-3):
@@ -32,8 +33,9 @@ def open_loop(vehicle: Vehicle, substeps: int, coupling: str, t_final: float = 2
     xs, _ = engine.run(vehicle.hover()[0], n, period, substeps, lambda j, x: us[j], False, coupling)
     wall = time.perf_counter() - start
     analytical = replay(vehicle, inputs, TIMES, t_final, period, substeps, period)
-    mj = analytical.__class__(analytical.t, xs, analytical.u, analytical.state_names, analytical.input_names,
-                              None, "mujoco")
+    mj = analytical.__class__(
+        analytical.t, xs, analytical.u, analytical.state_names, analytical.input_names, None, "mujoco"
+    )
     return analytical, mj, wall
 
 
@@ -45,16 +47,22 @@ def report() -> list[str]:
         for coupling in ("stage", "step"):
             analytical, mj, wall = open_loop(vehicle, substeps, coupling)
             diff = max_difference(analytical, mj)
-            lines.append(f"  h = {1e-3 / substeps:.0e} s, coupling per {coupling}: "
-                         + " / ".join(f"{diff[k]:.2e}" for k in diff) + f"   ({wall:.1f} s wall)")
+            lines.append(
+                f"  h = {1e-3 / substeps:.0e} s, coupling per {coupling}: "
+                + " / ".join(f"{diff[k]:.2e}" for k in diff)
+                + f"   ({wall:.1f} s wall)"
+            )
         truncation = np.abs(paper_angles(analytical) - paper_angles(converged)).max()
-        lines.append(f"  h = {1e-3 / substeps:.0e} s: the analytical RK4 against itself at h = 1e-5 s: "
-                     f"{truncation:.2e}° (truncation error below round-off)")
+        lines.append(
+            f"  h = {1e-3 / substeps:.0e} s: the analytical RK4 against itself at h = 1e-5 s: "
+            f"{truncation:.2e}° (truncation error below round-off)"
+        )
     scenario = load_scenario()
     start = time.perf_counter()
     fly_engine(vehicle, load_frame(), scenario)
-    lines.append(f"paper scenario {scenario.duration:g} s on MuJoCo (Python callbacks): "
-                 f"{time.perf_counter() - start:.1f} s wall")
+    lines.append(
+        f"paper scenario {scenario.duration:g} s on MuJoCo (Python callbacks): {time.perf_counter() - start:.1f} s wall"
+    )
     return lines
 
 

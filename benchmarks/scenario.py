@@ -33,8 +33,9 @@ def scipy_closed_loop_states(vehicle: Vehicle, t_final: float, rtol: float, meth
     out = [x]
     for j in range(n):
         u, xc = (np.array(v).ravel() for v in controller(x, xc, refs[j], p, k))
-        sol = solve_ivp(lambda _t, y, u=u: rhs(y, u, p), (0.0, scenario.period), x, method=method, rtol=rtol,
-                        atol=rtol * 1e-2)
+        sol = solve_ivp(
+            lambda _t, y, u=u: rhs(y, u, p), (0.0, scenario.period), x, method=method, rtol=rtol, atol=rtol * 1e-2
+        )
         x = sol.y[:, -1].copy()
         _ground(x, vehicle.state_names)
         out.append(x)
@@ -54,11 +55,13 @@ def report(t_final: float = 20.0, python_horizon: float = 2.0) -> list[str]:
     runs = []
     for _ in range(5):
         start = time.perf_counter()
-        flight = simulate(vehicle, scenario, t_final=t_final)
+        simulate(vehicle, scenario, t_final=t_final)
         runs.append(time.perf_counter() - start)
     compiled = min(runs)
-    lines = [f"paper scenario, {t_final:g} s, compiled closed loop (RK4 1e-4 s, controller 1 kHz):"
-             f" {compiled * 1e3:.1f} ms ({t_final / compiled:,.0f}× real time; goal ≤ 50 ms)"]
+    lines = [
+        f"paper scenario, {t_final:g} s, compiled closed loop (RK4 1e-4 s, controller 1 kHz):"
+        f" {compiled * 1e3:.1f} ms ({t_final / compiled:,.0f}× real time; goal ≤ 50 ms)"
+    ]
     # side by side over a shorter horizon, since the pure-Python path takes minutes for 20 s
     reference = simulate(vehicle, scenario, t_final=python_horizon, method="cvodes", rtol=1e-12, atol=1e-12).x[-1]
     start = time.perf_counter()

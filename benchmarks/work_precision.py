@@ -1,4 +1,4 @@
-"""Work-precision: the 20 s paper scenario on every integrator, error against a tight CVODES
+"""Work-precision: the 20 s paper scenario on every integrator, error against a fine-step
 reference, wall time measured in this one run; and batch throughput on all cores."""
 
 from __future__ import annotations
@@ -12,12 +12,12 @@ from pathlib import Path
 
 import casadi as ca
 import numpy as np
-
-from benchmarks.scenario import scipy_closed_loop_states
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.flight import euler_from_quaternion
 from quadsym.runtime.scenario import Scenario, load_scenario
 from quadsym.runtime.simulate import Vehicle, _ground, initial_state, references, simulate
+
+from benchmarks.scenario import scipy_closed_loop_states
 
 
 @dataclasses.dataclass
@@ -49,8 +49,14 @@ def casadi_rk(vehicle: Vehicle, scenario: Scenario, t_final: float, substeps: in
     f = vehicle.casadi["dynamics"]
     x = ca.SX.sym("x", vehicle.c.nx)
     up = ca.SX.sym("up", vehicle.c.nu + vehicle.c.np)
-    stepper = ca.integrator("rk", "rk", {"x": x, "p": up, "ode": f(x, up[: vehicle.c.nu], up[vehicle.c.nu :])},
-                            0.0, scenario.period, {"number_of_finite_elements": substeps})
+    stepper = ca.integrator(
+        "rk",
+        "rk",
+        {"x": x, "p": up, "ode": f(x, up[: vehicle.c.nu], up[vehicle.c.nu :])},
+        0.0,
+        scenario.period,
+        {"number_of_finite_elements": substeps},
+    )
     n = round(t_final / scenario.period)
     refs, k = references(scenario, n), vehicle.gains(scenario)
     state, xc = initial_state(vehicle, scenario), np.zeros(1)
@@ -71,22 +77,52 @@ def study(t_final: float = 20.0, scipy_horizon: float = 20.0) -> list[Row]:
     def states(method: str, t: float = t_final, **kw: float) -> Callable[[], np.ndarray]:
         return lambda: simulate(vehicle, full, t_final=t, method=method, **kw).x
 
-    reference = simulate(vehicle, scenario, t_final=t_final, method="cvodes", rtol=1e-12, atol=1e-12).x
-    rows = []
+    # RK4 at 1e-5 s: its error is 1e-4 of that at 1e-4 s, below what CVODES at 1e-12 reaches with a
+    # restart every controller period (about 1e-6°, the same against every other method)
+    fine = dataclasses.replace(scenario, substeps=100)
+    reference = simulate(vehicle, fine, t_final=t_final).x
+    rows = [compare("quadsym CVODES (the old reference)", "tol 1e-12", states("cvodes", rtol=1e-12, atol=1e-12),
+                    reference)]
     for substeps in (1, 2, 5, 10, 20):
         sc = dataclasses.replace(full, substeps=substeps)
-        rows.append(compare("quadsym compiled RK4", f"h = {scenario.period / substeps:.0e} s",
-                            lambda sc=sc: simulate(vehicle, sc, t_final=t_final).x, reference))
+        rows.append(
+            compare(
+                "quadsym compiled RK4",
+                f"h = {scenario.period / substeps:.0e} s",
+                lambda sc=sc: simulate(vehicle, sc, t_final=t_final).x,
+                reference,
+            )
+        )
     for tol in (1e-6, 1e-8, 1e-10):
         rows.append(compare("quadsym CVODES", f"tol {tol:.0e}", states("cvodes", rtol=tol, atol=tol), reference))
-    rows.append(compare("CasADi rk integrator", "h = 1e-04 s", lambda: casadi_rk(vehicle, scenario, t_final, 10),
-                        reference))
+    rows.append(
+        compare("CasADi rk integrator", "h = 1e-04 s", lambda: casadi_rk(vehicle, scenario, t_final, 10), reference)
+    )
+    from quadsym.derive.frame import load_frame
+    from quadsym.runtime.verify import fly_engine
+
+    for substeps in (2, 5, 10):
+        rows.append(
+            compare(
+                "MuJoCo (RK4, stage coupling)",
+                f"h = {scenario.period / substeps:.0e} s",
+                lambda n=substeps: (
+                    fly_engine(vehicle, load_frame(), scenario, t_final=t_final, sample=scenario.period, substeps=n).x
+                ),
+                reference,
+            )
+        )
     ref_short = reference[: round(scipy_horizon / scenario.sample) + 1]
     for method in ("RK45", "LSODA", "Radau"):
         for rtol in (1e-5, 1e-8):
-            rows.append(compare(f"SciPy {method} (lambdified)", f"rtol {rtol:.0e}, {scipy_horizon:g} s",
-                                lambda m=method, r=rtol: scipy_closed_loop_states(vehicle, scipy_horizon, r, m),
-                                ref_short))
+            rows.append(
+                compare(
+                    f"SciPy {method} (lambdified)",
+                    f"rtol {rtol:.0e}, {scipy_horizon:g} s",
+                    lambda m=method, r=rtol: scipy_closed_loop_states(vehicle, scipy_horizon, r, m),
+                    ref_short,
+                )
+            )
     return rows
 
 
@@ -143,21 +179,28 @@ def plot(rows: list[Row], path: Path) -> Path:
 
 def report(out: Path = Path("results/work_precision.png")) -> list[str]:
     rows = study()
-    lines = ["work-precision, 20 s paper scenario, error against CVODES at 1e-12",
-             f"  {'method':30s} {'setting':22s} {'wall s':>9s} {'pos err m':>10s} {'att err °':>10s}"]
+    lines = [
+        "work-precision, 20 s paper scenario, error against compiled RK4 at h = 1e-5 s",
+        f"  {'method':30s} {'setting':22s} {'wall s':>9s} {'pos err m':>10s} {'att err °':>10s}",
+    ]
     for r in rows:
-        lines.append(f"  {r.method:30s} {r.setting:22s} {r.seconds:9.4f} {r.position_error:10.1e} "
-                     f"{r.attitude_error:10.1e}")
+        lines.append(
+            f"  {r.method:30s} {r.setting:22s} {r.seconds:9.4f} {r.position_error:10.1e} {r.attitude_error:10.1e}"
+        )
     compiled = [r for r in rows if r.method.startswith("quadsym compiled")]
     for r in rows:
         if r.method.startswith("SciPy"):
             peers = [c for c in compiled if c.attitude_error <= r.attitude_error] or compiled
             best = min(peers, key=lambda c: c.seconds)
-            lines.append(f"  {r.method} {r.setting}: compiled RK4 at equal or better accuracy is "
-                         f"{r.seconds / best.seconds:,.0f}× faster")
+            lines.append(
+                f"  {r.method} {r.setting}: compiled RK4 at equal or better accuracy is "
+                f"{r.seconds / best.seconds:,.0f}× faster"
+            )
     out.parent.mkdir(parents=True, exist_ok=True)
     lines.append(f"  plot: {plot(rows, out)}")
     one, many, workers = batch()
-    lines.append(f"batch: {one:.1f} runs/s one after another, {many:.1f} runs/s on {workers} cores "
-                 f"({many / one:.2f}×; ideal {workers}×)")
+    lines.append(
+        f"batch: {one:.1f} runs/s one after another, {many:.1f} runs/s on {workers} cores "
+        f"({many / one:.2f}×; ideal {workers}×)"
+    )
     return lines

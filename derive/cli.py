@@ -17,8 +17,12 @@ GENERATED = Path(__file__).resolve().parent.parent / "generated"
 
 
 def add_model_argument(parser: argparse.ArgumentParser, default: str = "full") -> None:
-    parser.add_argument("--model", choices=[v.value for v in Variant], default=default,
-                        help=f"model variant (conventions.md §4), default {default}")
+    parser.add_argument(
+        "--model",
+        choices=[v.value for v in Variant],
+        default=default,
+        help=f"model variant (conventions.md §4), default {default}",
+    )
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -58,10 +62,16 @@ def register_generate(sub: argparse._SubParsersAction) -> None:
     gen = sub.add_parser("generate", help="emit CasADi functions, C sources and manifest.json for a frame")
     gen.add_argument("frame", nargs="?", help="frame TOML file (default: the paper's frame)")
     gen.add_argument("--model", choices=[v.value for v in Variant], help="one variant (default: both)")
-    gen.add_argument("--out", default=None,
-                     help="output folder (default: the package's generated/ for the paper frame, else ./generated)")
-    gen.add_argument("--check", action="store_true",
-                     help="write nothing; exit 1 naming the files that differ from a fresh generation")
+    gen.add_argument(
+        "--out",
+        default=None,
+        help="output folder (default: the package's generated/ for the paper frame, else ./generated)",
+    )
+    gen.add_argument(
+        "--check",
+        action="store_true",
+        help="write nothing; exit 1 naming the files that differ from a fresh generation",
+    )
     gen.set_defaults(handler=run_generate)
 
 

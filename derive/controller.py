@@ -26,9 +26,15 @@ GAINS: list[tuple[str, str, str]] = [
     ("tilt_compensation", "1", "1 divides the collective thrust by cos φ·cos θ; 0 follows eq. 35 as printed"),
     ("period", "s", "controller sample period (zero-order hold)"),
 ]
-CONTROLLER_STATES = [("altitude_integral", "m·s", "integral of the altitude error"),]
-REFERENCES = [("altitude_cmd", "m", "altitude command"), ("phi_cmd", "rad", "roll command"),
-              ("theta_cmd", "rad", "pitch command (nose down positive)"), ("psi_cmd", "rad", "yaw command")]
+CONTROLLER_STATES = [
+    ("altitude_integral", "m·s", "integral of the altitude error"),
+]
+REFERENCES = [
+    ("altitude_cmd", "m", "altitude command"),
+    ("phi_cmd", "rad", "roll command"),
+    ("theta_cmd", "rad", "pitch command (nose down positive)"),
+    ("psi_cmd", "rad", "yaw command"),
+]
 
 
 def euler_zyx(q: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
@@ -71,8 +77,9 @@ def build_controller(parts: ControllerParts, p: ca.SX, n_rotors: int, state_name
     top = n_rotors * g["thrust_max"]
     collective = ca.fmin(ca.fmax(thrust, 0), top)
     saturated = ca.logic_or(thrust >= top, thrust <= 0)
-    frozen = ca.logic_or(ca.logic_and(saturated, error * (thrust - collective) > 0),
-                         ca.fabs(error) >= g["integral_band"])
+    frozen = ca.logic_or(
+        ca.logic_and(saturated, error * (thrust - collective) > 0), ca.fabs(error) >= g["integral_band"]
+    )
     grow = ca.if_else(frozen, 0, error * g["period"])
     integral_next = ca.fmin(ca.fmax(integral + grow, -g["integral_limit"]), g["integral_limit"])
 
@@ -96,5 +103,6 @@ def build_controller(parts: ControllerParts, p: ca.SX, n_rotors: int, state_name
     m_z = ca.fmin(ca.fmax(m_z, ca.fmin(low, 0)), ca.fmax(high, 0))
     thrusts = ca.fmin(ca.fmax(base + m_z * per_yaw, 0), g["thrust_max"])
     u = ca.fmin(ca.fmax(parts.thrust_to_command(thrusts, p), 0), 1)  # eq. 38
-    return ca.Function("controller", [x, xc, ref, p, k], [u, integral_next],
-                       ["x", "xc", "ref", "p", "k"], ["u", "xc_next"])
+    return ca.Function(
+        "controller", [x, xc, ref, p, k], [u, integral_next], ["x", "xc", "ref", "p", "k"], ["u", "xc_next"]
+    )

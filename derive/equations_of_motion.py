@@ -50,8 +50,14 @@ class BodyRateForm:
 
 
 def body_rate_form(
-    p: Parameters, spins: tuple[int, ...], rotation: sp.Matrix, v: sp.Matrix, omega: sp.Matrix,
-    rates: list[sp.Symbol], currents: list[sp.Symbol], variant: Variant,
+    p: Parameters,
+    spins: tuple[int, ...],
+    rotation: sp.Matrix,
+    v: sp.Matrix,
+    omega: sp.Matrix,
+    rates: list[sp.Symbol],
+    currents: list[sp.Symbol],
+    variant: Variant,
 ) -> BodyRateForm:
     n = len(spins)
     velocities = [*v, *omega, *rates]
@@ -153,8 +159,9 @@ def prove_equivalence(p: Parameters, spins: tuple[int, ...], variant: Variant) -
     omega_dot = b_dot * sp.Matrix(plain_qd[3:6]) + b * sp.Matrix(plain_qdd[3:6])
     rates = plain_qd[6:]
     body_rates = sp.Matrix(sp.symbols("wx wy wz", real=True))
-    form = body_rate_form(p, spins, kin.rotation.subs(on_angles), sp.Matrix(plain_qd[:3]), body_rates, rates,
-                          currents, variant)
+    form = body_rate_form(
+        p, spins, kin.rotation.subs(on_angles), sp.Matrix(plain_qd[:3]), body_rates, rates, currents, variant
+    )
     accel = sp.Matrix([*plain_qdd[:3], *omega_dot, *plain_qdd[6:]])
     residual_b = form.residual(accel).subs(dict(zip(body_rates, omega)))
     mapped = sp.Matrix.vstack(residual_b[:3, 0], b.T * residual_b[3:6, 0], residual_b[6:, 0])

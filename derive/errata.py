@@ -26,11 +26,18 @@ def convention_findings() -> list[Finding]:
     derived = kinematics.check_convention(kin.rotation, kin.rate_map, kin.angles)
     same_b = (kin.rate_map - kinematics.paper_eq5_rate_map(phi, theta)).applyfunc(sp.expand) == sp.zeros(3, 3)
     return [
-        Finding("eq. 5 with eq. 17 (erratum 1)", printed.agrees,
-                "skew(B·η̇) ≠ Rᵀ·Ṙ: eq. 17's R_y is the transpose of the standard one" if not printed.agrees
-                else "consistent"),
-        Finding("derived B with R = Rz·Ry·Rx", derived.agrees and same_b,
-                "skew(B·η̇) = Rᵀ·Ṙ; the derived B equals eq. 5's printed matrix, eq. 6 its inverse"),
+        Finding(
+            "eq. 5 with eq. 17 (erratum 1)",
+            printed.agrees,
+            "skew(B·η̇) ≠ Rᵀ·Ṙ: eq. 17's R_y is the transpose of the standard one"
+            if not printed.agrees
+            else "consistent",
+        ),
+        Finding(
+            "derived B with R = Rz·Ry·Rx",
+            derived.agrees and same_b,
+            "skew(B·η̇) = Rᵀ·Ṙ; the derived B equals eq. 5's printed matrix, eq. 6 its inverse",
+        ),
     ]
 
 
@@ -47,9 +54,13 @@ def allocation_findings(model: SymbolicModel) -> list[Finding]:
     eq37 = sp.simplify(alloc - mixer.paper_eq37(d, k_m)) == sp.zeros(4, 4)
     return [
         Finding("eq. 20 (mixer)", eq20, "derived from Σ r_i × F_i and the drag torques"),
-        Finding("eq. 37 (allocation, erratum 3)", eq37,
-                "not the inverse of eq. 20: roll/pitch columns want 1/(2d), yaw k_F/(4·k_m)" if not eq37
-                else "the inverse of eq. 20"),
+        Finding(
+            "eq. 37 (allocation, erratum 3)",
+            eq37,
+            "not the inverse of eq. 20: roll/pitch columns want 1/(2d), yaw k_F/(4·k_m)"
+            if not eq37
+            else "the inverse of eq. 20",
+        ),
     ]
 
 
@@ -62,7 +73,8 @@ def friction_finding(model: SymbolicModel) -> Finding:
     rest[model.state("qw")[0]] = 1
     derived_at_rest = model.f[names.index("omega_1")].subs(rest)
     return Finding(
-        "eq. 32-33 dry friction (erratum 4)", printed_at_rest == 0,
+        "eq. 32-33 dry friction (erratum 4)",
+        printed_at_rest == 0,
         f"printed: dΩ/dt = {printed_at_rest} at rest (backwards); derived: {sp.simplify(derived_at_rest)}",
     )
 
@@ -76,8 +88,11 @@ def gyroscopic_finding(model: SymbolicModel) -> Finding | None:
     o1, o2, o3, o4 = model.state("omega_")
     eq25 = sp.Matrix([i_rot * wy * (o1 - o2 + o3 - o4), i_rot * wx * (o2 - o1 + o4 - o3)])
     derived = -model.body_rate.gyroscopic[3:5, 0]  # moved to the right-hand side, as eq. 26
-    return Finding("eq. 25 (gyroscopic moments)", sp.expand(derived - eq25) == sp.zeros(2, 1),
-                   "derived from the rotors' angular momentum in the Lagrangian")
+    return Finding(
+        "eq. 25 (gyroscopic moments)",
+        sp.expand(derived - eq25) == sp.zeros(2, 1),
+        "derived from the rotors' angular momentum in the Lagrangian",
+    )
 
 
 def inertia_rotor_finding(model: SymbolicModel) -> Finding:
@@ -86,8 +101,11 @@ def inertia_rotor_finding(model: SymbolicModel) -> Finding:
     r = model.frame.propeller["radius"]
     estimate = m_i * r**2 / 3
     table = model.frame.propeller["I_rot"]
-    return Finding("I_rot ≈ m_i·r²/3 (erratum 5)", abs(estimate - table) < 0.1 * table,
-                   f"m_i·r²/3 = {estimate:.3g} kg·m² against the table's {table:.3g}; the table's value is used")
+    return Finding(
+        "I_rot ≈ m_i·r²/3 (erratum 5)",
+        abs(estimate - table) < 0.1 * table,
+        f"m_i·r²/3 = {estimate:.3g} kg·m² against the table's {table:.3g}; the table's value is used",
+    )
 
 
 def all_findings(model: SymbolicModel) -> list[Finding]:

@@ -55,8 +55,13 @@ _SCHEMA: dict[str, dict[str, str]] = {
     "body": {"mass": "kg", "a": "m", "b": "m", "c": "m"},
     "propeller": {"k_F": "N·s²/rad²", "k_m": "N·m·s²/rad²", "I_rot": "kg·m²", "radius": "m"},
     "motor": {
-        "R": "Ω", "L": "H", "k_e": "V·s/rad", "k_t": "N·m/A",
-        "eta": "N·m·s/rad", "M_dry": "N·m", "dry_width": "rad/s",
+        "R": "Ω",
+        "L": "H",
+        "k_e": "V·s/rad",
+        "k_t": "N·m/A",
+        "eta": "N·m·s/rad",
+        "M_dry": "N·m",
+        "dry_width": "rad/s",
     },
     "esc": {"k_esc": "V", "tau_esc": "s"},
     "environment": {"g": "m/s²"},
@@ -148,8 +153,7 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
     for section, keys in _SCHEMA.items():
         table = reader.table(data, section, set(keys))
         sections[section] = {
-            key: reader.number(table, key, section, positive=(section, key) not in _NONNEGATIVE)
-            for key in keys
+            key: reader.number(table, key, section, positive=(section, key) not in _NONNEGATIVE) for key in keys
         }
     body = sections["body"]
     rotors = _rotors(reader, data.get("rotor"))

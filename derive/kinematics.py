@@ -61,9 +61,7 @@ def quaternion_rate(q: sp.Matrix, omega: sp.Matrix) -> sp.Matrix:
     """q̇ = ½·q ⊗ (0, ω) with ω in body axes."""
     w, x, y, z = q
     p, r, s = omega
-    return sp.Matrix(
-        [-x * p - y * r - z * s, w * p + y * s - z * r, w * r - x * s + z * p, w * s + x * r - y * p]
-    ) / 2
+    return sp.Matrix([-x * p - y * r - z * s, w * p + y * s - z * r, w * r - x * s + z * p, w * s + x * r - y * p]) / 2
 
 
 @dataclass(frozen=True)
@@ -97,7 +95,9 @@ def euler_kinematics() -> EulerKinematics:
     rotation = rotation_zyx(*angles)
     rate_map = body_rate_map(rotation, angles)
     det = sp.trigsimp(trig_reduce(rate_map.det(), angles))
-    inverse = (rate_map.adjugate() / det).applyfunc(lambda e: sp.trigsimp(sp.cancel(trig_reduce(e * det, angles) / det)))
+    inverse = (rate_map.adjugate() / det).applyfunc(
+        lambda e: sp.trigsimp(sp.cancel(trig_reduce(e * det, angles) / det))
+    )
     return EulerKinematics(angles, rotation, rate_map, inverse, det)
 
 
@@ -109,9 +109,7 @@ def paper_eq17_rotation(phi: sp.Expr, theta: sp.Expr, psi: sp.Expr) -> sp.Matrix
 def paper_eq5_rate_map(phi: sp.Expr, theta: sp.Expr) -> sp.Matrix:
     """Eq. 5 as printed."""
     c, s = sp.cos, sp.sin
-    return sp.Matrix(
-        [[1, 0, -s(theta)], [0, c(phi), s(phi) * c(theta)], [0, -s(phi), c(phi) * c(theta)]]
-    )
+    return sp.Matrix([[1, 0, -s(theta)], [0, c(phi), s(phi) * c(theta)], [0, -s(phi), c(phi) * c(theta)]])
 
 
 def paper_eq6_inverse(phi: sp.Expr, theta: sp.Expr) -> sp.Matrix:

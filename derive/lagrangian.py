@@ -16,7 +16,9 @@ def rotational_energy(inertia: sp.Matrix, omega: sp.Matrix) -> sp.Expr:
     return (omega.T * inertia * omega)[0] / 2  # eq. 8
 
 
-def spin_energy(i_rot: sp.Expr, omega: sp.Matrix, spins: tuple[int, ...], rates: list[sp.Expr], variant: Variant) -> sp.Expr:
+def spin_energy(
+    i_rot: sp.Expr, omega: sp.Matrix, spins: tuple[int, ...], rates: list[sp.Expr], variant: Variant
+) -> sp.Expr:
     """Rotors as axial spinners: rotor i turns at ω_z + s_i·Ω_i about body z.
 
     `paper` keeps the rotors' own energy and their momentum coupling with the body (which gives
@@ -42,8 +44,10 @@ def kinetic_energy(
     variant: Variant,
 ) -> sp.Expr:
     """T = T_t + T_r (eq. 10) plus the rotors' spin energy."""
-    return translational_energy(mass, v) + rotational_energy(inertia, omega) + spin_energy(
-        i_rot, omega, spins, rates, variant
+    return (
+        translational_energy(mass, v)
+        + rotational_energy(inertia, omega)
+        + spin_energy(i_rot, omega, spins, rates, variant)
     )
 
 

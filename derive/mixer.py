@@ -55,8 +55,12 @@ def paper_positions(model: SymbolicModel, d: sp.Expr, h: sp.Expr) -> dict[sp.Sym
 def paper_eq20(d: sp.Expr, k_f: sp.Expr, k_m: sp.Expr) -> sp.Matrix:
     """Eq. 20 as printed, with the total thrust row of eq. 13."""
     return sp.Matrix(
-        [[k_f, k_f, k_f, k_f], [d / 2 * k_f, d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f],
-         [d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f, d / 2 * k_f], [k_m, -k_m, k_m, -k_m]]
+        [
+            [k_f, k_f, k_f, k_f],
+            [d / 2 * k_f, d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f],
+            [d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f, d / 2 * k_f],
+            [k_m, -k_m, k_m, -k_m],
+        ]
     )
 
 
@@ -64,6 +68,10 @@ def paper_eq37(d: sp.Expr, k_m: sp.Expr) -> sp.Matrix:
     """Eq. 37 as printed."""
     q = sp.Rational(1, 4)
     return sp.Matrix(
-        [[q, 1 / d, 1 / d, 1 / (4 * k_m)], [q, 1 / d, -1 / d, -1 / (4 * k_m)],
-         [q, -1 / d, -1 / d, 1 / (4 * k_m)], [q, -1 / d, 1 / d, -1 / (4 * k_m)]]
+        [
+            [q, 1 / d, 1 / d, 1 / (4 * k_m)],
+            [q, 1 / d, -1 / d, -1 / (4 * k_m)],
+            [q, -1 / d, -1 / d, 1 / (4 * k_m)],
+            [q, -1 / d, 1 / d, -1 / (4 * k_m)],
+        ]
     )

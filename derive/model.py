@@ -101,8 +101,6 @@ def derive_model(frame: Frame | None = None, variant: Variant = Variant.FULL) ->
         sp.Matrix([actuation.voltage_rate(params, U, u) for U, u in zip(voltages, commands)]),
     )
     props = mass_properties(frame)
-    model = SymbolicModel(
-        frame, variant, states, inputs, params, default_values(frame, params, props), props, form, f
-    )
+    model = SymbolicModel(frame, variant, states, inputs, params, default_values(frame, params, props), props, form, f)
     model.seconds = time.perf_counter() - start
     return model

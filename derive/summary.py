@@ -28,16 +28,21 @@ def summary(model: SymbolicModel) -> str:
         f"  centre of mass     [{com[0]:.4g}, {com[1]:.4g}, {com[2]:.4g}] m from the body centre"
         f" ({np.linalg.norm(com):.4f} m off)",
         f"  reference point    {where}"
-        + ("" if frame.reference == "centre_of_mass" or np.linalg.norm(com) < 1e-12 else
-           " (treated as the centre of mass, as the paper does: gravity acts there, and the offset above"
-           " is left out of the dynamics)"),
-        "  inertia tensor (kg·m², eq. 9)" + (" — measured override from the frame file" if frame.inertia_override
-                                             else f", about {where}"),
+        + (
+            ""
+            if frame.reference == "centre_of_mass" or np.linalg.norm(com) < 1e-12
+            else " (treated as the centre of mass, as the paper does: gravity acts there, and the offset above"
+            " is left out of the dynamics)"
+        ),
+        "  inertia tensor (kg·m², eq. 9)"
+        + (" — measured override from the frame file" if frame.inertia_override else f", about {where}"),
         *_matrix(tensor),
     ]
     values = {model.params[k]: v for k, v in d.items()}
-    lines += ["  mixer [F_B, M_x, M_y, M_z] = A · [Ω_1², …] (eq. 20)",
-              *_matrix(np.array(mixer.mixer(model).subs(values), dtype=float))]
+    lines += [
+        "  mixer [F_B, M_x, M_y, M_z] = A · [Ω_1², …] (eq. 20)",
+        *_matrix(np.array(mixer.mixer(model).subs(values), dtype=float)),
+    ]
     hover = trim.hover_trim(model)
     lines += [
         "  hover trim",

@@ -75,6 +75,8 @@ def hover_trim(model: SymbolicModel, values: dict[str, float] | None = None) -> 
         return [float(actuator[s].subs(rates).subs(numbers)) for s in symbols]
 
     return Trim(
-        [float(r) for r in rates.values()], pick(model.state("i_")), pick(model.state("U_")),
+        [float(r) for r in rates.values()],
+        pick(model.state("i_")),
+        pick(model.state("U_")),
         pick([q.symbol for q in model.inputs]),
     )

@@ -68,8 +68,10 @@ class GeneratedModel:
         self.nx, self.nu, self.np = (self.manifest["sizes"][k] for k in ("nx", "nu", "np"))
         self.p_default = np.array([q["default"] for q in self.manifest["parameters"]])
         self.signatures = {
-            f["name"]: Signature([(i["name"], _size(i["shape"])) for i in f["inputs"]],
-                                 [(o["name"], _size(o["shape"])) for o in f["outputs"]])
+            f["name"]: Signature(
+                [(i["name"], _size(i["shape"])) for i in f["inputs"]],
+                [(o["name"], _size(o["shape"])) for o in f["outputs"]],
+            )
             for f in self.manifest["functions"]
         }
         step = self.lib[f"{self.prefix}_step"]
@@ -96,8 +98,7 @@ class GeneratedModel:
         if status != 0:
             raise RuntimeError(f"{self.prefix}_{name} returned {status}")
         shapes = {f["name"]: f for f in self.manifest["functions"]}[name]["outputs"]
-        return [o.reshape(s["shape"], order="F") if s["shape"][1] > 1 else o for o, s in zip(outs, shapes,
-                                                                                                   strict=True)]
+        return [o.reshape(s["shape"], order="F") if s["shape"][1] > 1 else o for o, s in zip(outs, shapes, strict=True)]
 
     def step(self, x: np.ndarray, u: np.ndarray, p: np.ndarray, dt: float) -> np.ndarray:
         out = np.array(x, dtype=float)

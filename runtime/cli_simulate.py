@@ -20,8 +20,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--inputs", help="open loop: CSV with columns t,u_1,..,u_4, from hover at the origin")
     sim.add_argument("--t-final", type=float, help="seconds to simulate (default: the scenario's duration)")
     sim.add_argument("--sample", type=float, default=None, help="seconds between result rows (default 0.01)")
-    sim.add_argument("--method", choices=["rk4", "cvodes"], default="rk4",
-                     help="compiled fixed-step RK4 (default) or CasADi's CVODES for reference accuracy")
+    sim.add_argument(
+        "--method",
+        choices=["rk4", "cvodes"],
+        default="rk4",
+        help="compiled fixed-step RK4 (default) or CasADi's CVODES for reference accuracy",
+    )
     sim.add_argument("--out", help="results CSV (default: results/<scenario>_<model>.csv)")
     sim.add_argument("--plot", help="Fig. 5-style PNG (default: beside the CSV)")
     sim.set_defaults(handler=run_simulate)
@@ -44,8 +48,11 @@ def run_simulate(args: argparse.Namespace) -> int:
     sample = args.sample or scenario.sample
     ratio = sample / scenario.period
     if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise InputError("argument --sample", "--sample",
-                         f"must be a whole number of controller periods ({scenario.period:g} s), got {sample:g}")
+        raise InputError(
+            "argument --sample",
+            "--sample",
+            f"must be a whole number of controller periods ({scenario.period:g} s), got {sample:g}",
+        )
     if args.t_final is not None and abs(args.t_final / sample - round(args.t_final / sample)) > 1e-9:
         raise InputError("argument --t-final", "--t-final", f"must be a whole number of samples ({sample:g} s)")
     inputs = load_inputs(args.inputs, 4) if args.inputs else None
@@ -70,7 +77,9 @@ def run_simulate(args: argparse.Namespace) -> int:
     plots.figure5(flight, plot, f"{label}: {args.model} model, {args.method}")
     path_png = plots.path3d(flight, plot.with_name(plot.stem + "_path.png"))
     t_end = flight.t[-1]
-    print(f"simulated {t_end:g} s ({args.model} model, {args.method}) in {wall * 1e3:.1f} ms"
-          f" ({t_end / wall:.0f}× real time)")
+    print(
+        f"simulated {t_end:g} s ({args.model} model, {args.method}) in {wall * 1e3:.1f} ms"
+        f" ({t_end / wall:.0f}× real time)"
+    )
     print(f"results: {out}\nplot:    {plot}\npath:    {path_png}")
     return 0

@@ -16,12 +16,20 @@ def register(sub: argparse._SubParsersAction) -> None:
     ver.add_argument("--scenario", help="scenario TOML file (default: the paper's scenario)")
     ver.add_argument("--out", help="JSON report (default: results/verify_<scenario>.json)")
     ver.add_argument("--plot", help="Fig. 8-style PNG (default: beside the report)")
-    ver.add_argument("--snapshots", help="Fig. 7-style PNG of the attitude at 5, 10, 11 and 15 s "
-                                         "(default: beside the report)")
-    ver.add_argument("--window", nargs=2, type=float, metavar=("START", "END"), default=None,
-                     help="Table 2's interval in seconds (default: the paper's 11 15)")
-    ver.add_argument("--no-effects", action="store_true",
-                     help="skip sizing the gyroscopic, rotor-coupling and actuator effects")
+    ver.add_argument(
+        "--snapshots", help="Fig. 7-style PNG of the attitude at 5, 10, 11 and 15 s (default: beside the report)"
+    )
+    ver.add_argument(
+        "--window",
+        nargs=2,
+        type=float,
+        metavar=("START", "END"),
+        default=None,
+        help="Table 2's interval in seconds (default: the paper's 11 15)",
+    )
+    ver.add_argument(
+        "--no-effects", action="store_true", help="skip sizing the gyroscopic, rotor-coupling and actuator effects"
+    )
     ver.set_defaults(handler=run_verify)
 
 
@@ -32,8 +40,9 @@ def _window(args: argparse.Namespace, duration: float) -> tuple[float, float]:
     if not (math.isfinite(start) and math.isfinite(end)) or start < 0 or end <= start:
         raise InputError("argument --window", "--window", f"must be 0 ≤ START < END (got {start:g} {end:g})")
     if end > duration + 1e-9:
-        raise InputError("argument --window", "--window",
-                         f"ends at {end:g} s, after the scenario's end ({duration:g} s)")
+        raise InputError(
+            "argument --window", "--window", f"ends at {end:g} s, after the scenario's end ({duration:g} s)"
+        )
     return start, end
 
 
@@ -53,21 +62,30 @@ def run_verify(args: argparse.Namespace) -> int:
     result = verify.verify(args.frame, scenario, window, effects=not args.no_effects)
     print(verify.format_table2(result.table, window))
     worst = result.max_difference
-    print("largest difference over the whole scenario, full − MuJoCo: "
-          + ", ".join(f"{k} {worst[k]:.3g}°" for k in verify.ANGLES))
+    print(
+        "largest difference over the whole scenario, full − MuJoCo: "
+        + ", ".join(f"{k} {worst[k]:.3g}°" for k in verify.ANGLES)
+    )
     floor = result.roundoff_floor
-    print("round-off floor (the analytical run against itself, k_F moved by one ulp): "
-          + ", ".join(f"{k} {floor[k]:.3g}°" for k in verify.ANGLES))
+    print(
+        "round-off floor (the analytical run against itself, k_F moved by one ulp): "
+        + ", ".join(f"{k} {floor[k]:.3g}°" for k in verify.ANGLES)
+    )
     for name, sizes in result.effects.items():
-        print(f"effect of {name} ({verify.EFFECTS[name]}): "
-              + ", ".join(f"{k} {sizes[k]:.3g}°" for k in verify.ANGLES))
+        print(f"effect of {name} ({verify.EFFECTS[name]}): " + ", ".join(f"{k} {sizes[k]:.3g}°" for k in verify.ANGLES))
     wall = result.wall_s
-    print(f"wall time: analytical {wall['analytical_full']:.2f} s, MuJoCo {wall['mujoco']:.1f} s "
-          f"for {scenario.duration:g} s of flight")
-    verify_plots.figure8(result.analytical, result.engine, plot, window,
-                         f"{scenario.name}: full model against MuJoCo")
-    verify_plots.snapshots(result.physics, result.engine, verify.SNAPSHOT_TIMES, pictures,
-                           f"{scenario.name}: attitude of the physical model (MuJoCo)")
+    print(
+        f"wall time: analytical {wall['analytical_full']:.2f} s, MuJoCo {wall['mujoco']:.1f} s "
+        f"for {scenario.duration:g} s of flight"
+    )
+    verify_plots.figure8(result.analytical, result.engine, plot, window, f"{scenario.name}: full model against MuJoCo")
+    verify_plots.snapshots(
+        result.physics,
+        result.engine,
+        verify.SNAPSHOT_TIMES,
+        pictures,
+        f"{scenario.name}: attitude of the physical model (MuJoCo)",
+    )
     report = result.report()
     report["figures"] = {"figure8": str(plot), "figure7": str(pictures)}
     verify.write_json_atomically(report, out)

@@ -49,8 +49,12 @@ def _vec(values: object) -> str:
 
 
 def _environment() -> jinja2.Environment:
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), keep_trailing_newline=True,
-                             undefined=jinja2.StrictUndefined, autoescape=False)
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(TEMPLATES),
+        keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+        autoescape=False,
+    )
     env.filters["num"] = _num
     env.filters["vec"] = _vec
     return env
@@ -92,9 +96,13 @@ def mass_split(values: dict[str, float], n: int, radius: float) -> MassSplit:
     needs A + B ≥ C) and its mass are taken out of the carrier, whose centre of mass moves the other way so that the
     composite centre of mass stays at the reference point (the derived model treats that point as the centre of mass).
     """
-    inertia = np.array([[values["I_xx"], values["I_xy"], values["I_xz"]],
-                        [values["I_xy"], values["I_yy"], values["I_yz"]],
-                        [values["I_xz"], values["I_yz"], values["I_zz"]]])
+    inertia = np.array(
+        [
+            [values["I_xx"], values["I_xy"], values["I_xz"]],
+            [values["I_xy"], values["I_yy"], values["I_yz"]],
+            [values["I_xz"], values["I_yz"], values["I_zz"]],
+        ]
+    )
     i_rot = values["I_rot"]
     positions = np.array([[values[f"r{a}_{i}"] for a in "xyz"] for i in range(1, n + 1)])
     rotor_mass = 2.0 * i_rot / radius**2
@@ -121,21 +129,43 @@ def mjcf(frame: Frame, values: dict[str, float], timestep: float) -> str:
     centre = np.array(frame.rotors[0].position) - split.rotor_positions[0]
     size = np.array(frame.body_size)
     inertia = split.carrier_inertia
-    rotors = [{"index": i + 1, "position": split.rotor_positions[i], "mass": split.rotor_mass,
-               "axial": split.rotor_axial, "transverse": split.rotor_transverse, "radius": radius,
-               "half_thickness": DISC_THICKNESS / 2,
-               "rgba": "0.85 0.25 0.2 0.6" if rotor.spin < 0 else "0.2 0.45 0.85 0.6"}
-              for i, rotor in enumerate(frame.rotors)]
-    arms = [{"start": np.array([centre[0], centre[1], split.rotor_positions[i][2]]), "end": split.rotor_positions[i],
-             "radius": ARM_RADIUS_SHARE * size[2]} for i in range(n)]
+    rotors = [
+        {
+            "index": i + 1,
+            "position": split.rotor_positions[i],
+            "mass": split.rotor_mass,
+            "axial": split.rotor_axial,
+            "transverse": split.rotor_transverse,
+            "radius": radius,
+            "half_thickness": DISC_THICKNESS / 2,
+            "rgba": "0.85 0.25 0.2 0.6" if rotor.spin < 0 else "0.2 0.45 0.85 0.6",
+        }
+        for i, rotor in enumerate(frame.rotors)
+    ]
+    arms = [
+        {
+            "start": np.array([centre[0], centre[1], split.rotor_positions[i][2]]),
+            "end": split.rotor_positions[i],
+            "radius": ARM_RADIUS_SHARE * size[2],
+        }
+        for i in range(n)
+    ]
     context = {
         "title": f"MuJoCo model of frame '{frame.name}' for the physics-engine check",
-        "version": __version__, "frame_file": Path(frame.source).name, "frame_sha256": frame.sha256 or "-" * 16,
-        "name": frame.name, "timestep": timestep, "g": values["g"],
-        "carrier": {"mass": split.carrier_mass, "com": split.carrier_com,
-                    "inertia": [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2],
-                                inertia[1, 2]]},
-        "body": {"centre": centre, "half_size": size / 2}, "arms": arms, "rotors": rotors,
+        "version": __version__,
+        "frame_file": Path(frame.source).name,
+        "frame_sha256": frame.sha256 or "-" * 16,
+        "name": frame.name,
+        "timestep": timestep,
+        "g": values["g"],
+        "carrier": {
+            "mass": split.carrier_mass,
+            "com": split.carrier_com,
+            "inertia": [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]],
+        },
+        "body": {"centre": centre, "half_size": size / 2},
+        "arms": arms,
+        "rotors": rotors,
     }
     return _environment().get_template("vehicle.xml.j2").render(context)
 
@@ -177,8 +207,7 @@ class PhysicsEngine:
         self.constants = ActuatorConstants.of(values, frame.spins)
         m = self.model
         self.body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "vehicle")
-        self.rotor_bodies = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"rotor_{i}")
-                             for i in range(1, self.n + 1)]
+        self.rotor_bodies = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"rotor_{i}") for i in range(1, self.n + 1)]
         joints = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"spin_{i}") for i in range(1, self.n + 1)]
         self.hinge_dofs = np.array([m.jnt_dofadr[j] for j in joints])
         self.hinge_qpos = np.array([m.jnt_qposadr[j] for j in joints])
@@ -285,8 +314,17 @@ class PhysicsEngine:
 
     # ---- a run ----------------------------------------------------------------------------------------------------
 
-    def run(self, x0: np.ndarray, n_periods: int, period: float, substeps: int, command: Command,
-            ground: bool, coupling: str = "stage", ground_each_step: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    def run(
+        self,
+        x0: np.ndarray,
+        n_periods: int,
+        period: float,
+        substeps: int,
+        command: Command,
+        ground: bool,
+        coupling: str = "stage",
+        ground_each_step: bool = False,
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Each period: u = command(j, x) held, then `substeps` mj_steps, then (if `ground`) the ground projection,
         once a period as the generated C and the CVODES path do (`ground_each_step`: after every mj_step instead).
         Returns the states at the period boundaries (n_periods + 1 rows) and the commands (n_periods rows).

@@ -13,8 +13,18 @@ from quadsym.derive.errors import InputError
 PAPER_SCENARIO = Path(__file__).with_name("paper_scenario.toml")
 AXES = ("altitude", "roll", "pitch", "yaw")
 GAIN_KEYS = {
-    "kp_h": False, "ki_h": False, "kd_h": False, "integral_limit": True, "integral_band": True, "k_phi1": True, "k_phi2": True,
-    "k_theta1": True, "k_theta2": True, "k_psi1": True, "k_psi2": True, "rate_limit_rp": True,
+    "kp_h": False,
+    "ki_h": False,
+    "kd_h": False,
+    "integral_limit": True,
+    "integral_band": True,
+    "k_phi1": True,
+    "k_phi2": True,
+    "k_theta1": True,
+    "k_theta2": True,
+    "k_psi1": True,
+    "k_psi2": True,
+    "rate_limit_rp": True,
     "yaw_moment_limit": True,
 }
 
@@ -67,8 +77,9 @@ class _Reader:
                 raise self.fail(f"{key}.{name}", f"unknown key (allowed: {', '.join(sorted(allowed))})")
         return value
 
-    def number(self, data: dict[str, Any], key: str, where: str, positive: bool = False,
-               default: float | None = None) -> float:
+    def number(
+        self, data: dict[str, Any], key: str, where: str, positive: bool = False, default: float | None = None
+    ) -> float:
         full = f"{where}.{key}" if where else key
         if key not in data:
             if default is None:
@@ -107,9 +118,11 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
     if not isinstance(on_ground, bool):
         raise r.fail("initial.on_ground", f"must be true or false (got {on_ground!r})")
     position = initial.get("position", [0.0, 0.0, 0.0])
-    if (not isinstance(position, list) or len(position) != 3
-            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-                       for v in position)):
+    if (
+        not isinstance(position, list)
+        or len(position) != 3
+        or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in position)
+    ):
         raise r.fail("initial.position", f"must be 3 finite numbers (got {position!r})")
     if on_ground and position[2] != 0:
         raise r.fail("initial.position", "an on_ground start needs z = 0")
@@ -137,9 +150,22 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
         raise r.fail("controller.tilt_compensation", f"must be true or false (got {tilt!r})")
     name = data.get("name", Path(source).stem)
     commands, notes = _commands(r, data.get("command"), limits, duration)
-    return Scenario(str(name), source, duration, sample, on_ground, tuple(float(v) for v in position),
-                    math.radians(r.number(initial, "yaw", "initial", default=0.0)), commands, limits, rate, substeps,
-                    gains, tilt, notes)
+    return Scenario(
+        str(name),
+        source,
+        duration,
+        sample,
+        on_ground,
+        tuple(float(v) for v in position),
+        math.radians(r.number(initial, "yaw", "initial", default=0.0)),
+        commands,
+        limits,
+        rate,
+        substeps,
+        gains,
+        tilt,
+        notes,
+    )
 
 
 def _commands(r: _Reader, raw: Any, limits: dict[str, float], duration: float) -> tuple[list[Command], list[str]]:

@@ -65,13 +65,18 @@ class Vehicle:
     def thrust_max(self) -> float:
         """One rotor's steady thrust at u = 1 (eq. 38), from the derived steady-state inverse."""
         n = self.c.nu
-        return brentq(lambda f: self.c.call("thrust_to_command", np.full(n, f), self.p)[0][0] - 1.0, 1e-6, 1e4,
-                      xtol=1e-12)
+        return brentq(
+            lambda f: self.c.call("thrust_to_command", np.full(n, f), self.p)[0][0] - 1.0, 1e-6, 1e4, xtol=1e-12
+        )
 
     def gains(self, scenario: Scenario) -> np.ndarray:
         values = dict(scenario.gains)
-        values.update(rate_limit_yaw=scenario.limits["yaw_rate_max"], thrust_max=self.thrust_max(),
-                      tilt_compensation=float(scenario.tilt_compensation), period=scenario.period)
+        values.update(
+            rate_limit_yaw=scenario.limits["yaw_rate_max"],
+            thrust_max=self.thrust_max(),
+            tilt_compensation=float(scenario.tilt_compensation),
+            period=scenario.period,
+        )
         return np.array([values[g["name"]] for g in self.c.manifest["controller"]["gains"]])
 
 
@@ -99,7 +104,8 @@ def references(scenario: Scenario, n_periods: int) -> np.ndarray:
     return refs
 
 
-def _periods(t_final: float, period: float) -> int:
+def whole_periods(t_final: float, period: float) -> int:
+    """The number of controller periods in t_final, which must be a whole number of them."""
     n = round(t_final / period)
     if abs(n * period - t_final) > 1e-9 * max(1.0, t_final) or n < 1:
         raise ValueError(f"t_final {t_final} is not a whole number of periods of {period} s")
@@ -114,8 +120,9 @@ def _check(status: int, xs: np.ndarray, period: float, names: list[str]) -> None
     raise SimulationError(f"non-finite state at t = {status * period:.4f} s: {', '.join(bad)}")
 
 
-def _sampled(vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray | None, period: float,
-             sample: float, model: str) -> Flight:
+def _sampled(
+    vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray | None, period: float, sample: float, model: str
+) -> Flight:
     every = round(sample / period)
     us_full = np.vstack([us, us[-1:]])
     rows = np.arange(0, len(xs), every)
@@ -123,11 +130,18 @@ def _sampled(vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray 
     return Flight(rows * period, xs[rows], us_full[rows], vehicle.state_names, vehicle.input_names, refs_full, model)
 
 
-def simulate(vehicle: Vehicle, scenario: Scenario, t_final: float | None = None, sample: float | None = None,
-             method: str = "rk4", rtol: float = 1e-10, atol: float = 1e-10) -> Flight:
+def simulate(
+    vehicle: Vehicle,
+    scenario: Scenario,
+    t_final: float | None = None,
+    sample: float | None = None,
+    method: str = "rk4",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+) -> Flight:
     """Run the scenario's closed loop; "rk4" runs the whole loop in compiled C in one call."""
     period = scenario.period
-    n = _periods(t_final or scenario.duration, period)
+    n = whole_periods(t_final or scenario.duration, period)
     refs = references(scenario, n)
     x0, k = initial_state(vehicle, scenario), vehicle.gains(scenario)
     xc0 = np.zeros(len(vehicle.c.manifest["controller"]["states"]))
@@ -140,8 +154,9 @@ def simulate(vehicle: Vehicle, scenario: Scenario, t_final: float | None = None,
     return _sampled(vehicle, xs, us, refs, period, sample or scenario.sample, vehicle.c.manifest["model"])
 
 
-def _compiled_closed_loop(vehicle: Vehicle, x0: np.ndarray, xc0: np.ndarray, refs: np.ndarray,
-                          scenario: Scenario, k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _compiled_closed_loop(
+    vehicle: Vehicle, x0: np.ndarray, xc0: np.ndarray, refs: np.ndarray, scenario: Scenario, k: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     n = len(refs)
     xs = np.zeros((n + 1, vehicle.c.nx))
     us = np.zeros((n, vehicle.c.nu))
@@ -149,9 +164,18 @@ def _compiled_closed_loop(vehicle: Vehicle, x0: np.ndarray, xc0: np.ndarray, ref
     fn.restype = ctypes.c_int
     refs = np.ascontiguousarray(refs)
     args = [np.ascontiguousarray(a, dtype=float) for a in (x0, xc0)]
-    status = fn(args[0].ctypes.data_as(_D), args[1].ctypes.data_as(_D), refs.ctypes.data_as(_D), ctypes.c_int(n),
-                ctypes.c_int(scenario.substeps), vehicle.p.ctypes.data_as(_D), k.ctypes.data_as(_D),
-                ctypes.c_int(int(scenario.on_ground)), xs.ctypes.data_as(_D), us.ctypes.data_as(_D))
+    status = fn(
+        args[0].ctypes.data_as(_D),
+        args[1].ctypes.data_as(_D),
+        refs.ctypes.data_as(_D),
+        ctypes.c_int(n),
+        ctypes.c_int(scenario.substeps),
+        vehicle.p.ctypes.data_as(_D),
+        k.ctypes.data_as(_D),
+        ctypes.c_int(int(scenario.on_ground)),
+        xs.ctypes.data_as(_D),
+        us.ctypes.data_as(_D),
+    )
     _check(status, xs, scenario.period, vehicle.state_names)
     return xs, us
 
@@ -161,8 +185,14 @@ def cvodes_stepper(vehicle: Vehicle, period: float, rtol: float, atol: float) ->
     x = ca.SX.sym("x", vehicle.c.nx)
     up = ca.SX.sym("up", vehicle.c.nu + vehicle.c.np)
     ode = f(x, up[: vehicle.c.nu], up[vehicle.c.nu :])
-    return ca.integrator("stepper", "cvodes", {"x": x, "p": up, "ode": ode}, 0.0, period,
-                         {"abstol": atol, "reltol": rtol, "max_num_steps": 100000})
+    return ca.integrator(
+        "stepper",
+        "cvodes",
+        {"x": x, "p": up, "ode": ode},
+        0.0,
+        period,
+        {"abstol": atol, "reltol": rtol, "max_num_steps": 100000},
+    )
 
 
 def _ground(x: np.ndarray, names: list[str]) -> None:
@@ -173,8 +203,16 @@ def _ground(x: np.ndarray, names: list[str]) -> None:
         x[names.index("vx")] = x[names.index("vy")] = 0.0
 
 
-def _cvodes_closed_loop(vehicle: Vehicle, x0: np.ndarray, xc0: np.ndarray, refs: np.ndarray, scenario: Scenario,
-                        k: np.ndarray, rtol: float, atol: float) -> tuple[np.ndarray, np.ndarray]:
+def _cvodes_closed_loop(
+    vehicle: Vehicle,
+    x0: np.ndarray,
+    xc0: np.ndarray,
+    refs: np.ndarray,
+    scenario: Scenario,
+    k: np.ndarray,
+    rtol: float,
+    atol: float,
+) -> tuple[np.ndarray, np.ndarray]:
     stepper = cvodes_stepper(vehicle, scenario.period, rtol, atol)
     controller = vehicle.casadi["controller"]
     xs = [np.array(x0, dtype=float)]
@@ -192,10 +230,20 @@ def _cvodes_closed_loop(vehicle: Vehicle, x0: np.ndarray, xc0: np.ndarray, refs:
     return np.array(xs), np.array(us)
 
 
-def replay(vehicle: Vehicle, inputs: np.ndarray, times: np.ndarray, t_final: float, period: float, substeps: int,
-           sample: float, method: str = "rk4", rtol: float = 1e-10, atol: float = 1e-10) -> Flight:
+def replay(
+    vehicle: Vehicle,
+    inputs: np.ndarray,
+    times: np.ndarray,
+    t_final: float,
+    period: float,
+    substeps: int,
+    sample: float,
+    method: str = "rk4",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+) -> Flight:
     """Open loop from the hover equilibrium at the origin: inputs[i] held from times[i] to times[i+1]."""
-    n = _periods(t_final, period)
+    n = whole_periods(t_final, period)
     starts = np.arange(n) * period
     rows = np.searchsorted(times, starts + 1e-12, side="right") - 1
     us = np.ascontiguousarray(inputs[np.clip(rows, 0, None)], dtype=float)
@@ -205,8 +253,16 @@ def replay(vehicle: Vehicle, inputs: np.ndarray, times: np.ndarray, t_final: flo
         xs = np.zeros((n + 1, vehicle.c.nx))
         fn = vehicle.c.lib[f"{vehicle.c.prefix}_replay"]
         fn.restype = ctypes.c_int
-        status = fn(hover_x.ctypes.data_as(_D), us.ctypes.data_as(_D), ctypes.c_int(n), ctypes.c_int(substeps),
-                    ctypes.c_double(period), vehicle.p.ctypes.data_as(_D), ctypes.c_int(0), xs.ctypes.data_as(_D))
+        status = fn(
+            hover_x.ctypes.data_as(_D),
+            us.ctypes.data_as(_D),
+            ctypes.c_int(n),
+            ctypes.c_int(substeps),
+            ctypes.c_double(period),
+            vehicle.p.ctypes.data_as(_D),
+            ctypes.c_int(0),
+            xs.ctypes.data_as(_D),
+        )
         _check(status, xs, period, vehicle.state_names)
     else:
         stepper = cvodes_stepper(vehicle, period, rtol, atol)
@@ -214,9 +270,10 @@ def replay(vehicle: Vehicle, inputs: np.ndarray, times: np.ndarray, t_final: flo
         for j in range(n):
             xs_list.append(np.array(stepper(x0=xs_list[-1], p=np.concatenate([us[j], vehicle.p]))["xf"]).ravel())
         xs = np.array(xs_list)
-        _check(0 if np.all(np.isfinite(xs)) else int(np.argmax(~np.isfinite(xs).all(axis=1))), xs, period,
-               vehicle.state_names)
+        _check(
+            0 if np.all(np.isfinite(xs)) else int(np.argmax(~np.isfinite(xs).all(axis=1))),
+            xs,
+            period,
+            vehicle.state_names,
+        )
     return _sampled(vehicle, xs, us, None, period, sample, vehicle.c.manifest["model"])
-
-
-

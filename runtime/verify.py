@@ -28,23 +28,33 @@ from quadsym.runtime.casadi_functions import load_functions
 from quadsym.runtime.flight import Flight
 from quadsym.runtime.physics_engine import PhysicsEngine
 from quadsym.runtime.scenario import Scenario
-from quadsym.runtime.simulate import Vehicle, initial_state, references, simulate
+from quadsym.runtime.simulate import Vehicle, initial_state, references, simulate, whole_periods
 
 ANGLES = ("yaw", "roll", "pitch")
 WINDOW = (11.0, 15.0)  # s, the paper's Table 2 interval
 SNAPSHOT_TIMES = (5.0, 10.0, 11.0, 15.0)  # s, the paper's Fig. 7
 # The paper's Table 2 (degrees): its Fig. 2 (analytical) and Fig. 6 (Simscape) models and their difference.
 PAPER_TABLE2 = {
-    "yaw": {"analytical": {"deviation": 0.1, "max_error": 2.4}, "engine": {"deviation": 1.0, "max_error": 3.0},
-            "difference": {"deviation": 0.9, "max_error": 4.2}},
-    "roll": {"analytical": {"deviation": 0.1, "max_error": 0.1}, "engine": {"deviation": 0.9, "max_error": 0.9},
-             "difference": {"deviation": 0.8, "max_error": 0.8}},
-    "pitch": {"analytical": {"deviation": 0.12, "max_error": 0.15}, "engine": {"deviation": 1.3, "max_error": 1.3},
-              "difference": {"deviation": 1.2, "max_error": 1.23}},
+    "yaw": {
+        "analytical": {"deviation": 0.1, "max_error": 2.4},
+        "engine": {"deviation": 1.0, "max_error": 3.0},
+        "difference": {"deviation": 0.9, "max_error": 4.2},
+    },
+    "roll": {
+        "analytical": {"deviation": 0.1, "max_error": 0.1},
+        "engine": {"deviation": 0.9, "max_error": 0.9},
+        "difference": {"deviation": 0.8, "max_error": 0.8},
+    },
+    "pitch": {
+        "analytical": {"deviation": 0.12, "max_error": 0.15},
+        "engine": {"deviation": 1.3, "max_error": 1.3},
+        "difference": {"deviation": 1.2, "max_error": 1.23},
+    },
 }
 
 
 # ---- angles ------------------------------------------------------------------------------------------------
+
 
 def paper_angles(flight: Flight) -> np.ndarray:
     """Rows of (yaw ψ, roll φ, pitch −θ) in degrees."""
@@ -55,8 +65,9 @@ def paper_angles(flight: Flight) -> np.ndarray:
 def paper_commands(flight: Flight) -> np.ndarray:
     if flight.refs is None:
         raise ValueError("the flight has no references (an open-loop run)")
-    return np.column_stack([np.degrees(flight["psi_cmd"]), np.degrees(flight["phi_cmd"]),
-                            -np.degrees(flight["theta_cmd"])])
+    return np.column_stack(
+        [np.degrees(flight["psi_cmd"]), np.degrees(flight["phi_cmd"]), -np.degrees(flight["theta_cmd"])]
+    )
 
 
 def _per_angle(values: np.ndarray) -> dict[str, float]:
@@ -103,21 +114,29 @@ def table2(a: Flight, b: Flight, window: tuple[float, float] = WINDOW) -> dict[s
 
 def format_table2(table: dict, window: tuple[float, float] = WINDOW, engine: str = "MuJoCo") -> str:
     """Table 2's layout, with the paper's numbers beside ours."""
-    head = (f"Table 2 over [{window[0]:g}, {window[1]:g}] s, degrees "
-            f"(deviation: |angle − command| at {window[1]:g} s; max. error: largest over the interval)")
-    lines = [head, f"{'angle':<6} {'indicator':<11} {'analytical':>12} {engine:>12} {'difference':>12}"
-                   f"   | paper: {'Fig. 2':>6} {'Fig. 6':>6} {'error':>6}"]
+    head = (
+        f"Table 2 over [{window[0]:g}, {window[1]:g}] s, degrees "
+        f"(deviation: |angle − command| at {window[1]:g} s; max. error: largest over the interval)"
+    )
+    lines = [
+        head,
+        f"{'angle':<6} {'indicator':<11} {'analytical':>12} {engine:>12} {'difference':>12}"
+        f"   | paper: {'Fig. 2':>6} {'Fig. 6':>6} {'error':>6}",
+    ]
     for name in ANGLES:
         for key, label in (("deviation", "deviation"), ("max_error", "max. error")):
             row = table[name]
             paper = PAPER_TABLE2[name]
-            lines.append(f"{name if key == 'deviation' else '':<6} {label:<11} {row['analytical'][key]:>12.4g} "
-                         f"{row['engine'][key]:>12.4g} {row['difference'][key]:>12.3g}   |        "
-                         f"{paper['analytical'][key]:>6g} {paper['engine'][key]:>6g} {paper['difference'][key]:>6g}")
+            lines.append(
+                f"{name if key == 'deviation' else '':<6} {label:<11} {row['analytical'][key]:>12.4g} "
+                f"{row['engine'][key]:>12.4g} {row['difference'][key]:>12.3g}   |        "
+                f"{paper['analytical'][key]:>6g} {paper['engine'][key]:>6g} {paper['difference'][key]:>6g}"
+            )
     return "\n".join(lines)
 
 
 # ---- the physics engine's flights --------------------------------------------------------------------------
+
 
 def parameter_values(vehicle: Vehicle) -> dict[str, float]:
     return {name: float(v) for name, v in zip(vehicle.c.names("parameters"), vehicle.p, strict=True)}
@@ -127,8 +146,9 @@ def engine_for(vehicle: Vehicle, frame: Frame, timestep: float) -> PhysicsEngine
     return PhysicsEngine(frame, parameter_values(vehicle), timestep)
 
 
-def _flight(vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray | None, period: float,
-            sample: float, model: str) -> Flight:
+def _flight(
+    vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray | None, period: float, sample: float, model: str
+) -> Flight:
     every = round(sample / period)
     rows = np.arange(0, len(xs), every)
     us_full = np.vstack([us, us[-1:]])
@@ -136,20 +156,19 @@ def _flight(vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray |
     return Flight(rows * period, xs[rows], us_full[rows], vehicle.state_names, vehicle.input_names, refs_rows, model)
 
 
-def _periods(t_final: float, period: float) -> int:
-    n = round(t_final / period)
-    if n < 1 or abs(n * period - t_final) > 1e-9 * max(1.0, t_final):
-        raise ValueError(f"t_final {t_final} is not a whole number of periods of {period} s")
-    return n
-
-
-def fly_engine(vehicle: Vehicle, frame: Frame, scenario: Scenario, t_final: float | None = None,
-               sample: float | None = None, substeps: int | None = None,
-               engine: PhysicsEngine | None = None) -> Flight:
+def fly_engine(
+    vehicle: Vehicle,
+    frame: Frame,
+    scenario: Scenario,
+    t_final: float | None = None,
+    sample: float | None = None,
+    substeps: int | None = None,
+    engine: PhysicsEngine | None = None,
+) -> Flight:
     """The scenario's closed loop on MuJoCo: the generated controller once per period on MuJoCo's state."""
     period = scenario.period
     substeps = substeps or scenario.substeps
-    n = _periods(t_final or scenario.duration, period)
+    n = whole_periods(t_final or scenario.duration, period)
     refs = references(scenario, n)
     gains = vehicle.gains(scenario)
     xc = [np.zeros(len(vehicle.c.manifest["controller"]["states"]))]
@@ -164,10 +183,19 @@ def fly_engine(vehicle: Vehicle, frame: Frame, scenario: Scenario, t_final: floa
     return _flight(vehicle, xs, us, refs, period, sample or scenario.sample, "mujoco")
 
 
-def replay_engine(vehicle: Vehicle, frame: Frame, inputs: np.ndarray, times: np.ndarray, t_final: float,
-                  period: float, substeps: int, sample: float, engine: PhysicsEngine | None = None) -> Flight:
+def replay_engine(
+    vehicle: Vehicle,
+    frame: Frame,
+    inputs: np.ndarray,
+    times: np.ndarray,
+    t_final: float,
+    period: float,
+    substeps: int,
+    sample: float,
+    engine: PhysicsEngine | None = None,
+) -> Flight:
     """Open loop from the hover equilibrium at the origin, as runtime.simulate.replay: inputs[i] held from times[i]."""
-    n = _periods(t_final, period)
+    n = whole_periods(t_final, period)
     rows = np.searchsorted(times, np.arange(n) * period + 1e-12, side="right") - 1
     hover_x, hover_u = vehicle.hover()
     us = np.array(inputs, dtype=float)[np.clip(rows, 0, None)]
@@ -179,8 +207,10 @@ def replay_engine(vehicle: Vehicle, frame: Frame, inputs: np.ndarray, times: np.
 
 # ---- analytical models with one effect switched off --------------------------------------------------------
 
-def with_accelerations(model: SymbolicModel, accelerations: sp.Matrix, label: str,
-                       form: BodyRateForm | None = None, rotors: bool = True) -> SymbolicModel:
+
+def with_accelerations(
+    model: SymbolicModel, accelerations: sp.Matrix, label: str, form: BodyRateForm | None = None, rotors: bool = True
+) -> SymbolicModel:
     """The model with new body (and, if `rotors`, rotor) acceleration rows of f; the frame renamed `name_label`
     so that its generated code has its own prefix."""
     names = [q.name for q in model.states]
@@ -226,9 +256,14 @@ def ideal_rotors(model: SymbolicModel) -> SymbolicModel:
     steady = {rates[i]: steady_rate(model, model.inputs[i].symbol, i) for i in range(n)}
     form = model.body_rate
     body = slice(0, 6)
-    reduced = BodyRateForm(form.velocities[:6], form.mass_matrix[body, body], form.rigid_body[body, 0],
-                           form.gyroscopic[body, 0].xreplace(steady), form.gravity[body, 0],
-                           form.forces[body, 0].xreplace(steady))
+    reduced = BodyRateForm(
+        form.velocities[:6],
+        form.mass_matrix[body, body],
+        form.rigid_body[body, 0],
+        form.gyroscopic[body, 0].xreplace(steady),
+        form.gravity[body, 0],
+        form.forces[body, 0].xreplace(steady),
+    )
     leftover = reduced.forces.free_symbols & (set(model.state("i_")) | set(rates))
     if leftover:
         raise ValueError(f"the body's generalized forces still hold {sorted(map(str, leftover))}")
@@ -249,6 +284,7 @@ def load_symbolic(model: SymbolicModel, like: Vehicle | None = None) -> Vehicle:
 
 
 # ---- the whole check -----------------------------------------------------------------------------------------
+
 
 @dataclass
 class Verification:
@@ -287,8 +323,9 @@ EFFECTS = {
 }
 
 
-def verify(frame_path: str | Path | None, scenario: Scenario, window: tuple[float, float] = WINDOW,
-           effects: bool = True) -> Verification:
+def verify(
+    frame_path: str | Path | None, scenario: Scenario, window: tuple[float, float] = WINDOW, effects: bool = True
+) -> Verification:
     frame = load_frame(frame_path)
     wall: dict[str, float] = {}
     start = time.perf_counter()
@@ -325,15 +362,29 @@ def verify(frame_path: str | Path | None, scenario: Scenario, window: tuple[floa
             sizes[name] = max_difference(analytical, other)
             sizes_window[name] = max_difference(analytical, other, window)
     info = {
-        "frame": str(frame.source), "scenario": scenario.source, "mujoco_version": mujoco.__version__,
-        "timestep_s": period / scenario.substeps, "controller_period_s": period,
+        "frame": str(frame.source),
+        "scenario": scenario.source,
+        "mujoco_version": mujoco.__version__,
+        "timestep_s": period / scenario.substeps,
+        "controller_period_s": period,
         "coupling": "fourth order: loads in mjcb_passive at every RK4 stage, currents and voltages as "
-                    "mjcb_act_dyn activations",
+        "mjcb_act_dyn activations",
         "effects": {k: EFFECTS[k] for k in sizes},
         "roundoff_floor": "the analytical run against itself with k_F moved by one unit in the last place",
     }
-    return Verification(analytical, mj, table2(analytical, mj, window), max_difference(analytical, mj), sizes,
-                        sizes_window, wall, window, floor, info, engine)
+    return Verification(
+        analytical,
+        mj,
+        table2(analytical, mj, window),
+        max_difference(analytical, mj),
+        sizes,
+        sizes_window,
+        wall,
+        window,
+        floor,
+        info,
+        engine,
+    )
 
 
 def perturbed(vehicle: Vehicle, name: str, ulps: int = 1) -> Vehicle:

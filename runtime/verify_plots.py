@@ -20,8 +20,9 @@ from quadsym.runtime.verify import ANGLES, paper_angles, paper_commands  # noqa:
 LABELS = {"yaw": "yaw ψ, °", "roll": "roll φ, ° (right side down +)", "pitch": "pitch, ° (nose up +, = −θ)"}
 
 
-def figure8(analytical: Flight, engine: Flight, path: str | Path, window: tuple[float, float] | None = None,
-            title: str = "") -> Path:
+def figure8(
+    analytical: Flight, engine: Flight, path: str | Path, window: tuple[float, float] | None = None, title: str = ""
+) -> Path:
     """Per angle: the analytical model (solid), MuJoCo (dashed), the command, and their difference (dash-dot, on
     the right-hand axis, which has its own scale: the two models agree to round-off)."""
     fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
@@ -62,16 +63,20 @@ def _draw_vehicle(ax: plt.Axes, engine: PhysicsEngine, quaternion: np.ndarray) -
             signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
             corners = centre + (signs * size) @ rotation.T
             faces = [[0, 1, 3, 2], [4, 5, 7, 6], [0, 1, 5, 4], [2, 3, 7, 6], [0, 2, 6, 4], [1, 3, 7, 5]]
-            ax.add_collection3d(Poly3DCollection([corners[f] for f in faces], facecolor=rgba[:3], alpha=0.55,
-                                                 edgecolor="k", linewidth=0.4))
+            ax.add_collection3d(
+                Poly3DCollection(
+                    [corners[f] for f in faces], facecolor=rgba[:3], alpha=0.55, edgecolor="k", linewidth=0.4
+                )
+            )
         elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE:
             half = rotation[:, 2] * size[1]
             ends = np.array([centre - half, centre + half])
             ax.plot(*ends.T, color=rgba[:3], lw=3)
         elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CYLINDER:
             angle = np.linspace(0, 2 * np.pi, 40)
-            ring = centre + size[0] * (np.outer(np.cos(angle), rotation[:, 0]) + np.outer(np.sin(angle),
-                                                                                            rotation[:, 1]))
+            ring = centre + size[0] * (
+                np.outer(np.cos(angle), rotation[:, 0]) + np.outer(np.sin(angle), rotation[:, 1])
+            )
             ax.add_collection3d(Poly3DCollection([ring], facecolor=rgba[:3], alpha=0.35, edgecolor=rgba[:3]))
     body = engine.body
     rotation = d.xmat[body].reshape(3, 3)
@@ -80,8 +85,9 @@ def _draw_vehicle(ax: plt.Axes, engine: PhysicsEngine, quaternion: np.ndarray) -
     ax.text(*(rotation[:, 0] * reach * 1.1), "x_b", fontsize=7)
 
 
-def snapshots(engine: PhysicsEngine, flight: Flight, times: tuple[float, ...], path: str | Path,
-              title: str = "") -> Path:
+def snapshots(
+    engine: PhysicsEngine, flight: Flight, times: tuple[float, ...], path: str | Path, title: str = ""
+) -> Path:
     """Fig. 7: the vehicle's attitude (position left out) at each time, world axes ENU."""
     times = tuple(t for t in times if flight.t[0] - 1e-9 <= t <= flight.t[-1] + 1e-9) or (float(flight.t[-1]),)
     fig = plt.figure(figsize=(4 * len(times), 4.8))
@@ -101,8 +107,10 @@ def snapshots(engine: PhysicsEngine, flight: Flight, times: tuple[float, ...], p
         ax.set_zlabel("z up, m", fontsize=7)
         ax.tick_params(labelsize=6)
         yaw, roll, pitch = np.round(angles[row], 1) + 0.0  # no "-0.0"
-        ax.set_title(f"{chr(ord('a') + k)}: t = {flight.t[row]:g} s\nyaw {yaw:.1f}°, roll {roll:.1f}°, "
-                     f"pitch {pitch:.1f}°", fontsize=9)
+        ax.set_title(
+            f"{chr(ord('a') + k)}: t = {flight.t[row]:g} s\nyaw {yaw:.1f}°, roll {roll:.1f}°, pitch {pitch:.1f}°",
+            fontsize=9,
+        )
         ax.view_init(elev=22, azim=-60)
     fig.suptitle(title or "Fig. 7: attitude of the physical model (MuJoCo) at key times")
     fig.tight_layout(rect=(0, 0, 1, 0.93))

@@ -106,6 +106,7 @@ def payload_model(payload_frame_path: Path) -> SymbolicModel:
 
 # ---- generated code -----------------------------------------------------------------------------------------
 
+
 @pytest.fixture(scope="session")
 def generated_root() -> Path:
     return Path(GENERATED)

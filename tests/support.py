@@ -48,6 +48,7 @@ def replace_once(text: str, pattern: str, replacement: str) -> str:
 
 # ---- rotations and quaternions, from the conventions (conventions.md §1) ----------------------------
 
+
 def rx(a: float) -> np.ndarray:
     c, s = math.cos(a), math.sin(a)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
@@ -98,6 +99,7 @@ def skew(v: np.ndarray) -> np.ndarray:
 
 # ---- inertia by hand: Huygens–Steiner with numpy -------------------------------------------------------
 
+
 def point_tensor(mass: float, r: np.ndarray) -> np.ndarray:
     r = np.asarray(r, dtype=float)
     return mass * ((r @ r) * np.eye(3) - np.outer(r, r))
@@ -128,6 +130,7 @@ def hand_mass_properties(raw: dict) -> HandMass:
 
 
 # ---- random states ---------------------------------------------------------------------------------------
+
 
 def random_states(names: list[str], n: int, rng: np.random.Generator, rate_low: float = 0.0) -> np.ndarray:
     """n random states (columns) in the ranges of the issue: rotor speeds rate_low..800 rad/s, currents
@@ -172,6 +175,7 @@ def columns_agree(a: np.ndarray, b: np.ndarray, rtol: float) -> tuple[bool, floa
 
 # ---- broken frame files: (id, how the paper frame is broken, the key the error must name) ---------------
 
+
 @dataclass(frozen=True)
 class Broken:
     id: str
@@ -196,21 +200,32 @@ BROKEN_FRAMES = [
     Broken("zero_length", r"^a = 0\.7 ", "a = 0.0 ", "body.a"),
     Broken("nan", r"^c = 0\.15 ", "c = nan ", "body.c"),
     Broken("infinite", r"^k_F = 5e-5 ", "k_F = inf ", "propeller.k_F"),
-    Broken("nan_position", r"^position = \[-0\.35, 0\.35, 0\.15\]", "position = [nan, 0.35, 0.15]",
-           "rotor[1].position"),
-    Broken("two_rotors_one_place", r"^position = \[0\.35, 0\.35, 0\.15\]", "position = [-0.35, 0.35, 0.15]",
-           "rotor[2].position"),
+    Broken(
+        "nan_position", r"^position = \[-0\.35, 0\.35, 0\.15\]", "position = [nan, 0.35, 0.15]", "rotor[1].position"
+    ),
+    Broken(
+        "two_rotors_one_place",
+        r"^position = \[0\.35, 0\.35, 0\.15\]",
+        "position = [-0.35, 0.35, 0.15]",
+        "rotor[2].position",
+    ),
     Broken("spin_0", r"^spin = -1$", "spin = 0", "rotor[1].spin"),
     Broken("spin_2", r"^spin = -1$", "spin = 2", "rotor[1].spin"),
-    Broken("inertia_not_positive_definite", r"^# tensor = .*$",
-           "tensor = [[0.5, 0, 0], [0, -0.57, 0], [0, 0, 0.9]]", "inertia.tensor"),
-    Broken("inertia_singular", r"^# tensor = .*$", "tensor = [[0.5, 0, 0], [0, 0.0, 0], [0, 0, 0.5]]",
-           "inertia.tensor"),
+    Broken(
+        "inertia_not_positive_definite",
+        r"^# tensor = .*$",
+        "tensor = [[0.5, 0, 0], [0, -0.57, 0], [0, 0, 0.9]]",
+        "inertia.tensor",
+    ),
+    Broken(
+        "inertia_singular", r"^# tensor = .*$", "tensor = [[0.5, 0, 0], [0, 0.0, 0], [0, 0, 0.5]]", "inertia.tensor"
+    ),
     Broken("not_toml", None, "this is [not toml\nmass = = 3\n", ""),
 ]
 
 
 # ---- f with NumPy ----------------------------------------------------------------------------------------------
+
 
 def lambdify_f(m: SymbolicModel) -> NumericF:
     """f(x, u, p) with NumPy; x and u may be matrices of column samples, the result is NX × samples."""

@@ -31,11 +31,13 @@ def _names(g: GeneratedModel) -> list[str]:
 
 # ---- compilation ------------------------------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("cc", COMPILERS)
 def test_c_compiles_strictly(cc: str, generated_root: Path, variant: str, tmp_path: Path) -> None:
     source = _folder(generated_root, variant) / f"paper_{variant}.c"
-    result = subprocess.run([cc, *STRICT, "-O2", "-c", str(source), "-o", str(tmp_path / "model.o")],
-                            capture_output=True, text=True)
+    result = subprocess.run(
+        [cc, *STRICT, "-O2", "-c", str(source), "-o", str(tmp_path / "model.o")], capture_output=True, text=True
+    )
     assert result.returncode == 0, result.stderr
     assert result.stderr == ""
 
@@ -44,11 +46,26 @@ def test_c_compiles_strictly(cc: str, generated_root: Path, variant: str, tmp_pa
 def test_header_is_usable_from_cpp(generated_root: Path, variant: str, tmp_path: Path) -> None:
     prefix = f"paper_{variant}"
     driver = tmp_path / "use.cpp"
-    driver.write_text(f'#include "{prefix}.h"\n'
-                      f"int main() {{ double A[16]; return {prefix}_mixer({prefix}_p_default, A); }}\n")
-    result = subprocess.run(["g++", "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic",
-                             f"-I{_folder(generated_root, variant)}", "-c", str(driver), "-o", str(tmp_path / "use.o")],
-                            capture_output=True, text=True)
+    driver.write_text(
+        f'#include "{prefix}.h"\nint main() {{ double A[16]; return {prefix}_mixer({prefix}_p_default, A); }}\n'
+    )
+    result = subprocess.run(
+        [
+            "g++",
+            "-std=c++11",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            f"-I{_folder(generated_root, variant)}",
+            "-c",
+            str(driver),
+            "-o",
+            str(tmp_path / "use.o"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 0, result.stderr
 
 
@@ -95,16 +112,34 @@ int main(void) {
 
 
 def test_c_is_clean_under_address_and_undefined_behaviour_sanitizers(
-        generated_root: Path, variant: str, tmp_path: Path, c_models: dict[str, GeneratedModel]) -> None:
+    generated_root: Path, variant: str, tmp_path: Path, c_models: dict[str, GeneratedModel]
+) -> None:
     prefix, samples = f"paper_{variant}", 300
     folder = _folder(generated_root, variant)
     driver = tmp_path / "driver.c"
-    driver.write_text(DRIVER.replace("PREFIX", prefix).replace("MACRO", prefix.upper())
-                      .replace("SAMPLES", str(samples)))
+    driver.write_text(
+        DRIVER.replace("PREFIX", prefix).replace("MACRO", prefix.upper()).replace("SAMPLES", str(samples))
+    )
     exe = tmp_path / "driver"
-    build = subprocess.run(["gcc", *STRICT, "-O1", "-g", "-fsanitize=address,undefined", "-fno-omit-frame-pointer",
-                            "-fno-sanitize-recover=all", f"-I{folder}", str(driver), str(folder / f"{prefix}.c"),
-                            "-o", str(exe), "-lm"], capture_output=True, text=True)
+    build = subprocess.run(
+        [
+            "gcc",
+            *STRICT,
+            "-O1",
+            "-g",
+            "-fsanitize=address,undefined",
+            "-fno-omit-frame-pointer",
+            "-fno-sanitize-recover=all",
+            f"-I{folder}",
+            str(driver),
+            str(folder / f"{prefix}.c"),
+            "-o",
+            str(exe),
+            "-lm",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert build.returncode == 0, build.stderr
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1", UBSAN_OPTIONS="print_stacktrace=1")
     run = subprocess.run([str(exe)], capture_output=True, text=True, env=env, timeout=120)
@@ -121,6 +156,7 @@ def test_c_is_clean_under_address_and_undefined_behaviour_sanitizers(
 
 
 # ---- Jacobians and the step ---------------------------------------------------------------------------------------
+
 
 def _central_differences(g: GeneratedModel, x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     def f(xx: np.ndarray, uu: np.ndarray) -> np.ndarray:
@@ -229,8 +265,9 @@ def manifest_libraries(generated_root: Path) -> dict[str, ManifestLibrary]:
     return {v: ManifestLibrary(_folder(generated_root, v)) for v in ("full", "paper")}
 
 
-def test_manifest_lists_each_pointer_function_with_its_c_name(manifest_libraries: dict[str, ManifestLibrary],
-                                                              variant: str) -> None:
+def test_manifest_lists_each_pointer_function_with_its_c_name(
+    manifest_libraries: dict[str, ManifestLibrary], variant: str
+) -> None:
     lib = manifest_libraries[variant]
     for name in POINTER_FUNCTIONS:
         assert lib.functions[name]["c"] == f"paper_{variant}_{name}"
@@ -241,13 +278,20 @@ def test_manifest_api_mixer_is_eq20(manifest_libraries: dict[str, ManifestLibrar
     lib = manifest_libraries[variant]
     (a,) = lib("mixer", lib.p)
     k_f, k_m, half_d = 5e-5, 1.5e-6, 0.35
-    eq20 = np.array([[k_f] * 4, [half_d * k_f, half_d * k_f, -half_d * k_f, -half_d * k_f],
-                     [half_d * k_f, -half_d * k_f, -half_d * k_f, half_d * k_f], [k_m, -k_m, k_m, -k_m]])
+    eq20 = np.array(
+        [
+            [k_f] * 4,
+            [half_d * k_f, half_d * k_f, -half_d * k_f, -half_d * k_f],
+            [half_d * k_f, -half_d * k_f, -half_d * k_f, half_d * k_f],
+            [k_m, -k_m, k_m, -k_m],
+        ]
+    )
     assert np.allclose(a, eq20, rtol=1e-14, atol=0)
 
 
-def test_manifest_api_allocation_inverts_the_mixer(manifest_libraries: dict[str, ManifestLibrary],
-                                                   variant: str) -> None:
+def test_manifest_api_allocation_inverts_the_mixer(
+    manifest_libraries: dict[str, ManifestLibrary], variant: str
+) -> None:
     lib = manifest_libraries[variant]
     (a,) = lib("mixer", lib.p)
     wrench = np.array([50.0, 0.3, -0.2, 0.05])
@@ -255,8 +299,9 @@ def test_manifest_api_allocation_inverts_the_mixer(manifest_libraries: dict[str,
     assert np.allclose(a / 5e-5 @ thrusts.ravel(), wrench, rtol=1e-12, atol=1e-12)
 
 
-def test_manifest_api_hover_trim_is_the_hover_equilibrium(manifest_libraries: dict[str, ManifestLibrary],
-                                                          variant: str) -> None:
+def test_manifest_api_hover_trim_is_the_hover_equilibrium(
+    manifest_libraries: dict[str, ManifestLibrary], variant: str
+) -> None:
     lib = manifest_libraries[variant]
     x, u = lib("hover_trim", lib.p)
     x, u = x.ravel(), u.ravel()
@@ -268,8 +313,9 @@ def test_manifest_api_hover_trim_is_the_hover_equilibrium(manifest_libraries: di
     assert np.abs(xdot).max() < 1e-9 * 22.2 / 0.02
 
 
-def test_manifest_api_thrust_to_command_at_hover_is_hover_command(manifest_libraries: dict[str, ManifestLibrary],
-                                                                  variant: str) -> None:
+def test_manifest_api_thrust_to_command_at_hover_is_hover_command(
+    manifest_libraries: dict[str, ManifestLibrary], variant: str
+) -> None:
     lib = manifest_libraries[variant]
     _, u_hover = lib("hover_trim", lib.p)
     (u,) = lib("thrust_to_command", np.full(4, 5.6 * 9.81 / 4), lib.p)
@@ -278,8 +324,9 @@ def test_manifest_api_thrust_to_command_at_hover_is_hover_command(manifest_libra
     assert np.array_equal(zero.ravel(), np.zeros(4))
 
 
-def test_c_defaults_equal_manifest_defaults(manifest_libraries: dict[str, ManifestLibrary], variant: str,
-                                            c_models: dict[str, GeneratedModel]) -> None:
+def test_c_defaults_equal_manifest_defaults(
+    manifest_libraries: dict[str, ManifestLibrary], variant: str, c_models: dict[str, GeneratedModel]
+) -> None:
     lib = manifest_libraries[variant]
     n = lib.manifest["sizes"]["np"]
     in_c = np.array((ctypes.c_double * n).in_dll(lib.lib, f"paper_{variant}_p_default"))

@@ -58,8 +58,13 @@ def _kernel_code(c_source: bytes) -> str:
 
 # ---- SymPy, CasADi and C give the same f -----------------------------------------------------------------------
 
-def test_sympy_casadi_and_c_dynamics_agree(model: SymbolicModel, numeric_f: dict[str, NumericF],
-                                           generated_root: Path, c_models: dict[str, c_library.GeneratedModel]) -> None:
+
+def test_sympy_casadi_and_c_dynamics_agree(
+    model: SymbolicModel,
+    numeric_f: dict[str, NumericF],
+    generated_root: Path,
+    c_models: dict[str, c_library.GeneratedModel],
+) -> None:
     name = model.variant.value
     n = 1000
     rng = np.random.default_rng(20)
@@ -90,6 +95,7 @@ def test_casadi_files_load_with_the_manifest_signatures(generated_root: Path, va
 
 # ---- generated/ is what the code generates ---------------------------------------------------------------------
 
+
 def test_generated_folder_is_in_sync(generated_root: Path) -> None:
     assert emit.check(None, list(Variant), generated_root) == []
 
@@ -107,8 +113,9 @@ def test_check_reports_a_changed_a_missing_and_an_extra_file(generated_root: Pat
     assert sorted(differ) == sorted(str(out / "paper_full" / f) for f in ("paper_full.c", "mixer.casadi", "notes.txt"))
 
 
-def test_generate_check_exits_1_naming_the_changed_file(generated_root: Path, tmp_path: Path,
-                                                         capsys: pytest.CaptureFixture[str]) -> None:
+def test_generate_check_exits_1_naming_the_changed_file(
+    generated_root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     out = tmp_path / "generated"
     shutil.copytree(generated_root / "paper_paper", out / "paper_paper")
     manifest = out / "paper_paper" / "manifest.json"
@@ -124,6 +131,7 @@ def test_generate_check_exits_1_naming_the_changed_file(generated_root: Path, tm
 
 # ---- determinism -------------------------------------------------------------------------------------------------
 
+
 def test_two_renders_give_identical_bytes(model_full: SymbolicModel, rendered_full: dict[str, bytes]) -> None:
     again = emit.render(derive_model(load_frame(), Variant.FULL))
     assert again.keys() == rendered_full.keys()
@@ -135,8 +143,15 @@ def test_generate_in_two_processes_with_different_hash_seeds_is_identical(tmp_pa
     runs = []
     for seed in ("0", "4242"):
         env = dict(os.environ, PYTHONHASHSEED=seed, QUADSYM_CACHE=str(tmp_path / "cache"))
-        runs.append(subprocess.Popen([str(QUADSYM), "generate", "--model", "paper", "--out", str(tmp_path / seed)],
-                                     env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True))
+        runs.append(
+            subprocess.Popen(
+                [str(QUADSYM), "generate", "--model", "paper", "--out", str(tmp_path / seed)],
+                env=env,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+                text=True,
+            )
+        )
     for run in runs:
         _, err = run.communicate(timeout=120)
         assert run.returncode == 0, err
@@ -151,10 +166,15 @@ def test_render_writes_every_function(rendered_full: dict[str, bytes]) -> None:
 
 # ---- what changes the code --------------------------------------------------------------------------------------
 
+
 def test_changed_numbers_change_only_the_defaults(tmp_path: Path, rendered_full: dict[str, bytes]) -> None:
     text = replace_once(paper_frame_text(), r"^k_F = 5e-5 ", "k_F = 6e-5 ")
-    for old, new in (("-0.35, 0.35", "-0.42, 0.42"), ("0.35, 0.35", "0.42, 0.42"),
-                     ("0.35, -0.35", "0.42, -0.42"), ("-0.35, -0.35", "-0.42, -0.42")):
+    for old, new in (
+        ("-0.35, 0.35", "-0.42, 0.42"),
+        ("0.35, 0.35", "0.42, 0.42"),
+        ("0.35, -0.35", "0.42, -0.42"),
+        ("-0.35, -0.35", "-0.42, -0.42"),
+    ):
         text = replace_once(text, rf"^position = \[{old}, 0\.15\]", f"position = [{new}, 0.15]")
     frame = load_frame(write_frame(tmp_path, "paper_frame", text))
     changed = emit.render(derive_model(frame, Variant.FULL))
@@ -172,8 +192,9 @@ def test_changed_spins_change_the_kernels(tmp_path: Path, rendered_full: dict[st
     assert _kernel_code(changed["paper_full.c"]) != _kernel_code(rendered_full["paper_full.c"])
 
 
-def test_broken_frame_leaves_previous_output_untouched(generated_root: Path, tmp_path: Path,
-                                                       capsys: pytest.CaptureFixture[str]) -> None:
+def test_broken_frame_leaves_previous_output_untouched(
+    generated_root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     out = tmp_path / "out"
     shutil.copytree(generated_root, out, ignore=shutil.ignore_patterns("__pycache__"))
     before = _tree(out)
@@ -183,8 +204,9 @@ def test_broken_frame_leaves_previous_output_untouched(generated_root: Path, tmp
     assert code == 2
     assert err.startswith(f"quadsym: error: {broken}: key 'rotor[1].spin': ")
     assert _tree(out) == before
-    assert sorted(p.name for p in out.iterdir()) == sorted(p.name for p in (generated_root).iterdir()
-                                                            if p.name != "__pycache__")
+    assert sorted(p.name for p in out.iterdir()) == sorted(
+        p.name for p in (generated_root).iterdir() if p.name != "__pycache__"
+    )
 
 
 def test_broken_frame_creates_no_output_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -196,10 +218,14 @@ def test_broken_frame_creates_no_output_folder(tmp_path: Path, capsys: pytest.Ca
 
 # ---- the manifest ---------------------------------------------------------------------------------------------------
 
-STATE_UNITS = ([("x", "m"), ("y", "m"), ("z", "m"), ("vx", "m/s"), ("vy", "m/s"), ("vz", "m/s")]
-               + [(f"q{a}", "1") for a in "wxyz"] + [(f"w{a}", "rad/s") for a in "xyz"]
-               + [(f"omega_{i}", "rad/s") for i in range(1, 5)] + [(f"i_{i}", "A") for i in range(1, 5)]
-               + [(f"U_{i}", "V") for i in range(1, 5)])
+STATE_UNITS = (
+    [("x", "m"), ("y", "m"), ("z", "m"), ("vx", "m/s"), ("vy", "m/s"), ("vz", "m/s")]
+    + [(f"q{a}", "1") for a in "wxyz"]
+    + [(f"w{a}", "rad/s") for a in "xyz"]
+    + [(f"omega_{i}", "rad/s") for i in range(1, 5)]
+    + [(f"i_{i}", "A") for i in range(1, 5)]
+    + [(f"U_{i}", "V") for i in range(1, 5)]
+)
 
 
 def _manifest(generated_root: Path, variant: str) -> dict:
@@ -213,13 +239,24 @@ def test_manifest_names_and_units_of_states_and_inputs(generated_root: Path, var
     assert manifest["sizes"] == {"nx": 25, "nu": 4, "np": len(manifest["parameters"])}
 
 
-def test_manifest_parameter_defaults_are_the_frames_numbers(generated_root: Path, variant: str,
-                                                            paper_raw: dict) -> None:
+def test_manifest_parameter_defaults_are_the_frames_numbers(
+    generated_root: Path, variant: str, paper_raw: dict
+) -> None:
     params = {q["name"]: q for q in _manifest(generated_root, variant)["parameters"]}
     assert all(q["unit"] and q["description"] for q in params.values())
-    expected = {"m": 5.6, "I_xx": 0.493, "I_yy": 0.5665, "I_zz": 0.9065, "I_xy": 0.0, "I_xz": 0.0, "I_yz": 0.0,
-                **paper_raw["motor"], **paper_raw["esc"], "g": paper_raw["environment"]["g"],
-                **{k: paper_raw["propeller"][k] for k in ("k_F", "k_m", "I_rot")}}
+    expected = {
+        "m": 5.6,
+        "I_xx": 0.493,
+        "I_yy": 0.5665,
+        "I_zz": 0.9065,
+        "I_xy": 0.0,
+        "I_xz": 0.0,
+        "I_yz": 0.0,
+        **paper_raw["motor"],
+        **paper_raw["esc"],
+        "g": paper_raw["environment"]["g"],
+        **{k: paper_raw["propeller"][k] for k in ("k_F", "k_m", "I_rot")},
+    }
     for i, rotor in enumerate(paper_raw["rotor"], 1):
         expected |= {f"r{a}_{i}": rotor["position"][k] for k, a in enumerate("xyz")}
     assert params.keys() == expected.keys()

@@ -41,16 +41,22 @@ def _p(model: SymbolicModel) -> np.ndarray:
 
 def _paper_eq20(d: sp.Expr, k_f: sp.Expr, k_m: sp.Expr) -> sp.Matrix:
     """Eq. 20 as printed, with the total thrust F_B = k_F·ΣΩ² (eq. 13, 15) as the first row."""
-    return sp.Matrix([[k_f] * 4,
-                      [d / 2 * k_f, d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f],
-                      [d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f, d / 2 * k_f],
-                      [k_m, -k_m, k_m, -k_m]])
+    return sp.Matrix(
+        [
+            [k_f] * 4,
+            [d / 2 * k_f, d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f],
+            [d / 2 * k_f, -d / 2 * k_f, -d / 2 * k_f, d / 2 * k_f],
+            [k_m, -k_m, k_m, -k_m],
+        ]
+    )
 
 
 # ---- translation: eqs. 19 and 22 ---------------------------------------------------------------------------
 
-def test_translational_rows_are_thrust_along_body_z_minus_gravity(model: SymbolicModel,
-                                                                  numeric_f: dict[str, NumericF]) -> None:
+
+def test_translational_rows_are_thrust_along_body_z_minus_gravity(
+    model: SymbolicModel, numeric_f: dict[str, NumericF]
+) -> None:
     rng = np.random.default_rng(10)
     n = 50
     x = random_states(_names(model), n, rng)
@@ -65,8 +71,9 @@ def test_translational_rows_are_thrust_along_body_z_minus_gravity(model: Symboli
         assert np.allclose([_row(model, f, v)[k] for v in ("vx", "vy", "vz")], expected, rtol=1e-12, atol=1e-12)
 
 
-def test_translational_rows_are_printed_eq22_with_pitch_nose_up(model: SymbolicModel,
-                                                                numeric_f: dict[str, NumericF]) -> None:
+def test_translational_rows_are_printed_eq22_with_pitch_nose_up(
+    model: SymbolicModel, numeric_f: dict[str, NumericF]
+) -> None:
     """The paper's θ is nose-up positive (conventions.md §1): its eq. 22 holds with θ_paper = −θ."""
     rng = np.random.default_rng(11)
     names, d = _names(model), model.defaults
@@ -78,13 +85,16 @@ def test_translational_rows_are_printed_eq22_with_pitch_nose_up(model: SymbolicM
         fb = d["k_F"] * (_rows(model, x, "omega_") ** 2).sum()
         tp = -theta
         s, c = np.sin, np.cos
-        eq22 = [fb / d["m"] * (s(phi) * s(psi) - c(phi) * s(tp) * c(psi)),
-                fb / d["m"] * (-s(phi) * c(psi) - c(phi) * s(tp) * s(psi)),
-                fb / d["m"] * c(phi) * c(tp) - d["g"]]
+        eq22 = [
+            fb / d["m"] * (s(phi) * s(psi) - c(phi) * s(tp) * c(psi)),
+            fb / d["m"] * (-s(phi) * c(psi) - c(phi) * s(tp) * s(psi)),
+            fb / d["m"] * c(phi) * c(tp) - d["g"],
+        ]
         assert np.allclose([_row(model, f, v) for v in ("vx", "vy", "vz")], eq22, rtol=1e-12, atol=1e-12)
 
 
 # ---- moments: eq. 20 and the mixer -------------------------------------------------------------------------
+
 
 def test_mixer_at_paper_positions_is_eq20(model: SymbolicModel) -> None:
     d, h = sp.symbols("d h", positive=True)
@@ -98,10 +108,14 @@ def test_allocation_inverts_the_thrust_mixer(model_full: SymbolicModel) -> None:
     d, h = sp.symbols("d h", positive=True)
     ratio = model_full.params["k_F"] / model_full.params["k_m"]
     alloc = mixer.allocation(model_full, mixer.paper_positions(model_full, d, h))
-    expected = sp.Matrix([[sp.Rational(1, 4), 1 / (2 * d), 1 / (2 * d), ratio / 4],
-                          [sp.Rational(1, 4), 1 / (2 * d), -1 / (2 * d), -ratio / 4],
-                          [sp.Rational(1, 4), -1 / (2 * d), -1 / (2 * d), ratio / 4],
-                          [sp.Rational(1, 4), -1 / (2 * d), 1 / (2 * d), -ratio / 4]])
+    expected = sp.Matrix(
+        [
+            [sp.Rational(1, 4), 1 / (2 * d), 1 / (2 * d), ratio / 4],
+            [sp.Rational(1, 4), 1 / (2 * d), -1 / (2 * d), -ratio / 4],
+            [sp.Rational(1, 4), -1 / (2 * d), -1 / (2 * d), ratio / 4],
+            [sp.Rational(1, 4), -1 / (2 * d), 1 / (2 * d), -ratio / 4],
+        ]
+    )
     assert (alloc - expected).applyfunc(sp.simplify) == sp.zeros(4, 4)
 
 
@@ -117,6 +131,7 @@ def test_printed_eq37_is_not_the_inverse_of_eq20_but_the_allocation_is(model_ful
 
 # ---- rotation: eqs. 23 with 25-26 (paper variant) ------------------------------------------------------------
 
+
 def test_paper_body_rate_rows_are_eq23_with_eq25(model_paper: SymbolicModel) -> None:
     m = model_paper
     d, h = sp.symbols("d h", positive=True)
@@ -130,9 +145,11 @@ def test_paper_body_rate_rows_are_eq23_with_eq25(model_paper: SymbolicModel) -> 
     q_psi = k_m * (o1**2 - o2**2 + o3**2 - o4**2)
     gyro_phi = i_rot * wy * (o1 - o2 + o3 - o4)  # eq. 25
     gyro_theta = i_rot * wx * (o2 - o1 + o4 - o3)
-    expected = [(q_phi + gyro_phi + (iyy - izz) * wy * wz) / ixx,  # eq. 23 with 26
-                (q_theta + gyro_theta + (izz - ixx) * wz * wx) / iyy,
-                (q_psi + (ixx - iyy) * wx * wy) / izz]
+    expected = [
+        (q_phi + gyro_phi + (iyy - izz) * wy * wz) / ixx,  # eq. 23 with 26
+        (q_theta + gyro_theta + (izz - ixx) * wz * wx) / iyy,
+        (q_psi + (ixx - iyy) * wx * wy) / izz,
+    ]
     names = _names(m)
     for row, want in zip(("wx", "wy", "wz"), expected):
         assert sp.simplify(m.f[names.index(row)].subs(at) - want) == 0, row
@@ -151,8 +168,10 @@ def test_gyroscopic_moments_are_eq25_in_both_variants(models: dict[str, Symbolic
 
 # ---- rotors, motors, ESCs: eqs. 33 and 34 --------------------------------------------------------------------
 
-def test_paper_rotor_rows_are_eq33_with_signed_dry_friction(model_paper: SymbolicModel,
-                                                            numeric_f: dict[str, NumericF]) -> None:
+
+def test_paper_rotor_rows_are_eq33_with_signed_dry_friction(
+    model_paper: SymbolicModel, numeric_f: dict[str, NumericF]
+) -> None:
     m, d = model_paper, model_paper.defaults
     rng = np.random.default_rng(12)
     x = random_states(_names(m), 200, rng, rate_low=50.0)  # Ω ≫ dry_width = 0.01 rad/s
@@ -169,13 +188,13 @@ def test_current_and_voltage_rows_are_eq33_and_eq34(model: SymbolicModel, numeri
     x, u = random_states(_names(model), 100, rng), _inputs(rng, 100)
     f = numeric_f[model.variant.value](x, u, _p(model))
     rate, current, voltage = _rows(model, x, "omega_"), _rows(model, x, "i_"), _rows(model, x, "U_")
-    assert np.allclose(_rows(model, f, "i_"), (voltage - d["R"] * current - d["k_e"] * rate) / d["L"],
-                       rtol=1e-12, atol=1e-9)
+    assert np.allclose(
+        _rows(model, f, "i_"), (voltage - d["R"] * current - d["k_e"] * rate) / d["L"], rtol=1e-12, atol=1e-9
+    )
     assert np.allclose(_rows(model, f, "U_"), (d["k_esc"] * u - voltage) / d["tau_esc"], rtol=1e-12, atol=1e-9)
 
 
-def test_full_rotor_rows_feel_the_yaw_acceleration(model_full: SymbolicModel,
-                                                   numeric_f: dict[str, NumericF]) -> None:
+def test_full_rotor_rows_feel_the_yaw_acceleration(model_full: SymbolicModel, numeric_f: dict[str, NumericF]) -> None:
     """conventions.md §4: I_rot·(Ω̇ᵢ + sᵢ·ω̇z) = k_t·iᵢ − k_m·Ωᵢ² − M_st,i."""
     m, d = model_full, model_full.defaults
     rng = np.random.default_rng(14)
@@ -189,8 +208,9 @@ def test_full_rotor_rows_feel_the_yaw_acceleration(model_full: SymbolicModel,
     assert np.allclose(lhs, torque, rtol=1e-10, atol=smoothing)
 
 
-def test_full_yaw_row_feels_the_rotor_accelerations(model_full: SymbolicModel, model_paper: SymbolicModel,
-                                                    numeric_f: dict[str, NumericF]) -> None:
+def test_full_yaw_row_feels_the_rotor_accelerations(
+    model_full: SymbolicModel, model_paper: SymbolicModel, numeric_f: dict[str, NumericF]
+) -> None:
     """Spinning one rotor up turns the body the other way in `full`, not in `paper`."""
     for m in (model_full, model_paper):
         x = np.zeros((25, 1))
@@ -222,8 +242,10 @@ def test_resting_rotor_does_not_spin_backwards(model: SymbolicModel, numeric_f: 
 
 # ---- the two variants -----------------------------------------------------------------------------------------
 
-def test_full_minus_paper_mass_matrix_is_rotor_inertia_only(model_full: SymbolicModel,
-                                                            model_paper: SymbolicModel) -> None:
+
+def test_full_minus_paper_mass_matrix_is_rotor_inertia_only(
+    model_full: SymbolicModel, model_paper: SymbolicModel
+) -> None:
     i_rot = model_full.params["I_rot"]
     expected = sp.zeros(10, 10)
     expected[5, 5] = 4 * i_rot  # the rotors' share of Izz
@@ -240,6 +262,7 @@ def test_paper_mass_matrix_is_block_diagonal(model_paper: SymbolicModel) -> None
 
 
 # ---- the Lagrange form ------------------------------------------------------------------------------------------
+
 
 @pytest.fixture(scope="module")
 def lagrange_full(model_full: SymbolicModel) -> LagrangeForm:
@@ -258,18 +281,25 @@ def test_lagrange_mass_matrix_is_symmetric(lagrange_full: LagrangeForm) -> None:
     assert (mm - mm.T).applyfunc(sp.expand) == sp.zeros(10, 10)
 
 
-def test_lagrange_mass_matrix_is_positive_definite_and_b_transpose_j_b(lagrange_full: LagrangeForm,
-                                                                      model_full: SymbolicModel) -> None:
+def test_lagrange_mass_matrix_is_positive_definite_and_b_transpose_j_b(
+    lagrange_full: LagrangeForm, model_full: SymbolicModel
+) -> None:
     d = model_full.defaults
     inertia = np.diag([d["I_xx"], d["I_yy"], d["I_zz"] + 4 * d["I_rot"]])
     rng = np.random.default_rng(16)
     for _ in range(5):
         phi, theta, psi = rng.uniform(-3, 3), rng.uniform(-1.4, 1.4), rng.uniform(-3, 3)
-        mm = np.array(lagrange_full.mass_matrix.subs(_at_angles(lagrange_full, model_full, (phi, theta, psi))),
-                      dtype=float)
+        mm = np.array(
+            lagrange_full.mass_matrix.subs(_at_angles(lagrange_full, model_full, (phi, theta, psi))), dtype=float
+        )
         assert np.linalg.eigvalsh(mm).min() > 0
-        b = np.array([[1, 0, -np.sin(theta)], [0, np.cos(phi), np.sin(phi) * np.cos(theta)],
-                      [0, -np.sin(phi), np.cos(phi) * np.cos(theta)]])  # eq. 5
+        b = np.array(
+            [
+                [1, 0, -np.sin(theta)],
+                [0, np.cos(phi), np.sin(phi) * np.cos(theta)],
+                [0, -np.sin(phi), np.cos(phi) * np.cos(theta)],
+            ]
+        )  # eq. 5
         assert np.allclose(mm[:3, :3], d["m"] * np.eye(3), rtol=0, atol=1e-14)
         assert np.allclose(mm[3:6, 3:6], b.T @ inertia @ b, rtol=1e-12, atol=1e-14)
         assert np.allclose(mm[6:, 6:], d["I_rot"] * np.eye(4), rtol=0, atol=1e-18)
@@ -291,6 +321,7 @@ def test_lagrange_coordinates_are_position_angles_and_rotor_angles(lagrange_full
 
 # ---- energy -----------------------------------------------------------------------------------------------------
 
+
 def _energy(model: SymbolicModel, p: dict[str, float], x: np.ndarray, rotors_in_body: bool) -> np.ndarray:
     """T + U of the unforced model: ½m·v² + ½ωᵀIω + rotor energy + m·g·z.
 
@@ -300,8 +331,9 @@ def _energy(model: SymbolicModel, p: dict[str, float], x: np.ndarray, rotors_in_
     pick = lambda *ns: x[[names.index(n) for n in ns]]  # noqa: E731
     v, w, z = pick("vx", "vy", "vz"), pick("wx", "wy", "wz"), pick("z")[0]
     rates = pick("omega_1", "omega_2", "omega_3", "omega_4")
-    inertia = np.array([[p["I_xx"], p["I_xy"], p["I_xz"]], [p["I_xy"], p["I_yy"], p["I_yz"]],
-                        [p["I_xz"], p["I_yz"], p["I_zz"]]])
+    inertia = np.array(
+        [[p["I_xx"], p["I_xy"], p["I_xz"]], [p["I_xy"], p["I_yy"], p["I_yz"]], [p["I_xz"], p["I_yz"], p["I_zz"]]]
+    )
     energy = 0.5 * p["m"] * (v**2).sum(axis=0) + 0.5 * np.einsum("in,ij,jn->n", w, inertia, w)
     spin = w[2] + np.array(SPINS)[:, None] * rates if rotors_in_body else rates
     return energy + 0.5 * p["I_rot"] * (spin**2).sum(axis=0) + p["m"] * p["g"] * z
@@ -313,19 +345,37 @@ def _unforced_run(model: SymbolicModel, f: NumericF) -> tuple[dict[str, float], 
     names = _names(model)
     x0 = np.zeros(len(names))
     x0[6:10] = quat_from_zyx(0.1, -0.05, 0.2)
-    for name, value in {"vx": 0.3, "vy": -0.2, "vz": 1.0, "wx": 0.8, "wy": -0.6, "wz": 0.5,
-                        "omega_1": 500.0, "omega_2": 520.0, "omega_3": 480.0, "omega_4": 510.0}.items():
+    for name, value in {
+        "vx": 0.3,
+        "vy": -0.2,
+        "vz": 1.0,
+        "wx": 0.8,
+        "wy": -0.6,
+        "wz": 0.5,
+        "omega_1": 500.0,
+        "omega_2": 520.0,
+        "omega_3": 480.0,
+        "omega_4": 510.0,
+    }.items():
         x0[names.index(name)] = value
     u = np.zeros((4, 1))
-    sol = solve_ivp(lambda _, x: f(x[:, None], u, p_vec)[:, 0], (0.0, 10.0), x0, method="DOP853",
-                    rtol=1e-13, atol=1e-13, t_eval=np.linspace(0.0, 10.0, 101))
+    sol = solve_ivp(
+        lambda _, x: f(x[:, None], u, p_vec)[:, 0],
+        (0.0, 10.0),
+        x0,
+        method="DOP853",
+        rtol=1e-13,
+        atol=1e-13,
+        t_eval=np.linspace(0.0, 10.0, 101),
+    )
     assert sol.success
     return p, sol.y
 
 
 @pytest.mark.parametrize("name", ["full", "paper"])
-def test_unforced_frictionless_model_conserves_its_energy(models: dict[str, SymbolicModel],
-                                                          numeric_f: dict[str, NumericF], name: str) -> None:
+def test_unforced_frictionless_model_conserves_its_energy(
+    models: dict[str, SymbolicModel], numeric_f: dict[str, NumericF], name: str
+) -> None:
     model = models[name]
     p, xs = _unforced_run(model, numeric_f[name])
     own = _energy(model, p, xs, rotors_in_body=(name == "full"))
@@ -337,6 +387,7 @@ def test_unforced_frictionless_model_conserves_its_energy(models: dict[str, Symb
 
 
 # ---- the proof that the Lagrange and body-rate forms are one system ---------------------------------------------
+
 
 @pytest.mark.slow
 @pytest.mark.parametrize("variant", list(Variant), ids=lambda v: v.value)
@@ -357,6 +408,7 @@ def test_equivalence_proof_fails_for_the_other_variants_body_rate_form(monkeypat
 
 # ---- errata -------------------------------------------------------------------------------------------------------
 
+
 def test_errata_findings_of_the_paper_model(model_full: SymbolicModel) -> None:
     findings = {f.label.split(" (")[0]: f.agrees for f in errata.all_findings(model_full)}
     assert findings == {
@@ -370,8 +422,9 @@ def test_errata_findings_of_the_paper_model(model_full: SymbolicModel) -> None:
     }
 
 
-def test_lambdified_f_of_a_rederived_model_is_the_same(model_paper: SymbolicModel,
-                                                       numeric_f: dict[str, NumericF]) -> None:
+def test_lambdified_f_of_a_rederived_model_is_the_same(
+    model_paper: SymbolicModel, numeric_f: dict[str, NumericF]
+) -> None:
     """Derivation is a pure function of the frame: a second derivation gives the same f numerically."""
     from quadsym.derive.model import derive_model
 

@@ -81,4 +81,3 @@ def test_missing_file_is_an_input_error(tmp_path: Path) -> None:
 def test_zero_dry_friction_is_allowed(tmp_path: Path) -> None:
     text = replace_once(paper_frame_text(), r"^M_dry = 2e-4 ", "M_dry = 0.0 ")
     assert load_frame(write_frame(tmp_path, "frictionless", text)).motor["M_dry"] == 0.0
-

@@ -12,8 +12,9 @@ from support import hand_mass_properties
 
 def _tensor(defaults: dict[str, float]) -> np.ndarray:
     d = defaults
-    return np.array([[d["I_xx"], d["I_xy"], d["I_xz"]], [d["I_xy"], d["I_yy"], d["I_yz"]],
-                     [d["I_xz"], d["I_yz"], d["I_zz"]]])
+    return np.array(
+        [[d["I_xx"], d["I_xy"], d["I_xz"]], [d["I_xy"], d["I_yy"], d["I_yz"]], [d["I_xz"], d["I_yz"], d["I_zz"]]]
+    )
 
 
 def _symbol(model: SymbolicModel, name: str) -> sp.Symbol:
@@ -44,8 +45,12 @@ def test_symbolic_inertia_at_paper_positions_is_eq9(model_full: SymbolicModel) -
     m_i, d, h = sp.symbols("m_i d h", positive=True)
     at = {}
     for k, (sx, sy) in enumerate([(-1, 1), (1, 1), (1, -1), (-1, -1)], 1):
-        at |= {_symbol(model_full, f"m_{k}"): m_i, _symbol(model_full, f"x_{k}"): sx * d / 2,
-               _symbol(model_full, f"y_{k}"): sy * d / 2, _symbol(model_full, f"z_{k}"): h}
+        at |= {
+            _symbol(model_full, f"m_{k}"): m_i,
+            _symbol(model_full, f"x_{k}"): sx * d / 2,
+            _symbol(model_full, f"y_{k}"): sy * d / 2,
+            _symbol(model_full, f"z_{k}"): h,
+        }
     m_b, a, b, c = (_symbol(model_full, n) for n in ("m_b", "a", "b", "c"))
     derived = model_full.mass.inertia_body_centre.subs(at)
     printed = sp.diag(  # eq. 9 as printed in the paper
@@ -64,13 +69,15 @@ def test_paper_frame_inertia_about_centre_of_mass_drops_by_m_zc_squared(model_fu
     assert np.allclose(about_com, np.diag([0.493 - 5.6 * zc**2, 0.5665 - 5.6 * zc**2, 0.9065]), rtol=0, atol=1e-12)
 
 
-def test_payload_frame_tensor_about_body_centre_matches_hand_sum(payload_model: SymbolicModel,
-                                                                 payload_raw: dict) -> None:
+def test_payload_frame_tensor_about_body_centre_matches_hand_sum(
+    payload_model: SymbolicModel, payload_raw: dict
+) -> None:
     hand = hand_mass_properties(payload_raw)
     props = payload_model.mass
     assert abs(float(props.numeric(props.mass)) - hand.mass) < 1e-12
-    assert np.allclose(np.array(props.numeric(props.centre_of_mass), dtype=float).ravel(), hand.centre,
-                       rtol=0, atol=1e-14)
+    assert np.allclose(
+        np.array(props.numeric(props.centre_of_mass), dtype=float).ravel(), hand.centre, rtol=0, atol=1e-14
+    )
     tensor = np.array(props.numeric(props.inertia_body_centre), dtype=float)
     assert np.allclose(tensor, hand.tensor_body_centre, rtol=0, atol=1e-12)
     assert abs(tensor[0, 1]) > 1e-3 and abs(tensor[0, 2]) > 1e-3 and abs(tensor[1, 2]) > 1e-4  # products

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.cli import main
 from quadsym.runtime.flight import Flight
@@ -77,11 +76,11 @@ def test_open_loop_rk4_matches_cvodes(variant: Variant) -> None:
     vehicle = Vehicle.load(None, variant)
     _, hover_u = vehicle.hover()
     times = np.array([0.0, 0.5, 1.0, 1.5])
-    delta = np.array([[0.01, -0.01, 0.01, -0.01], [0.005, 0.005, -0.005, -0.005],
-                      [-0.004, 0.004, 0.004, -0.004], [0, 0, 0, 0]])
+    delta = np.array(
+        [[0.01, -0.01, 0.01, -0.01], [0.005, 0.005, -0.005, -0.005], [-0.004, 0.004, 0.004, -0.004], [0, 0, 0, 0]]
+    )
     fixed = replay(vehicle, hover_u + delta, times, 2.0, 0.001, 10, 0.01)
-    adaptive = replay(vehicle, hover_u + delta, times, 2.0, 0.001, 10, 0.01, method="cvodes", rtol=1e-12,
-                      atol=1e-12)
+    adaptive = replay(vehicle, hover_u + delta, times, 2.0, 0.001, 10, 0.01, method="cvodes", rtol=1e-12, atol=1e-12)
     assert np.abs(fixed.x[:, :3] - adaptive.x[:, :3]).max() <= 1e-7
     assert np.degrees(np.abs(fixed.euler - adaptive.euler)).max() <= 1e-6
     assert np.degrees(np.abs(fixed.euler[-1])).max() > 1.0  # the inputs did move it
@@ -113,8 +112,10 @@ def test_cli_writes_csv_and_plot(tmp_path: Path, capsys: pytest.CaptureFixture[s
     out = tmp_path / "flight.csv"
     assert main(["simulate", "--t-final", "1", "--out", str(out)]) == 0
     header = out.read_text().splitlines()[0].split(",")
-    expected = ("t x y z vx vy vz qw qx qy qz phi theta psi wx wy wz omega_1 omega_2 omega_3 omega_4 "
-                "i_1 i_2 i_3 i_4 U_1 U_2 U_3 U_4 u_1 u_2 u_3 u_4").split()
+    expected = (
+        "t x y z vx vy vz qw qx qy qz phi theta psi wx wy wz omega_1 omega_2 omega_3 omega_4 "
+        "i_1 i_2 i_3 i_4 U_1 U_2 U_3 U_4 u_1 u_2 u_3 u_4"
+    ).split()
     assert header[: len(expected)] == expected
     assert len(out.read_text().splitlines()) == 1 + 101
     assert (tmp_path / "flight.png").stat().st_size > 10_000
@@ -140,15 +141,17 @@ def _run(tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str]) ->
     return err
 
 
-@pytest.mark.parametrize("change, key", [
-    (("duration = 20.0", "duration = -1.0"), "duration"),
-    (("kp_h = 35.0", "kp_h = 'fast'"), "controller.kp_h"),
-    (("substeps = 10", "substeps = 0"), "integration.substeps"),
-    (("name = \"paper\"", "bogus = 1\nname = \"paper\""), "bogus"),
-    (("t = 5.0", "t = -5.0"), "command[2].t"),
-])
-def test_broken_scenario(tmp_path: Path, capsys: pytest.CaptureFixture[str], change: tuple[str, str],
-                         key: str) -> None:
+@pytest.mark.parametrize(
+    "change, key",
+    [
+        (("duration = 20.0", "duration = -1.0"), "duration"),
+        (("kp_h = 35.0", "kp_h = 'fast'"), "controller.kp_h"),
+        (("substeps = 10", "substeps = 0"), "integration.substeps"),
+        (('name = "paper"', 'bogus = 1\nname = "paper"'), "bogus"),
+        (("t = 5.0", "t = -5.0"), "command[2].t"),
+    ],
+)
+def test_broken_scenario(tmp_path: Path, capsys: pytest.CaptureFixture[str], change: tuple[str, str], key: str) -> None:
     from quadsym.runtime.scenario import PAPER_SCENARIO
 
     text = PAPER_SCENARIO.read_text()
@@ -159,12 +162,15 @@ def test_broken_scenario(tmp_path: Path, capsys: pytest.CaptureFixture[str], cha
     assert str(bad) in err and f"'{key}'" in err
 
 
-@pytest.mark.parametrize("content, key", [
-    ("t,u_1,u_2,u_3\n0,0.5,0.5,0.5\n", "header"),
-    ("t,u_1,u_2,u_3,u_4\n0,0.5,0.5,x,0.5\n", "row 2, u_3"),
-    ("t,u_1,u_2,u_3,u_4\n0,0.5,0.5,1.5,0.5\n", "row 2, u_3"),
-    ("t,u_1,u_2,u_3,u_4\n0,0.5,0.5,0.5,0.5\n0,0.5,0.5,0.5,0.5\n", "row 3, t"),
-])
+@pytest.mark.parametrize(
+    "content, key",
+    [
+        ("t,u_1,u_2,u_3\n0,0.5,0.5,0.5\n", "header"),
+        ("t,u_1,u_2,u_3,u_4\n0,0.5,0.5,x,0.5\n", "row 2, u_3"),
+        ("t,u_1,u_2,u_3,u_4\n0,0.5,0.5,1.5,0.5\n", "row 2, u_3"),
+        ("t,u_1,u_2,u_3,u_4\n0,0.5,0.5,0.5,0.5\n0,0.5,0.5,0.5,0.5\n", "row 3, t"),
+    ],
+)
 def test_broken_inputs(tmp_path: Path, capsys: pytest.CaptureFixture[str], content: str, key: str) -> None:
     bad = tmp_path / "u.csv"
     bad.write_text(content)

@@ -88,6 +88,7 @@ def test_thrust_to_command_at_hover_thrust_is_hover_command(model_full: Symbolic
 
 # ---- the payload frame ---------------------------------------------------------------------------------------
 
+
 @pytest.fixture(scope="module")
 def payload_hover(payload_model: SymbolicModel) -> trim.Trim:
     return trim.hover_trim(payload_model)
@@ -132,4 +133,3 @@ def test_payload_yaw_moment_is_zero_at_hover(payload_model: SymbolicModel, paylo
     """Unequal speeds but no net drag torque: k_m·Σ(−sᵢ)·Ωᵢ² = 0."""
     rates = np.array(payload_hover.rates)
     assert abs(np.dot(-np.array(payload_model.frame.spins), rates**2)) < 1e-6 * (rates**2).sum()
-

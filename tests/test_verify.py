@@ -42,11 +42,14 @@ def full() -> Vehicle:
 def flights(full: Vehicle) -> dict[str, Flight]:
     """One MuJoCo run of the paper scenario, shared; everything sampled at each controller period."""
     scenario = load_scenario()
-    return {"full": simulate(full, scenario, sample=scenario.period),
-            "mujoco": fly_engine(full, load_frame(), scenario, sample=scenario.period)}
+    return {
+        "full": simulate(full, scenario, sample=scenario.period),
+        "mujoco": fly_engine(full, load_frame(), scenario, sample=scenario.period),
+    }
 
 
 # ---- the MJCF model ------------------------------------------------------------------------------------------
+
 
 def test_mjcf_composite_is_the_derived_full_inertia(full: Vehicle) -> None:
     """Carrier and rotor bodies as MuJoCo compiled them add up to m, CoM at the reference point and
@@ -87,8 +90,14 @@ def test_mujoco_accelerations_equal_f_at_random_states(full: Vehicle) -> None:
             engine.data.ctrl[engine.esc_ctrl] = u
             mujoco.mj_forward(engine.model, engine.data)
             d = engine.data
-            got = np.concatenate([d.qacc[0:6], engine.constants.spins * d.qacc[engine.hinge_dofs],
-                                  d.act_dot[engine.current_act], d.act_dot[engine.voltage_act]])
+            got = np.concatenate(
+                [
+                    d.qacc[0:6],
+                    engine.constants.spins * d.qacc[engine.hinge_dofs],
+                    d.act_dot[engine.current_act],
+                    d.act_dot[engine.voltage_act],
+                ]
+            )
             xdot = full.c.call("dynamics", x, u, full.p)[0]
             want = np.concatenate([xdot[3:6], xdot[10:13], xdot[13:]])
             np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-9)
@@ -110,12 +119,19 @@ def test_callbacks_are_reset_even_when_a_run_fails(full: Vehicle) -> None:
 
 # ---- open loop: the coupling alone -----------------------------------------------------------------------------
 
+
 def test_open_loop_from_hover_matches_replay(full: Vehicle) -> None:
     """2 s from hover with small differential inputs, no controller (conventions.md §8: 3.6e-8° for a
     fourth-order coupling at 1e-4 s)."""
     times = np.array([0.0, 0.5, 1.0, 1.5])
-    inputs = full.hover()[1] + np.array([[0.01, -0.01, 0.01, -0.01], [0.005, 0.005, -0.005, -0.005],
-                                         [-0.005, 0.005, 0.005, -0.005], [0.0, 0.0, 0.0, 0.0]])
+    inputs = full.hover()[1] + np.array(
+        [
+            [0.01, -0.01, 0.01, -0.01],
+            [0.005, 0.005, -0.005, -0.005],
+            [-0.005, 0.005, 0.005, -0.005],
+            [0.0, 0.0, 0.0, 0.0],
+        ]
+    )
     analytical = replay(full, inputs, times, 2.0, 1e-3, 10, 1e-3)
     mj = replay_engine(full, load_frame(), inputs, times, 2.0, 1e-3, 10, 1e-3)
     difference = max_difference(analytical, mj)
@@ -128,6 +144,7 @@ def test_open_loop_from_hover_matches_replay(full: Vehicle) -> None:
 
 
 # ---- the paper scenario ------------------------------------------------------------------------------------------
+
 
 @pytest.mark.slow
 def test_full_matches_mujoco_over_the_scenario(flights: dict[str, Flight]) -> None:
@@ -172,21 +189,31 @@ def test_flipped_gyroscopic_term_is_caught(full: Vehicle, flights: dict[str, Fli
     difference = max_difference(wrong, flights["mujoco"])
     assert max(difference.values()) >= 50 * AGREEMENT_DEG, difference
     right = load_symbolic(scaled_gyroscopic(model, 1, "same_gyroscopic"), full)  # the rebuild itself is exact
-    assert max(max_difference(simulate(right, scenario, sample=scenario.period),
-                              flights["mujoco"]).values()) <= AGREEMENT_DEG
+    assert (
+        max(max_difference(simulate(right, scenario, sample=scenario.period), flights["mujoco"]).values())
+        <= AGREEMENT_DEG
+    )
 
 
 # ---- the command line ---------------------------------------------------------------------------------------------
+
 
 def _short_scenario(folder: Path) -> Path:
     """From hover at 5 m, smaller yaw, roll and pitch steps within 3 s, so that the CLI test runs in seconds.
     (The paper's steps squeezed into 3 s would drive rotors to zero thrust, where the controller's u ∝ √F makes
     the closed loop amplify round-off: see test_agreement_is_limited_by_the_closed_loop_at_zero_thrust.)"""
     text = PAPER_SCENARIO.read_text()
-    for old, new in (("duration = 20.0", "duration = 3.0"), ("on_ground = true", "on_ground = false"),
-                     ("position = [0.0, 0.0, 0.0]", "position = [0.0, 0.0, 5.0]"),
-                     ("t = 5.0", "t = 0.2"), ("yaw = 90.0", "yaw = 20.0"), ("t = 10.0", "t = 1.0"),
-                     ("roll = 30.0", "roll = 10.0"), ("t = 11.0", "t = 1.5"), ("pitch = 15.0", "pitch = 10.0")):
+    for old, new in (
+        ("duration = 20.0", "duration = 3.0"),
+        ("on_ground = true", "on_ground = false"),
+        ("position = [0.0, 0.0, 0.0]", "position = [0.0, 0.0, 5.0]"),
+        ("t = 5.0", "t = 0.2"),
+        ("yaw = 90.0", "yaw = 20.0"),
+        ("t = 10.0", "t = 1.0"),
+        ("roll = 30.0", "roll = 10.0"),
+        ("t = 11.0", "t = 1.5"),
+        ("pitch = 15.0", "pitch = 10.0"),
+    ):
         assert old in text
         text = text.replace(old, new, 1)
     path = folder / "short.toml"
@@ -219,13 +246,17 @@ def _fails(tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str]) 
     return err
 
 
-@pytest.mark.parametrize("change, key", [
-    (("duration = 20.0", "duration = -1.0"), "duration"),
-    (("substeps = 10", "substeps = 0"), "integration.substeps"),
-    (("kp_h = 35.0", "kp_h = 'fast'"), "controller.kp_h"),
-])
-def test_broken_scenario_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str], change: tuple[str, str],
-                                 key: str) -> None:
+@pytest.mark.parametrize(
+    "change, key",
+    [
+        (("duration = 20.0", "duration = -1.0"), "duration"),
+        (("substeps = 10", "substeps = 0"), "integration.substeps"),
+        (("kp_h = 35.0", "kp_h = 'fast'"), "controller.kp_h"),
+    ],
+)
+def test_broken_scenario_exits_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], change: tuple[str, str], key: str
+) -> None:
     bad = tmp_path / "bad.toml"
     bad.write_text(PAPER_SCENARIO.read_text().replace(change[0], change[1], 1))
     err = _fails(tmp_path, capsys, ["--scenario", str(bad)])
@@ -252,15 +283,19 @@ def test_agreement_is_limited_by_the_closed_loop_at_zero_thrust(full: Vehicle, t
     controller's u ∝ √F amplifies round-off by ~10⁸: MuJoCo then differs by what one ulp of k_F does to the
     analytical run itself, far above the 20 s scenario's agreement."""
     text = PAPER_SCENARIO.read_text()
-    for old, new in (("duration = 20.0", "duration = 3.0"), ("t = 5.0", "t = 0.5"), ("t = 10.0", "t = 1.0"),
-                     ("t = 11.0", "t = 1.5")):
+    for old, new in (
+        ("duration = 20.0", "duration = 3.0"),
+        ("t = 5.0", "t = 0.5"),
+        ("t = 10.0", "t = 1.0"),
+        ("t = 11.0", "t = 1.5"),
+    ):
         text = text.replace(old, new, 1)
     path = tmp_path / "squeezed.toml"
     path.write_text(text)
     scenario = load_scenario(path)
     analytical = simulate(full, scenario, sample=scenario.period)
-    floor = max(max_difference(analytical, simulate(perturbed(full, "k_F"), scenario,
-                                                    sample=scenario.period)).values())
-    against_engine = max(max_difference(analytical, fly_engine(full, load_frame(), scenario,
-                                                               sample=scenario.period)).values())
+    floor = max(max_difference(analytical, simulate(perturbed(full, "k_F"), scenario, sample=scenario.period)).values())
+    against_engine = max(
+        max_difference(analytical, fly_engine(full, load_frame(), scenario, sample=scenario.period)).values()
+    )
     assert floor > 1e-4 and floor / 10 < against_engine < floor * 10

@@ -8,9 +8,18 @@ import casadi as ca
 import sympy as sp
 
 _FUNCTIONS: dict[type, Callable[..., ca.SX]] = {
-    sp.sin: ca.sin, sp.cos: ca.cos, sp.tan: ca.tan, sp.asin: ca.asin, sp.acos: ca.acos,
-    sp.atan: ca.atan, sp.atan2: ca.atan2, sp.tanh: ca.tanh, sp.exp: ca.exp, sp.log: ca.log,
-    sp.Abs: ca.fabs, sp.sign: ca.sign,
+    sp.sin: ca.sin,
+    sp.cos: ca.cos,
+    sp.tan: ca.tan,
+    sp.asin: ca.asin,
+    sp.acos: ca.acos,
+    sp.atan: ca.atan,
+    sp.atan2: ca.atan2,
+    sp.tanh: ca.tanh,
+    sp.exp: ca.exp,
+    sp.log: ca.log,
+    sp.Abs: ca.fabs,
+    sp.sign: ca.sign,
 }
 
 
@@ -55,8 +64,12 @@ class CasadiPrinter:
             return _FUNCTIONS[type(e)](*[self.expr(a) for a in e.args])
         if isinstance(e, sp.core.relational.Relational):
             lhs, rhs = self.expr(e.lhs), self.expr(e.rhs)
-            ops = {sp.StrictLessThan: lambda: lhs < rhs, sp.LessThan: lambda: lhs <= rhs,
-                   sp.StrictGreaterThan: lambda: lhs > rhs, sp.GreaterThan: lambda: lhs >= rhs}
+            ops = {
+                sp.StrictLessThan: lambda: lhs < rhs,
+                sp.LessThan: lambda: lhs <= rhs,
+                sp.StrictGreaterThan: lambda: lhs > rhs,
+                sp.GreaterThan: lambda: lhs >= rhs,
+            }
             return ops[type(e)]()
         if e in (sp.true, sp.S.true):
             return ca.SX(1)

@@ -24,8 +24,13 @@ C_ONLY_IN_TEMPLATE = {"step"}  # the C step is the template's RK4 over `dynamics
 
 
 def _environment(folder: Path) -> jinja2.Environment:
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(folder), keep_trailing_newline=True,
-                             undefined=jinja2.StrictUndefined, trim_blocks=False, autoescape=False)
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(folder),
+        keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=False,
+        autoescape=False,
+    )
     env.filters["c_double"] = lambda v: repr(float(v))
     return env
 
@@ -42,17 +47,34 @@ def render(model: SymbolicModel) -> dict[str, bytes]:
         {k: (v.function, v.doc) for k, v in functions.items() if k not in C_ONLY_IN_TEMPLATE}, config
     )
     context = {
-        "version": __version__, "casadi_version": ca.__version__, "sympy_version": sp.__version__,
+        "version": __version__,
+        "casadi_version": ca.__version__,
+        "sympy_version": sp.__version__,
         "title": f"{model.variant.value} model of frame '{model.frame.name}'",
-        "frame_name": model.frame.name, "frame_file": Path(model.frame.source).name,
-        "frame_sha256": model.frame.sha256, "variant": model.variant.value,
-        "prefix": config.prefix, "macro": config.macro, "header": config.header, "source": config.source,
-        "flags": [*STRICT_FLAGS, *FAST_FLAGS], "nx": len(model.states), "nu": len(model.inputs),
-        "np": len(model.params.quantities), "states": model.states, "inputs": model.inputs,
-        "params": model.params.quantities, "defaults": model.defaults,
-        "kernels": kernels, "kernel_code": kernel_code, "gains": controller.GAINS,
-        "nxc": len(controller.CONTROLLER_STATES), "nref": len(controller.REFERENCES), "nk": len(controller.GAINS),
-        "controller_states": controller.CONTROLLER_STATES, "references": controller.REFERENCES,
+        "frame_name": model.frame.name,
+        "frame_file": Path(model.frame.source).name,
+        "frame_sha256": model.frame.sha256,
+        "variant": model.variant.value,
+        "prefix": config.prefix,
+        "macro": config.macro,
+        "header": config.header,
+        "source": config.source,
+        "flags": [*STRICT_FLAGS, *FAST_FLAGS],
+        "nx": len(model.states),
+        "nu": len(model.inputs),
+        "np": len(model.params.quantities),
+        "states": model.states,
+        "inputs": model.inputs,
+        "params": model.params.quantities,
+        "defaults": model.defaults,
+        "kernels": kernels,
+        "kernel_code": kernel_code,
+        "gains": controller.GAINS,
+        "nxc": len(controller.CONTROLLER_STATES),
+        "nref": len(controller.REFERENCES),
+        "nk": len(controller.GAINS),
+        "controller_states": controller.CONTROLLER_STATES,
+        "references": controller.REFERENCES,
         "functions": [_describe(name, e.function, e.doc) for name, e in functions.items()],
     }
     c_env = _environment(HERE / "c" / "templates")
@@ -74,7 +96,8 @@ def _describe(name: str, function: ca.Function, doc: str) -> dict[str, object]:
         return [{"name": n, "shape": list(s)} for n, s in zip(names, sizes, strict=True)]
 
     return {
-        "name": name, "doc": doc,
+        "name": name,
+        "doc": doc,
         "inputs": io(function.name_in(), [function.size_in(i) for i in range(function.n_in())]),
         "outputs": io(function.name_out(), [function.size_out(i) for i in range(function.n_out())]),
     }
@@ -122,5 +145,3 @@ def check(frame_path: str | Path | None, variants: Iterable[Variant], out: Path)
                 differ.append(str(path))
         differ += [str(folder / extra) for extra in sorted(present - set(files))]
     return differ
-
-

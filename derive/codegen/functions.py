@@ -63,18 +63,30 @@ def build_functions(model: SymbolicModel) -> dict[str, Emitted]:
     dt = ca.SX.sym("dt")
     out: dict[str, Emitted] = {
         "dynamics": Emitted(dynamics, "ẋ = f(x, u, p)"),
-        "jac_x": Emitted(ca.Function("jac_x", [x, u, p], [ca.densify(ca.jacobian(xdot, x))], ["x", "u", "p"],
-                                     ["df_dx"]), "∂f/∂x, NX × NX, column-major"),
-        "jac_u": Emitted(ca.Function("jac_u", [x, u, p], [ca.densify(ca.jacobian(xdot, u))], ["x", "u", "p"],
-                                     ["df_du"]), "∂f/∂u, NX × NU, column-major"),
-        "step": Emitted(ca.Function("step", [x, u, p, dt], [rk4(dynamics, x, u, p, dt)], ["x", "u", "p", "dt"],
-                                    ["x_next"]), "one RK4 step of length dt with u held"),
+        "jac_x": Emitted(
+            ca.Function("jac_x", [x, u, p], [ca.densify(ca.jacobian(xdot, x))], ["x", "u", "p"], ["df_dx"]),
+            "∂f/∂x, NX × NX, column-major",
+        ),
+        "jac_u": Emitted(
+            ca.Function("jac_u", [x, u, p], [ca.densify(ca.jacobian(xdot, u))], ["x", "u", "p"], ["df_du"]),
+            "∂f/∂u, NX × NU, column-major",
+        ),
+        "step": Emitted(
+            ca.Function("step", [x, u, p, dt], [rk4(dynamics, x, u, p, dt)], ["x", "u", "p", "dt"], ["x_next"]),
+            "one RK4 step of length dt with u held",
+        ),
     }
     out.update(_actuation_functions(model, s))
-    parts = ControllerParts(out["allocation"].function, out["thrust_to_command"].function,
-                            s.printer.expr(model.params["m"]), s.printer.expr(model.params["g"]))
-    out["controller"] = Emitted(build_controller(parts, p, model.n_rotors, [q.name for q in model.states]),
-                                "the paper's cascaded controller (eqs. 35-38): ESC commands and next controller state")
+    parts = ControllerParts(
+        out["allocation"].function,
+        out["thrust_to_command"].function,
+        s.printer.expr(model.params["m"]),
+        s.printer.expr(model.params["g"]),
+    )
+    out["controller"] = Emitted(
+        build_controller(parts, p, model.n_rotors, [q.name for q in model.states]),
+        "the paper's cascaded controller (eqs. 35-38): ESC commands and next controller state",
+    )
     return out
 
 
@@ -101,15 +113,22 @@ def _actuation_functions(model: SymbolicModel, s: ModelSymbols) -> dict[str, Emi
     f_sx = ca.SX.sym("F", n)
     per_rotor = [s.printer_with({force: ca.fmax(f_sx[i], 0)}).expr(command) for i in range(n)]
     return {
-        "mixer": Emitted(ca.Function("mixer", [p], [a], ["p"], ["A"]),
-                         "A with [F_B, M_x, M_y, M_z] = A·[Ω_i²] (eq. 20), 4 × NU column-major"),
-        "allocation": Emitted(ca.Function("allocation", [wrench, p], [thrusts], ["wrench", "p"], ["F"]),
-                              "rotor thrusts (N) for a wanted [F_B, M_x, M_y, M_z]: the mixer inverted"),
-        "hover_trim": Emitted(ca.Function("hover_trim", [p], [x_trim, u_trim], ["p"], ["x", "u"]),
-                              "hover equilibrium at the origin: state and ESC commands"),
-        "thrust_to_command": Emitted(ca.Function("thrust_to_command", [f_sx, p], [ca.vertcat(*per_rotor)],
-                                                 ["F", "p"], ["u"]),
-                                     "steady-state ESC command for each rotor's wanted thrust (N)"),
+        "mixer": Emitted(
+            ca.Function("mixer", [p], [a], ["p"], ["A"]),
+            "A with [F_B, M_x, M_y, M_z] = A·[Ω_i²] (eq. 20), 4 × NU column-major",
+        ),
+        "allocation": Emitted(
+            ca.Function("allocation", [wrench, p], [thrusts], ["wrench", "p"], ["F"]),
+            "rotor thrusts (N) for a wanted [F_B, M_x, M_y, M_z]: the mixer inverted",
+        ),
+        "hover_trim": Emitted(
+            ca.Function("hover_trim", [p], [x_trim, u_trim], ["p"], ["x", "u"]),
+            "hover equilibrium at the origin: state and ESC commands",
+        ),
+        "thrust_to_command": Emitted(
+            ca.Function("thrust_to_command", [f_sx, p], [ca.vertcat(*per_rotor)], ["F", "p"], ["u"]),
+            "steady-state ESC command for each rotor's wanted thrust (N)",
+        ),
     }
 
 

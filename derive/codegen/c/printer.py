@@ -24,20 +24,29 @@ class Kernel:
 
 def kernels(functions: dict[str, tuple[ca.Function, str]], config: CConfig) -> tuple[str, list[Kernel]]:
     """The kernels' C code (no exported symbols, no version stamp) and what the API needs of each."""
-    gen = ca.CodeGenerator(f"{config.prefix}_kernels.c", {"with_header": False, "with_mem": False,
-                                                          "casadi_real": "double", "casadi_int": "int"})
+    gen = ca.CodeGenerator(
+        f"{config.prefix}_kernels.c",
+        {"with_header": False, "with_mem": False, "casadi_real": "double", "casadi_int": "int"},
+    )
     out: list[Kernel] = []
     for name, (function, doc) in functions.items():
         inputs = function.sx_in()
-        gen.add(ca.Function(f"{config.prefix}_kernel_{name}", inputs, function.call(inputs),
-                            function.name_in(), function.name_out()))
+        gen.add(
+            ca.Function(
+                f"{config.prefix}_kernel_{name}", inputs, function.call(inputs), function.name_in(), function.name_out()
+            )
+        )
         sizes = function.sz_arg(), function.sz_res(), function.sz_iw(), function.sz_w()
-        out.append(Kernel(
-            name, f"{config.prefix}_kernel_{name}",
-            [(function.name_in(i), function.nnz_in(i)) for i in range(function.n_in())],
-            [(function.name_out(i), function.nnz_out(i)) for i in range(function.n_out())],
-            *sizes, doc,
-        ))
+        out.append(
+            Kernel(
+                name,
+                f"{config.prefix}_kernel_{name}",
+                [(function.name_in(i), function.nnz_in(i)) for i in range(function.n_in())],
+                [(function.name_out(i), function.nnz_out(i)) for i in range(function.n_out())],
+                *sizes,
+                doc,
+            )
+        )
     return _static_only(gen.dump(), config), out
 
 
@@ -46,15 +55,23 @@ def _static_only(code: str, config: CConfig) -> str:
     code = re.sub(r"/\* How to prefix internal symbols \*/.*?#endif\n", "", code, flags=re.S)
     code = re.sub(r"/\* Symbol visibility in DLLs \*/.*?#endif\n#endif\n", "", code, flags=re.S)
     code = re.sub(r"/\* Configuration this file was compiled with \*/.*?(?=\nstatic )", "", code, flags=re.S)
-    code = re.sub(r"^#define (casadi_\w+) CASADI_PREFIX\((\w+)\)$", rf"#define \1 {config.prefix}_\2", code,
-                  flags=re.M)
+    code = re.sub(r"^#define (casadi_\w+) CASADI_PREFIX\((\w+)\)$", rf"#define \1 {config.prefix}_\2", code, flags=re.M)
     code = re.sub(r"CASADI_SYMBOL_EXPORT (?!int \w+_kernel_\w+\(const)", "static ", code)
     code = code.replace("CASADI_SYMBOL_EXPORT int", "static int")
     # keep only the kernels' entry points: drop CasADi's query and bookkeeping functions
-    code = re.sub(r"\nstatic [^\n]*\w+_kernel_\w+_(checkout|release|incref|decref|n_in|n_out|default_in|name_in|"
-                  r"name_out|sparsity_in|sparsity_out|work|work_bytes)\([^)]*\)\s*\{.*?\n\}\n", "\n", code, flags=re.S)
-    code = re.sub(r"(static int \w+\(const casadi_real\*\* arg, casadi_real\*\* res, casadi_int\* iw, "
-                  r"casadi_real\* w, int mem\) ?\{\n)", r"\1  (void)arg; (void)res; (void)iw; (void)w; (void)mem;\n", code)
+    code = re.sub(
+        r"\nstatic [^\n]*\w+_kernel_\w+_(checkout|release|incref|decref|n_in|n_out|default_in|name_in|"
+        r"name_out|sparsity_in|sparsity_out|work|work_bytes)\([^)]*\)\s*\{.*?\n\}\n",
+        "\n",
+        code,
+        flags=re.S,
+    )
+    code = re.sub(
+        r"(static int \w+\(const casadi_real\*\* arg, casadi_real\*\* res, casadi_int\* iw, "
+        r"casadi_real\* w, int mem\) ?\{\n)",
+        r"\1  (void)arg; (void)res; (void)iw; (void)w; (void)mem;\n",
+        code,
+    )
     code = re.sub(r"^casadi_real casadi_", "static casadi_real casadi_", code, flags=re.M)
     code = _drop_unused_sparsities(code)
     code = re.sub(r"\n{3,}", "\n\n", code)
