@@ -10,13 +10,13 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
+
+from benchmarks.sympy_c import sympy_dynamics_source
 from quadsym.derive.cli import GENERATED
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.c_library import compiler
 from quadsym.runtime.casadi_functions import load_functions
-
-from benchmarks.sympy_c import sympy_dynamics_source
 
 DRIVER = Path(__file__).with_name("dynamics_driver.c")
 FLAGS = ["-O3", "-fno-math-errno"]  # the flags the runtime builds the library with

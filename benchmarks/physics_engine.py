@@ -11,6 +11,7 @@ import sys
 import time
 
 import numpy as np
+
 from quadsym.derive.frame import load_frame
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.scenario import load_scenario

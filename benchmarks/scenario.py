@@ -8,12 +8,13 @@ import time
 
 import numpy as np
 import sympy as sp
+from scipy.integrate import solve_ivp
+
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.flight import euler_from_quaternion
 from quadsym.runtime.scenario import load_scenario
 from quadsym.runtime.simulate import Vehicle, _ground, initial_state, references, simulate
-from scipy.integrate import solve_ivp
 
 
 def scipy_closed_loop(vehicle: Vehicle, t_final: float, rtol: float, method: str = "LSODA") -> np.ndarray:

@@ -12,12 +12,12 @@ from pathlib import Path
 
 import casadi as ca
 import numpy as np
+
+from benchmarks.scenario import scipy_closed_loop_states
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.flight import euler_from_quaternion
 from quadsym.runtime.scenario import Scenario, load_scenario
 from quadsym.runtime.simulate import Vehicle, _ground, initial_state, references, simulate
-
-from benchmarks.scenario import scipy_closed_loop_states
 
 
 @dataclasses.dataclass
@@ -81,8 +81,9 @@ def study(t_final: float = 20.0, scipy_horizon: float = 20.0) -> list[Row]:
     # restart every controller period (about 1e-6°, the same against every other method)
     fine = dataclasses.replace(scenario, substeps=100)
     reference = simulate(vehicle, fine, t_final=t_final).x
-    rows = [compare("quadsym CVODES (the old reference)", "tol 1e-12", states("cvodes", rtol=1e-12, atol=1e-12),
-                    reference)]
+    rows = [
+        compare("quadsym CVODES (the old reference)", "tol 1e-12", states("cvodes", rtol=1e-12, atol=1e-12), reference)
+    ]
     for substeps in (1, 2, 5, 10, 20):
         sc = dataclasses.replace(full, substeps=substeps)
         rows.append(

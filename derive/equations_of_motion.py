@@ -6,13 +6,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.physics.mechanics import dynamicsymbols
+
 from quadsym.derive.generalized_forces import generalized_forces, rotor_loads, virtual_power
 from quadsym.derive.identities import trig_reduce
 from quadsym.derive.kinematics import EulerKinematics, t
 from quadsym.derive.lagrangian import kinetic_energy, potential_energy
 from quadsym.derive.model_variant import Variant
 from quadsym.derive.parameters import Parameters
-from sympy.physics.mechanics import dynamicsymbols
 
 
 def block_diagonal(matrix: sp.Matrix, blocks: list[int]) -> sp.Matrix:

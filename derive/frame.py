@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
 from quadsym.derive.errors import InputError
 
 PAPER_FRAME = Path(__file__).with_name("paper_frame.toml")

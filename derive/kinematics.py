@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
-from quadsym.derive.identities import trig_reduce
 from sympy.physics.mechanics import dynamicsymbols
+
+from quadsym.derive.identities import trig_reduce
 
 t = dynamicsymbols._t  # the time of sympy.physics.mechanics
 

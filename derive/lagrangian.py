@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sympy as sp
+
 from quadsym.derive.model_variant import Variant
 
 E_Z = sp.Matrix([0, 0, 1])

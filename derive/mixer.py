@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sympy as sp
+
 from quadsym.derive.model import SymbolicModel
 
 WRENCH = ("F_B", "M_x", "M_y", "M_z")

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import sympy as sp
+
 from quadsym.derive import actuation
 from quadsym.derive.equations_of_motion import BodyRateForm, body_rate_form, solve_accelerations
 from quadsym.derive.frame import Frame, load_frame
@@ -47,8 +48,7 @@ class SymbolicModel:
     mass: MassProperties
     body_rate: BodyRateForm
     f: sp.Matrix
-    seconds: float = 0.0
-    extras: dict[str, object] = field(default_factory=dict)
+    seconds: float = 0.0  # how long the derivation took
 
     @property
     def n_rotors(self) -> int:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+
 from quadsym.derive.frame import Frame
 from quadsym.derive.inertia import MassProperties, mass_properties
 

@@ -6,6 +6,7 @@ import time
 
 import numpy as np
 import sympy as sp
+
 from quadsym.derive import errata, mixer, trim
 from quadsym.derive.model import SymbolicModel
 

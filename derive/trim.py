@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+
 from quadsym.derive.mixer import mixer
 from quadsym.derive.model import SymbolicModel
 

@@ -7,6 +7,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+
 from quadsym.derive.errors import InputError
 
 

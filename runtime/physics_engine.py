@@ -29,8 +29,10 @@ from pathlib import Path
 import jinja2
 import mujoco
 import numpy as np
+
 from quadsym.derive import __version__
 from quadsym.derive.frame import Frame
+from quadsym.runtime.progress import Progress
 
 TEMPLATES = Path(__file__).with_name("templates")
 ARM_RADIUS_SHARE = 0.06  # arm radius as a share of the body height (drawing only)
@@ -345,7 +347,9 @@ class PhysicsEngine:
         try:
             mujoco.set_mjcb_passive(passive)
             mujoco.set_mjcb_act_dyn(act_dyn)
+            progress = Progress(n_periods, "MuJoCo")
             for j in range(n_periods):
+                progress.update(j)
                 u = np.asarray(command(j, xs[j]), dtype=float)
                 us[j] = u
                 d.ctrl[self.esc_ctrl] = u
@@ -360,6 +364,7 @@ class PhysicsEngine:
                 xs[j + 1] = self.state()
                 if not np.all(np.isfinite(xs[j + 1])):
                     raise RuntimeError(f"MuJoCo state not finite at t = {(j + 1) * period:.4f} s")
+            progress.done()
         finally:
             mujoco.set_mjcb_passive(None)
             mujoco.set_mjcb_act_dyn(None)

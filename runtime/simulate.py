@@ -8,6 +8,8 @@ from pathlib import Path
 
 import casadi as ca
 import numpy as np
+from scipy.optimize import brentq
+
 from quadsym.derive.cli import GENERATED
 from quadsym.derive.codegen import emit
 from quadsym.derive.frame import PAPER_FRAME, load_frame
@@ -15,8 +17,8 @@ from quadsym.derive.model_variant import Variant
 from quadsym.runtime.c_library import CACHE, GeneratedModel
 from quadsym.runtime.casadi_functions import load_functions
 from quadsym.runtime.flight import Flight, quaternion_from_yaw
+from quadsym.runtime.progress import Progress
 from quadsym.runtime.scenario import Scenario
-from scipy.optimize import brentq
 
 _D = ctypes.POINTER(ctypes.c_double)
 
@@ -217,7 +219,9 @@ def _cvodes_closed_loop(
     controller = vehicle.casadi["controller"]
     xs = [np.array(x0, dtype=float)]
     us, xc = [], np.array(xc0, dtype=float)
+    progress = Progress(len(refs), "CVODES")
     for j in range(len(refs)):
+        progress.update(j)
         u, xc_next = (np.array(v).ravel() for v in controller(xs[-1], xc, refs[j], vehicle.p, k))
         xc = xc_next
         x = np.array(stepper(x0=xs[-1], p=np.concatenate([u, vehicle.p]))["xf"]).ravel()
@@ -227,6 +231,7 @@ def _cvodes_closed_loop(
             _check(j + 1, np.vstack([*xs, x]), scenario.period, vehicle.state_names)
         xs.append(x)
         us.append(u)
+    progress.done()
     return np.array(xs), np.array(us)
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import sympy as sp
+
 from quadsym.derive.codegen import emit
 from quadsym.derive.equations_of_motion import BodyRateForm, solve_accelerations
 from quadsym.derive.frame import Frame, load_frame

@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
+
 from quadsym.runtime.flight import Flight  # noqa: E402
 from quadsym.runtime.physics_engine import PhysicsEngine  # noqa: E402
 from quadsym.runtime.plots import save_atomically  # noqa: E402

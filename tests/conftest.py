@@ -10,12 +10,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import NumericF, lambdify_f, paper_frame_text, paper_numbers, replace_once, write_frame
+
 from quadsym.derive.cli import GENERATED
 from quadsym.derive.frame import Frame, load_frame
 from quadsym.derive.model import SymbolicModel, derive_model
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime import c_library
-from support import NumericF, lambdify_f, paper_frame_text, paper_numbers, replace_once, write_frame
 
 VARIANTS = [v.value for v in Variant]
 

@@ -12,9 +12,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import random_states, rows_agree
+
 from quadsym.runtime import c_library
 from quadsym.runtime.c_library import GeneratedModel
-from support import random_states, rows_agree
 
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 COMPILERS = [c for c in ("gcc", "clang") if shutil.which(c)]

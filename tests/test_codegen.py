@@ -15,13 +15,6 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
-from quadsym.derive.codegen import emit
-from quadsym.derive.frame import load_frame
-from quadsym.derive.model import SymbolicModel, derive_model
-from quadsym.derive.model_variant import Variant
-from quadsym.runtime import c_library
-from quadsym.runtime.casadi_functions import load_functions
-from quadsym.runtime.cli import main
 from support import (
     PAPER_FRAME,
     NumericF,
@@ -32,6 +25,14 @@ from support import (
     rows_agree,
     write_frame,
 )
+
+from quadsym.derive.codegen import emit
+from quadsym.derive.frame import load_frame
+from quadsym.derive.model import SymbolicModel, derive_model
+from quadsym.derive.model_variant import Variant
+from quadsym.runtime import c_library
+from quadsym.runtime.casadi_functions import load_functions
+from quadsym.runtime.cli import main
 
 FUNCTIONS = ["dynamics", "jac_x", "jac_u", "step", "mixer", "allocation", "hover_trim", "thrust_to_command"]
 QUADSYM = Path(sys.executable).with_name("quadsym")

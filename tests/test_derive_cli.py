@@ -8,9 +8,10 @@ import sys
 from pathlib import Path
 
 import pytest
+from support import BROKEN_FRAMES, Broken, write_frame
+
 from quadsym.derive.model import SymbolicModel
 from quadsym.runtime.cli import main
-from support import BROKEN_FRAMES, Broken, write_frame
 
 QUADSYM = Path(sys.executable).with_name("quadsym")
 

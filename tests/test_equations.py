@@ -6,6 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
+from scipy.integrate import solve_ivp
+from support import NumericF, lambdify_f, quat_from_zyx, random_states, rot_zyx
+
 from quadsym.derive import equations_of_motion as eom
 from quadsym.derive import errata, mixer
 from quadsym.derive.equations_of_motion import LagrangeForm
@@ -13,8 +16,6 @@ from quadsym.derive.kinematics import euler_kinematics, t
 from quadsym.derive.model import SymbolicModel
 from quadsym.derive.model_variant import Variant
 from quadsym.derive.parameters import parameters
-from scipy.integrate import solve_ivp
-from support import NumericF, lambdify_f, quat_from_zyx, random_states, rot_zyx
 
 SPINS = (-1, 1, -1, 1)
 

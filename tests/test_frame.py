@@ -7,11 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import BROKEN_FRAMES, PAPER_FRAME, Broken, paper_frame_text, replace_once, write_frame
+
 from quadsym.derive.errors import InputError
 from quadsym.derive.frame import Frame, load_frame
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
-from support import BROKEN_FRAMES, PAPER_FRAME, Broken, paper_frame_text, replace_once, write_frame
 
 
 def test_paper_frame_holds_table1_values(paper_frame: Frame, paper_raw: dict) -> None:

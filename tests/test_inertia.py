@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 import sympy as sp
+from support import hand_mass_properties
+
 from quadsym.derive.inertia import paper_eq9
 from quadsym.derive.model import SymbolicModel
-from support import hand_mass_properties
 
 
 def _tensor(defaults: dict[str, float]) -> np.ndarray:

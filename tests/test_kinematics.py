@@ -6,9 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
+from support import hamilton, quat_from_zyx, rot_zyx, skew
+
 from quadsym.derive import kinematics
 from quadsym.derive.kinematics import EulerKinematics
-from support import hamilton, quat_from_zyx, rot_zyx, skew
 
 
 @pytest.fixture(scope="module")

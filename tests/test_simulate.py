@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.cli import main
 from quadsym.runtime.flight import Flight

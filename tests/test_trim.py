@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from quadsym.derive import mixer, trim
-from quadsym.derive.model import SymbolicModel
 from scipy.optimize import fsolve
 from support import NumericF, hand_mass_properties, lambdify_f
+
+from quadsym.derive import mixer, trim
+from quadsym.derive.model import SymbolicModel
 
 
 def _by_hand(d: dict[str, float], rate: float) -> tuple[float, float, float]:

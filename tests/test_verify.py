@@ -10,6 +10,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import pytest
+from support import hand_mass_properties, paper_numbers, random_states
+
 from quadsym.derive.frame import load_frame
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
@@ -28,7 +30,6 @@ from quadsym.runtime.verify import (
     scaled_gyroscopic,
     table2,
 )
-from support import hand_mass_properties, paper_numbers, random_states
 
 AGREEMENT_DEG = 1e-4  # the bound for `full` against MuJoCo over the scenario
 

@@ -11,6 +11,7 @@ from pathlib import Path
 import casadi as ca
 import jinja2
 import sympy as sp
+
 from quadsym.derive import __version__, controller
 from quadsym.derive.codegen.c import printer as c_printer
 from quadsym.derive.codegen.c.config import FAST_FLAGS, STRICT_FLAGS, CConfig

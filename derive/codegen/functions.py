@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 import sympy as sp
+
 from quadsym.derive import mixer, trim
 from quadsym.derive.codegen.casadi_printer import CasadiPrinter, sx_symbols
 from quadsym.derive.controller import ControllerParts, build_controller
@@ -130,8 +131,3 @@ def _actuation_functions(model: SymbolicModel, s: ModelSymbols) -> dict[str, Emi
             "steady-state ESC command for each rotor's wanted thrust (N)",
         ),
     }
-
-
-def sympy_numeric(model: SymbolicModel) -> sp.Matrix:
-    """f with the frame's numbers put in, for checks."""
-    return model.f.subs({model.params[k]: v for k, v in model.defaults.items()})

@@ -6,6 +6,7 @@ import re
 from dataclasses import dataclass
 
 import casadi as ca
+
 from quadsym.derive.codegen.c.config import CConfig
 
 

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import jinja2
 import sympy as sp
+
 from quadsym.derive import __version__, kinematics, mixer, trim
 from quadsym.derive.model import SymbolicModel
 
