@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
-from sympy.physics.mechanics import dynamicsymbols
+from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
 
 from quadsym.derive.generalized_forces import generalized_forces, rotor_loads, virtual_power
 from quadsym.derive.identities import trig_reduce
@@ -122,15 +122,15 @@ def lagrange_form(
     virtual_omega = kin.rate_map.subs(on_angles) * sp.Matrix(virtual[3:6])
     power = virtual_power(p, spins, rotation, loads, sp.Matrix(virtual[:3]), virtual_omega, virtual[6:])
     forces = generalized_forces(power, virtual)
-    mm = mass_matrix(energy, qd, variant, n) if variant is Variant.PAPER else sp.hessian(energy, qd)
-    qdd = [c.diff(t) for c in qd]
-    lhs = sp.Matrix([energy.diff(v).diff(t) - energy.diff(c) for c, v in zip(q, qd)])
-    full_inertial = sp.hessian(energy, qd) * sp.Matrix(qdd)
-    coriolis = sp.expand(lhs - full_inertial).applyfunc(lambda e: e.subs({a: 0 for a in qdd}))
-    if variant is Variant.PAPER:  # each rotor equation stands alone: no body-rate terms
-        coriolis = sp.Matrix.vstack(coriolis[:6, 0], sp.zeros(n, 1))
+    method = LagrangesMethod(lagrangian, q)  # sympy.physics.mechanics: M·q̈ = forcing
+    method.form_lagranges_equations()
     gravity = sp.Matrix([potential.diff(c) for c in q])
-    return LagrangeForm(q, lagrangian, mm, sp.expand(coriolis), gravity, forces)
+    coriolis = sp.expand(-method.forcing - gravity)  # forcing = −(C·q̇ + G) without applied loads
+    mm = method.mass_matrix
+    if variant is Variant.PAPER:  # body inertia only, and each rotor equation stands alone
+        mm = block_diagonal(mm, [3, 3, *([1] * n)])
+        coriolis = sp.Matrix.vstack(coriolis[:6, 0], sp.zeros(n, 1))
+    return LagrangeForm(q, lagrangian, mm, coriolis, gravity, forces)
 
 
 def prove_equivalence(p: Parameters, spins: tuple[int, ...], variant: Variant) -> bool:
