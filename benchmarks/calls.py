@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import subprocess
+import sys
 import tempfile
 import time
 import timeit
@@ -13,13 +14,14 @@ import sympy as sp
 
 from benchmarks.sympy_c import sympy_dynamics_source
 from quadsym.derive.cli import GENERATED
+from quadsym.derive.codegen.c.config import BUILD_FLAGS
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.c_library import compiler
 from quadsym.runtime.casadi_functions import load_functions
 
 DRIVER = Path(__file__).with_name("dynamics_driver.c")
-FLAGS = ["-O3", "-fno-math-errno"]  # the flags the runtime builds the library with
+FLAGS = [f for f in BUILD_FLAGS if f != "-fPIC"]  # as the runtime builds the library, as an executable
 
 
 def c_ns(sources: list[Path], symbol: str, defaults: str, nx: int, nu: int, n: int = 2_000_000) -> float:
@@ -71,12 +73,14 @@ def generate_seconds() -> float:
     """Frame file to compiled library, both variants, in a fresh process and an empty cache."""
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
-        subprocess.run(["quadsym", "generate", "--out", tmp], check=True, capture_output=True)
+        subprocess.run(
+            [sys.executable, "-m", "quadsym.runtime.cli", "generate", "--out", tmp], check=True, capture_output=True
+        )
         code = (
             "from quadsym.runtime.c_library import GeneratedModel;import sys;[GeneratedModel(f) for f in sys.argv[1:]]"
         )
         subprocess.run(
-            ["python", "-c", code, f"{tmp}/paper_full", f"{tmp}/paper_paper"],
+            [sys.executable, "-c", code, f"{tmp}/paper_full", f"{tmp}/paper_paper"],
             check=True,
             env={**__import__("os").environ, "QUADSYM_CACHE": f"{tmp}/cache"},
         )

@@ -15,7 +15,7 @@ import numpy as np
 from quadsym.derive.frame import load_frame
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.scenario import load_scenario
-from quadsym.runtime.simulate import Vehicle, replay
+from quadsym.runtime.simulate import Vehicle, held_inputs, replay, sampled_flight
 from quadsym.runtime.verify import engine_for, fly_engine, max_difference, paper_angles
 
 TIMES = np.array([0.0, 0.5, 1.0, 1.5])
@@ -28,15 +28,12 @@ def open_loop(vehicle: Vehicle, substeps: int, coupling: str, t_final: float = 2
     inputs = vehicle.hover()[1] + DELTA
     engine = engine_for(vehicle, load_frame(), period / substeps)
     n = round(t_final / period)
-    rows = np.searchsorted(TIMES, np.arange(n) * period + 1e-12, side="right") - 1
-    us = inputs[rows]
+    us = held_inputs(inputs, TIMES, n, period, vehicle.hover()[1])
     start = time.perf_counter()
     xs, _ = engine.run(vehicle.hover()[0], n, period, substeps, lambda j, x: us[j], False, coupling)
     wall = time.perf_counter() - start
     analytical = replay(vehicle, inputs, TIMES, t_final, period, substeps, period)
-    mj = analytical.__class__(
-        analytical.t, xs, analytical.u, analytical.state_names, analytical.input_names, None, "mujoco"
-    )
+    mj = sampled_flight(vehicle, xs, us, None, period, period, "mujoco")
     return analytical, mj, wall
 
 

@@ -5,6 +5,7 @@ each error measured against a tight CVODES reference, in one run."""
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import numpy as np
 import sympy as sp
@@ -14,33 +15,28 @@ from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.flight import euler_from_quaternion
 from quadsym.runtime.scenario import load_scenario
-from quadsym.runtime.simulate import Vehicle, _ground, initial_state, references, simulate
+from quadsym.runtime.simulate import Vehicle, python_closed_loop, simulate
 
 
-def scipy_closed_loop(vehicle: Vehicle, t_final: float, rtol: float, method: str = "LSODA") -> np.ndarray:
-    """The same closed loop in plain Python: one solve_ivp per controller period; the final state."""
-    return scipy_closed_loop_states(vehicle, t_final, rtol, method)[-1]
-
-
-def scipy_closed_loop_states(vehicle: Vehicle, t_final: float, rtol: float, method: str = "LSODA") -> np.ndarray:
-    """The states at every controller period."""
-    scenario = load_scenario()
+def lambdified_rhs(vehicle: Vehicle) -> Callable[[np.ndarray, np.ndarray, np.ndarray], list]:
+    """The straightforward Python right-hand side: SymPy's f lambdified to NumPy (built once, not timed)."""
     model = derive_model(variant=Variant(vehicle.c.manifest["model"]))
-    rhs = sp.lambdify([list(model.x), list(model.u), list(model.p)], list(model.f), "numpy", cse=True)
-    controller = vehicle.casadi["controller"]
-    n = round(t_final / scenario.period)
-    refs, k = references(scenario, n), vehicle.gains(scenario)
-    x, xc, p = initial_state(vehicle, scenario), np.zeros(1), vehicle.p
-    out = [x]
-    for j in range(n):
-        u, xc = (np.array(v).ravel() for v in controller(x, xc, refs[j], p, k))
+    return sp.lambdify([list(model.x), list(model.u), list(model.p)], list(model.f), "numpy", cse=True)
+
+
+def scipy_closed_loop(
+    vehicle: Vehicle, rhs: Callable, t_final: float, rtol: float, method: str = "LSODA"
+) -> np.ndarray:
+    """The same closed loop in plain Python, one solve_ivp per controller period: the states at each period."""
+    scenario, p = load_scenario(), vehicle.p
+
+    def advance(x: np.ndarray, u: np.ndarray) -> np.ndarray:
         sol = solve_ivp(
-            lambda _t, y, u=u: rhs(y, u, p), (0.0, scenario.period), x, method=method, rtol=rtol, atol=rtol * 1e-2
+            lambda _t, y: rhs(y, u, p), (0.0, scenario.period), x, method=method, rtol=rtol, atol=rtol * 1e-2
         )
-        x = sol.y[:, -1].copy()
-        _ground(x, vehicle.state_names)
-        out.append(x)
-    return np.array(out)
+        return sol.y[:, -1]
+
+    return python_closed_loop(vehicle, scenario, t_final, advance)[0]
 
 
 def errors(x: np.ndarray, reference: np.ndarray) -> tuple[float, float]:
@@ -68,9 +64,10 @@ def report(t_final: float = 20.0, python_horizon: float = 2.0) -> list[str]:
     start = time.perf_counter()
     short = simulate(vehicle, scenario, t_final=python_horizon).x[-1]
     fast = time.perf_counter() - start
+    rhs = lambdified_rhs(vehicle)
     for rtol in (1e-4, 1e-6):
         start = time.perf_counter()
-        slow_x = scipy_closed_loop(vehicle, python_horizon, rtol)
+        slow_x = scipy_closed_loop(vehicle, rhs, python_horizon, rtol)[-1]
         slow = time.perf_counter() - start
         e_fast, e_slow = errors(short, reference), errors(slow_x, reference)
         lines.append(

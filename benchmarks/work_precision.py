@@ -13,11 +13,11 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from benchmarks.scenario import scipy_closed_loop_states
+from benchmarks.scenario import lambdified_rhs, scipy_closed_loop
 from quadsym.derive.model_variant import Variant
 from quadsym.runtime.flight import euler_from_quaternion
 from quadsym.runtime.scenario import Scenario, load_scenario
-from quadsym.runtime.simulate import Vehicle, _ground, initial_state, references, simulate
+from quadsym.runtime.simulate import Vehicle, python_closed_loop, simulate
 
 
 @dataclasses.dataclass
@@ -25,8 +25,10 @@ class Row:
     method: str
     setting: str
     seconds: float
-    position_error: float  # m, at the end
-    attitude_error: float  # °, largest over the run
+    position_end: float  # m
+    position_max: float  # m, largest over the run
+    attitude_end: float  # °
+    attitude_max: float  # °, largest over the run
 
 
 def attitude(xs: np.ndarray) -> np.ndarray:
@@ -39,9 +41,11 @@ def compare(name: str, setting: str, run: Callable[[], np.ndarray], reference: n
     seconds = time.perf_counter() - start
     every = (len(xs) - 1) // (len(reference) - 1)
     xs = xs[::every]
-    position = float(np.abs(xs[-1, :3] - reference[-1, :3]).max())
-    angles = float(np.degrees(np.abs(attitude(xs) - attitude(reference))).max())
-    return Row(name, setting, seconds, position, angles)
+    position = np.abs(xs[:, :3] - reference[:, :3]).max(axis=1)
+    angles = np.degrees(np.abs(attitude(xs) - attitude(reference))).max(axis=1)
+    return Row(
+        name, setting, seconds, float(position[-1]), float(position.max()), float(angles[-1]), float(angles.max())
+    )
 
 
 def casadi_rk(vehicle: Vehicle, scenario: Scenario, t_final: float, substeps: int) -> np.ndarray:
@@ -49,24 +53,13 @@ def casadi_rk(vehicle: Vehicle, scenario: Scenario, t_final: float, substeps: in
     f = vehicle.casadi["dynamics"]
     x = ca.SX.sym("x", vehicle.c.nx)
     up = ca.SX.sym("up", vehicle.c.nu + vehicle.c.np)
-    stepper = ca.integrator(
-        "rk",
-        "rk",
-        {"x": x, "p": up, "ode": f(x, up[: vehicle.c.nu], up[vehicle.c.nu :])},
-        0.0,
-        scenario.period,
-        {"number_of_finite_elements": substeps},
-    )
-    n = round(t_final / scenario.period)
-    refs, k = references(scenario, n), vehicle.gains(scenario)
-    state, xc = initial_state(vehicle, scenario), np.zeros(1)
-    out = [state]
-    for j in range(n):
-        u, xc = (np.array(v).ravel() for v in vehicle.casadi["controller"](state, xc, refs[j], vehicle.p, k))
-        state = np.array(stepper(x0=state, p=np.concatenate([u, vehicle.p]))["xf"]).ravel()
-        _ground(state, vehicle.state_names)
-        out.append(state)
-    return np.array(out)
+    ode = {"x": x, "p": up, "ode": f(x, up[: vehicle.c.nu], up[vehicle.c.nu :])}
+    stepper = ca.integrator("rk", "rk", ode, 0.0, scenario.period, {"number_of_finite_elements": substeps})
+
+    def advance(state: np.ndarray, u: np.ndarray) -> np.ndarray:
+        return np.array(stepper(x0=state, p=np.concatenate([u, vehicle.p]))["xf"])
+
+    return python_closed_loop(vehicle, scenario, t_final, advance)[0]
 
 
 def study(t_final: float = 20.0, scipy_horizon: float = 20.0) -> list[Row]:
@@ -114,13 +107,14 @@ def study(t_final: float = 20.0, scipy_horizon: float = 20.0) -> list[Row]:
             )
         )
     ref_short = reference[: round(scipy_horizon / scenario.sample) + 1]
+    rhs = lambdified_rhs(vehicle)
     for method in ("RK45", "LSODA", "Radau"):
         for rtol in (1e-5, 1e-8):
             rows.append(
                 compare(
                     f"SciPy {method} (lambdified)",
                     f"rtol {rtol:.0e}, {scipy_horizon:g} s",
-                    lambda m=method, r=rtol: scipy_closed_loop_states(vehicle, scipy_horizon, r, m),
+                    lambda m=method, r=rtol: scipy_closed_loop(vehicle, rhs, scipy_horizon, r, m),
                     ref_short,
                 )
             )
@@ -166,7 +160,7 @@ def plot(rows: list[Row], path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(8, 5))
     for method in dict.fromkeys(r.method for r in rows):
         mine = [r for r in rows if r.method == method]
-        ax.loglog([r.seconds for r in mine], [max(r.attitude_error, 1e-16) for r in mine], "o-", label=method)
+        ax.loglog([r.seconds for r in mine], [max(r.attitude_max, 1e-16) for r in mine], "o-", label=method)
     ax.set_xlabel("wall time, s")
     ax.set_ylabel("largest attitude error, °")
     ax.set_title("paper scenario: error against wall time")
@@ -182,16 +176,18 @@ def report(out: Path = Path("results/work_precision.png")) -> list[str]:
     rows = study()
     lines = [
         "work-precision, 20 s paper scenario, error against compiled RK4 at h = 1e-5 s",
-        f"  {'method':30s} {'setting':22s} {'wall s':>9s} {'pos err m':>10s} {'att err °':>10s}",
+        f"  {'method':34s} {'setting':22s} {'wall s':>9s} {'pos end m':>10s} {'pos max m':>10s}"
+        f" {'att end °':>10s} {'att max °':>10s}",
     ]
     for r in rows:
         lines.append(
-            f"  {r.method:30s} {r.setting:22s} {r.seconds:9.4f} {r.position_error:10.1e} {r.attitude_error:10.1e}"
+            f"  {r.method:34s} {r.setting:22s} {r.seconds:9.4f} {r.position_end:10.1e} {r.position_max:10.1e}"
+            f" {r.attitude_end:10.1e} {r.attitude_max:10.1e}"
         )
     compiled = [r for r in rows if r.method.startswith("quadsym compiled")]
     for r in rows:
         if r.method.startswith("SciPy"):
-            peers = [c for c in compiled if c.attitude_error <= r.attitude_error] or compiled
+            peers = [c for c in compiled if c.attitude_max <= r.attitude_max] or compiled
             best = min(peers, key=lambda c: c.seconds)
             lines.append(
                 f"  {r.method} {r.setting}: compiled RK4 at equal or better accuracy is "

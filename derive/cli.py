@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import os
-import tempfile
 import time
 from pathlib import Path
 
 from quadsym.derive.errors import InputError
+from quadsym.derive.files import atomic_write_text, check_output
 from quadsym.derive.frame import PAPER_FRAME, load_frame
 from quadsym.derive.model import derive_model
 from quadsym.derive.model_variant import Variant
@@ -37,25 +36,15 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run_derive(args: argparse.Namespace) -> int:
     from quadsym.derive.summary import summary
 
-    doc = Path(args.doc) if args.doc else None
-    if doc is not None and doc.suffix not in (".md", ".tex"):
-        raise InputError(f"argument --doc {doc}", "--doc", "must end in .md or .tex")
+    doc = check_output(args.doc, "--doc", (".md", ".tex")) if args.doc else None
     model = derive_model(load_frame(args.frame), Variant(args.model))
     print(summary(model))
     if doc is not None:
         from quadsym.derive.codegen.doc.printer import render
 
-        write_atomically(doc, render(model, doc.suffix))
+        atomic_write_text(doc, render(model, doc.suffix.lower()))
         print(f"equations: {doc}")
     return 0
-
-
-def write_atomically(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "w", encoding="utf-8") as handle:
-        handle.write(text)
-    os.replace(tmp, path)
 
 
 def register_generate(sub: argparse._SubParsersAction) -> None:

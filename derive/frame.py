@@ -158,6 +158,7 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
         }
     body = sections["body"]
     rotors = _rotors(reader, data.get("rotor"))
+    _check_authority(reader, rotors, sections["propeller"])
     payloads = _payloads(reader, data.get("payload", []))
     reference, override = _inertia(reader, data.get("inertia", {}))
     return Frame(
@@ -199,6 +200,22 @@ def _rotors(reader: _Reader, raw: Any) -> tuple[Rotor, ...]:
                 raise reader.fail(f"{prefix}.position", f"same place as rotor[{other_index}] {list(position)}")
         rotors.append(Rotor(position, int(spin), reader.number(table, "mass", prefix)))
     return tuple(rotors)
+
+
+def _check_authority(reader: _Reader, rotors: tuple[Rotor, ...], propeller: dict[str, float]) -> None:
+    """The generated allocation inverts a square mixer: four rotors that reach every thrust and moment."""
+    if len(rotors) != 4:
+        raise reader.fail("rotor", f"quadsym derives quadrotors: give 4 [[rotor]] tables (got {len(rotors)})")
+    lever = propeller["k_m"] / propeller["k_F"]
+    mixer = np.array([[1.0, r.position[1], -r.position[0], -r.spin * lever] for r in rotors]).T
+    rank = np.linalg.matrix_rank(mixer, tol=1e-9 * max(1.0, np.abs(mixer).max()))
+    if rank < 4:
+        spins = [r.spin for r in rotors]
+        raise reader.fail(
+            "rotor",
+            f"these positions and spins {spins} cannot give every thrust and moment "
+            f"(mixer rank {rank} of 4): mix clockwise and counter-clockwise rotors",
+        )
 
 
 def _payloads(reader: _Reader, raw: Any) -> tuple[PointMass, ...]:

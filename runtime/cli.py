@@ -8,6 +8,7 @@ import sys
 from quadsym.derive import cli as derive_cli
 from quadsym.derive.errors import InputError
 from quadsym.runtime import cli_simulate, cli_verify
+from quadsym.runtime.errors import SimulationError
 
 
 def parser() -> argparse.ArgumentParser:
@@ -26,6 +27,9 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         print(f"quadsym: error: {exc}", file=sys.stderr)
         return 2
+    except SimulationError as exc:
+        print(f"quadsym: the run failed: {exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

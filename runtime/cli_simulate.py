@@ -9,6 +9,7 @@ from pathlib import Path
 
 from quadsym.derive.cli import add_model_argument
 from quadsym.derive.errors import InputError
+from quadsym.derive.files import check_output
 from quadsym.derive.model_variant import Variant
 
 
@@ -17,7 +18,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--frame", help="frame TOML file (default: the paper's frame)")
     sim.add_argument("--scenario", help="scenario TOML file (default: the paper's scenario)")
     add_model_argument(sim)
-    sim.add_argument("--inputs", help="open loop: CSV with columns t,u_1,..,u_4, from hover at the origin")
+    sim.add_argument(
+        "--inputs",
+        help="open loop: CSV with columns t,u_1,..,u_4, from hover at the origin;"
+        " each row held until the next, the last until --t-final (default: the scenario's duration)",
+    )
     sim.add_argument("--t-final", type=float, help="seconds to simulate (default: the scenario's duration)")
     sim.add_argument("--sample", type=float, default=None, help="seconds between result rows (default 0.01)")
     sim.add_argument(
@@ -39,40 +44,30 @@ def _positive(value: float | None, flag: str) -> None:
 def run_simulate(args: argparse.Namespace) -> int:
     from quadsym.runtime import plots
     from quadsym.runtime.inputs import load_inputs
-    from quadsym.runtime.scenario import load_scenario
+    from quadsym.runtime.scenario import load_scenario, whole_multiple
     from quadsym.runtime.simulate import Vehicle, replay, simulate
 
     _positive(args.t_final, "--t-final")
     _positive(args.sample, "--sample")
     scenario = load_scenario(args.scenario)
     sample = args.sample or scenario.sample
-    ratio = sample / scenario.period
-    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise InputError(
-            "argument --sample",
-            "--sample",
-            f"must be a whole number of controller periods ({scenario.period:g} s), got {sample:g}",
-        )
-    if args.t_final is not None and abs(args.t_final / sample - round(args.t_final / sample)) > 1e-9:
-        raise InputError("argument --t-final", "--t-final", f"must be a whole number of samples ({sample:g} s)")
-    inputs = load_inputs(args.inputs, 4) if args.inputs else None
+    whole_multiple(sample, scenario.period, "argument --sample", "--sample", "controller periods")
+    t_final = args.t_final or scenario.duration
+    whole_multiple(t_final, sample, "argument --t-final", "--t-final", "samples")
+    label = Path(args.inputs).stem if args.inputs else scenario.name
+    out = check_output(args.out or Path("results") / f"{label}_{args.model}.csv", "--out", (".csv",))
+    plot = check_output(args.plot or out.with_suffix(".png"), "--plot", (".png", ".pdf", ".svg"))
     vehicle = Vehicle.load(args.frame, Variant(args.model))
-    if inputs is not None and inputs[1].shape[1] != vehicle.c.nu:
-        raise InputError(args.inputs, "header", f"the frame has {vehicle.c.nu} rotors")
+    inputs = load_inputs(args.inputs, vehicle.c.nu) if args.inputs else None
     for note in scenario.notes if inputs is None else []:
         print(f"note: {note}")
     start = time.perf_counter()
     if inputs is None:
-        flight = simulate(vehicle, scenario, args.t_final, sample, method=args.method)
-        label = scenario.name
+        flight = simulate(vehicle, scenario, t_final, sample, method=args.method)
     else:
-        times, values = inputs
-        t_final = args.t_final or (times[-1] if times[-1] > 0 else scenario.duration)
+        times, values = inputs  # each row held until the next; the last until t_final
         flight = replay(vehicle, values, times, t_final, scenario.period, scenario.substeps, sample, args.method)
-        label = Path(args.inputs).stem
     wall = time.perf_counter() - start
-    out = Path(args.out) if args.out else Path("results") / f"{label}_{args.model}.csv"
-    plot = Path(args.plot) if args.plot else out.with_suffix(".png")
     flight.to_csv(out)
     plots.figure5(flight, plot, f"{label}: {args.model} model, {args.method}")
     path_png = plots.path3d(flight, plot.with_name(plot.stem + "_path.png"))

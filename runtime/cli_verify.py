@@ -8,6 +8,7 @@ import math
 from pathlib import Path
 
 from quadsym.derive.errors import InputError
+from quadsym.derive.files import check_output
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -54,9 +55,11 @@ def run_verify(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     load_frame(args.frame)  # bad frame files fail here, before any output
     window = _window(args, scenario.duration)
-    out = Path(args.out) if args.out else Path("results") / f"verify_{scenario.name}.json"
-    plot = Path(args.plot) if args.plot else out.with_suffix(".png")
-    pictures = Path(args.snapshots) if args.snapshots else out.with_name(out.stem + "_snapshots.png")
+    out = check_output(args.out or Path("results") / f"verify_{scenario.name}.json", "--out", (".json",))
+    plot = check_output(args.plot or out.with_suffix(".png"), "--plot", (".png", ".pdf", ".svg"))
+    pictures = check_output(
+        args.snapshots or out.with_name(out.stem + "_snapshots.png"), "--snapshots", (".png", ".pdf", ".svg")
+    )
     for note in scenario.notes:
         print(f"note: {note}")
     result = verify.verify(args.frame, scenario, window, effects=not args.no_effects)

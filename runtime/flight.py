@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import csv
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from quadsym.derive.files import atomic_write
 
 
 def euler_from_quaternion(q: np.ndarray) -> np.ndarray:
@@ -69,16 +69,11 @@ class Flight:
 
     def to_csv(self, path: str | Path) -> Path:
         """Write atomically: a temporary file in the same folder, then a rename."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w", newline="") as handle:
+
+        def write(tmp: Path) -> None:
+            with open(tmp, "w", newline="") as handle:
                 writer = csv.writer(handle)
                 writer.writerow(self.columns())
                 writer.writerows([[f"{v:.12g}" for v in row] for row in self.table()])
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return path
+
+        return atomic_write(path, write)

@@ -57,6 +57,14 @@ class Scenario:
         return 1.0 / self.controller_rate
 
 
+def whole_multiple(value: float, step: float, source: str, key: str, what: str) -> int:
+    """value / step, which must be a whole number ≥ 1 (else an InputError naming the key)."""
+    ratio = value / step
+    if round(ratio) < 1 or abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio):
+        raise InputError(source, key, f"must be a whole number of {what} ({step:g} s), got {value:g}")
+    return round(ratio)
+
+
 class _Reader:
     def __init__(self, source: str) -> None:
         self.source = source
@@ -139,9 +147,8 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
     if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
         raise r.fail("integration.substeps", f"must be a whole number ≥ 1 (got {substeps!r})")
     period = 1.0 / rate
-    ratio = sample / period
-    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise r.fail("sample", f"must be a whole number of controller periods ({period:g} s), got {sample:g}")
+    whole_multiple(sample, period, source, "sample", "controller periods")
+    whole_multiple(duration, sample, source, "duration", "samples")
     gains_raw = r.table(data, "controller", {*GAIN_KEYS, "tilt_compensation"})
     gains = {k: r.number(gains_raw, k, "controller", positive=pos) for k, pos in GAIN_KEYS.items()}
     gains["rate_limit_rp"] = math.radians(gains["rate_limit_rp"])
@@ -149,6 +156,8 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
     if not isinstance(tilt, bool):
         raise r.fail("controller.tilt_compensation", f"must be true or false (got {tilt!r})")
     name = data.get("name", Path(source).stem)
+    if not isinstance(name, str) or not name.isidentifier():
+        raise r.fail("name", f"must be an identifier-like string, it names the output files (got {name!r})")
     commands, notes = _commands(r, data.get("command"), limits, duration)
     return Scenario(
         str(name),

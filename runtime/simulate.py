@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ctypes
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -10,12 +11,15 @@ import casadi as ca
 import numpy as np
 from scipy.optimize import brentq
 
+from quadsym.derive import __version__
 from quadsym.derive.cli import GENERATED
 from quadsym.derive.codegen import emit
 from quadsym.derive.frame import PAPER_FRAME, load_frame
 from quadsym.derive.model_variant import Variant
+from quadsym.derive.parameters import default_values, parameters
 from quadsym.runtime.c_library import CACHE, GeneratedModel
 from quadsym.runtime.casadi_functions import load_functions
+from quadsym.runtime.errors import SimulationError
 from quadsym.runtime.flight import Flight, quaternion_from_yaw
 from quadsym.runtime.progress import Progress
 from quadsym.runtime.scenario import Scenario
@@ -23,19 +27,27 @@ from quadsym.runtime.scenario import Scenario
 _D = ctypes.POINTER(ctypes.c_double)
 
 
-class SimulationError(RuntimeError):
-    pass
+def is_bundled(frame_path: str | Path | None) -> bool:
+    return frame_path is None or Path(frame_path).resolve() == PAPER_FRAME.resolve()
 
 
 def model_folder(frame_path: str | Path | None, variant: Variant) -> Path:
-    """The committed folder for the paper frame; for any other frame, a generation cached by content."""
-    if frame_path is None or Path(frame_path).resolve() == PAPER_FRAME.resolve():
+    """The committed folder for the paper frame; for any other frame, a generation cached by structure.
+
+    Numbers are parameters p of the generated code, so frames that differ only in numbers share one
+    generation (keyed by rotor count, spins, variant and the generator's version); see Vehicle.load."""
+    if is_bundled(frame_path):
         return GENERATED / f"paper_{variant.value}"
     frame = load_frame(frame_path)
-    folder = CACHE / "frames" / f"{frame.name}-{frame.sha256[:16]}"
-    if not (folder / emit.folder_name(frame, variant) / "manifest.json").exists():
-        emit.generate(frame_path, [variant], folder)
-    return folder / emit.folder_name(frame, variant)
+    spins = "".join("+" if s > 0 else "-" for s in frame.spins)
+    root = (
+        CACHE / "structures" / f"{len(frame.rotors)}rotors{spins}-{variant.value}-{__version__}-casadi{ca.__version__}"
+    )
+    found = sorted(root.glob(f"*_{variant.value}/manifest.json"))
+    if not found:
+        emit.generate(frame_path, [variant], root)
+        found = sorted(root.glob(f"*_{variant.value}/manifest.json"))
+    return found[0].parent
 
 
 @dataclass
@@ -50,7 +62,11 @@ class Vehicle:
     def load(cls, frame_path: str | Path | None = None, variant: Variant = Variant.FULL) -> Vehicle:
         folder = model_folder(frame_path, variant)
         c = GeneratedModel(folder)
-        return cls(c, load_functions(folder), c.p_default.copy())
+        if is_bundled(frame_path):
+            return cls(c, load_functions(folder), c.p_default.copy())
+        frame = load_frame(frame_path)  # this frame's numbers, in the generated code's parameter order
+        values = default_values(frame, parameters(len(frame.rotors)))
+        return cls(c, load_functions(folder), np.array([values[name] for name in c.names("parameters")]))
 
     @property
     def state_names(self) -> list[str]:
@@ -122,9 +138,10 @@ def _check(status: int, xs: np.ndarray, period: float, names: list[str]) -> None
     raise SimulationError(f"non-finite state at t = {status * period:.4f} s: {', '.join(bad)}")
 
 
-def _sampled(
+def sampled_flight(
     vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray | None, period: float, sample: float, model: str
 ) -> Flight:
+    """Every state at the period boundaries reduced to rows every `sample` s; the last command repeats."""
     every = round(sample / period)
     us_full = np.vstack([us, us[-1:]])
     rows = np.arange(0, len(xs), every)
@@ -150,10 +167,15 @@ def simulate(
     if method == "rk4":
         xs, us = _compiled_closed_loop(vehicle, x0, xc0, refs, scenario, k)
     elif method == "cvodes":
-        xs, us = _cvodes_closed_loop(vehicle, x0, xc0, refs, scenario, k, rtol, atol)
+        stepper = cvodes_stepper(vehicle, period, rtol, atol)
+
+        def advance(x: np.ndarray, u: np.ndarray) -> np.ndarray:
+            return np.array(stepper(x0=x, p=np.concatenate([u, vehicle.p]))["xf"])
+
+        xs, us = python_closed_loop(vehicle, scenario, n * period, advance, "CVODES")
     else:
         raise ValueError(f"unknown method {method!r} (rk4, cvodes)")
-    return _sampled(vehicle, xs, us, refs, period, sample or scenario.sample, vehicle.c.manifest["model"])
+    return sampled_flight(vehicle, xs, us, refs, period, sample or scenario.sample, vehicle.c.manifest["model"])
 
 
 def _compiled_closed_loop(
@@ -197,7 +219,8 @@ def cvodes_stepper(vehicle: Vehicle, period: float, rtol: float, atol: float) ->
     )
 
 
-def _ground(x: np.ndarray, names: list[str]) -> None:
+def ground(x: np.ndarray, names: list[str]) -> None:
+    """On the ground the vehicle cannot sink: z ≥ 0, no downward or sliding velocity."""
     z = names.index("z")
     if x[z] < 0:
         x[z] = 0.0
@@ -205,34 +228,43 @@ def _ground(x: np.ndarray, names: list[str]) -> None:
         x[names.index("vx")] = x[names.index("vy")] = 0.0
 
 
-def _cvodes_closed_loop(
+def python_closed_loop(
     vehicle: Vehicle,
-    x0: np.ndarray,
-    xc0: np.ndarray,
-    refs: np.ndarray,
     scenario: Scenario,
-    k: np.ndarray,
-    rtol: float,
-    atol: float,
+    t_final: float,
+    advance: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    label: str = "run",
 ) -> tuple[np.ndarray, np.ndarray]:
-    stepper = cvodes_stepper(vehicle, scenario.period, rtol, atol)
+    """The scenario's closed loop with the period's integration in Python: advance(x, u) → x a period on.
+
+    The generated controller runs once per period on the state, as in the compiled loop; the ground
+    acts at the end of each period. States at the period boundaries, and each period's commands."""
+    n = whole_periods(t_final, scenario.period)
+    refs, k = references(scenario, n), vehicle.gains(scenario)
     controller = vehicle.casadi["controller"]
-    xs = [np.array(x0, dtype=float)]
-    us, xc = [], np.array(xc0, dtype=float)
-    progress = Progress(len(refs), "CVODES")
-    for j in range(len(refs)):
+    xs = [initial_state(vehicle, scenario)]
+    us, xc = [], np.zeros(len(vehicle.c.manifest["controller"]["states"]))
+    progress = Progress(n, label)
+    for j in range(n):
         progress.update(j)
-        u, xc_next = (np.array(v).ravel() for v in controller(xs[-1], xc, refs[j], vehicle.p, k))
-        xc = xc_next
-        x = np.array(stepper(x0=xs[-1], p=np.concatenate([u, vehicle.p]))["xf"]).ravel()
+        u, xc = (np.array(v).ravel() for v in controller(xs[-1], xc, refs[j], vehicle.p, k))
+        x = np.array(advance(xs[-1], u), dtype=float).ravel()
         if scenario.on_ground:
-            _ground(x, vehicle.state_names)
+            ground(x, vehicle.state_names)
         if not np.all(np.isfinite(x)):
             _check(j + 1, np.vstack([*xs, x]), scenario.period, vehicle.state_names)
         xs.append(x)
         us.append(u)
     progress.done()
     return np.array(xs), np.array(us)
+
+
+def held_inputs(inputs: np.ndarray, times: np.ndarray, n_periods: int, period: float, before: np.ndarray) -> np.ndarray:
+    """Each period's input: the row last started (inputs[i] held from times[i]); `before` ahead of the first."""
+    rows = np.searchsorted(times, np.arange(n_periods) * period + 1e-12, side="right") - 1
+    us = np.ascontiguousarray(np.asarray(inputs, dtype=float)[np.clip(rows, 0, None)])
+    us[rows < 0] = before
+    return us
 
 
 def replay(
@@ -249,11 +281,8 @@ def replay(
 ) -> Flight:
     """Open loop from the hover equilibrium at the origin: inputs[i] held from times[i] to times[i+1]."""
     n = whole_periods(t_final, period)
-    starts = np.arange(n) * period
-    rows = np.searchsorted(times, starts + 1e-12, side="right") - 1
-    us = np.ascontiguousarray(inputs[np.clip(rows, 0, None)], dtype=float)
     hover_x, hover_u = vehicle.hover()
-    us[rows < 0] = hover_u
+    us = held_inputs(inputs, times, n, period, hover_u)
     if method == "rk4":
         xs = np.zeros((n + 1, vehicle.c.nx))
         fn = vehicle.c.lib[f"{vehicle.c.prefix}_replay"]
@@ -281,4 +310,4 @@ def replay(
             period,
             vehicle.state_names,
         )
-    return _sampled(vehicle, xs, us, None, period, sample, vehicle.c.manifest["model"])
+    return sampled_flight(vehicle, xs, us, None, period, sample, vehicle.c.manifest["model"])

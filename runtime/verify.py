@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import os
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -20,6 +19,7 @@ import sympy as sp
 
 from quadsym.derive.codegen import emit
 from quadsym.derive.equations_of_motion import BodyRateForm, solve_accelerations
+from quadsym.derive.files import atomic_write_text
 from quadsym.derive.frame import Frame, load_frame
 from quadsym.derive.model import SymbolicModel, derive_model
 from quadsym.derive.model_variant import Variant
@@ -29,7 +29,15 @@ from quadsym.runtime.casadi_functions import load_functions
 from quadsym.runtime.flight import Flight
 from quadsym.runtime.physics_engine import PhysicsEngine
 from quadsym.runtime.scenario import Scenario
-from quadsym.runtime.simulate import Vehicle, initial_state, references, simulate, whole_periods
+from quadsym.runtime.simulate import (
+    Vehicle,
+    held_inputs,
+    initial_state,
+    references,
+    sampled_flight,
+    simulate,
+    whole_periods,
+)
 
 ANGLES = ("yaw", "roll", "pitch")
 WINDOW = (11.0, 15.0)  # s, the paper's Table 2 interval
@@ -147,16 +155,6 @@ def engine_for(vehicle: Vehicle, frame: Frame, timestep: float) -> PhysicsEngine
     return PhysicsEngine(frame, parameter_values(vehicle), timestep)
 
 
-def _flight(
-    vehicle: Vehicle, xs: np.ndarray, us: np.ndarray, refs: np.ndarray | None, period: float, sample: float, model: str
-) -> Flight:
-    every = round(sample / period)
-    rows = np.arange(0, len(xs), every)
-    us_full = np.vstack([us, us[-1:]])
-    refs_rows = None if refs is None else np.vstack([refs, refs[-1:]])[rows]
-    return Flight(rows * period, xs[rows], us_full[rows], vehicle.state_names, vehicle.input_names, refs_rows, model)
-
-
 def fly_engine(
     vehicle: Vehicle,
     frame: Frame,
@@ -181,7 +179,7 @@ def fly_engine(
 
     engine = engine or engine_for(vehicle, frame, period / substeps)
     xs, us = engine.run(initial_state(vehicle, scenario), n, period, substeps, controller, scenario.on_ground)
-    return _flight(vehicle, xs, us, refs, period, sample or scenario.sample, "mujoco")
+    return sampled_flight(vehicle, xs, us, refs, period, sample or scenario.sample, "mujoco")
 
 
 def replay_engine(
@@ -197,13 +195,11 @@ def replay_engine(
 ) -> Flight:
     """Open loop from the hover equilibrium at the origin, as runtime.simulate.replay: inputs[i] held from times[i]."""
     n = whole_periods(t_final, period)
-    rows = np.searchsorted(times, np.arange(n) * period + 1e-12, side="right") - 1
     hover_x, hover_u = vehicle.hover()
-    us = np.array(inputs, dtype=float)[np.clip(rows, 0, None)]
-    us[rows < 0] = hover_u
+    us = held_inputs(inputs, times, n, period, hover_u)
     engine = engine or engine_for(vehicle, frame, period / substeps)
     xs, us = engine.run(hover_x, n, period, substeps, lambda j, x: us[j], ground=False)
-    return _flight(vehicle, xs, us, None, period, sample, "mujoco")
+    return sampled_flight(vehicle, xs, us, None, period, sample, "mujoco")
 
 
 # ---- analytical models with one effect switched off --------------------------------------------------------
@@ -398,15 +394,4 @@ def perturbed(vehicle: Vehicle, name: str, ulps: int = 1) -> Vehicle:
 
 
 def write_json_atomically(data: dict, path: str | Path) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            json.dump(data, handle, indent=2, ensure_ascii=False)
-            handle.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return atomic_write_text(path, json.dumps(data, indent=2, ensure_ascii=False) + "\n")

@@ -221,6 +221,15 @@ BROKEN_FRAMES = [
         "inertia_singular", r"^# tensor = .*$", "tensor = [[0.5, 0, 0], [0, 0.0, 0], [0, 0, 0.5]]", "inertia.tensor"
     ),
     Broken("not_toml", None, "this is [not toml\nmass = = 3\n", ""),
+    Broken(
+        "five_rotors",
+        r"^\[propeller\]",
+        "[[rotor]]\nposition = [0.0, 0.5, 0.15]\nspin = 1\nmass = 0.8\n\n[propeller]",
+        "rotor",
+    ),
+    Broken(
+        "spins_all_clockwise", r"^spin = 1$(?P<between>(?:.|\n)*?)^spin = 1$", r"spin = -1\g<between>spin = -1", "rotor"
+    ),
 ]
 
 

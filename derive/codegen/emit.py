@@ -14,8 +14,9 @@ import sympy as sp
 
 from quadsym.derive import __version__, controller
 from quadsym.derive.codegen.c import printer as c_printer
-from quadsym.derive.codegen.c.config import FAST_FLAGS, STRICT_FLAGS, CConfig
+from quadsym.derive.codegen.c.config import BUILD_FLAGS, STRICT_FLAGS, CConfig
 from quadsym.derive.codegen.functions import build_functions
+from quadsym.derive.files import default_mode
 from quadsym.derive.frame import Frame, load_frame
 from quadsym.derive.model import SymbolicModel, derive_model
 from quadsym.derive.model_variant import Variant
@@ -60,7 +61,8 @@ def render(model: SymbolicModel) -> dict[str, bytes]:
         "macro": config.macro,
         "header": config.header,
         "source": config.source,
-        "flags": [*STRICT_FLAGS, *FAST_FLAGS],
+        "flags": list(BUILD_FLAGS),
+        "strict_flags": list(STRICT_FLAGS),
         "nx": len(model.states),
         "nu": len(model.inputs),
         "np": len(model.params.quantities),
@@ -109,7 +111,7 @@ def render_frame(frame: Frame, variants: Iterable[Variant]) -> dict[str, dict[st
 
 
 def _write_folder(files: dict[str, bytes], folder: Path) -> None:
-    folder.mkdir(parents=True)
+    folder.mkdir(parents=True, mode=default_mode(directory=True))
     for name, content in sorted(files.items()):
         (folder / name).write_bytes(content)
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-STRICT_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic")
-FAST_FLAGS = ("-O3", "-fPIC", "-fno-math-errno")
+STRICT_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic")  # what the code is checked with
+BUILD_FLAGS = ("-std=c99", "-O3", "-fPIC", "-fno-math-errno")  # what the runtime builds it with
 
 
 @dataclass(frozen=True)
