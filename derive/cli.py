@@ -72,6 +72,8 @@ def run_generate(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else (GENERATED if bundled else Path("generated"))
     if out.exists() and not out.is_dir():
         raise InputError(f"argument --out {out}", "--out", "is a file, not a folder")
+    if not bundled and out.resolve() == GENERATED.resolve():
+        raise InputError(f"argument --out {out}", "--out", "is the bundled frame's generated/: choose another folder")
     if args.check:
         differ = emit.check(args.frame, variants, out)
         for path in differ:

@@ -286,3 +286,15 @@ def test_generate_out_that_is_a_file_is_a_one_line_error(tmp_path: Path, capsys:
     assert code == 2
     assert len(err.splitlines()) == 1 and str(target) in err
     assert target.read_text() == "not a folder"
+
+
+def test_another_frame_may_not_overwrite_the_bundled_output(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from quadsym.derive.cli import GENERATED
+    from quadsym.runtime.cli import main
+
+    copy = tmp_path / "copy.toml"
+    copy.write_text(PAPER_FRAME.read_text().replace("k_F = 5e-5 ", "k_F = 6e-5 "))
+    before = {p: p.read_bytes() for p in GENERATED.rglob("*") if p.is_file()}
+    assert main(["generate", str(copy), "--out", str(GENERATED)]) == 2
+    assert "--out" in capsys.readouterr().err
+    assert {p: p.read_bytes() for p in GENERATED.rglob("*") if p.is_file()} == before

@@ -74,5 +74,11 @@ def test_paper_reproduction_notebook() -> None:
     differences = re.search(r"full − MuJoCo: yaw ([\d.e+-]+)°, roll ([\d.e+-]+)°, pitch ([\d.e+-]+)°", out)
     assert differences and max(float(v) for v in differences.groups()) <= 1e-4
     assert "Table 2 over [11, 15] s" in out
+    table = re.findall(
+        r"^(?:yaw|roll|pitch|\s+)\s*(deviation|max\. error)\s+([\d.e+-]+)\s+([\d.e+-]+)\s+([\d.e+-]+)", out, flags=re.M
+    )
+    assert len(table) == 6
+    for _, analytical, engine, difference in table:  # two correct models: their Table 2 columns coincide
+        assert abs(float(analytical) - float(engine)) <= 1e-4 and float(difference) <= 1e-4
     rotor = re.search(r"rotor_coupling\s+yaw ([\d.e+-]+)°", out)
     assert rotor and float(rotor.group(1)) > 0.1  # `paper` against `full`: the rotors' share of the yaw inertia

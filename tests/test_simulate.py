@@ -195,3 +195,17 @@ def test_command_beyond_a_limit_is_clipped(tmp_path: Path, capsys: pytest.Captur
     assert "clipped to 45°" in capsys.readouterr().out
     flight = simulate(Vehicle.load(), dataclasses.replace(scenario), t_final=14.0)
     assert abs(np.degrees(flight.at(14.0, "phi")) - 45.0) < 1.0
+
+
+def test_frames_that_differ_in_numbers_share_one_generation(tmp_path: Path) -> None:
+    from quadsym.derive.frame import PAPER_FRAME
+
+    text = PAPER_FRAME.read_text().replace('name = "paper"', 'name = "mine"')
+    light, heavy = tmp_path / "light.toml", tmp_path / "heavy.toml"
+    light.write_text(text)
+    heavy.write_text(text.replace("mass = 2.4 ", "mass = 3.4 "))
+    a, b = Vehicle.load(light), Vehicle.load(heavy)
+    assert a.c.path == b.c.path  # one library: the numbers are parameters
+    m = a.c.names("parameters").index("m")
+    assert a.p[m] == pytest.approx(5.6) and b.p[m] == pytest.approx(6.6)
+    assert b.hover()[0][a.state_names.index("omega_1")] > a.hover()[0][a.state_names.index("omega_1")]

@@ -51,23 +51,30 @@ def kernels(functions: dict[str, tuple[ca.Function, str]], config: CConfig) -> t
     return _static_only(gen.dump(), config), out
 
 
+def _sub(pattern: str, replacement: str, code: str, flags: int = 0, at_least: int = 1) -> str:
+    """re.sub that fails loudly when CasADi's output no longer looks as expected."""
+    out, count = re.subn(pattern, replacement, code, flags=flags)
+    if count < at_least:
+        raise RuntimeError(f"CasADi's generated C changed shape: {pattern[:40]!r} matched {count} times")
+    return out
+
+
 def _static_only(code: str, config: CConfig) -> str:
-    """Keep the math: drop CasADi's exported boilerplate, make the entry points static."""
-    code = re.sub(r"/\* How to prefix internal symbols \*/.*?#endif\n", "", code, flags=re.S)
-    code = re.sub(r"/\* Symbol visibility in DLLs \*/.*?#endif\n#endif\n", "", code, flags=re.S)
-    code = re.sub(r"/\* Configuration this file was compiled with \*/.*?(?=\nstatic )", "", code, flags=re.S)
-    code = re.sub(r"^#define (casadi_\w+) CASADI_PREFIX\((\w+)\)$", rf"#define \1 {config.prefix}_\2", code, flags=re.M)
-    code = re.sub(r"CASADI_SYMBOL_EXPORT (?!int \w+_kernel_\w+\(const)", "static ", code)
-    code = code.replace("CASADI_SYMBOL_EXPORT int", "static int")
+    """Keep the math: drop CasADi's exported boilerplate, make every function static (one translation unit)."""
+    code = _sub(r"/\* How to prefix internal symbols \*/.*?#endif\n", "", code, re.S)
+    code = _sub(r"/\* Symbol visibility in DLLs \*/.*?#endif\n#endif\n", "", code, re.S)
+    code = _sub(r"/\* Configuration this file was compiled with \*/.*?(?=\nstatic )", "", code, re.S)
+    code = _sub(r"^#define (casadi_\w+) CASADI_PREFIX\((\w+)\)$", rf"#define \1 {config.prefix}_\2", code, re.M)
+    code = _sub(r"CASADI_SYMBOL_EXPORT ", "static ", code)
     # keep only the kernels' entry points: drop CasADi's query and bookkeeping functions
-    code = re.sub(
+    code = _sub(
         r"\nstatic [^\n]*\w+_kernel_\w+_(checkout|release|incref|decref|n_in|n_out|default_in|name_in|"
         r"name_out|sparsity_in|sparsity_out|work|work_bytes)\([^)]*\)\s*\{.*?\n\}\n",
         "\n",
         code,
-        flags=re.S,
+        re.S,
     )
-    code = re.sub(
+    code = _sub(
         r"(static int \w+\(const casadi_real\*\* arg, casadi_real\*\* res, casadi_int\* iw, "
         r"casadi_real\* w, int mem\) ?\{\n)",
         r"\1  (void)arg; (void)res; (void)iw; (void)w; (void)mem;\n",
