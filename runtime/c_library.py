@@ -9,6 +9,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -55,6 +56,13 @@ class Signature:
     outputs: list[tuple[str, int]]
 
 
+@dataclass
+class BoundCall:
+    inputs: list[np.ndarray]
+    outputs: list[np.ndarray]
+    call: Callable[[], int]
+
+
 class GeneratedModel:
     """The C API of one generated model folder, called with NumPy arrays."""
 
@@ -99,6 +107,16 @@ class GeneratedModel:
             raise RuntimeError(f"{self.prefix}_{name} returned {status}")
         shapes = {f["name"]: f for f in self.manifest["functions"]}[name]["outputs"]
         return [o.reshape(s["shape"], order="F") if s["shape"][1] > 1 else o for o, s in zip(outs, shapes, strict=True)]
+
+    def bind(self, name: str) -> BoundCall:
+        """`{prefix}_{name}` with its arrays allocated once: fill .inputs, call, read .outputs (hot loops)."""
+        sig = self.signatures[name]
+        fn = self.lib[f"{self.prefix}_{name}"]
+        fn.restype = ctypes.c_int
+        inputs = [np.zeros(n) for _, n in sig.inputs]
+        outputs = [np.zeros(n) for _, n in sig.outputs]
+        pointers = [a.ctypes.data_as(_DOUBLE_P) for a in inputs + outputs]
+        return BoundCall(inputs, outputs, lambda: fn(*pointers))
 
     def step(self, x: np.ndarray, u: np.ndarray, p: np.ndarray, dt: float) -> np.ndarray:
         out = np.array(x, dtype=float)

@@ -20,7 +20,6 @@ MuJoCo's callbacks are global: one engine runs at a time, and they are reset in 
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -32,6 +31,7 @@ import numpy as np
 
 from quadsym.derive import __version__
 from quadsym.derive.frame import Frame
+from quadsym.runtime.c_library import GeneratedModel
 from quadsym.runtime.progress import Progress
 
 TEMPLATES = Path(__file__).with_name("templates")
@@ -172,41 +172,21 @@ def mjcf(frame: Frame, values: dict[str, float], timestep: float) -> str:
     return _environment().get_template("vehicle.xml.j2").render(context)
 
 
-@dataclass(frozen=True)
-class ActuatorConstants:
-    """The actuator model's numbers, for the callbacks (the derived model's parameter values)."""
-
-    spins: np.ndarray
-    k_F: float
-    k_m: float
-    k_t: float
-    k_e: float
-    R: float
-    L: float
-    eta: float
-    M_dry: float
-    dry_width: float
-    k_esc: float
-    tau_esc: float
-
-    @classmethod
-    def of(cls, values: dict[str, float], spins: tuple[int, ...]) -> ActuatorConstants:
-        names = ("k_F", "k_m", "k_t", "k_e", "R", "L", "eta", "M_dry", "dry_width", "k_esc", "tau_esc")
-        return cls(np.array(spins, dtype=float), *(float(values[k]) for k in names))
-
-
 class PhysicsEngine:
     """The vehicle in MuJoCo, driven through the analytical state vector
     (x y z vx vy vz qw qx qy qz wx wy wz omega_1..n i_1..n U_1..n)."""
 
-    def __init__(self, frame: Frame, values: dict[str, float], timestep: float) -> None:
+    def __init__(self, frame: Frame, values: dict[str, float], timestep: float, library: GeneratedModel) -> None:
         self.frame = frame
         self.values = dict(values)
         self.n = len(frame.rotors)
         self.xml = mjcf(frame, values, timestep)
         self.model = mujoco.MjModel.from_xml_string(self.xml)
         self.data = mujoco.MjData(self.model)
-        self.constants = ActuatorConstants.of(values, frame.spins)
+        self.spins = np.array(frame.spins, dtype=float)
+        # the generated model's own rotor loads and motor/ESC rates, called at every RK4 stage
+        self.actuators = library.bind("actuators")
+        self.p = np.array([values[name] for name in library.names("parameters")])
         m = self.model
         self.body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "vehicle")
         self.rotor_bodies = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"rotor_{i}") for i in range(1, self.n + 1)]
@@ -235,7 +215,7 @@ class PhysicsEngine:
         d.qpos[qp + 3 : qp + 7] = x[6:10] / np.linalg.norm(x[6:10])
         d.qvel[dv : dv + 3] = x[3:6]
         d.qvel[dv + 3 : dv + 6] = x[10:13]
-        d.qvel[self.hinge_dofs] = self.constants.spins * x[13 : 13 + n]
+        d.qvel[self.hinge_dofs] = self.spins * x[13 : 13 + n]
         d.act[self.current_act] = x[13 + n : 13 + 2 * n]
         d.act[self.voltage_act] = x[13 + 2 * n : 13 + 3 * n]
 
@@ -247,7 +227,7 @@ class PhysicsEngine:
         x[3:6] = d.qvel[dv : dv + 3]  # world frame
         x[6:10] = d.qpos[qp + 3 : qp + 7]  # w x y z, body → world
         x[10:13] = d.qvel[dv + 3 : dv + 6]  # body frame
-        x[13 : 13 + n] = self.constants.spins * d.qvel[self.hinge_dofs]
+        x[13 : 13 + n] = self.spins * d.qvel[self.hinge_dofs]
         x[13 + n : 13 + 2 * n] = d.act[self.current_act]
         x[13 + 2 * n :] = d.act[self.voltage_act]
         return x
@@ -263,25 +243,29 @@ class PhysicsEngine:
     # ---- the callbacks ------------------------------------------------------------------------------------------
 
     def _callbacks(self, hold: list[bool] | None = None) -> tuple[Callable, Callable]:
-        """mjcb_passive computes the loads and every act_dot of the stage; mjcb_act_dyn, called after it for each
-        actuator of the same stage, only hands its act_dot over. Plain floats: NumPy's per-call cost dominates.
+        """mjcb_passive evaluates the generated `actuators` kernel on the stage's rotor speeds, currents,
+        voltages and commands, applies thrust and drag at each rotor and the shaft torque on its hinge, and
+        keeps the currents' and voltages' rates; mjcb_act_dyn, called after it for each actuator of the same
+        stage, only hands those over.
 
         With `hold` (a one-element flag the caller sets before each mj_step), the loads and act_dot of the step's
         first stage are kept for its other stages, as ctrl or xfrc_applied set once per step would be: the
         first-order coupling of conventions.md §8, for comparison only."""
-        m, d, c, n = self.model, self.data, self.constants, self.n
+        m, d, n = self.model, self.data, self.n
         qvel, act, ctrl, qfrc, xmat, xpos = d.qvel, d.act, d.ctrl, d.qfrc_passive, d.xmat, d.xpos
         body, rotors = self.body, list(self.rotor_bodies)
         hinge = [int(i) for i in self.hinge_dofs]
-        spins = [float(s) for s in c.spins]
+        spins = [float(s) for s in self.spins]
         cur_idx, volt_idx = [int(a) for a in self.current_act], [int(a) for a in self.voltage_act]
         esc = [int(a) for a in self.esc_ctrl]
-        k_f, k_m, k_t, k_e, r_w, inv_l = c.k_F, c.k_m, c.k_t, c.k_e, c.R, 1.0 / c.L
-        eta, m_dry, width2, k_esc, inv_tau = c.eta, c.M_dry, c.dry_width**2, c.k_esc, 1.0 / c.tau_esc
+        kernel = self.actuators
+        rates_in, currents_in, voltages_in, commands_in, p_in = kernel.inputs
+        p_in[:] = self.p
+        thrust_out, drag_out, shaft_out, di_out, du_out = kernel.outputs
         act_dot = [0.0] * m.nu
-        apply_ft, multiply, sqrt = mujoco.mj_applyFT, np.multiply, math.sqrt
+        apply_ft, multiply = mujoco.mj_applyFT, np.multiply
         force, torque, ez = np.zeros(3), np.zeros(3), np.zeros(3)
-        rows = list(zip(range(n), spins, hinge, rotors, cur_idx, volt_idx, esc))
+        rows = list(zip(range(n), spins, hinge, rotors, cur_idx, volt_idx, strict=True))
         held_force, held_torque, held_hinge = np.zeros((n, 3)), np.zeros((n, 3)), [0.0] * n
 
         def passive(_m: mujoco.MjModel, _d: mujoco.MjData) -> None:
@@ -290,22 +274,22 @@ class PhysicsEngine:
                     apply_ft(m, d, held_force[i], held_torque[i], xpos[b], b, qfrc)
                     qfrc[h] += held_hinge[i]
                 return
-            v, a, u = qvel.tolist(), act.tolist(), ctrl.tolist()
+            rates_in[:] = self.spins * qvel[hinge]
+            currents_in[:] = act[cur_idx]
+            voltages_in[:] = act[volt_idx]
+            commands_in[:] = ctrl[esc]
+            kernel.call()
+            thrust, drag, shaft, di_dt, du_dt = (a.tolist() for a in (thrust_out, drag_out, shaft_out, di_out, du_out))
             ez[:] = xmat[body, 2::3]  # body z in world: the third column of the row-major rotation
-            for i, s, h, b, ic, iu, ie in rows:
-                omega = s * v[h]
-                square = omega * omega
-                multiply(ez, k_f * square, out=force)  # thrust along body z at the hub
-                multiply(ez, -s * k_m * square, out=torque)  # air drag on the rotor, against its spin
+            for i, s, h, b, ic, iu in rows:
+                multiply(ez, thrust[i], out=force)  # thrust along body z at the hub
+                multiply(ez, -s * drag[i], out=torque)  # air drag on the rotor, against its spin
                 apply_ft(m, d, force, torque, xpos[b], b, qfrc)
-                current, voltage = a[ic], a[iu]
-                friction = m_dry * omega / sqrt(square + width2) + eta * omega
-                shaft = s * (k_t * current - friction)  # motor minus bearing friction, body ↔ rotor
-                qfrc[h] += shaft
-                act_dot[ic] = (voltage - r_w * current - k_e * omega) * inv_l
-                act_dot[iu] = (k_esc * u[ie] - voltage) * inv_tau
+                qfrc[h] += s * shaft[i]  # motor minus bearing friction, body ↔ rotor
+                act_dot[ic] = di_dt[i]
+                act_dot[iu] = du_dt[i]
                 if hold is not None:
-                    held_force[i], held_torque[i], held_hinge[i] = force, torque, shaft
+                    held_force[i], held_torque[i], held_hinge[i] = force, torque, s * shaft[i]
             if hold is not None:
                 hold[0] = False
 

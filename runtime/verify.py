@@ -152,7 +152,7 @@ def parameter_values(vehicle: Vehicle) -> dict[str, float]:
 
 
 def engine_for(vehicle: Vehicle, frame: Frame, timestep: float) -> PhysicsEngine:
-    return PhysicsEngine(frame, parameter_values(vehicle), timestep)
+    return PhysicsEngine(frame, parameter_values(vehicle), timestep, vehicle.c)
 
 
 def fly_engine(

@@ -94,7 +94,7 @@ def test_mujoco_accelerations_equal_f_at_random_states(full: Vehicle) -> None:
             got = np.concatenate(
                 [
                     d.qacc[0:6],
-                    engine.constants.spins * d.qacc[engine.hinge_dofs],
+                    engine.spins * d.qacc[engine.hinge_dofs],
                     d.act_dot[engine.current_act],
                     d.act_dot[engine.voltage_act],
                 ]

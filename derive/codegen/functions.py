@@ -7,9 +7,10 @@ from dataclasses import dataclass
 import casadi as ca
 import sympy as sp
 
-from quadsym.derive import mixer, trim
+from quadsym.derive import actuation, mixer, trim
 from quadsym.derive.codegen.casadi_printer import CasadiPrinter, sx_symbols
 from quadsym.derive.controller import ControllerParts, build_controller
+from quadsym.derive.generalized_forces import rotor_loads
 from quadsym.derive.model import SymbolicModel
 
 
@@ -78,6 +79,7 @@ def build_functions(model: SymbolicModel) -> dict[str, Emitted]:
         ),
     }
     out.update(_actuation_functions(model, s))
+    out["actuators"] = _rotor_functions(model, s)
     parts = ControllerParts(
         out["allocation"].function,
         out["thrust_to_command"].function,
@@ -131,3 +133,32 @@ def _actuation_functions(model: SymbolicModel, s: ModelSymbols) -> dict[str, Emi
             "steady-state ESC command for each rotor's wanted thrust (N)",
         ),
     }
+
+
+def _rotor_functions(model: SymbolicModel, s: ModelSymbols) -> Emitted:
+    """Each rotor's loads and its motor and ESC rates, from rotor speeds, currents, voltages and commands:
+    what a physics engine that moves the rigid bodies itself needs of the model (eqs. 15, 27, 30-34)."""
+    n = model.n_rotors
+    rates, currents, voltages = model.state("omega_"), model.state("i_"), model.state("U_")
+    commands = [q.symbol for q in model.inputs]
+    vectors = {name: ca.SX.sym(name, n) for name in ("omega", "i", "U", "u")}
+    printer = s.printer_with(
+        {
+            sym: vectors[name][k]
+            for name, group in (("omega", rates), ("i", currents), ("U", voltages), ("u", commands))
+            for k, sym in enumerate(group)
+        }
+    )
+    loads = [rotor_loads(model.params, w, i) for w, i in zip(rates, currents, strict=True)]
+    rows = {
+        "thrust": [load.thrust for load in loads],
+        "drag": [load.drag for load in loads],
+        "shaft": [load.motor - load.friction for load in loads],
+        "di_dt": [
+            actuation.current_rate(model.params, U, i, w) for U, i, w in zip(voltages, currents, rates, strict=True)
+        ],
+        "dU_dt": [actuation.voltage_rate(model.params, U, u) for U, u in zip(voltages, commands, strict=True)],
+    }
+    outputs = [printer.matrix(exprs) for exprs in rows.values()]
+    function = ca.Function("actuators", [*vectors.values(), s.p], outputs, [*vectors, "p"], list(rows))
+    return Emitted(function, "per rotor: thrust (N), drag torque (N·m), shaft torque k_t·i − M_st (N·m), di/dt, dU/dt")

@@ -23,6 +23,7 @@
 #define casadi_f5 paper_full_f5
 #define casadi_f6 paper_full_f6
 #define casadi_f7 paper_full_f7
+#define casadi_f8 paper_full_f8
 #define casadi_fabs paper_full_fabs
 #define casadi_fmax paper_full_fmax
 #define casadi_fmin paper_full_fmin
@@ -2780,8 +2781,145 @@ static int paper_full_kernel_thrust_to_command(const casadi_real** arg, casadi_r
   return casadi_f6(arg, res, iw, w, mem);
 }
 
-/* paper_full_kernel_controller:(x[25],xc,ref[4],p[32],k[17])->(u[4],xc_next) */
+/* paper_full_kernel_actuators:(omega[4],i[4],U[4],u[4],p[32])->(thrust[4],drag[4],shaft[4],di_dt[4],dU_dt[4]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=arg[4]? arg[4][19] : 0;
+  a01=arg[0]? arg[0][0] : 0;
+  a02=casadi_sq(a01);
+  a03=(a00*a02);
+  if (res[0]!=0) res[0][0]=a03;
+  a03=arg[0]? arg[0][1] : 0;
+  a04=casadi_sq(a03);
+  a05=(a00*a04);
+  if (res[0]!=0) res[0][1]=a05;
+  a05=arg[0]? arg[0][2] : 0;
+  a06=casadi_sq(a05);
+  a07=(a00*a06);
+  if (res[0]!=0) res[0][2]=a07;
+  a07=arg[0]? arg[0][3] : 0;
+  a08=casadi_sq(a07);
+  a00=(a00*a08);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[4]? arg[4][20] : 0;
+  a09=(a00*a02);
+  if (res[1]!=0) res[1][0]=a09;
+  a09=(a00*a04);
+  if (res[1]!=0) res[1][1]=a09;
+  a09=(a00*a06);
+  if (res[1]!=0) res[1][2]=a09;
+  a00=(a00*a08);
+  if (res[1]!=0) res[1][3]=a00;
+  a00=arg[1]? arg[1][0] : 0;
+  a09=arg[4]? arg[4][25] : 0;
+  a10=(a00*a09);
+  a11=arg[4]? arg[4][26] : 0;
+  a12=(a11*a01);
+  a10=(a10-a12);
+  a12=arg[4]? arg[4][27] : 0;
+  a13=(a12*a01);
+  a14=arg[4]? arg[4][28] : 0;
+  a14=casadi_sq(a14);
+  a02=(a14+a02);
+  a02=sqrt(a02);
+  a13=(a13/a02);
+  a10=(a10-a13);
+  if (res[2]!=0) res[2][0]=a10;
+  a10=arg[1]? arg[1][1] : 0;
+  a13=(a10*a09);
+  a02=(a11*a03);
+  a13=(a13-a02);
+  a02=(a12*a03);
+  a04=(a14+a04);
+  a04=sqrt(a04);
+  a02=(a02/a04);
+  a13=(a13-a02);
+  if (res[2]!=0) res[2][1]=a13;
+  a13=arg[1]? arg[1][2] : 0;
+  a02=(a13*a09);
+  a04=(a11*a05);
+  a02=(a02-a04);
+  a04=(a12*a05);
+  a06=(a14+a06);
+  a06=sqrt(a06);
+  a04=(a04/a06);
+  a02=(a02-a04);
+  if (res[2]!=0) res[2][2]=a02;
+  a02=arg[1]? arg[1][3] : 0;
+  a09=(a02*a09);
+  a11=(a11*a07);
+  a09=(a09-a11);
+  a12=(a12*a07);
+  a14=(a14+a08);
+  a14=sqrt(a14);
+  a12=(a12/a14);
+  a09=(a09-a12);
+  if (res[2]!=0) res[2][3]=a09;
+  a09=arg[2]? arg[2][0] : 0;
+  a12=arg[4]? arg[4][22] : 0;
+  a00=(a12*a00);
+  a00=(a09-a00);
+  a14=arg[4]? arg[4][24] : 0;
+  a01=(a14*a01);
+  a00=(a00-a01);
+  a01=arg[4]? arg[4][23] : 0;
+  a00=(a00/a01);
+  if (res[3]!=0) res[3][0]=a00;
+  a00=arg[2]? arg[2][1] : 0;
+  a10=(a12*a10);
+  a10=(a00-a10);
+  a03=(a14*a03);
+  a10=(a10-a03);
+  a10=(a10/a01);
+  if (res[3]!=0) res[3][1]=a10;
+  a10=arg[2]? arg[2][2] : 0;
+  a13=(a12*a13);
+  a13=(a10-a13);
+  a05=(a14*a05);
+  a13=(a13-a05);
+  a13=(a13/a01);
+  if (res[3]!=0) res[3][2]=a13;
+  a13=arg[2]? arg[2][3] : 0;
+  a12=(a12*a02);
+  a12=(a13-a12);
+  a14=(a14*a07);
+  a12=(a12-a14);
+  a12=(a12/a01);
+  if (res[3]!=0) res[3][3]=a12;
+  a12=arg[4]? arg[4][29] : 0;
+  a01=arg[3]? arg[3][0] : 0;
+  a01=(a12*a01);
+  a01=(a01-a09);
+  a09=arg[4]? arg[4][30] : 0;
+  a01=(a01/a09);
+  if (res[4]!=0) res[4][0]=a01;
+  a01=arg[3]? arg[3][1] : 0;
+  a01=(a12*a01);
+  a01=(a01-a00);
+  a01=(a01/a09);
+  if (res[4]!=0) res[4][1]=a01;
+  a01=arg[3]? arg[3][2] : 0;
+  a01=(a12*a01);
+  a01=(a01-a10);
+  a01=(a01/a09);
+  if (res[4]!=0) res[4][2]=a01;
+  a01=arg[3]? arg[3][3] : 0;
+  a12=(a12*a01);
+  a12=(a12-a13);
+  a12=(a12/a09);
+  if (res[4]!=0) res[4][3]=a12;
+  return 0;
+}
+
+static int paper_full_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+/* paper_full_kernel_controller:(x[25],xc,ref[4],p[32],k[17])->(u[4],xc_next) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -3313,7 +3451,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 
 static int paper_full_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 /* ---- API ---- */
@@ -3429,6 +3567,24 @@ int paper_full_thrust_to_command(const double *F, const double *p, double *u) {
   arg[1] = p;
   res[0] = u;
   return paper_full_kernel_thrust_to_command(arg, res, iw, w, 0);
+}
+
+int paper_full_actuators(const double *omega, const double *i, const double *U, const double *u, const double *p, double *thrust, double *drag, double *shaft, double *di_dt, double *dU_dt) {
+  const double *arg[5];
+  double *res[5];
+  int iw[1];
+  double w[15];
+  arg[0] = omega;
+  arg[1] = i;
+  arg[2] = U;
+  arg[3] = u;
+  arg[4] = p;
+  res[0] = thrust;
+  res[1] = drag;
+  res[2] = shaft;
+  res[3] = di_dt;
+  res[4] = dU_dt;
+  return paper_full_kernel_actuators(arg, res, iw, w, 0);
 }
 
 int paper_full_controller(const double *x, const double *xc, const double *ref, const double *p, const double *k, double *u, double *xc_next) {

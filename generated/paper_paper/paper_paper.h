@@ -94,6 +94,8 @@ int paper_paper_allocation(const double *wrench, const double *p, double *F);
 int paper_paper_hover_trim(const double *p, double *x, double *u);
 /* steady-state ESC command for each rotor's wanted thrust (N) */
 int paper_paper_thrust_to_command(const double *F, const double *p, double *u);
+/* per rotor: thrust (N), drag torque (N·m), shaft torque k_t·i − M_st (N·m), di/dt, dU/dt */
+int paper_paper_actuators(const double *omega, const double *i, const double *U, const double *u, const double *p, double *thrust, double *drag, double *shaft, double *di_dt, double *dU_dt);
 /* the paper's cascaded controller (eqs. 35-38): ESC commands and next controller state */
 int paper_paper_controller(const double *x, const double *xc, const double *ref, const double *p, const double *k, double *u, double *xc_next);
 
