@@ -1,4 +1,5 @@
 /* Times one generated dynamics function: MODEL_DYNAMICS(x, u, p, xdot) is defined by the compiler's -D. */
+#define _POSIX_C_SOURCE 199309L  /* clock_gettime under -std=c99 */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>

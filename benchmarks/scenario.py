@@ -4,6 +4,7 @@ each error measured against a tight CVODES reference, in one run."""
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
 
@@ -49,16 +50,20 @@ def report(t_final: float = 20.0, python_horizon: float = 2.0) -> list[str]:
     vehicle = Vehicle.load(None, Variant.FULL)
     scenario = load_scenario()
     simulate(vehicle, scenario, t_final=0.01)  # load and warm up
-    runs = []
-    for _ in range(5):
-        start = time.perf_counter()
-        simulate(vehicle, scenario, t_final=t_final)
-        runs.append(time.perf_counter() - start)
-    compiled = min(runs)
-    lines = [
-        f"paper scenario, {t_final:g} s, compiled closed loop (RK4 1e-4 s, controller 1 kHz):"
-        f" {compiled * 1e3:.1f} ms ({t_final / compiled:,.0f}× real time; goal ≤ 50 ms)"
-    ]
+    lines = []
+    for substeps in dict.fromkeys((scenario.substeps, 10)):
+        runs = []
+        setting = dataclasses.replace(scenario, substeps=substeps)
+        for _ in range(5):
+            start = time.perf_counter()
+            simulate(vehicle, setting, t_final=t_final)
+            runs.append(time.perf_counter() - start)
+        compiled = min(runs)
+        mark = "the scenario's step" if substeps == scenario.substeps else "for comparison"
+        lines.append(
+            f"paper scenario, {t_final:g} s, compiled closed loop (RK4 h = {scenario.period / substeps:.0e} s, {mark};"
+            f" controller 1 kHz): {compiled * 1e3:.1f} ms ({t_final / compiled:,.0f}× real time; goal ≤ 50 ms)"
+        )
     # side by side over a shorter horizon, since the pure-Python path takes minutes for 20 s
     reference = simulate(vehicle, scenario, t_final=python_horizon, method="cvodes", rtol=1e-12, atol=1e-12).x[-1]
     start = time.perf_counter()

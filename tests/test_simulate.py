@@ -147,7 +147,7 @@ def _run(tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str]) ->
     [
         (("duration = 20.0", "duration = -1.0"), "duration"),
         (("kp_h = 35.0", "kp_h = 'fast'"), "controller.kp_h"),
-        (("substeps = 10", "substeps = 0"), "integration.substeps"),
+        (("substeps = 5 ", "substeps = 0 "), "integration.substeps"),
         (('name = "paper"', 'bogus = 1\nname = "paper"'), "bogus"),
         (("t = 5.0", "t = -5.0"), "command[2].t"),
     ],

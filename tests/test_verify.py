@@ -251,7 +251,7 @@ def _fails(tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str]) 
     "change, key",
     [
         (("duration = 20.0", "duration = -1.0"), "duration"),
-        (("substeps = 10", "substeps = 0"), "integration.substeps"),
+        (("substeps = 5 ", "substeps = 0 "), "integration.substeps"),
         (("kp_h = 35.0", "kp_h = 'fast'"), "controller.kp_h"),
     ],
 )
