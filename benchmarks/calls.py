@@ -20,7 +20,7 @@ from quadsym.runtime.spec.frame import FRAMES, PAPER_FRAME, bundled_frames
 from quadsym.runtime.spec.options import Variant
 from quadsym.runtime.vehicle.functions import load_functions
 from quadsym.runtime.vehicle.library import compiler
-from quadsym.runtime.vehicle.manifest import Manifest
+from quadsym.runtime.spec.manifest import Manifest
 from quadsym.runtime.vehicle.vehicle import GENERATED
 
 DRIVER = Path(__file__).with_name("dynamics_driver.c")

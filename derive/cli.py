@@ -65,7 +65,7 @@ def generate_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _out(args: argparse.Namespace, bundled: bool) -> Path:
-    from quadsym.runtime.vehicle.vehicle import GENERATED
+    from quadsym.runtime.spec.structure import GENERATED
 
     out = Path(args.out) if args.out else (GENERATED if bundled else Path("generated"))
     source = f"argument --out {out}"
@@ -88,7 +88,7 @@ def _hint(args: argparse.Namespace) -> str:
 def run_generate(args: argparse.Namespace) -> int:
     from quadsym.runtime.spec.frame import bundled_frames, load_frame
     from quadsym.runtime.spec.scenario import default_scenario, load_scenario
-    from quadsym.runtime.vehicle.vehicle import is_bundled
+    from quadsym.runtime.spec.structure import is_bundled
 
     frames = [load_frame(args.frame)] if args.frame else [load_frame(path) for path in bundled_frames()]
     scenarios = {f.name: load_scenario(args.scenario or default_scenario(f.name)) for f in frames}

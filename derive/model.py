@@ -15,11 +15,11 @@ from quadsym.derive.mechanics.equations_of_motion import BodyRateForm, body_rate
 from quadsym.derive.mechanics.inertia import SymbolicMass, mass_properties
 from quadsym.derive.mechanics.kinematics import quaternion_rate, quaternion_rotation
 from quadsym.derive.mechanics.loads import Rotor
+from quadsym.runtime.spec.authority import check_authority, check_hover
 from quadsym.runtime.spec.frame import Frame, load_frame
+from quadsym.runtime.spec.mass import parameter_values, point_tensor
 from quadsym.runtime.spec.options import ModelOptions, Variant
 from quadsym.runtime.spec.quantities import POSITIVE, Group, Layout, groups
-from quadsym.runtime.vehicle.authority import check_authority, check_hover
-from quadsym.runtime.vehicle.mass import parameter_values, point_tensor
 
 E_Z = (0, 0, 1)
 

@@ -10,9 +10,9 @@ import sympy as sp
 from quadsym.derive.mechanics import mixer, trim
 from quadsym.derive.model import SymbolicModel, inertia_matrix
 from quadsym.derive.paper import errata
+from quadsym.runtime.spec.authority import flight_warnings
+from quadsym.runtime.spec.mass import mass_properties, origin
 from quadsym.runtime.spec.options import Variant
-from quadsym.runtime.vehicle.authority import flight_warnings
-from quadsym.runtime.vehicle.mass import mass_properties, origin
 
 
 def _matrix(rows: np.ndarray, fmt: str = "{:>11.5g}") -> list[str]:

@@ -173,7 +173,7 @@ def test_many_payloads_cost_the_symbolic_mass_properties_nothing(tmp_path: Path)
         props = mass_properties(frame)
         sizes.append(sp.count_ops(props.inertia_centre_of_mass))
         numbers = np.array(props.numeric(props.inertia_body_centre), dtype=float)
-        from quadsym.runtime.vehicle.mass import mass_properties as numeric
+        from quadsym.runtime.spec.mass import mass_properties as numeric
 
         assert np.allclose(numbers, numeric(frame).inertia_body_centre, rtol=1e-13, atol=1e-15)
     assert sizes[0] == sizes[1]
@@ -218,7 +218,7 @@ def test_a_replacement_cut_short_is_recovered(tmp_path: Path) -> None:
 
 def test_the_c_loops_index_with_64_bits(generated_root: Path) -> None:
     """A 1 kHz run longer than 23.9 h overflows an int index of xs: the loops count in int64_t."""
-    from quadsym.runtime.vehicle.manifest import Manifest
+    from quadsym.runtime.spec.manifest import Manifest
 
     manifest = Manifest.read(generated_root / "paper_full")
     for name in ("simulate", "replay"):

@@ -16,12 +16,12 @@ from quadsym.runtime.cli import main
 from quadsym.runtime.errors import BuildError, CompileError, InputError
 from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.spec.frame import FRAMES, load_frame
+from quadsym.runtime.spec.manifest import Manifest
 from quadsym.runtime.spec.options import ModelOptions
 from quadsym.runtime.spec.scenario import load_scenario
 from quadsym.runtime.vehicle import library as library_module
 from quadsym.runtime.vehicle import vehicle as vehicle_module
 from quadsym.runtime.vehicle.library import Library, cache_root
-from quadsym.runtime.vehicle.manifest import Manifest
 from quadsym.runtime.vehicle.vehicle import GENERATED, Vehicle, structure_key
 
 

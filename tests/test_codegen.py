@@ -31,10 +31,10 @@ from quadsym.derive.codegen.backends.c.reciprocals import reciprocal_divisions
 from quadsym.derive.model import SymbolicModel, derive_model
 from quadsym.runtime.cli import main
 from quadsym.runtime.spec.frame import load_frame
+from quadsym.runtime.spec.manifest import Manifest
 from quadsym.runtime.spec.options import ModelOptions, Variant
 from quadsym.runtime.vehicle.functions import load_functions
 from quadsym.runtime.vehicle.library import Library
-from quadsym.runtime.vehicle.manifest import Manifest
 
 FUNCTIONS = [
     "dynamics",

@@ -15,8 +15,8 @@ from quadsym.runtime.cli import main
 from quadsym.runtime.flight.mujoco import MujocoPlant
 from quadsym.runtime.flight.simulate import replay, simulate
 from quadsym.runtime.spec.frame import bundled_frames, load_frame
+from quadsym.runtime.spec.mass import mass_properties, part_tensor
 from quadsym.runtime.spec.scenario import default_scenario, load_scenario
-from quadsym.runtime.vehicle.mass import mass_properties, part_tensor
 from quadsym.runtime.vehicle.vehicle import Vehicle
 from quadsym.runtime.verify import max_difference
 

@@ -101,7 +101,7 @@ def test_the_numpy_parameter_vector_is_the_symbolic_value(
     model_full: SymbolicModel, payload_model: SymbolicModel
 ) -> None:
     """The runtime computes p in NumPy; the derivation's symbolic mass properties give the same numbers."""
-    from quadsym.runtime.vehicle.mass import parameter_values
+    from quadsym.runtime.spec.mass import parameter_values
 
     for model in (model_full, payload_model):
         props, frame = model.mass, model.frame

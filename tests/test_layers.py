@@ -142,11 +142,13 @@ def test_integers_are_bounded_before_c(vehicle: Vehicle) -> None:
     for method in (-1, 3, 2**40):  # the Runge–Kutta method indexes a table of three
         with pytest.raises(ValueError, match="method must lie in"):
             advance(x.copy(), u, np.zeros(3), vehicle.p, 1e-3, 1, method)
-    batch = vehicle.library["simulate_batch"]
+    batch = vehicle.controller("paper").library["simulate_batch"]
     with pytest.raises(ValueError, match="n_runs must lie in"):
-        batch(0, *([np.zeros(1)] * 3), 1, np.zeros(1), 1, 1, 0, 1, *([np.zeros(1)] * 3), 0, *([np.zeros(1)] * 3))
+        batch(0, *([np.zeros(1)] * 3), 1, np.zeros(1), 1, 1, 0, 1, 1e-3, *([np.zeros(1)] * 3), 0, *([np.zeros(1)] * 3))
     with pytest.raises(ValueError, match="n_winds must lie in"):
-        batch(1, *([np.zeros(1)] * 3), 0, np.zeros(1), 1, 1, 0, 1, *([np.zeros(1)] * 3), 0, *([np.zeros(1)] * 3))
+        batch(1, *([np.zeros(1)] * 3), 0, np.zeros(1), 1, 1, 0, 1, 1e-3, *([np.zeros(1)] * 3), 0, *([np.zeros(1)] * 3))
+    with pytest.raises(ValueError, match="period must lie in"):  # the controller period: an argument of its own
+        batch(1, *([np.zeros(1)] * 3), 1, np.zeros(1), 1, 1, 0, 1, 0.0, *([np.zeros(1)] * 3), 0, *([np.zeros(1)] * 3))
 
 
 def test_non_finite_output_is_a_status(vehicle: Vehicle) -> None:

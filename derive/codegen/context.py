@@ -3,40 +3,52 @@ they came from. Backends read it; none computes anything of its own about the mo
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import casadi as ca
-import numpy as np
-import sympy as sp
 
-from quadsym.derive.codegen.backends.c.loops import loop_specs
-from quadsym.derive.codegen.functions import Emitted, build_functions
-from quadsym.derive.model import SymbolicModel
+from quadsym.derive.codegen.backends.c.loops import model_loop_specs
 from quadsym.runtime import __version__
-from quadsym.runtime.flight.plan import gain_values
+from quadsym.runtime.spec.manifest import Arg, FunctionSpec
+from quadsym.runtime.spec.options import ModelOptions
 from quadsym.runtime.spec.quantities import Group, groups
-from quadsym.runtime.spec.scenario import Scenario, load_scenario
-from quadsym.runtime.vehicle.manifest import Arg, FunctionSpec
-from quadsym.runtime.vehicle.vehicle import full_command_thrust, structure
+from quadsym.runtime.spec.structure import structure
+
+if TYPE_CHECKING:
+    from quadsym.derive.model import SymbolicModel
 
 CASADI_ONLY = {"step"}  # the C step is the template's RK4 over the dynamics kernel
 
 
 @dataclass(frozen=True)
+class Emitted:
+    """A function to emit, a line on what it computes, and the group each output holds."""
+
+    function: ca.Function
+    doc: str
+    outputs: dict[str, str] = field(default_factory=dict)  # output name → group symbol
+
+
+@dataclass(frozen=True)
 class EmitContext:
-    model: SymbolicModel
+    """A model's, or a control law's beside it (`law` set: its closed loops around the model's dynamics)."""
+
+    options: ModelOptions
     prefix: str
     title: str
     groups: dict[str, Group]
     functions: dict[str, Emitted]  # the CasADi functions
     api: dict[str, FunctionSpec]  # every function of the C API, in the header's order
-    defaults: dict[str, list[float]]  # p, and k from the scenario's gains
+    defaults: dict[str, list[float]]  # p (and a law's k)
     frame: dict[str, str]
     structure: dict[str, Any]
     generator: dict[str, str]
     notes: dict[str, str]
+    model: SymbolicModel | None = None  # None for a law, which is emitted from the model's CasADi functions
+    law: str = ""
+    split: tuple[str, ...] = ("dynamics",)  # functions the loops take in two parts (per flight, per call)
 
 
 def spec_of(name: str, emitted: Emitted, known: dict[str, Group]) -> FunctionSpec:
@@ -49,31 +61,21 @@ def spec_of(name: str, emitted: Emitted, known: dict[str, Group]) -> FunctionSpe
     return FunctionSpec(name, emitted.doc, tuple(args), f"{name}.casadi")
 
 
-def default_gains(emitted: dict[str, Emitted], model: SymbolicModel, group: Group, scenario: Scenario) -> list[float]:
-    """The scenario's gains, the model's thrust at full command and the controller period, in k's order."""
-    p = np.array(model.default_vector)
-    command = emitted["thrust_to_command"].function
-    n = model.n_rotors
+def build_context(model: SymbolicModel) -> EmitContext:
+    import sympy as sp
 
-    def at(force: float) -> float:
-        return float(command(np.full(n, force), p)[0])
+    from quadsym.derive.codegen.functions import build_functions
 
-    values = gain_values(scenario, model.defaults, model.n_rotors, full_command_thrust(at))
-    return [float(values[name]) for name in group.names]
-
-
-def build_context(model: SymbolicModel, scenario: Scenario | None = None) -> EmitContext:
-    scenario = scenario or load_scenario()
     prefix = model.options.folder_name(model.frame.name)
     g = groups(model.frame.layout)
     functions = build_functions(model, g)
-    loops = loop_specs(g)
     api = {name: spec_of(name, e, g) for name, e in functions.items() if name not in CASADI_ONLY}
-    api.update(loops)
-    defaults = {"p": [float(v) for v in model.default_vector], "k": default_gains(functions, model, g["k"], scenario)}
+    api.update(model_loop_specs(g))
+    defaults = {"p": [float(v) for v in model.default_vector]}
     frame = {"name": model.frame.name, "file": Path(model.frame.source).name, "sha256": model.frame.sha256}
     return EmitContext(
         model=model,
+        options=model.options,
         prefix=prefix,
         title=f"{model.options.describe()} model of frame '{model.frame.name}'",
         groups=g,
@@ -83,5 +85,5 @@ def build_context(model: SymbolicModel, scenario: Scenario | None = None) -> Emi
         frame=frame,
         structure=structure(model.frame, model.options),
         generator={"quadsym": __version__, "casadi": ca.__version__, "sympy": sp.__version__},
-        notes={"k_default": f"the gains of scenario '{scenario.name}' ({Path(scenario.source).name})"},
+        notes={},
     )

@@ -16,6 +16,7 @@ from quadsym.derive.codegen.backends.reference.backend import FILE as REFERENCE_
 from quadsym.derive.codegen.backends.reference.backend import REPOSITORY_DOCS
 from quadsym.derive.codegen.context import build_context
 from quadsym.derive.model import SymbolicModel, derive_model
+from quadsym.runtime.control.laws import BUNDLED, bundled
 from quadsym.runtime.files import (
     atomic_write_bytes,
     default_mode,
@@ -31,12 +32,33 @@ from quadsym.runtime.spec.scenario import Scenario
 BACKENDS: tuple[Backend, ...] = (CASADI, C, MJCF, MANIFEST)  # the manifest last: it records the others' hashes
 
 
-def render(model: SymbolicModel, scenario: Scenario | None = None) -> Files:
-    """Every file of one model, by name."""
-    ctx = build_context(model, scenario)
+DEFAULT_PERIOD = 1e-3  # s: the controller period the bundled laws' default gains are placed for
+
+
+def render_model(model: SymbolicModel) -> Files:
+    """Every file of one model's own folder, by name."""
+    ctx = build_context(model)
     files: Files = {}
     for backend in BACKENDS:
         files.update(backend.render(ctx, dict(files)))
+    return files
+
+
+def law_settings(name: str, scenario: Scenario | None) -> dict[str, float]:
+    """A bundled law's scenario keys for its default gains: the scenario's where it flies that law."""
+    law = bundled(name)
+    given = scenario.gains if scenario is not None and scenario.control.name == name else {}
+    return law.settings(given)
+
+
+def render(model: SymbolicModel, scenario: Scenario | None = None) -> Files:
+    """A model's files and, in a subfolder each, those of every bundled law beside it."""
+    from quadsym.derive.codegen.law import render_law
+
+    files = render_model(model)
+    for name in BUNDLED:
+        law_files = render_law(bundled(name), files, law_settings(name, scenario), DEFAULT_PERIOD)
+        files |= {f"{name}/{file}": data for file, data in law_files.items()}
     return files
 
 
@@ -47,8 +69,11 @@ def render_frame(frame: Frame, options: Iterable[ModelOptions], scenario: Scenar
 def write_folder(files: Files, folder: Path) -> None:
     folder.mkdir(parents=True, mode=default_mode(directory=True))
     for name, content in sorted(files.items()):
-        (folder / name).write_bytes(content)
-        (folder / name).chmod(default_mode())
+        path = folder / name
+        if not path.parent.is_dir():
+            path.parent.mkdir(parents=True, mode=default_mode(directory=True))
+        path.write_bytes(content)
+        path.chmod(default_mode())
 
 
 def install(files: Files, target: Path) -> Path:
@@ -94,7 +119,15 @@ def check(frame: Frame, options: Iterable[ModelOptions], out: Path, scenario: Sc
     differ: list[str] = []
     for name, files in render_frame(frame, options, scenario).items():
         folder = out / name
-        present = {p.name for p in folder.iterdir() if p.name != "__pycache__"} if folder.is_dir() else set()
+        present = (
+            {
+                p.relative_to(folder).as_posix()
+                for p in folder.rglob("*")
+                if p.is_file() and "__pycache__" not in p.parts
+            }
+            if folder.is_dir()
+            else set()
+        )
         for file, content in sorted(files.items()):
             path = folder / file
             if not path.is_file():

@@ -1,30 +1,21 @@
 """Every function quadsym emits for a model, built once as CasADi SX (as acados collects its functions).
 
-Each takes and returns the quantity tables' groups by their symbols: x, u, d, p (and the controller's xc, ref,
-k), so a new group is a new argument here and nowhere else."""
+Each takes and returns the quantity tables' groups by their symbols: x, u, d, p, so a new group is a new argument
+here and nowhere else. Control laws are emitted beside the model from these functions (law.py)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import casadi as ca
 import sympy as sp
 
+from quadsym.derive.codegen.context import Emitted
 from quadsym.derive.codegen.sympy_to_casadi import CasadiPrinter, sx_symbols
-from quadsym.derive.control.cascade import ControllerParts, build_controller
 from quadsym.derive.mechanics import actuators, battery, loads, mixer, trim
 from quadsym.derive.mechanics.air import body_drag, ground_factor, rotor_drag
 from quadsym.derive.model import SymbolicModel
 from quadsym.runtime.spec.quantities import Group
-
-
-@dataclass(frozen=True)
-class Emitted:
-    """A function to emit, a line on what it computes, and the group each output holds."""
-
-    function: ca.Function
-    doc: str
-    outputs: dict[str, str] = field(default_factory=dict)  # output name → group symbol
 
 
 @dataclass
@@ -115,18 +106,6 @@ def build_functions(model: SymbolicModel, groups: dict[str, Group]) -> dict[str,
     if model.layout.battery:
         out["battery"] = _battery_function(model, s)
     out["actuators"] = _rotor_functions(model, s)
-    parts = ControllerParts(
-        out["allocation"].function,
-        out["thrust_to_command"].function,
-        out["attitude"].function,
-        s.printer().expr(model.p["m"]),
-        s.printer().expr(model.p["g"]),
-    )
-    out["controller"] = Emitted(
-        build_controller(parts, groups, p),
-        "the paper's cascaded controller (eqs. 35-38): ESC commands and the next controller state",
-        {"u": "u", "xc_next": "xc"},
-    )
     return out
 
 

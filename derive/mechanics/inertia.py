@@ -1,5 +1,5 @@
 """Mass, centre of mass and inertia tensor of a frame (eq. 9) as symbols: the formulas of
-runtime/vehicle/mass.py, applied to one SymPy symbol per number of the frame."""
+runtime/spec/mass.py, applied to one SymPy symbol per number of the frame."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from quadsym.runtime.spec.frame import Frame
-from quadsym.runtime.vehicle.mass import composite, frame_parts, point_tensor
+from quadsym.runtime.spec.mass import composite, frame_parts, point_tensor
 
 
 @dataclass(frozen=True)

@@ -16,9 +16,6 @@ extern "C" {
 #define HEXA_X_PAPER_NU 6  /* input vector u */
 #define HEXA_X_PAPER_ND 3  /* disturbance vector d */
 #define HEXA_X_PAPER_NP 41  /* parameter vector p */
-#define HEXA_X_PAPER_NK 17  /* gain vector k */
-#define HEXA_X_PAPER_NREF 4  /* reference vector ref */
-#define HEXA_X_PAPER_NXC 1  /* controller state vector xc */
 #define HEXA_X_PAPER_NEULER 3  /* output vector euler */
 #define HEXA_X_PAPER_NWRENCH 4  /* output vector wrench */
 #define HEXA_X_PAPER_NPACK 0  /* output vector pack */
@@ -112,34 +109,6 @@ extern "C" {
 #define HEXA_X_PAPER_P_TAU_ESC 39  /* s, ESC time constant (eq. 34) */
 #define HEXA_X_PAPER_P_G 40  /* m/s², gravity */
 
-/* Gain vector k: indices */
-#define HEXA_X_PAPER_K_KP_H 0  /* N/m, altitude proportional gain (k_p of eq. 35) */
-#define HEXA_X_PAPER_K_KI_H 1  /* N/(m·s), altitude integral gain (printed as k_D in eq. 35, erratum 2) */
-#define HEXA_X_PAPER_K_KD_H 2  /* N·s/m, altitude derivative gain (printed as k_I in eq. 35, erratum 2) */
-#define HEXA_X_PAPER_K_INTEGRAL_LIMIT 3  /* m·s, anti-windup bound of the altitude error integral */
-#define HEXA_X_PAPER_K_INTEGRAL_BAND 4  /* m, anti-windup: the integral runs only while |altitude error| < this */
-#define HEXA_X_PAPER_K_K_PHI1 5  /* 1/s, roll angle → rate gain (eq. 36) */
-#define HEXA_X_PAPER_K_K_PHI2 6  /* N·m·s/rad, roll rate → moment gain (eq. 36) */
-#define HEXA_X_PAPER_K_K_THETA1 7  /* 1/s, pitch angle → rate gain (eq. 36) */
-#define HEXA_X_PAPER_K_K_THETA2 8  /* N·m·s/rad, pitch rate → moment gain (eq. 36) */
-#define HEXA_X_PAPER_K_K_PSI1 9  /* 1/s, yaw angle → rate gain (eq. 36) */
-#define HEXA_X_PAPER_K_K_PSI2 10  /* N·m·s/rad, yaw rate → moment gain (eq. 36) */
-#define HEXA_X_PAPER_K_RATE_LIMIT_RP 11  /* rad/s, largest commanded roll and pitch rate */
-#define HEXA_X_PAPER_K_RATE_LIMIT_YAW 12  /* rad/s, largest commanded yaw rate */
-#define HEXA_X_PAPER_K_YAW_MOMENT_LIMIT 13  /* N·m, largest yaw moment asked of the allocation */
-#define HEXA_X_PAPER_K_THRUST_MAX 14  /* N, one rotor's steady thrust at u = 1 (eq. 38), from the model */
-#define HEXA_X_PAPER_K_TILT_COMPENSATION 15  /* 1, 1 divides the collective thrust by cos φ·cos θ; 0 follows eq. 35 as printed */
-#define HEXA_X_PAPER_K_PERIOD 16  /* s, controller sample period (zero-order hold): 1 / integration.controller_rate */
-
-/* Reference vector ref: indices */
-#define HEXA_X_PAPER_REF_ALTITUDE_CMD 0  /* m, altitude command */
-#define HEXA_X_PAPER_REF_PHI_CMD 1  /* rad, roll command (right side down positive) */
-#define HEXA_X_PAPER_REF_THETA_CMD 2  /* rad, pitch command (nose down positive) */
-#define HEXA_X_PAPER_REF_PSI_CMD 3  /* rad, yaw command (counter-clockwise from above positive) */
-
-/* Controller state vector xc: indices */
-#define HEXA_X_PAPER_XC_ALTITUDE_INTEGRAL 0  /* m·s, integral of the altitude error */
-
 /* Output vector euler: indices */
 #define HEXA_X_PAPER_EULER_PHI 0  /* rad, roll: Z-Y-X Euler angle about body x (right side down positive) */
 #define HEXA_X_PAPER_EULER_THETA 1  /* rad, pitch: Z-Y-X Euler angle about body y (nose down positive; the paper plots −θ) */
@@ -153,9 +122,8 @@ extern "C" {
 
 /* Output vector pack: indices */
 
-/* The frame's parameter values, and the controller gains of the scenario it was generated with. */
+/* The frame's parameter values. */
 extern const double hexa_x_paper_p_default[HEXA_X_PAPER_NP];
-extern const double hexa_x_paper_k_default[HEXA_X_PAPER_NK];
 
 /* ẋ = f(x, u, d, p); returns 1 where an output is not finite */
 int hexa_x_paper_dynamics(const double *x, const double *u, const double *d, const double *p, double *xdot);
@@ -177,16 +145,10 @@ int hexa_x_paper_hover_trim(const double *z, const double *p, double *x, double 
 int hexa_x_paper_thrust_to_command(const double *F, const double *p, double *u);
 /* per rotor from the engine's own speeds, currents, voltages, commands, hub air velocities (body axes, 3 per rotor), hub heights, the air velocity at the centre of mass and the battery's states: the hub force (N, body axes), drag torque (N·m), shaft torque k_t·i − M_st (N·m), di/dt, dU/dt; the body drag (N, body axes) and the battery's rates */
 int hexa_x_paper_actuators(const double *omega, const double *i, const double *U, const double *u, const double *air, const double *height, const double *air_c, const double *battery, const double *p, double *force, double *drag, double *shaft, double *di_dt, double *dU_dt, double *body_force, double *battery_rate);
-/* the paper's cascaded controller (eqs. 35-38): ESC commands and the next controller state */
-int hexa_x_paper_controller(const double *x, const double *xc, const double *ref, const double *p, const double *k, double *u, double *xc_next);
 /* one classical RK4 step of length dt with u and d held, x overwritten; 1 where the new state is not finite */
 int hexa_x_paper_step(double *x, const double *u, const double *d, const double *p, double dt);
 /* one controller period: `substeps` steps of `method` with u and d held, x overwritten; 1 where it is not finite */
 int hexa_x_paper_advance(double *x, const double *u, const double *d, const double *p, double period, int64_t substeps, int64_t method);
-/* closed loop: each period the controller (with parameters pc) runs on the state (zero-order hold), the dynamics (with parameters p) take `substeps` steps of `method` with the commands and refs/ds rows held, then the ground acts (if `ground`). xc is updated in place; xs and us get the states and commands every `stride` periods (the last command repeated). Returns 0, or 1 + the period in which a state became non-finite */
-int64_t hexa_x_paper_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us);
-/* n_runs closed loops as `simulate`, run r with its own x0s, xcs, ps, pcs, ks rows (run-major), its own ds series or the one all share, and the shared refs; xs and us get each run's samples, status[r] what simulate returned for it; -1 where n_winds is neither 1 nor n_runs */
-int64_t hexa_x_paper_simulate_batch(int64_t n_runs, const double *x0s, double *xcs, const double *refs, int64_t n_winds, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, const double *ps, const double *pcs, const double *ks, int64_t ground, double *xs, double *us, double *status);
 /* the Euler angles φ, θ, ψ (rad) of each of n_rows states: `attitude` row by row */
 int hexa_x_paper_attitudes(const double *xs, int64_t n_rows, double *euler);
 /* open loop: us and ds rows held over each period of length `period`; xs as for simulate */

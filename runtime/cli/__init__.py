@@ -47,6 +47,18 @@ COMMANDS = {
         "run",
         "check the analytical model against MuJoCo on a scenario (Table 2, Fig. 8)",
     ),
+    "trim": Command(
+        "quadsym.runtime.cli.trim",
+        "arguments",
+        "run",
+        "find a steady flight of the full model: hover, forward flight, climb, a coordinated turn, in wind",
+    ),
+    "linearize": Command(
+        "quadsym.runtime.cli.linearize",
+        "arguments",
+        "run",
+        "linearise the model about a trim: A, B, E, C, D, the modes and the controllability rank",
+    ),
     "sweep": Command(
         "quadsym.runtime.cli.sweep",
         "arguments",

@@ -16,6 +16,7 @@ from quadsym.runtime.errors import SimulationError
 from quadsym.runtime.flight.plan import Plan
 from quadsym.runtime.flight.plants import Plant
 from quadsym.runtime.progress import progress
+from quadsym.runtime.vehicle.controller import Controller
 from quadsym.runtime.vehicle.library import Library
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
@@ -40,6 +41,12 @@ def _status(vehicle: Vehicle, status: int, xs: np.ndarray, plan: Plan) -> None:
         raise SimulationError(f"the compiled loop refused its arguments (status {status})")
     row = min((status - 1) // plan.stride + 1, len(xs) - 1)
     raise non_finite(vehicle, xs[row], status * plan.period)
+
+
+def _controller(plan: Plan) -> Controller:
+    if plan.controller is None:
+        raise ValueError("a closed loop needs the plan's controller (plan() sets it)")
+    return plan.controller
 
 
 def compiled_closed_loop(vehicle: Vehicle, plan: Plan) -> Periods:
@@ -67,7 +74,7 @@ def _simulate(
     us: np.ndarray,
 ) -> int:
     """Periods start..end of the plan in C, the plant on p, the controller on the vehicle's own parameters."""
-    return vehicle.library["simulate"](
+    return _controller(plan).library["simulate"](
         x0,
         xc,
         np.ascontiguousarray(plan.refs[start:end]),
@@ -76,6 +83,7 @@ def _simulate(
         plan.substeps,
         plan.method,
         stride,
+        plan.period,
         p,
         vehicle.p,
         plan.k,
@@ -96,15 +104,16 @@ def compiled_batch(
     """Runs of the plan in one call of `simulate_batch`, run r from x0s[r] in the wind ds[r] (or ds[0] for all,
     where ds holds one series) on parameters ps[r]; the controller of every run on the vehicle's own parameters and
     the plan's gains. States and commands per run and sample, and each run's status (0, or 1 + the period it
-    became non-finite). The vectorised build unless `library` names another."""
+    became non-finite). The law's vectorised build unless `library` names another."""
     n, m = len(ps), vehicle.manifest
     if len(ds) not in (1, n):
         raise ValueError(f"compiled_batch: {len(ds)} wind series for {n} runs (give 1 or {n})")
     samples = plan.n_samples + 1
     xs, us, status = np.zeros((n, samples, m.size("x"))), np.zeros((n, samples, m.size("u"))), np.zeros(n)
-    code = (library or vehicle.batch)["simulate_batch"](
+    code = (library or _controller(plan).batch)["simulate_batch"](
         n, x0s, np.tile(plan.xc0, (n, 1)), plan.refs, len(ds), ds, plan.n_periods, plan.substeps, plan.method,
-        plan.stride, ps, np.tile(vehicle.p, (n, 1)), np.tile(plan.k, (n, 1)), int(plan.ground), xs, us, status,
+        plan.stride, plan.period, ps, np.tile(vehicle.p, (n, 1)), np.tile(plan.k, (n, 1)), int(plan.ground), xs, us,
+        status,
     )  # fmt: skip
     if code:
         raise SimulationError(f"simulate_batch refused its arguments (status {code})")
@@ -167,12 +176,13 @@ def run(vehicle: Vehicle, plant: Plant, plan: Plan, command: Command, label: str
 
 def closed_loop(vehicle: Vehicle, plant: Plant, plan: Plan, label: str = "") -> Periods:
     """The same closed loop as compiled_closed_loop, the period's motion left to `plant`."""
-    controller = vehicle.library["controller"]
-    xc, xc_next = plan.xc0.copy(), np.zeros(vehicle.manifest.size("xc"))
+    controller = _controller(plan).library["controller"]
+    xc, xc_next = plan.xc0.copy(), np.zeros(len(plan.xc0))
+    dt = np.array([plan.period])
 
     def command(j: int, x: np.ndarray) -> np.ndarray:
         u = np.zeros(vehicle.manifest.size("u"))
-        if controller(x, xc, plan.refs[j], vehicle.p, plan.k, u, xc_next):
+        if controller(x, xc, plan.refs[j], vehicle.p, plan.k, dt, u, xc_next):
             raise SimulationError(f"the controller's output is not finite at t = {j * plan.period:.4f} s")
         xc[:] = xc_next
         return u

@@ -28,7 +28,7 @@ import mujoco
 import numpy as np
 
 from quadsym.runtime.errors import SimulationError
-from quadsym.runtime.vehicle.mass import MassSplit, axis_quaternion, mass_split
+from quadsym.runtime.spec.mass import MassSplit, axis_quaternion, mass_split
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 

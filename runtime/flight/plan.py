@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
 from quadsym.runtime.errors import InputError
+from quadsym.runtime.flight.commands import references
 from quadsym.runtime.flight.wind import wind_series
+from quadsym.runtime.spec.mass import parameter_vector
 from quadsym.runtime.spec.scenario import RK_METHODS, Scenario, whole_multiple
-from quadsym.runtime.vehicle.mass import parameter_vector
+from quadsym.runtime.vehicle.controller import Controller, gain_context
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 MAX_RUN_BYTES = 2 << 30  # the per-period commands and the stored samples of one run
@@ -33,6 +34,7 @@ class Plan:
     ground: bool
     events: tuple[tuple[int, np.ndarray], ...] = ()  # (period, the plant's parameters from its start on)
     method: int = 0  # the compiled loop's Runge–Kutta method, an index of RK_METHODS
+    controller: Controller | None = None  # the law's loops; None for an open loop
 
     @property
     def n_samples(self) -> int:
@@ -48,9 +50,9 @@ class Plan:
         return np.minimum(np.arange(self.n_samples + 1) * self.stride, self.n_periods - 1)
 
 
-def check_size(vehicle: Vehicle, n_periods: int, stride: int, source: str, key: str) -> None:
+def check_size(vehicle: Vehicle, n_periods: int, stride: int, source: str, key: str, n_refs: int = 32) -> None:
     """Refuse a run whose commands and stored samples would not fit in MAX_RUN_BYTES."""
-    per_period = 8 * (vehicle.manifest.size("ref") + vehicle.manifest.size("d") + vehicle.manifest.size("u"))
+    per_period = 8 * (n_refs + vehicle.manifest.size("d") + vehicle.manifest.size("u"))
     per_sample = 8 * (vehicle.manifest.size("x") + vehicle.manifest.size("u"))
     needed = n_periods * per_period + (n_periods // stride + 1) * per_sample
     if needed > MAX_RUN_BYTES:
@@ -67,55 +69,21 @@ def periods(t_final: float, period: float, source: str = "t_final", key: str = "
     return whole_multiple(t_final, period, source, key, "controller periods")
 
 
-# The paper scenario's design (runtime/scenarios/paper.toml), as rules of the vehicle's own numbers.
-ALTITUDE = (2.5, 0.9)  # rad/s, 1: natural frequency and damping of m·s² + kd·s + kp
-ROLL_PITCH = (3.0, 1.0)  # rad/s, 1: of J·s² + k2·s + k2·k1, J about the centre of mass
-YAW_RATE = 6.62  # 1/s: k_psi2 / J_zz (the paper's 6 N·m·s/rad over its 0.9066 kg·m²)
-YAW_ANGLE = 1.5  # 1/s
-INTEGRAL_SHARE = 1 / 35  # ki_h / kp_h
-YAW_SHARE = 0.6  # yaw_moment_limit / (k_m/k_F · m·g): the paper's 1 N·m of its 1.65 N·m of drag torque at hover
-AUTO_DEFAULTS = {"integral_limit": 20.0, "integral_band": 0.5, "rate_limit_rp": np.radians(180.0)}
-
-
-def central_inertia(v: Mapping[str, float]) -> np.ndarray:
-    """The inertia tensor about the centre of mass from the parameters: J = I − m·(|c|²·E − c·cᵀ)."""
-    tensor = np.array(
-        [[v["I_xx"], v["I_xy"], v["I_xz"]], [v["I_xy"], v["I_yy"], v["I_yz"]], [v["I_xz"], v["I_yz"], v["I_zz"]]]
-    )
-    c = np.array([v["cx"], v["cy"], v["cz"]])
-    return tensor - v["m"] * ((c @ c) * np.eye(3) - np.outer(c, c))
-
-
-def auto_gains(v: Mapping[str, float], n_rotors: int) -> dict[str, float]:
-    """Gains placed from a vehicle's parameters (mass, inertia, rotors) with the paper scenario's frequencies and
-    damping, so that a vehicle of another size flies the paper scenario alike (`[controller] gains = "auto"`)."""
-    m, j = v["m"], central_inertia(v)
-    wn, zeta = ALTITUDE
-    out = dict(AUTO_DEFAULTS, kp_h=m * wn**2, kd_h=2 * zeta * wn * m)
-    out["ki_h"] = INTEGRAL_SHARE * out["kp_h"]
-    wn, zeta = ROLL_PITCH
-    for axis, k in (("phi", 0), ("theta", 1)):
-        out[f"k_{axis}2"] = 2 * zeta * wn * j[k, k]
-        out[f"k_{axis}1"] = wn**2 * j[k, k] / out[f"k_{axis}2"]
-    out |= {"k_psi2": YAW_RATE * (j[2, 2] + n_rotors * v["I_rot"]), "k_psi1": YAW_ANGLE}
-    out["yaw_moment_limit"] = YAW_SHARE * v["k_m"] / v["k_F"] * m * v["g"]
-    return out
-
-
-def gain_values(
-    scenario: Scenario, parameters: Mapping[str, float], n_rotors: int, thrust_max: float
-) -> dict[str, float]:
-    """Every gain by name: the scenario's, the rest from auto_gains where it says "auto", the thrust at full
-    command and the controller period."""
-    values = auto_gains(parameters, n_rotors) if scenario.gains_auto else {}
-    return values | dict(scenario.gains, thrust_max=thrust_max, period=scenario.period)
-
-
-def gains(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
-    """The controller's gain vector k for this vehicle and scenario, in k's order."""
-    parameters = dict(zip(vehicle.group("p").names, vehicle.p, strict=True))
-    values = gain_values(scenario, parameters, vehicle.n_rotors, vehicle.thrust_max())
-    return np.array([values[name] for name in vehicle.group("k").names])
+def gains(vehicle: Vehicle, scenario: Scenario, controller: Controller) -> np.ndarray:
+    """The law's gain vector k for this vehicle and scenario, in k's order: its rules for the scenario's keys,
+    each value checked against its bounds."""
+    law = controller.law
+    ctx = gain_context(vehicle, law.settings(scenario.gains), scenario.period, scenario.source)
+    values = law.rules(ctx)
+    out = []
+    for q in controller.group("k").quantities:
+        value = float(values[q.name])
+        problem = q.bounds.problem(value) if math.isfinite(value) else f"is not finite ({value})"
+        if problem:
+            key = next((e.source for e in law.keys if e.name == q.name), f"controller.{q.name}")
+            raise InputError(scenario.source, key, f"law {law.name}: gain {q.name} {problem}")
+        out.append(value)
+    return np.array(out)
 
 
 def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
@@ -125,22 +93,6 @@ def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
     x[s.indices(("x", "y", "z"))] = scenario.position
     x[s.indices(("qw", "qx", "qy", "qz"))] = [np.cos(scenario.yaw / 2), 0.0, 0.0, np.sin(scenario.yaw / 2)]
     return x
-
-
-def references(vehicle: Vehicle, scenario: Scenario, n_periods: int) -> np.ndarray:
-    """Each period's held commands (the last given value of each axis, from the start of the period)."""
-    group = vehicle.group("ref")
-    column = {"altitude": "altitude_cmd", "roll": "phi_cmd", "pitch": "theta_cmd", "yaw": "psi_cmd"}
-    start = {"altitude": scenario.position[2], "roll": 0.0, "pitch": 0.0, "yaw": scenario.yaw}
-    times = np.arange(n_periods) * scenario.period
-    refs = np.zeros((n_periods, len(group)))
-    for axis, name in column.items():
-        k = group.index(name)
-        refs[:, k] = start[axis]
-        for command in scenario.commands:
-            if axis in command.values:
-                refs[times >= command.t - 1e-12, k] = command.values[axis]
-    return refs
 
 
 def plan(
@@ -159,19 +111,21 @@ def plan(
     events = event_parameters(vehicle, scenario, n)
     check_size(vehicle, n, 1 if events else stride, scenario.source, "duration")
     start = initial_state(vehicle, scenario) if x0 is None else np.array(x0, dtype=float)
+    controller = vehicle.controller(scenario.control, scenario.source)
     return Plan(
         scenario.period,
         scenario.substeps,
         n,
         stride,
         start,
-        np.zeros(vehicle.manifest.size("xc")),
-        references(vehicle, scenario, n),
+        np.zeros(controller.manifest.size("xc")),
+        references(controller.group("ref"), scenario, n),
         wind_series(scenario, scenario.period, n),
-        gains(vehicle, scenario),
+        gains(vehicle, scenario, controller),
         scenario.on_ground,
         events,
         RK_METHODS.index(scenario.method),
+        controller,
     )
 
 

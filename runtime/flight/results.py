@@ -5,52 +5,17 @@ from __future__ import annotations
 
 import csv
 import json
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Protocol
 
 import numpy as np
 
 from quadsym.runtime.files import atomic_write_all
 from quadsym.runtime.flight.loop import Periods
 from quadsym.runtime.flight.plan import Plan
+from quadsym.runtime.spec.columns import DEGREES, Column, csv_columns
 from quadsym.runtime.spec.quantities import Group
 from quadsym.runtime.vehicle.vehicle import Vehicle
-
-DEGREES = "_deg"
-
-
-class Named(Protocol):
-    name: str
-    unit: str
-    meaning: str
-
-
-@dataclass(frozen=True)
-class Column:
-    name: str
-    unit: str
-    meaning: str
-
-
-def csv_columns(
-    states: Sequence[Named],
-    angles: Sequence[Named],
-    inputs: Sequence[Named],
-    refs: Sequence[Named],
-    winds: Sequence[Named],
-    pack: Sequence[Named] = (),
-) -> list[Column]:
-    """The results' columns in order: t, position, velocity, quaternion, the Euler angles, body rates, rotor and
-    battery states, commands, the battery's voltage and current, then the references and the wind where the run
-    has them, and last the Euler angles in degrees. Works on the quantity tables' entries (for docs/reference.md)
-    and on a model's groups alike."""
-    column = lambda q: Column(q.name, q.unit, q.meaning)  # noqa: E731
-    cut = next(k for k, q in enumerate(states) if q.name == "wx")  # the angles stand after the quaternion
-    degrees = [Column(q.name + DEGREES, "deg", f"{q.meaning}, in degrees") for q in angles]
-    out = [Column("t", "s", "time since the start"), *map(column, states[:cut]), *map(column, angles)]
-    return out + [column(q) for q in (*states[cut:], *inputs, *pack, *refs, *winds)] + degrees
 
 
 @dataclass
@@ -165,7 +130,9 @@ def euler_angles(vehicle: Vehicle, xs: np.ndarray) -> np.ndarray:
 def flight(vehicle: Vehicle, plan: Plan, periods: Periods, with_refs: bool, meta: dict[str, str]) -> Flight:
     """The stored rows of a run as a Flight."""
     rows = plan.sample_periods
-    groups = {s: vehicle.group(s) for s in ("x", "u", "euler", "ref", "d", "pack") if s in vehicle.manifest.groups}
+    groups = {s: vehicle.group(s) for s in ("x", "u", "euler", "d", "pack") if s in vehicle.manifest.groups}
+    if plan.controller is not None:
+        groups["ref"] = plan.controller.group("ref")
     return Flight(
         plan.times,
         periods.xs,

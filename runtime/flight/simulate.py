@@ -62,17 +62,16 @@ def replay_plan(
     stride = whole_multiple(sample, period, f"sample {sample:g} s", "sample", "controller periods")
     whole_multiple(t_final, sample, f"t_final {t_final:g} s", "t_final", "samples")
     check_size(vehicle, n, stride, f"t_final {t_final:g} s", "t_final")
-    m = vehicle.manifest
     return Plan(
         period,
         substeps,
         n,
         stride,
         vehicle.hover()[0],
-        np.zeros(m.size("xc")),
-        np.zeros((n, m.size("ref"))),
-        np.zeros((n, m.size("d"))),
-        np.zeros(m.size("k")),
+        np.zeros(0),
+        np.zeros((n, 0)),
+        np.zeros((n, vehicle.manifest.size("d"))),
+        np.zeros(0),
         ground,
     )
 

@@ -14,7 +14,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from quadsym.runtime.flight.results import Flight
 from quadsym.runtime.plots import plt, save
 from quadsym.runtime.spec.frame import Frame
-from quadsym.runtime.vehicle.mass import mass_properties, origin
+from quadsym.runtime.spec.mass import mass_properties, origin
 from quadsym.runtime.verify import ANGLES, paper_angles, paper_commands
 
 CLOCKWISE, COUNTER_CLOCKWISE = (0.85, 0.25, 0.2), (0.2, 0.45, 0.85)

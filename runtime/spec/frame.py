@@ -34,7 +34,7 @@ class Rotor:
 
 @dataclass(frozen=True)
 class Part:
-    """A rigid part of a shape with its own inertia formula (runtime/vehicle/mass.py)."""
+    """A rigid part of a shape with its own inertia formula (runtime/spec/mass.py)."""
 
     name: str
     shape: str  # one of SHAPES

@@ -1,7 +1,7 @@
 """One definition of every quantity: name, unit, meaning and bounds, one table per kind.
 
 The tables drive everything that names a number: the frame and scenario schemas, the order of the vectors the
-generated functions take (x, u, d, p; the controller's xc, ref, k), the C header's macros, manifest.json and
+generated functions take (x, u, d, p; a control law's xc, ref, k: runtime/control/), the C header's macros, manifest.json and
 the checks the runtime makes before an array reaches C. A per-rotor entry holds `{i}` in its name and meaning
 and stands for rotors 1..N; an entry with `{j}` stands for the points 1..K of the battery's charge table.
 """
@@ -373,91 +373,38 @@ PARAMETERS = Table(
     ),
 )
 
-GAINS = Table(
-    "k",
-    "gain",
-    "Controller gains and limits",
-    (
-        Entry("kp_h", "N/m", "altitude proportional gain (k_p of eq. 35)", NONNEGATIVE, "controller.kp_h"),
-        Entry(
-            "ki_h",
-            "N/(m·s)",
-            "altitude integral gain (printed as k_D in eq. 35, erratum 2)",
-            NONNEGATIVE,
-            "controller.ki_h",
-        ),
-        Entry(
-            "kd_h",
-            "N·s/m",
-            "altitude derivative gain (printed as k_I in eq. 35, erratum 2)",
-            NONNEGATIVE,
-            "controller.kd_h",
-        ),
-        Entry(
-            "integral_limit",
-            "m·s",
-            "anti-windup bound of the altitude error integral",
-            POSITIVE,
-            "controller.integral_limit",
-        ),
-        Entry(
-            "integral_band",
-            "m",
-            "anti-windup: the integral runs only while |altitude error| < this",
-            POSITIVE,
-            "controller.integral_band",
-        ),
-        Entry("k_phi1", "1/s", "roll angle → rate gain (eq. 36)", POSITIVE, "controller.k_phi1"),
-        Entry("k_phi2", "N·m·s/rad", "roll rate → moment gain (eq. 36)", POSITIVE, "controller.k_phi2"),
-        Entry("k_theta1", "1/s", "pitch angle → rate gain (eq. 36)", POSITIVE, "controller.k_theta1"),
-        Entry("k_theta2", "N·m·s/rad", "pitch rate → moment gain (eq. 36)", POSITIVE, "controller.k_theta2"),
-        Entry("k_psi1", "1/s", "yaw angle → rate gain (eq. 36)", POSITIVE, "controller.k_psi1"),
-        Entry("k_psi2", "N·m·s/rad", "yaw rate → moment gain (eq. 36)", POSITIVE, "controller.k_psi2"),
-        Entry(
-            "rate_limit_rp",
-            "rad/s",
-            "largest commanded roll and pitch rate",
-            POSITIVE,
-            "controller.rate_limit_rp",
-            "deg/s",
-        ),
-        Entry("rate_limit_yaw", "rad/s", "largest commanded yaw rate", POSITIVE, "limits.yaw_rate_max", "deg/s"),
-        Entry(
-            "yaw_moment_limit",
-            "N·m",
-            "largest yaw moment asked of the allocation",
-            POSITIVE,
-            "controller.yaw_moment_limit",
-        ),
-        Entry("thrust_max", "N", "one rotor's steady thrust at u = 1 (eq. 38), from the model", POSITIVE),
-        Entry(
-            "tilt_compensation",
-            "1",
-            "1 divides the collective thrust by cos φ·cos θ; 0 follows eq. 35 as printed",
-            UNIT_INTERVAL,
-            "controller.tilt_compensation",
-        ),
-        Entry("period", "s", "controller sample period (zero-order hold): 1 / integration.controller_rate", POSITIVE),
-    ),
-)
-
-REFERENCES = Table(
+ATTITUDE_REFERENCES = Table(
     "ref",
     "reference",
-    "Controller references",
+    "References of the attitude laws (paper): altitude and attitude",
     (
-        Entry("altitude_cmd", "m", "altitude command"),
-        Entry("phi_cmd", "rad", "roll command (right side down positive)"),
-        Entry("theta_cmd", "rad", "pitch command (nose down positive)"),
-        Entry("psi_cmd", "rad", "yaw command (counter-clockwise from above positive)"),
+        Entry("altitude_cmd", "m", "altitude command", source="command.altitude"),
+        Entry("phi_cmd", "rad", "roll command (right side down positive)", source="command.roll"),
+        Entry("theta_cmd", "rad", "pitch command (nose down positive)", source="command.pitch"),
+        Entry("psi_cmd", "rad", "yaw command (counter-clockwise from above positive)", source="command.yaw"),
     ),
 )
 
-CONTROLLER_STATES = Table(
-    "xc",
-    "controller state",
-    "Controller states",
-    (Entry("altitude_integral", "m·s", "integral of the altitude error"),),
+POSITION_REFERENCES = Table(
+    "ref",
+    "reference",
+    "References of the position laws (px4, geometric, lqr): a point of the path with its derivatives, and yaw",
+    (
+        Entry("x_cmd", "m", "position command, world x", source="command.x"),
+        Entry("y_cmd", "m", "position command, world y", source="command.y"),
+        Entry("z_cmd", "m", "position command, world z (altitude)", source="command.z"),
+        Entry("vx_cmd", "m/s", "velocity feed-forward, world x", source="command.vx"),
+        Entry("vy_cmd", "m/s", "velocity feed-forward, world y", source="command.vy"),
+        Entry("vz_cmd", "m/s", "velocity feed-forward, world z", source="command.vz"),
+        Entry("ax_cmd", "m/s²", "acceleration feed-forward, world x (from a trajectory)"),
+        Entry("ay_cmd", "m/s²", "acceleration feed-forward, world y"),
+        Entry("az_cmd", "m/s²", "acceleration feed-forward, world z"),
+        Entry("jx_cmd", "m/s³", "jerk feed-forward, world x (from a trajectory)"),
+        Entry("jy_cmd", "m/s³", "jerk feed-forward, world y"),
+        Entry("jz_cmd", "m/s³", "jerk feed-forward, world z"),
+        Entry("psi_cmd", "rad", "yaw command (counter-clockwise from above positive)", source="command.yaw"),
+        Entry("psi_rate_cmd", "rad/s", "yaw rate feed-forward"),
+    ),
 )
 
 ATTITUDE = Table(
@@ -627,9 +574,9 @@ SCENARIO = Table(
     ),
 )
 
-TABLES = (STATES, INPUTS, DISTURBANCES, PARAMETERS, GAINS, REFERENCES, CONTROLLER_STATES)
+TABLES = (STATES, INPUTS, DISTURBANCES, PARAMETERS)
 
 
 def groups(layout: Layout) -> dict[str, Group]:
-    """Every vector of a vehicle with this layout, by symbol."""
+    """Every vector of a vehicle's model with this layout, by symbol (a control law adds its own: k, ref, xc)."""
     return {t.symbol: t.group(layout) for t in (*TABLES, ATTITUDE, WRENCH, PACK)}

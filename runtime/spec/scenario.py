@@ -9,8 +9,10 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from quadsym.runtime.control.law import Law
+from quadsym.runtime.control.laws import load_law
 from quadsym.runtime.errors import InputError
-from quadsym.runtime.spec.quantities import GAINS, SCENARIO, Bounds
+from quadsym.runtime.spec.quantities import SCENARIO, Bounds
 from quadsym.runtime.spec.reader import Reader, bundled_or_path, read_toml
 
 if TYPE_CHECKING:
@@ -19,7 +21,8 @@ if TYPE_CHECKING:
 SCENARIOS = Path(str(resources.files("quadsym.runtime.scenarios")))
 PAPER_SCENARIO = SCENARIOS / "paper.toml"  # the paper's gains, for the paper's vehicle
 PAPER_AUTO_SCENARIO = SCENARIOS / "paper_auto.toml"  # the same flight, gains placed from the vehicle
-AXES = ("altitude", "roll", "pitch", "yaw")
+AXES = ("altitude", "roll", "pitch", "yaw", "x", "y", "z", "vx", "vy", "vz")
+ANGLES = ("roll", "pitch", "yaw")
 LIMITS = ("altitude_max", "roll_max", "pitch_max", "yaw_rate_max")
 KEYS = {e.name: e for e in SCENARIO.entries}
 MAX_SUBSTEPS = int(KEYS["integration.substeps"].bounds.high)
@@ -38,7 +41,9 @@ TOP_KEYS = (
     "gust",
     "turbulence",
     "event",
+    "trajectory",
 )
+TRAJECTORY_KINDS = ("circle", "lissajous", "waypoints")
 INTENSITIES = {"light": 15.0, "moderate": 30.0, "severe": 45.0}  # kt: the wind at 20 ft (MIL-HDBK-1797)
 KNOT = 1852.0 / 3600.0  # m/s
 TURBULENCE_ALTITUDE = (3.048, 304.8)  # m: 10 to 1000 ft, the handbook's low-altitude forms
@@ -48,6 +53,24 @@ TURBULENCE_ALTITUDE = (3.048, 304.8)  # m: 10 to 1000 ft, the handbook's low-alt
 class Command:
     t: float
     values: dict[str, float]  # a subset of AXES; angles in radians
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A path the position laws follow from `start` (s), with its own derivatives (runtime/flight/trajectory.py):
+    circle (centre, radius, period), lissajous (centre, amplitude, frequency, phase), or waypoints ([t, x, y, z]
+    rows joined by minimum-jerk segments, at rest at each point)."""
+
+    kind: str
+    start: float
+    centre: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    radius: float = 0.0
+    period: float = 0.0
+    amplitude: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    frequency: tuple[float, float, float] = (0.0, 0.0, 0.0)  # Hz
+    phase: tuple[float, float, float] = (0.0, 0.0, 0.0)  # rad
+    points: tuple[tuple[float, float, float, float], ...] = ()
+    yaw: float | None = None  # rad; None: the commands' yaw
 
 
 @dataclass(frozen=True)
@@ -88,15 +111,17 @@ class Scenario:
     limits: dict[str, float]  # altitude_max m, roll_max/pitch_max rad, yaw_rate_max rad/s
     controller_rate: float
     substeps: int
-    gains: dict[str, float]  # every gain the file gives, SI units (rad, rad/s)
+    gains: dict[str, float]  # every key of the law that the file gives, SI units (rad, rad/s)
     notes: list[str] = field(default_factory=list)
-    gains_auto: bool = False  # the gains it leaves out are placed from the vehicle (flight/plan.py)
+    gains_auto: bool = False  # the gains it leaves out are placed from the vehicle (the law's rules)
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)  # m/s, world: the mean wind
     gusts: tuple[Gust, ...] = ()
     turbulence: Turbulence | None = None
     events: tuple[Event, ...] = ()
     frame: str | None = None  # the frame flown when none is named: a bundled name or a path
     method: str = "rk4"  # the compiled loop's Runge–Kutta method (RK_METHODS)
+    law: Law | None = None  # the control law ([controller] law; the paper's by default)
+    trajectory: Trajectory | None = None
 
     @property
     def still_air(self) -> bool:
@@ -108,7 +133,11 @@ class Scenario:
 
     @property
     def tilt_compensation(self) -> bool:
-        return self.gains["tilt_compensation"] > 0.5
+        return self.gains.get("tilt_compensation", 0.0) > 0.5
+
+    @property
+    def control(self) -> Law:
+        return self.law if self.law is not None else load_law("paper")
 
 
 def whole_multiple(value: float, step: float, source: str, key: str, what: str) -> int:
@@ -150,27 +179,34 @@ def _to_si(value: float, file_unit: str) -> float:
 AUTO = "auto"
 
 
-def _gains(r: Reader, data: dict[str, Any]) -> tuple[dict[str, float], bool]:
-    """The gains the GAINS table sources from this file ([controller] keys, the yaw rate limit), and whether the
-    rest are placed from the vehicle (`gains = "auto"`: any gain key left out comes from the vehicle's mass and
-    inertia, flight/plan.py)."""
-    controller_keys = [e.source.split(".", 1)[1] for e in GAINS.entries if e.source.startswith("controller.")]
-    table = r.table(data, "controller", [*controller_keys, "gains"])
-    if "gains" in table and table["gains"] != AUTO:
-        raise r.fail("controller.gains", f'must be "{AUTO}" (or left out: every gain given) (got {table["gains"]!r})')
+def _gains(r: Reader, data: dict[str, Any], law: Law) -> tuple[dict[str, float], bool]:
+    """The law's keys this file gives ([controller], and [limits] where a key is sourced there), in SI units, and
+    whether the rest are placed from the vehicle (`gains = "auto"`: the law's rules place any key left out)."""
+    controller_keys = [e.source.split(".", 1)[1] for e in law.keys if e.source.startswith("controller.")]
+    table = r.table(data, "controller", [*controller_keys, "gains", "law"])
+    if "gains" in table and (table["gains"] != AUTO or not law.auto):
+        allowed = (
+            f'must be "{AUTO}" (or left out: every gain given)' if law.auto else f"law {law.name} has no auto gains"
+        )
+        raise r.fail("controller.gains", f"{allowed} (got {table['gains']!r})")
     auto = "gains" in table
     limits = r.table(data, "limits", LIMITS)
     sections = {"controller": table, "limits": limits}
     gains: dict[str, float] = {}
-    for entry in GAINS.entries:
-        if not entry.source:
-            continue
+    for entry in law.keys:
         section, key = entry.source.split(".", 1)
-        if entry.name == "tilt_compensation":
-            gains[entry.name] = float(r.boolean(table, key, section, default=False))
-        elif not (auto and section == "controller" and key not in table):
+        if entry.unit == "1" and entry.bounds.low == 0 and entry.bounds.high == 1 and entry.name in law.defaults:
+            if key in sections[section]:  # a switch: true or false
+                gains[entry.name] = float(r.boolean(sections[section], key, section))
+        elif key in sections[section] or not (auto or entry.name in law.defaults):
             gains[entry.name] = _to_si(r.number(sections[section], key, section, entry.bounds), entry.file_unit)
     return gains, auto
+
+
+def _law(r: Reader, data: dict[str, Any]) -> Law:
+    controller = data.get("controller", {})
+    spec = controller.get("law", "paper") if isinstance(controller, dict) else "paper"
+    return load_law(spec, r.source, "controller.law")
 
 
 def _bounds(key: str) -> Bounds:
@@ -199,8 +235,11 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
     period = 1.0 / rate
     whole_multiple(sample, period, source, "sample", "controller periods")
     whole_multiple(duration, sample, source, "duration", "samples")
-    gains, auto = _gains(r, data)
+    law = _law(r, data)
+    gains, auto = _gains(r, data, law)
     commands, notes = _commands(r, data, limits, duration)
+    trajectory = _trajectory(r, data, duration)
+    _followed(r, law, commands, trajectory)
     yaw = math.radians(r.number(initial, "yaw", "initial", default=0.0))
     wind = r.table(data, "wind", ("mean",), required=False)
     mean = r.vector(wind, "mean", "wind") if wind else (0.0, 0.0, 0.0)
@@ -226,7 +265,67 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
         events,
         _frame(r, data, source),
         method,
+        law,
+        trajectory,
     )
+
+
+def _followed(r: Reader, law: Law, commands: list[Command], trajectory: Trajectory | None) -> None:
+    """Refuse a command the law cannot follow, naming both."""
+    for index, command in enumerate(commands, 1):
+        for axis in command.values:
+            if axis not in law.commands:
+                raise r.fail(
+                    f"command[{index}].{axis}",
+                    f"law {law.name!r} cannot follow a {axis} command (it follows {', '.join(sorted(law.commands))})",
+                )
+    if trajectory is not None and "trajectory" not in law.commands:
+        raise r.fail(
+            "trajectory", f"law {law.name!r} follows no trajectory (the position laws do: px4, geometric, lqr)"
+        )
+
+
+def _trajectory(r: Reader, data: dict[str, Any], duration: float) -> Trajectory | None:
+    if "trajectory" not in data:
+        return None
+    keys = ("kind", "start", "centre", "radius", "period", "amplitude", "frequency", "phase", "points", "yaw")
+    table = r.table(data, "trajectory", keys)
+    kind = r.choice(table, "kind", "trajectory", TRAJECTORY_KINDS, "")
+    start = r.number(table, "start", "trajectory", Bounds(0.0, duration), default=0.0)
+    yaw = math.radians(r.number(table, "yaw", "trajectory")) if "yaw" in table else None
+    centre = r.vector(table, "centre", "trajectory") if "centre" in table else (0.0, 0.0, 0.0)
+    common = {"kind": kind, "start": start, "yaw": yaw, "centre": (centre[0], centre[1], centre[2])}
+    if kind == "circle":
+        radius = r.number(table, "radius", "trajectory", Bounds(0.0, 1e4, low_open=True))
+        period = r.number(table, "period", "trajectory", Bounds(0.1, 1e6))
+        return Trajectory(radius=radius, period=period, **common)  # type: ignore[arg-type]
+    if kind == "lissajous":
+        amplitude = r.vector(table, "amplitude", "trajectory")
+        frequency = r.vector(table, "frequency", "trajectory")
+        if any(not 0 <= f <= 10 for f in frequency) or any(abs(a) > 1e4 for a in amplitude):
+            raise r.fail("trajectory", "frequencies must be within [0, 10] Hz and amplitudes within ±1e4 m")
+        phase = r.vector(table, "phase", "trajectory") if "phase" in table else (0.0, 0.0, 0.0)
+        return Trajectory(
+            amplitude=tuple(amplitude),  # type: ignore[arg-type]
+            frequency=tuple(frequency),  # type: ignore[arg-type]
+            phase=tuple(math.radians(v) for v in phase),  # type: ignore[arg-type]
+            **common,  # type: ignore[arg-type]
+        )
+    raw = table.get("points")
+    if not isinstance(raw, list) or len(raw) < 2 or len(raw) > 10_000:
+        raise r.fail("trajectory.points", "must be a list of 2 to 10000 [t, x, y, z] rows")
+    points = []
+    for index, row in enumerate(raw, 1):
+        where = f"trajectory.points[{index}]"
+        if not isinstance(row, list) or len(row) != 4:
+            raise r.fail(where, f"must be [t, x, y, z] (got {row!r})"[:200])
+        t, *xyz = (r.real(v, where) for v in row)
+        if points and t <= points[-1][0]:
+            raise r.fail(where, f"times must increase (got {t:g} after {points[-1][0]:g})")
+        if not 0 <= t <= 1e7 or any(abs(v) > 1e6 for v in xyz):
+            raise r.fail(where, "t must be within [0, 1e7] s and positions within ±1e6 m")
+        points.append((start + t, xyz[0], xyz[1], xyz[2]))
+    return Trajectory(points=tuple(points), **common)  # type: ignore[arg-type]
 
 
 def _frame(r: Reader, data: dict[str, Any], source: str) -> str | None:
@@ -325,6 +424,10 @@ def _clip(axis: str, value: float, limits: dict[str, float], where: str) -> tupl
         return clipped, (f"{where}.altitude {value:g} m clipped to {clipped:g} m" if clipped != value else "")
     if axis == "yaw":
         return math.radians(value), ""
+    if axis not in ANGLES:  # positions and velocities: bounded where floats stay meaningful
+        if abs(value) > 1e6:
+            raise InputError("", f"{where}.{axis}", f"must be within ±1e6 (got {value:g})")
+        return value, ""
     bound = limits[f"{axis}_max"]
     rad = math.radians(value)
     clipped = min(max(rad, -bound), bound)

@@ -18,11 +18,11 @@ from quadsym.runtime.flight.loop import compiled_batch
 from quadsym.runtime.flight.plan import Plan, initial_state, plan
 from quadsym.runtime.flight.results import battery_outputs, euler_angles
 from quadsym.runtime.flight.wind import wind_series
+from quadsym.runtime.spec.mass import parameter_vector
 from quadsym.runtime.spec.scenario import Scenario
 from quadsym.runtime.spec.study import Study
 from quadsym.runtime.study.metrics import Trace, run_metrics
 from quadsym.runtime.study.sampling import draw, run_frame, run_scenario
-from quadsym.runtime.vehicle.mass import parameter_vector
 from quadsym.runtime.vehicle.vehicle import Vehicle
 from quadsym.runtime.verify import paper_order
 
@@ -127,8 +127,11 @@ def _reduce(
     rows, kept = [], {}
     s = vehicle.states
     refs = base.refs[base.sample_periods]
-    ref = vehicle.group("ref")
-    commands = paper_order(refs[:, ref.indices(("phi_cmd", "theta_cmd", "psi_cmd"))])
+    ref = base.controller.group("ref") if base.controller is not None else None
+    angle_refs = ("phi_cmd", "theta_cmd", "psi_cmd")
+    has_angles = ref is not None and all(n in ref for n in angle_refs)
+    commands = paper_order(refs[:, ref.indices(angle_refs)] if has_angles else np.zeros((len(refs), 3)))
+    altitude = ref.index("altitude_cmd" if "altitude_cmd" in ref else "z_cmd") if ref is not None else 0
     omega = [s.index(f"omega_{k + 1}") for k in range(vehicle.n_rotors)]
     for j, run in enumerate(runs):
         row: dict[str, float] = {"run": float(run), **varied[j]}
@@ -141,7 +144,7 @@ def _reduce(
         own = dataclasses.replace(vehicle, p=ps[j])
         pack = battery_outputs(own, xs[j], us[j])
         tr = Trace(
-            t, angles, commands, xs[j][:, s.index("z")], refs[:, ref.index("altitude_cmd")], xs[j][:, omega], us[j],
+            t, angles, commands, xs[j][:, s.index("z")], refs[:, altitude], xs[j][:, omega], us[j],
             pack[:, 0] if pack is not None else None, xs[j][:, s.index("soc")] if "soc" in s else None,
         )  # fmt: skip
         row |= run_metrics(tr, study.windows, study.metrics)

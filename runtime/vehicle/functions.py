@@ -6,7 +6,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from quadsym.runtime.vehicle.manifest import Manifest
+from quadsym.runtime.spec.manifest import Manifest
 
 
 def load_functions(folder: str | Path, manifest: Manifest | None = None) -> dict[str, ca.Function]:

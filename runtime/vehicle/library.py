@@ -26,7 +26,7 @@ import numpy as np
 
 from quadsym.runtime.errors import BuildError, CompileError, InputError, SimulationError
 from quadsym.runtime.files import atomic_write_text
-from quadsym.runtime.vehicle.manifest import Arg, FunctionSpec, Manifest
+from quadsym.runtime.spec.manifest import Arg, FunctionSpec, Manifest
 
 _DOUBLE_P = ctypes.POINTER(ctypes.c_double)
 _CTYPES = {"in": _DOUBLE_P, "out": _DOUBLE_P, "inout": _DOUBLE_P, "int": ctypes.c_int64, "real": ctypes.c_double}

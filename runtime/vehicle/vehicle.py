@@ -5,7 +5,7 @@ structure: numbers are parameters p of the generated code, so frames that differ
 generation, keyed by what the code depends on (rotor count, spins, tilted axes, which of the air, ground and
 battery models are on, the model options, and the bytes of the code that generates it, so that an edited
 quadsym never loads a generation of the old one). A structure not yet in the cache is generated through derive's
-one entry point, `quadsym.derive.generate_model`, the only place where the runtime reaches SymPy.
+entry point it is handed (generator.py), the only place where the runtime reaches SymPy.
 """
 
 from __future__ import annotations
@@ -15,48 +15,44 @@ import functools
 import hashlib
 import json
 import shutil
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from quadsym.runtime import __version__
 from quadsym.runtime.errors import BuildError, CompileError
 from quadsym.runtime.files import folder_lock, install_folder, recover_folder, staging_folder
-from quadsym.runtime.spec.frame import FRAMES, Frame, load_frame
+from quadsym.runtime.spec.authority import check_authority, check_hover, flight_warnings
+from quadsym.runtime.spec.frame import Frame, load_frame
+from quadsym.runtime.spec.manifest import Manifest
+from quadsym.runtime.spec.mass import parameter_vector
 from quadsym.runtime.spec.options import ModelOptions, Variant
 from quadsym.runtime.spec.quantities import Group
-from quadsym.runtime.vehicle.authority import check_authority, check_hover, flight_warnings
+from quadsym.runtime.spec.structure import GENERATED, full_command_thrust, is_bundled, structure
+from quadsym.runtime.vehicle.generator import generator
 from quadsym.runtime.vehicle.library import Library, cache_root, private_folder
-from quadsym.runtime.vehicle.manifest import Manifest
-from quadsym.runtime.vehicle.mass import parameter_vector
 
 if TYPE_CHECKING:
     import casadi as ca
 
-GENERATED = Path(str(resources.files("quadsym.generated")))
+    from quadsym.runtime.control.law import Law
+    from quadsym.runtime.vehicle.controller import Controller
 
-
-def is_bundled(frame: Frame) -> bool:
-    """One of the frames that come with quadsym (frames/), whose generated code is committed."""
-    return Path(frame.source).resolve().parent == FRAMES.resolve()
-
-
-# What derive reads: (package, file or "" for all of it).
+# What generates a model: derive and the contract it reads (package, file or "" for all of it); not the loader.
 GENERATOR_SOURCES = (
     ("quadsym.derive", ""),
     ("quadsym.runtime.spec", ""),
-    ("quadsym.runtime.vehicle", ""),
-    ("quadsym.runtime.flight", "plan.py"),
+    ("quadsym.runtime.control", ""),
+    ("quadsym.runtime", "errors.py"),
+    ("quadsym.runtime", "files.py"),
 )
 
 
 @functools.cache
 def generator_digest() -> str:
-    """sha256 of the source files that generate a model (derive and the runtime modules it reads)."""
+    """sha256 of the source files that generate a model: derive and the contract (spec/, errors, files)."""
     digest = hashlib.sha256()
     for package, name in GENERATOR_SOURCES:
         root = Path(str(resources.files(package)))
@@ -64,19 +60,6 @@ def generator_digest() -> str:
         for path in (f for f in files if f.is_file() and f.suffix in (".py", ".j2", ".toml")):
             digest.update(f"{package}/{path.relative_to(root).as_posix()}".encode() + b"\0" + path.read_bytes())
     return digest.hexdigest()
-
-
-def structure(frame: Frame, options: ModelOptions) -> dict[str, Any]:
-    """Everything of a frame and its model options that the generated code depends on, besides numbers."""
-    return {
-        "n_rotors": len(frame.rotors),
-        "spins": list(frame.spins),
-        **frame.layout.features(),
-        "variant": options.variant.value,
-        "gyroscopic": options.gyroscopic,
-        "ideal_rotors": options.ideal_rotors,
-        "quadsym": __version__,
-    }
 
 
 def structure_key(frame: Frame, options: ModelOptions) -> str:
@@ -117,10 +100,8 @@ def cached_model(frame: Frame, options: ModelOptions) -> Path:
 
 
 def _generate(frame: Frame, options: ModelOptions, folder: Path) -> None:
-    from quadsym.derive import generate_model
-
     try:
-        generate_model(frame, options, folder)
+        generator("model")(frame, options, folder)
     except BuildError as exc:
         raise BuildError(
             f"frame {frame.source}: its structure ({len(frame.rotors)} rotors, {options.describe()} model) is not"
@@ -145,6 +126,7 @@ class Vehicle:
     frame: Frame | None = None
     _casadi: dict[str, ca.Function] | None = field(default=None, repr=False)
     _batch: Library | None = field(default=None, repr=False)
+    _controllers: dict[str, Controller] = field(default_factory=dict, repr=False)
 
     @classmethod
     def load(cls, frame: str | Path | Frame | None = None, options: ModelOptions | Variant | None = None) -> Vehicle:
@@ -207,6 +189,19 @@ class Vehicle:
 
             self._casadi = load_functions(self.library.folder, self.manifest)
         return self._casadi
+
+    def controller(self, law: Law | str = "paper", origin: str = "") -> Controller:
+        """A control law's closed loops around this model (bundled by name, or a Law), compiled on first use."""
+        if isinstance(law, str):
+            from quadsym.runtime.control.laws import load_law
+
+            law = load_law(law, origin)
+        key = law.source or law.name
+        if key not in self._controllers:
+            from quadsym.runtime.vehicle.controller import Controller, law_folder
+
+            self._controllers[key] = Controller(law, Library(law_folder(self, law, origin)))
+        return self._controllers[key]
 
     def parameter(self, name: str) -> float:
         return float(self.p[self.group("p").index(name)])
@@ -272,19 +267,3 @@ def _thrust_max(library: Library, p_bytes: bytes) -> float:
     p = np.frombuffer(p_bytes)
     n = len(library.manifest.groups["u"])
     return full_command_thrust(lambda f: float(library.call("thrust_to_command", np.full(n, f), p)[0][0]))
-
-
-def full_command_thrust(command: Callable[[float], float], top: float = 1e5) -> float:
-    """The thrust F with command(F) = 1, the command rising with F, by bisection to round-off."""
-    low, high = 0.0, top
-    if command(high) < 1.0:
-        raise BuildError(f"no thrust below {top:g} N needs the full command")
-    for _ in range(200):
-        mid = 0.5 * (low + high)
-        if mid in (low, high):
-            break
-        if command(mid) < 1.0:
-            low = mid
-        else:
-            high = mid
-    return low

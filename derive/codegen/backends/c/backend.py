@@ -1,5 +1,6 @@
 """The C target: CasADi's code generator writes the kernels (configured by its options, used as written); the
-Jinja templates write the header and the API around them."""
+Jinja templates write the header and the API around them: model.c.j2 for a model, law.c.j2 for a control law's
+closed loops (its controller, and the model's dynamics and ground again, so that the loops inline them)."""
 
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from quadsym.derive.codegen.backends.c.config import LANES, CConfig
 from quadsym.derive.codegen.backends.c.reciprocals import reciprocal_divisions
 from quadsym.derive.codegen.context import CASADI_ONLY, EmitContext
 from quadsym.derive.codegen.templates import environment
-from quadsym.runtime.vehicle.manifest import FunctionSpec
+from quadsym.runtime.spec.manifest import FunctionSpec
 
 TEMPLATES = Path(__file__).parent / "templates"
 
@@ -119,11 +120,11 @@ def kernels(ctx: EmitContext, config: CConfig) -> tuple[str, list[Kernel], list[
     gen = ca.CodeGenerator(config.kernels, config.codegen_options)
     out = []
     for name, emitted in ctx.functions.items():
-        if name in CASADI_ONLY:
+        if name in CASADI_ONLY or name not in ctx.api:
             continue
         make = _api_kernel if name in SPLIT else _plain_kernel
         out.append(make(gen, config, ctx.api[name], name, emitted.function))
-    splits = [_split(gen, config, name, ctx.functions[name].function) for name in SPLIT]
+    splits = [_split(gen, config, name, ctx.functions[name].function) for name in ctx.split]
     return gen.dump(), out, splits
 
 
@@ -153,17 +154,18 @@ def render(ctx: EmitContext, _: Files) -> Files:
         "kernels_file": config.kernels,
         "groups": list(ctx.groups.values()),
         "p": ctx.groups["p"],
-        "k": ctx.groups["k"],
+        "k": ctx.groups.get("k"),
         "defaults": ctx.defaults,
         "api": ctx.api,
         "kernels": kernel_list,
         "split": splits,
     }
-    values["lanes"] = batch_lanes(ctx, config, splits)
+    if ctx.law:
+        values["lanes"] = batch_lanes(ctx, config, splits)
     return {
         config.kernels: code.encode(),
         config.header: env.get_template("model.h.j2").render(values).encode(),
-        config.source: env.get_template("model.c.j2").render(values).encode(),
+        config.source: env.get_template("law.c.j2" if ctx.law else "model.c.j2").render(values).encode(),
     }
 
 

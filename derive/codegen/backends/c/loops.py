@@ -1,12 +1,14 @@
-"""The C API's functions that the templates implement around the dynamics kernel: the RK4 step, one controller
-period, and the closed and open loops. Their arguments are data here; the header, the manifest and the runtime's
-bindings are all made from them."""
+"""The C API's functions that the templates implement around the kernels: the model's RK4 step, one controller
+period and the open loop; a control law's closed loops. Their arguments are data here; the header, the manifest and
+the runtime's bindings are all made from them."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
+from quadsym.runtime.spec.manifest import Arg, FunctionSpec
 from quadsym.runtime.spec.quantities import Group
 from quadsym.runtime.spec.scenario import MAX_SUBSTEPS, RK_METHODS
-from quadsym.runtime.vehicle.manifest import Arg, FunctionSpec
 
 MAX_PERIODS = 2**40  # controller periods in one call: 35 years at 1 kHz, far inside int64_t indices
 MAX_RUNS = 2**20  # flights in one batch call
@@ -17,7 +19,7 @@ def _vector(name: str, kind: str, groups: dict[str, Group], symbol: str, **extra
     return Arg(name, kind, len(groups[symbol]), symbol, **extra)  # type: ignore[arg-type]
 
 
-def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
+def _loop_specs(groups: dict[str, Group]) -> dict[str, Callable[[], FunctionSpec]]:
     n_periods = Arg("n_periods", "int", low=1, high=MAX_PERIODS, doc="controller periods to run")
     substeps = Arg("substeps", "int", low=1, high=MAX_SUBSTEPS, doc="integration steps per controller period")
     method = Arg(
@@ -40,7 +42,7 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
     per_sample = {"rows": "n_periods", "per": "stride", "extra_rows": 1}
     v = lambda name, kind, symbol, **extra: _vector(name, kind, groups, symbol, **extra)  # noqa: E731
     return {
-        "step": FunctionSpec(
+        "step": lambda: FunctionSpec(
             "step",
             "one classical RK4 step of length dt with u and d held, x overwritten; 1 where the new state is not finite",
             (
@@ -52,15 +54,16 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
             ),
             "step.casadi",
         ),
-        "advance": FunctionSpec(
+        "advance": lambda: FunctionSpec(
             "advance",
             "one controller period: `substeps` steps of `method` with u and d held, x overwritten; 1 where it is not"
             " finite",
             (v("x", "inout", "x"), v("u", "in", "u"), v("d", "in", "d"), v("p", "in", "p"), period, substeps, method),
         ),
-        "simulate": FunctionSpec(
+        "simulate": lambda: FunctionSpec(
             "simulate",
-            "closed loop: each period the controller (with parameters pc) runs on the state (zero-order hold), the"
+            "closed loop: each period of length `period` the controller (with parameters pc) runs on the state"
+            " (zero-order hold), the"
             " dynamics (with parameters p) take `substeps` steps of `method` with the commands and refs/ds rows held,"
             " then the ground acts (if `ground`). xc is updated in place; xs and us get the states and commands every"
             " `stride` periods (the last command repeated). Returns 0, or 1 + the period in which a state became"
@@ -74,6 +77,7 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
                 substeps,
                 method,
                 stride,
+                period,
                 v("p", "in", "p"),
                 v("pc", "in", "p", doc="the parameters the controller assumes (p, unless the plant changed)"),
                 v("k", "in", "k"),
@@ -83,7 +87,7 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
             ),
             returns="int64_t",
         ),
-        "simulate_batch": FunctionSpec(
+        "simulate_batch": lambda: FunctionSpec(
             "simulate_batch",
             "n_runs closed loops as `simulate`, run r with its own x0s, xcs, ps, pcs, ks rows (run-major), its own ds"
             " series or the one all share, and the shared refs; xs and us get each run's samples, status[r] what"
@@ -99,6 +103,7 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
                 substeps,
                 method,
                 stride,
+                period,
                 v("ps", "in", "p", rows="n_runs"),
                 v("pcs", "in", "p", rows="n_runs"),
                 v("ks", "in", "k", rows="n_runs"),
@@ -111,7 +116,7 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
             ),
             returns="int64_t",
         ),
-        "attitudes": FunctionSpec(
+        "attitudes": lambda: FunctionSpec(
             "attitudes",
             "the Euler angles φ, θ, ψ (rad) of each of n_rows states: `attitude` row by row",
             (
@@ -120,7 +125,7 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
                 v("euler", "out", "euler", rows="n_rows"),
             ),
         ),
-        "replay": FunctionSpec(
+        "replay": lambda: FunctionSpec(
             "replay",
             "open loop: us and ds rows held over each period of length `period`; xs as for simulate",
             (
@@ -139,3 +144,19 @@ def loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
             returns="int64_t",
         ),
     }
+
+
+MODEL_LOOPS = ("step", "advance", "attitudes", "replay")
+LAW_LOOPS = ("simulate", "simulate_batch")
+
+
+def model_loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
+    """The model's own loops: a step, a period, the attitudes of many states, the open loop."""
+    specs = _loop_specs(groups)
+    return {name: specs[name]() for name in MODEL_LOOPS}
+
+
+def law_loop_specs(groups: dict[str, Group]) -> dict[str, FunctionSpec]:
+    """A control law's closed loops around the model: one flight, and many in lock step."""
+    specs = _loop_specs(groups)
+    return {name: specs[name]() for name in LAW_LOOPS}

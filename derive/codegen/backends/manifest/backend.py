@@ -1,4 +1,4 @@
-"""manifest.json: the model folder described as data (runtime/vehicle/manifest.py), with the sha256 of every file
+"""manifest.json: the model folder described as data (runtime/spec/manifest.py), with the sha256 of every file
 the other backends wrote, so that a cache can check what it holds."""
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from quadsym.derive.codegen.backends.c.config import (
     CConfig,
 )
 from quadsym.derive.codegen.context import EmitContext
-from quadsym.runtime.vehicle.manifest import Manifest
+from quadsym.runtime.spec.manifest import Manifest
 
 MJCF_SUFFIX = ".xml"
 
@@ -24,7 +24,7 @@ def manifest(ctx: EmitContext, files: Files) -> Manifest:
     config = CConfig(ctx.prefix)
     return Manifest(
         prefix=ctx.prefix,
-        options=ctx.model.options,
+        options=ctx.options,
         frame=ctx.frame,
         structure=ctx.structure,
         groups=ctx.groups,
@@ -40,7 +40,7 @@ def manifest(ctx: EmitContext, files: Files) -> Manifest:
             "batch_flags": list(BATCH_FLAGS),
             "batch_libs": list(BATCH_LIBS),
         },
-        mjcf=next(name for name in files if name.endswith(MJCF_SUFFIX)),
+        mjcf=next((name for name in files if name.endswith(MJCF_SUFFIX)), ""),
         files={name: hashlib.sha256(data).hexdigest() for name, data in sorted(files.items())},
         generator=ctx.generator,
         notes=ctx.notes,

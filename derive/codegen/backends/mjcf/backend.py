@@ -10,7 +10,7 @@ import numpy as np
 from quadsym.derive.codegen.backends import Backend, Files
 from quadsym.derive.codegen.context import EmitContext
 from quadsym.derive.codegen.templates import environment
-from quadsym.runtime.vehicle.mass import axis_quaternion, mass_split
+from quadsym.runtime.spec.mass import axis_quaternion, mass_split
 
 TEMPLATES = Path(__file__).parent / "templates"
 ARM_RADIUS_SHARE = 0.06  # arm radius as a share of the body height (drawing only)

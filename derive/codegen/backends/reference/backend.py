@@ -6,8 +6,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from quadsym.derive.codegen.templates import environment
-from quadsym.runtime.flight.results import csv_columns
+from quadsym.runtime.control.laws import BUNDLED, bundled
 from quadsym.runtime.spec import quantities as q
+from quadsym.runtime.spec.columns import csv_columns
 from quadsym.runtime.spec.frame import SECTIONS
 
 TEMPLATES = Path(__file__).parent / "templates"
@@ -28,48 +29,38 @@ def _frame_sections() -> list[tuple[str, list[q.Entry]]]:
     return out
 
 
-def _csv_columns() -> list[q.Entry]:
-    states = list(q.STATES.entries)
-    cut = next(k for k, e in enumerate(states) if e.name == "wx")
-    time = q.Entry("t", "s", "time since the start")
-    return [
-        time,
-        *states[:cut],
-        *q.ATTITUDE.entries,
-        *states[cut:],
-        *q.INPUTS.entries,
-        *q.REFERENCES.entries,
-        *q.DISTURBANCES.entries,
-    ]
+LAYOUT = q.Layout(4)  # where a law's vector depends on the rotor count (lqr), shown for four rotors
+
+
+def _laws() -> list[dict[str, object]]:
+    """Each bundled law: its scenario keys and its vectors."""
+    out = []
+    for name in BUNDLED:
+        law = bundled(name)
+        keys = [q.Entry(e.source.split(".", 1)[1], e.file_unit or e.unit, e.meaning, e.bounds) for e in law.keys]
+        default = {e.source.split(".", 1)[1]: law.defaults.get(e.name) for e in law.keys}
+        out.append({"name": name, "title": law.title, "entries": keys, "defaults": default,
+                    "vectors": [law.gain_table(LAYOUT), law.references, law.states],
+                    "sized": callable(law.gains)})  # fmt: skip
+    return out
 
 
 def render() -> str:
     scenario = [e for e in q.SCENARIO.entries]
-    controller = [
-        q.Entry(e.source.split(".", 1)[1], e.file_unit or e.unit, e.meaning, e.bounds)
-        for e in q.GAINS.entries
-        if e.source.startswith("controller.")
-    ]
     return (
         environment(TEMPLATES)
         .get_template("reference.md.j2")
         .render(
             frame_sections=_frame_sections(),
             scenario=scenario,
-            controller=controller,
-            vectors=[
-                q.STATES,
-                q.INPUTS,
-                q.DISTURBANCES,
-                q.PARAMETERS,
-                q.GAINS,
-                q.REFERENCES,
-                q.CONTROLLER_STATES,
-                q.ATTITUDE,
-                q.WRENCH,
-            ],
+            laws=_laws(),
+            vectors=[q.STATES, q.INPUTS, q.DISTURBANCES, q.PARAMETERS, q.ATTITUDE, q.WRENCH],
             csv=csv_columns(
-                q.STATES.entries, q.ATTITUDE.entries, q.INPUTS.entries, q.REFERENCES.entries, q.DISTURBANCES.entries
+                q.STATES.entries,
+                q.ATTITUDE.entries,
+                q.INPUTS.entries,
+                q.ATTITUDE_REFERENCES.entries,
+                q.DISTURBANCES.entries,
             ),
         )
     )

@@ -1,0 +1,3080 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) hexa_x_full_lqr_casadi_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_s8 CASADI_PREFIX(s8)
+#define casadi_sq CASADI_PREFIX(sq)
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+/* Configuration this file was compiled with */
+void hexa_x_full_lqr_casadi_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+int hexa_x_full_lqr_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+int hexa_x_full_lqr_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {31, 1, 1};
+static const casadi_int casadi_s1[3] = {4, 1, 1};
+static const casadi_int casadi_s2[3] = {14, 1, 1};
+static const casadi_int casadi_s3[3] = {41, 1, 1};
+static const casadi_int casadi_s4[3] = {231, 1, 1};
+static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {6, 1, 1};
+static const casadi_int casadi_s7[3] = {33, 1, 1};
+static const casadi_int casadi_s8[3] = {3, 1, 1};
+
+/* hexa_x_full_lqr_kernel_controller:(i0[31],i1[4],i2[14],i3[41],i4[231],i5,i6)->(o0[6],o1[4]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38;
+  a00=arg[4]? arg[4][204] : 0;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[2]? arg[2][12] : 0;
+  a03=cos(a02);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=arg[2]? arg[2][0] : 0;
+  a04=(a04-a05);
+  a05=(a03*a04);
+  a06=sin(a02);
+  a07=arg[0]? arg[0][1] : 0;
+  a08=arg[2]? arg[2][1] : 0;
+  a07=(a07-a08);
+  a08=(a06*a07);
+  a05=(a05+a08);
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][1] : 0;
+  a09=cos(a02);
+  a07=(a09*a07);
+  a10=sin(a02);
+  a04=(a10*a04);
+  a07=(a07-a04);
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][2] : 0;
+  a04=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a04=(a04-a11);
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][3] : 0;
+  a11=arg[0]? arg[0][3] : 0;
+  a12=arg[2]? arg[2][3] : 0;
+  a11=(a11-a12);
+  a03=(a03*a11);
+  a12=arg[0]? arg[0][4] : 0;
+  a13=arg[2]? arg[2][4] : 0;
+  a12=(a12-a13);
+  a06=(a06*a12);
+  a03=(a03+a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a09=(a09*a12);
+  a10=(a10*a11);
+  a09=(a09-a10);
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a10=arg[0]? arg[0][5] : 0;
+  a11=arg[2]? arg[2][5] : 0;
+  a10=(a10-a11);
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][6] : 0;
+  a11=arg[6]? arg[6][0] : 0;
+  a12=(a02*a11);
+  a12=cos(a12);
+  a06=arg[0]? arg[0][6] : 0;
+  a13=(a12*a06);
+  a02=(a02*a11);
+  a02=sin(a02);
+  a11=arg[0]? arg[0][9] : 0;
+  a14=(a02*a11);
+  a13=(a13+a14);
+  a14=0.;
+  a13=(a13<a14);
+  a15=-1.;
+  a15=(a13?a15:0);
+  a13=(!a13);
+  a16=1.;
+  a13=(a13?a16:0);
+  a15=(a15+a13);
+  a15=(2.*a15);
+  a13=arg[0]? arg[0][7] : 0;
+  a17=(a12*a13);
+  a18=arg[0]? arg[0][8] : 0;
+  a19=(a02*a18);
+  a17=(a17+a19);
+  a17=(a15*a17);
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][7] : 0;
+  a18=(a12*a18);
+  a13=(a02*a13);
+  a18=(a18-a13);
+  a18=(a15*a18);
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][8] : 0;
+  a12=(a12*a11);
+  a02=(a02*a06);
+  a12=(a12-a02);
+  a15=(a15*a12);
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][9] : 0;
+  a12=arg[0]? arg[0][10] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][10] : 0;
+  a02=arg[0]? arg[0][11] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][11] : 0;
+  a06=arg[0]? arg[0][12] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][12] : 0;
+  a11=arg[0]? arg[0][13] : 0;
+  a13=arg[4]? arg[4][210] : 0;
+  a11=(a11-a13);
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a13=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][211] : 0;
+  a13=(a13-a19);
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][14] : 0;
+  a19=arg[0]? arg[0][15] : 0;
+  a20=arg[4]? arg[4][212] : 0;
+  a19=(a19-a20);
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][15] : 0;
+  a20=arg[0]? arg[0][16] : 0;
+  a21=arg[4]? arg[4][213] : 0;
+  a20=(a20-a21);
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][16] : 0;
+  a21=arg[0]? arg[0][17] : 0;
+  a22=arg[4]? arg[4][214] : 0;
+  a21=(a21-a22);
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][17] : 0;
+  a22=arg[0]? arg[0][18] : 0;
+  a23=arg[4]? arg[4][215] : 0;
+  a22=(a22-a23);
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][18] : 0;
+  a23=arg[0]? arg[0][19] : 0;
+  a24=arg[4]? arg[4][216] : 0;
+  a23=(a23-a24);
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][19] : 0;
+  a24=arg[0]? arg[0][20] : 0;
+  a25=arg[4]? arg[4][217] : 0;
+  a24=(a24-a25);
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][20] : 0;
+  a25=arg[0]? arg[0][21] : 0;
+  a26=arg[4]? arg[4][218] : 0;
+  a25=(a25-a26);
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][21] : 0;
+  a26=arg[0]? arg[0][22] : 0;
+  a27=arg[4]? arg[4][219] : 0;
+  a26=(a26-a27);
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][22] : 0;
+  a27=arg[0]? arg[0][23] : 0;
+  a28=arg[4]? arg[4][220] : 0;
+  a27=(a27-a28);
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][23] : 0;
+  a28=arg[0]? arg[0][24] : 0;
+  a29=arg[4]? arg[4][221] : 0;
+  a28=(a28-a29);
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][24] : 0;
+  a29=arg[0]? arg[0][25] : 0;
+  a30=arg[4]? arg[4][222] : 0;
+  a29=(a29-a30);
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][25] : 0;
+  a30=arg[0]? arg[0][26] : 0;
+  a31=arg[4]? arg[4][223] : 0;
+  a30=(a30-a31);
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][26] : 0;
+  a31=arg[0]? arg[0][27] : 0;
+  a32=arg[4]? arg[4][224] : 0;
+  a31=(a31-a32);
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][27] : 0;
+  a32=arg[0]? arg[0][28] : 0;
+  a33=arg[4]? arg[4][225] : 0;
+  a32=(a32-a33);
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][28] : 0;
+  a33=arg[0]? arg[0][29] : 0;
+  a34=arg[4]? arg[4][226] : 0;
+  a33=(a33-a34);
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][29] : 0;
+  a34=arg[0]? arg[0][30] : 0;
+  a35=arg[4]? arg[4][227] : 0;
+  a34=(a34-a35);
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][30] : 0;
+  a35=arg[1]? arg[1][0] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][31] : 0;
+  a36=arg[1]? arg[1][1] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][32] : 0;
+  a37=arg[1]? arg[1][2] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][33] : 0;
+  a38=arg[1]? arg[1][3] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][205] : 0;
+  a01=arg[4]? arg[4][34] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][35] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][36] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][37] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][38] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][39] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][40] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][42] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][43] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][44] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][45] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][46] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][48] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][49] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][50] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][51] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][52] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][53] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][54] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][55] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][56] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][57] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][58] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][59] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][60] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][61] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][62] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][63] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][64] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][65] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][66] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][67] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][206] : 0;
+  a01=arg[4]? arg[4][68] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][70] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][71] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][72] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][73] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][74] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][75] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][76] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][77] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][78] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][79] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][80] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][82] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][83] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][84] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][85] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][86] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][87] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][88] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][89] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][90] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][91] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][92] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][93] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][94] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][95] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][96] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][98] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][99] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][100] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][101] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[4]? arg[4][207] : 0;
+  a01=arg[4]? arg[4][102] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][103] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][104] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][105] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][106] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][107] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][108] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][109] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][110] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][111] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][112] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][113] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][114] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][115] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][116] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][117] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][118] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][119] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][120] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][121] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][122] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][123] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][124] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][125] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][126] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][127] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][128] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][129] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][130] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][131] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][132] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][133] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][134] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][135] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[4]? arg[4][208] : 0;
+  a01=arg[4]? arg[4][136] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][137] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][138] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][139] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][140] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][141] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][142] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][143] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][144] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][145] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][146] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][147] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][148] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][149] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][150] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][151] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][152] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][153] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][154] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][155] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][156] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][157] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][158] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][159] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][160] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][161] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][162] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][163] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][164] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][165] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][166] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][167] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][168] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][169] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][4]=a00;
+  a00=arg[4]? arg[4][209] : 0;
+  a01=arg[4]? arg[4][170] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][171] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][172] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][173] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][174] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][175] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][176] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][177] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][178] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][179] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][180] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][181] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][182] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][183] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][184] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][185] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][186] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][187] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][188] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][189] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][190] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][191] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][192] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][193] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][194] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][195] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][196] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][197] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][198] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][199] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][200] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][201] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][202] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][203] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][5]=a00;
+  a00=arg[4]? arg[4][229] : 0;
+  a16=(-a00);
+  a05=casadi_fmax(a05,a16);
+  a05=casadi_fmin(a05,a00);
+  a14=arg[5]? arg[5][0] : 0;
+  a05=(a05*a14);
+  a35=(a35+a05);
+  a05=arg[4]? arg[4][228] : 0;
+  a01=(-a05);
+  a35=casadi_fmax(a35,a01);
+  a35=casadi_fmin(a35,a05);
+  if (res[1]!=0) res[1][0]=a35;
+  a07=casadi_fmax(a07,a16);
+  a07=casadi_fmin(a07,a00);
+  a07=(a07*a14);
+  a36=(a36+a07);
+  a36=casadi_fmax(a36,a01);
+  a36=casadi_fmin(a36,a05);
+  if (res[1]!=0) res[1][1]=a36;
+  a04=casadi_fmax(a04,a16);
+  a04=casadi_fmin(a04,a00);
+  a04=(a04*a14);
+  a37=(a37+a04);
+  a37=casadi_fmax(a37,a01);
+  a37=casadi_fmin(a37,a05);
+  if (res[1]!=0) res[1][2]=a37;
+  a37=arg[4]? arg[4][230] : 0;
+  a04=(-a37);
+  a15=casadi_fmax(a15,a04);
+  a15=casadi_fmin(a15,a37);
+  a15=(a15*a14);
+  a38=(a38+a15);
+  a38=casadi_fmax(a38,a01);
+  a38=casadi_fmin(a38,a05);
+  if (res[1]!=0) res[1][3]=a38;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_lqr_kernel_controller_release(int mem) {
+}
+
+void hexa_x_full_lqr_kernel_controller_incref(void) {
+}
+
+void hexa_x_full_lqr_kernel_controller_decref(void) {
+}
+
+casadi_int hexa_x_full_lqr_kernel_controller_n_in(void) { return 7;}
+
+casadi_int hexa_x_full_lqr_kernel_controller_n_out(void) { return 2;}
+
+casadi_real hexa_x_full_lqr_kernel_controller_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s5;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_lqr_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_full_lqr_kernel_controller_reciprocals:(i0[41],i1[231])->(o0) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0;
+  a0=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][0]=a0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_reciprocals_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_lqr_kernel_controller_reciprocals_release(int mem) {
+}
+
+void hexa_x_full_lqr_kernel_controller_reciprocals_incref(void) {
+}
+
+void hexa_x_full_lqr_kernel_controller_reciprocals_decref(void) {
+}
+
+casadi_int hexa_x_full_lqr_kernel_controller_reciprocals_n_in(void) { return 2;}
+
+casadi_int hexa_x_full_lqr_kernel_controller_reciprocals_n_out(void) { return 1;}
+
+casadi_real hexa_x_full_lqr_kernel_controller_reciprocals_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_reciprocals_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_reciprocals_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_lqr_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_full_lqr_kernel_ground:(x[31])->(x_ground[31]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  a1=0.;
+  a2=(a0<a1);
+  a3=(!a2);
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][2]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][3] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][4] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][5] : 0;
+  a1=casadi_fmax(a3,a1);
+  a1=(a2?a1:0);
+  a2=(!a2);
+  a2=(a2?a3:0);
+  a1=(a1+a2);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a1;
+  a1=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a1;
+  a1=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a1;
+  a1=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a1;
+  a1=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a1;
+  a1=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a1;
+  a1=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a1;
+  a1=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a1;
+  a1=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a1;
+  a1=arg[0]? arg[0][17] : 0;
+  if (res[0]!=0) res[0][17]=a1;
+  a1=arg[0]? arg[0][18] : 0;
+  if (res[0]!=0) res[0][18]=a1;
+  a1=arg[0]? arg[0][19] : 0;
+  if (res[0]!=0) res[0][19]=a1;
+  a1=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a1;
+  a1=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a1;
+  a1=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a1;
+  a1=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a1;
+  a1=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a1;
+  a1=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a1;
+  a1=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a1;
+  a1=arg[0]? arg[0][27] : 0;
+  if (res[0]!=0) res[0][27]=a1;
+  a1=arg[0]? arg[0][28] : 0;
+  if (res[0]!=0) res[0][28]=a1;
+  a1=arg[0]? arg[0][29] : 0;
+  if (res[0]!=0) res[0][29]=a1;
+  a1=arg[0]? arg[0][30] : 0;
+  if (res[0]!=0) res[0][30]=a1;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  res[0] = x_ground;
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_ground_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_lqr_kernel_ground_release(int mem) {
+}
+
+void hexa_x_full_lqr_kernel_ground_incref(void) {
+}
+
+void hexa_x_full_lqr_kernel_ground_decref(void) {
+}
+
+casadi_int hexa_x_full_lqr_kernel_ground_n_in(void) { return 1;}
+
+casadi_int hexa_x_full_lqr_kernel_ground_n_out(void) { return 1;}
+
+casadi_real hexa_x_full_lqr_kernel_ground_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_ground_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_ground_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x_ground";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_ground_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_ground_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_lqr_kernel_ground_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_full_lqr_kernel_dynamics_setup:(i0[41])->(o0[33]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13;
+  a00=arg[0]? arg[0][5] : 0;
+  a01=arg[0]? arg[0][25] : 0;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][27] : 0;
+  a05=(a03*a04);
+  a00=(a00+a05);
+  if (res[0]!=0) res[0][0]=a00;
+  a05=arg[0]? arg[0][1] : 0;
+  a06=casadi_sq(a04);
+  a07=arg[0]? arg[0][26] : 0;
+  a08=casadi_sq(a07);
+  a09=(a06+a08);
+  a09=(a02*a09);
+  a05=(a05-a09);
+  if (res[0]!=0) res[0][1]=a05;
+  a09=arg[0]? arg[0][4] : 0;
+  a03=(a03*a07);
+  a09=(a09+a03);
+  if (res[0]!=0) res[0][2]=a09;
+  a03=arg[0]? arg[0][2] : 0;
+  a10=casadi_sq(a01);
+  a06=(a06+a10);
+  a06=(a02*a06);
+  a03=(a03-a06);
+  if (res[0]!=0) res[0][3]=a03;
+  a06=arg[0]? arg[0][6] : 0;
+  a04=(a07*a04);
+  a04=(a04*a02);
+  a06=(a06+a04);
+  if (res[0]!=0) res[0][4]=a06;
+  a04=(a03*a05);
+  a11=casadi_sq(a09);
+  a04=(a04-a11);
+  if (res[0]!=0) res[0][5]=a04;
+  a04=arg[0]? arg[0][37] : 0;
+  a04=casadi_sq(a04);
+  if (res[0]!=0) res[0][6]=a04;
+  a04=arg[0]? arg[0][3] : 0;
+  a10=(a10+a08);
+  a10=(a02*a10);
+  a04=(a04-a10);
+  if (res[0]!=0) res[0][7]=a04;
+  a10=6.;
+  a08=arg[0]? arg[0][30] : 0;
+  a10=(a10*a08);
+  if (res[0]!=0) res[0][8]=a10;
+  a10=arg[0]? arg[0][7] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][9]=a10;
+  a10=arg[0]? arg[0][8] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][10]=a10;
+  a10=arg[0]? arg[0][9] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][11]=a10;
+  a10=arg[0]? arg[0][10] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][12]=a10;
+  a10=arg[0]? arg[0][11] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][13]=a10;
+  a10=arg[0]? arg[0][12] : 0;
+  a01=(a01-a10);
+  if (res[0]!=0) res[0][14]=a01;
+  a01=(a06*a05);
+  a10=(a00*a09);
+  a01=(a01-a10);
+  if (res[0]!=0) res[0][15]=a01;
+  a01=arg[0]? arg[0][13] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][16]=a01;
+  a01=arg[0]? arg[0][14] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][17]=a01;
+  a01=arg[0]? arg[0][15] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][18]=a01;
+  a01=arg[0]? arg[0][16] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][19]=a01;
+  a01=arg[0]? arg[0][17] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][20]=a01;
+  a01=arg[0]? arg[0][18] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][21]=a01;
+  a01=(a06*a09);
+  a07=(a00*a03);
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][22]=a01;
+  a01=(a03*a05);
+  a01=(a01*a04);
+  a07=casadi_sq(a00);
+  a10=(a07*a03);
+  a12=casadi_sq(a06);
+  a13=(a12*a05);
+  a10=(a10+a13);
+  a11=(a11*a04);
+  a10=(a10+a11);
+  a01=(a01-a10);
+  a10=(2.*a00);
+  a10=(a10*a06);
+  a10=(a10*a09);
+  a01=(a01+a10);
+  if (res[0]!=0) res[0][23]=a01;
+  a00=(a00*a06);
+  a09=(a09*a04);
+  a00=(a00-a09);
+  if (res[0]!=0) res[0][24]=a00;
+  a05=(a05*a04);
+  a05=(a05-a07);
+  if (res[0]!=0) res[0][25]=a05;
+  a03=(a03*a04);
+  a03=(a03-a12);
+  if (res[0]!=0) res[0][26]=a03;
+  a03=arg[0]? arg[0][40] : 0;
+  a03=(a03*a02);
+  if (res[0]!=0) res[0][27]=a03;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][28]=a01;
+  a02=(1./a02);
+  if (res[0]!=0) res[0][29]=a02;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][30]=a08;
+  a08=arg[0]? arg[0][32] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][31]=a08;
+  a08=arg[0]? arg[0][39] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][32]=a08;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  res[0] = o0;
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_dynamics_setup_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_lqr_kernel_dynamics_setup_release(int mem) {
+}
+
+void hexa_x_full_lqr_kernel_dynamics_setup_incref(void) {
+}
+
+void hexa_x_full_lqr_kernel_dynamics_setup_decref(void) {
+}
+
+casadi_int hexa_x_full_lqr_kernel_dynamics_setup_n_in(void) { return 1;}
+
+casadi_int hexa_x_full_lqr_kernel_dynamics_setup_n_out(void) { return 1;}
+
+casadi_real hexa_x_full_lqr_kernel_dynamics_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_dynamics_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_dynamics_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_dynamics_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_dynamics_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_lqr_kernel_dynamics_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_full_lqr_kernel_dynamics_fast:(i0[31],i1[6],i2[3],i3[41],i4[33])->(o0[31]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[3]? arg[3][26] : 0;
+  a01=arg[0]? arg[0][10] : 0;
+  a02=(a00*a01);
+  a03=arg[3]? arg[3][25] : 0;
+  a04=arg[0]? arg[0][11] : 0;
+  a05=(a03*a04);
+  a02=(a02-a05);
+  a05=(a02*a04);
+  a06=arg[4]? arg[4][5] : 0;
+  a07=arg[0]? arg[0][14] : 0;
+  a08=casadi_sq(a07);
+  a09=arg[3]? arg[3][29] : 0;
+  a10=(a08*a09);
+  a11=arg[0]? arg[0][16] : 0;
+  a12=casadi_sq(a11);
+  a13=(a12*a09);
+  a14=(a10+a13);
+  a15=arg[0]? arg[0][18] : 0;
+  a16=casadi_sq(a15);
+  a17=(a16*a09);
+  a14=(a14+a17);
+  a18=arg[0]? arg[0][13] : 0;
+  a19=casadi_sq(a18);
+  a20=(a19*a09);
+  a14=(a14-a20);
+  a21=arg[0]? arg[0][15] : 0;
+  a22=casadi_sq(a21);
+  a23=(a22*a09);
+  a14=(a14-a23);
+  a24=arg[0]? arg[0][17] : 0;
+  a25=casadi_sq(a24);
+  a09=(a25*a09);
+  a14=(a14-a09);
+  a26=arg[4]? arg[4][0] : 0;
+  a27=arg[0]? arg[0][12] : 0;
+  a28=(a26*a27);
+  a29=arg[4]? arg[4][1] : 0;
+  a29=(a29*a01);
+  a28=(a28+a29);
+  a29=arg[4]? arg[4][2] : 0;
+  a30=(a29*a04);
+  a28=(a28+a30);
+  a30=(a28*a04);
+  a14=(a14+a30);
+  a30=arg[4]? arg[4][3] : 0;
+  a30=(a30*a04);
+  a31=arg[4]? arg[4][4] : 0;
+  a32=(a31*a27);
+  a30=(a30+a32);
+  a29=(a29*a01);
+  a30=(a30+a29);
+  a29=(a30*a01);
+  a14=(a14-a29);
+  a29=(a06*a14);
+  a32=arg[3]? arg[3][35] : 0;
+  a33=(a32*a07);
+  a10=(a10+a33);
+  a33=arg[0]? arg[0][20] : 0;
+  a34=arg[3]? arg[3][34] : 0;
+  a35=(a33*a34);
+  a10=(a10-a35);
+  a35=arg[3]? arg[3][36] : 0;
+  a36=(a35*a07);
+  a37=arg[4]? arg[4][6] : 0;
+  a38=(a37+a08);
+  a38=sqrt(a38);
+  a36=(a36/a38);
+  a10=(a10+a36);
+  a36=(a06*a10);
+  a38=(a32*a11);
+  a13=(a13+a38);
+  a38=arg[0]? arg[0][22] : 0;
+  a39=(a38*a34);
+  a13=(a13-a39);
+  a39=(a35*a11);
+  a40=(a37+a12);
+  a40=sqrt(a40);
+  a39=(a39/a40);
+  a13=(a13+a39);
+  a39=(a06*a13);
+  a36=(a36+a39);
+  a39=(a32*a15);
+  a17=(a17+a39);
+  a39=arg[0]? arg[0][24] : 0;
+  a40=(a39*a34);
+  a17=(a17-a40);
+  a40=(a35*a15);
+  a41=(a37+a16);
+  a41=sqrt(a41);
+  a40=(a40/a41);
+  a17=(a17+a40);
+  a40=(a06*a17);
+  a36=(a36+a40);
+  a29=(a29-a36);
+  a36=(a32*a18);
+  a20=(a20+a36);
+  a36=arg[0]? arg[0][19] : 0;
+  a40=(a36*a34);
+  a20=(a20-a40);
+  a40=(a35*a18);
+  a41=(a19+a37);
+  a41=sqrt(a41);
+  a40=(a40/a41);
+  a20=(a20+a40);
+  a40=(a06*a20);
+  a29=(a29+a40);
+  a40=(a32*a21);
+  a23=(a23+a40);
+  a40=arg[0]? arg[0][21] : 0;
+  a41=(a40*a34);
+  a23=(a23-a41);
+  a41=(a35*a21);
+  a42=(a37+a22);
+  a42=sqrt(a42);
+  a41=(a41/a42);
+  a23=(a23+a41);
+  a41=(a06*a23);
+  a29=(a29+a41);
+  a32=(a32*a24);
+  a09=(a09+a32);
+  a32=arg[0]? arg[0][23] : 0;
+  a34=(a32*a34);
+  a09=(a09-a34);
+  a35=(a35*a24);
+  a37=(a37+a25);
+  a37=sqrt(a37);
+  a35=(a35/a37);
+  a09=(a09+a35);
+  a06=(a06*a09);
+  a29=(a29+a06);
+  a06=arg[4]? arg[4][15] : 0;
+  a26=(a26*a01);
+  a31=(a31*a04);
+  a26=(a26+a31);
+  a31=arg[4]? arg[4][7] : 0;
+  a31=(a31*a27);
+  a26=(a26+a31);
+  a31=arg[4]? arg[4][8] : 0;
+  a31=(a31*a27);
+  a26=(a26+a31);
+  a31=(a26*a01);
+  a35=arg[3]? arg[3][30] : 0;
+  a37=(a35*a01);
+  a34=(a37*a18);
+  a31=(a31+a34);
+  a34=(a37*a21);
+  a31=(a31+a34);
+  a34=(a37*a24);
+  a31=(a31+a34);
+  a28=(a28*a27);
+  a31=(a31-a28);
+  a28=(a37*a07);
+  a31=(a31-a28);
+  a28=(a37*a11);
+  a31=(a31-a28);
+  a37=(a37*a15);
+  a31=(a31-a37);
+  a37=arg[3]? arg[3][28] : 0;
+  a28=(a19*a37);
+  a34=arg[4]? arg[4][9] : 0;
+  a34=(a28*a34);
+  a31=(a31+a34);
+  a34=(a08*a37);
+  a41=arg[4]? arg[4][10] : 0;
+  a41=(a34*a41);
+  a31=(a31+a41);
+  a41=(a22*a37);
+  a42=arg[4]? arg[4][11] : 0;
+  a42=(a41*a42);
+  a31=(a31+a42);
+  a42=(a12*a37);
+  a43=arg[4]? arg[4][12] : 0;
+  a43=(a42*a43);
+  a31=(a31+a43);
+  a43=(a25*a37);
+  a44=arg[4]? arg[4][13] : 0;
+  a44=(a43*a44);
+  a31=(a31+a44);
+  a44=(a16*a37);
+  a45=arg[4]? arg[4][14] : 0;
+  a45=(a44*a45);
+  a31=(a31+a45);
+  a45=(a06*a31);
+  a29=(a29-a45);
+  a45=arg[4]? arg[4][22] : 0;
+  a30=(a30*a27);
+  a46=(a35*a04);
+  a47=(a46*a07);
+  a30=(a30+a47);
+  a47=(a46*a11);
+  a30=(a30+a47);
+  a47=(a46*a15);
+  a30=(a30+a47);
+  a26=(a26*a04);
+  a30=(a30-a26);
+  a26=(a46*a18);
+  a30=(a30-a26);
+  a26=(a46*a21);
+  a30=(a30-a26);
+  a46=(a46*a24);
+  a30=(a30-a46);
+  a46=arg[4]? arg[4][16] : 0;
+  a46=(a28*a46);
+  a30=(a30+a46);
+  a46=arg[4]? arg[4][17] : 0;
+  a46=(a34*a46);
+  a30=(a30+a46);
+  a46=arg[4]? arg[4][18] : 0;
+  a46=(a41*a46);
+  a30=(a30+a46);
+  a46=arg[4]? arg[4][19] : 0;
+  a46=(a42*a46);
+  a30=(a30+a46);
+  a46=arg[4]? arg[4][20] : 0;
+  a46=(a43*a46);
+  a30=(a30+a46);
+  a46=arg[4]? arg[4][21] : 0;
+  a46=(a44*a46);
+  a30=(a30+a46);
+  a46=(a45*a30);
+  a29=(a29+a46);
+  a46=arg[4]? arg[4][28] : 0;
+  a29=(a29*a46);
+  a26=(a29*a00);
+  a05=(a05-a26);
+  a26=(a03*a27);
+  a47=arg[3]? arg[3][27] : 0;
+  a48=(a47*a01);
+  a26=(a26-a48);
+  a48=(a26*a27);
+  a05=(a05-a48);
+  a48=(a10*a06);
+  a49=(a20*a06);
+  a50=(a23*a06);
+  a49=(a49+a50);
+  a50=(a09*a06);
+  a49=(a49+a50);
+  a48=(a48-a49);
+  a49=(a13*a06);
+  a48=(a48+a49);
+  a49=(a17*a06);
+  a48=(a48+a49);
+  a06=(a14*a06);
+  a48=(a48-a06);
+  a06=arg[4]? arg[4][24] : 0;
+  a49=(a30*a06);
+  a48=(a48+a49);
+  a49=arg[4]? arg[4][25] : 0;
+  a49=(a31*a49);
+  a48=(a48+a49);
+  a49=(a48*a46);
+  a49=(a49*a47);
+  a05=(a05+a49);
+  a49=arg[0]? arg[0][8] : 0;
+  a50=casadi_sq(a49);
+  a50=(2.*a50);
+  a51=-1.;
+  a52=arg[0]? arg[0][9] : 0;
+  a53=casadi_sq(a52);
+  a53=(2.*a53);
+  a51=(a51+a53);
+  a53=(a50+a51);
+  a53=(a05*a53);
+  a54=arg[0]? arg[0][6] : 0;
+  a55=(2.*a54);
+  a56=(a55*a49);
+  a57=arg[0]? arg[0][7] : 0;
+  a58=(2.*a57);
+  a59=(a58*a52);
+  a59=(a56+a59);
+  a26=(a26*a01);
+  a60=(a47*a04);
+  a61=(a00*a27);
+  a60=(a60-a61);
+  a61=(a60*a04);
+  a26=(a26-a61);
+  a48=(a48*a46);
+  a61=(a48*a03);
+  a26=(a26-a61);
+  a61=(a20*a45);
+  a62=(a23*a45);
+  a61=(a61+a62);
+  a62=(a09*a45);
+  a61=(a61+a62);
+  a62=(a10*a45);
+  a61=(a61-a62);
+  a62=(a13*a45);
+  a61=(a61-a62);
+  a62=(a17*a45);
+  a61=(a61-a62);
+  a14=(a14*a45);
+  a61=(a61+a14);
+  a31=(a31*a06);
+  a61=(a61+a31);
+  a31=arg[4]? arg[4][26] : 0;
+  a30=(a30*a31);
+  a61=(a61+a30);
+  a30=(a61*a46);
+  a30=(a30*a00);
+  a26=(a26+a30);
+  a30=(a59*a26);
+  a53=(a53-a30);
+  a60=(a60*a27);
+  a03=(a29*a03);
+  a60=(a60+a03);
+  a02=(a02*a01);
+  a60=(a60-a02);
+  a61=(a61*a46);
+  a47=(a61*a47);
+  a60=(a60-a47);
+  a47=(2.*a57);
+  a47=(a47*a49);
+  a46=(a55*a52);
+  a47=(a47-a46);
+  a47=(a60*a47);
+  a53=(a53-a47);
+  a59=(a59*a37);
+  a19=(a19*a59);
+  a22=(a22*a59);
+  a19=(a19+a22);
+  a25=(a25*a59);
+  a19=(a19+a25);
+  a08=(a08*a59);
+  a19=(a19+a08);
+  a12=(a12*a59);
+  a19=(a19+a12);
+  a16=(a16*a59);
+  a19=(a19+a16);
+  a16=arg[4]? arg[4][29] : 0;
+  a19=(a19*a16);
+  a53=(a53+a19);
+  if (res[0]!=0) res[0][3]=a53;
+  a53=casadi_sq(a57);
+  a53=(2.*a53);
+  a51=(a51+a53);
+  a51=(a60*a51);
+  a19=(2.*a49);
+  a19=(a19*a52);
+  a55=(a55*a57);
+  a59=(a19-a55);
+  a12=(a26*a59);
+  a58=(a58*a49);
+  a46=(a46+a58);
+  a46=(a05*a46);
+  a12=(a12+a46);
+  a51=(a51-a12);
+  a12=(a28*a59);
+  a46=(a34*a59);
+  a12=(a12+a46);
+  a46=(a41*a59);
+  a12=(a12+a46);
+  a46=(a42*a59);
+  a12=(a12+a46);
+  a46=(a43*a59);
+  a12=(a12+a46);
+  a59=(a44*a59);
+  a12=(a12+a59);
+  a12=(a12*a16);
+  a51=(a51+a12);
+  if (res[0]!=0) res[0][4]=a51;
+  a51=1.;
+  a51=(a51-a50);
+  a51=(a51-a53);
+  a28=(a28*a51);
+  a34=(a34*a51);
+  a28=(a28+a34);
+  a41=(a41*a51);
+  a28=(a28+a41);
+  a42=(a42*a51);
+  a28=(a28+a42);
+  a43=(a43*a51);
+  a28=(a28+a43);
+  a44=(a44*a51);
+  a28=(a28+a44);
+  a44=arg[4]? arg[4][27] : 0;
+  a28=(a28-a44);
+  a28=(a28*a16);
+  a26=(a26*a51);
+  a55=(a55+a19);
+  a60=(a60*a55);
+  a26=(a26+a60);
+  a60=(2.*a57);
+  a60=(a60*a52);
+  a60=(a60-a56);
+  a05=(a05*a60);
+  a26=(a26+a05);
+  a28=(a28-a26);
+  if (res[0]!=0) res[0][5]=a28;
+  a28=5.0000000000000000e-01;
+  a01=(a28*a01);
+  a26=(a01*a57);
+  a05=(a28*a49);
+  a60=(a05*a04);
+  a26=(a26+a60);
+  a60=(a28*a52);
+  a56=(a60*a27);
+  a26=(a26+a56);
+  a26=(-a26);
+  if (res[0]!=0) res[0][6]=a26;
+  a26=(a01*a54);
+  a05=(a05*a27);
+  a26=(a26+a05);
+  a60=(a60*a04);
+  a26=(a26-a60);
+  if (res[0]!=0) res[0][7]=a26;
+  a52=(a01*a52);
+  a54=(a28*a54);
+  a26=(a54*a04);
+  a52=(a52+a26);
+  a28=(a28*a57);
+  a57=(a28*a27);
+  a52=(a52-a57);
+  if (res[0]!=0) res[0][8]=a52;
+  a54=(a54*a27);
+  a28=(a28*a04);
+  a54=(a54+a28);
+  a01=(a01*a49);
+  a54=(a54-a01);
+  if (res[0]!=0) res[0][9]=a54;
+  if (res[0]!=0) res[0][10]=a61;
+  if (res[0]!=0) res[0][11]=a48;
+  if (res[0]!=0) res[0][12]=a29;
+  a29=(a29*a35);
+  a20=(a20+a29);
+  a35=arg[4]? arg[4][30] : 0;
+  a20=(a20*a35);
+  a20=(-a20);
+  if (res[0]!=0) res[0][13]=a20;
+  a10=(a29-a10);
+  a10=(a10*a35);
+  if (res[0]!=0) res[0][14]=a10;
+  a23=(a23+a29);
+  a23=(a23*a35);
+  a23=(-a23);
+  if (res[0]!=0) res[0][15]=a23;
+  a13=(a29-a13);
+  a13=(a13*a35);
+  if (res[0]!=0) res[0][16]=a13;
+  a09=(a09+a29);
+  a09=(a09*a35);
+  a09=(-a09);
+  if (res[0]!=0) res[0][17]=a09;
+  a29=(a29-a17);
+  a29=(a29*a35);
+  if (res[0]!=0) res[0][18]=a29;
+  a29=arg[0]? arg[0][25] : 0;
+  a35=arg[3]? arg[3][31] : 0;
+  a36=(a35*a36);
+  a36=(a29-a36);
+  a17=arg[3]? arg[3][33] : 0;
+  a18=(a17*a18);
+  a36=(a36-a18);
+  a18=arg[4]? arg[4][31] : 0;
+  a36=(a36*a18);
+  if (res[0]!=0) res[0][19]=a36;
+  a36=arg[0]? arg[0][26] : 0;
+  a33=(a35*a33);
+  a33=(a36-a33);
+  a07=(a17*a07);
+  a33=(a33-a07);
+  a33=(a33*a18);
+  if (res[0]!=0) res[0][20]=a33;
+  a33=arg[0]? arg[0][27] : 0;
+  a40=(a35*a40);
+  a40=(a33-a40);
+  a21=(a17*a21);
+  a40=(a40-a21);
+  a40=(a40*a18);
+  if (res[0]!=0) res[0][21]=a40;
+  a40=arg[0]? arg[0][28] : 0;
+  a38=(a35*a38);
+  a38=(a40-a38);
+  a11=(a17*a11);
+  a38=(a38-a11);
+  a38=(a38*a18);
+  if (res[0]!=0) res[0][22]=a38;
+  a38=arg[0]? arg[0][29] : 0;
+  a32=(a35*a32);
+  a32=(a38-a32);
+  a24=(a17*a24);
+  a32=(a32-a24);
+  a32=(a32*a18);
+  if (res[0]!=0) res[0][23]=a32;
+  a32=arg[0]? arg[0][30] : 0;
+  a35=(a35*a39);
+  a35=(a32-a35);
+  a17=(a17*a15);
+  a35=(a35-a17);
+  a35=(a35*a18);
+  if (res[0]!=0) res[0][24]=a35;
+  a35=arg[3]? arg[3][38] : 0;
+  a18=arg[1]? arg[1][0] : 0;
+  a18=(a35*a18);
+  a18=(a18-a29);
+  a29=arg[4]? arg[4][32] : 0;
+  a18=(a18*a29);
+  if (res[0]!=0) res[0][25]=a18;
+  a18=arg[1]? arg[1][1] : 0;
+  a18=(a35*a18);
+  a18=(a18-a36);
+  a18=(a18*a29);
+  if (res[0]!=0) res[0][26]=a18;
+  a18=arg[1]? arg[1][2] : 0;
+  a18=(a35*a18);
+  a18=(a18-a33);
+  a18=(a18*a29);
+  if (res[0]!=0) res[0][27]=a18;
+  a18=arg[1]? arg[1][3] : 0;
+  a18=(a35*a18);
+  a18=(a18-a40);
+  a18=(a18*a29);
+  if (res[0]!=0) res[0][28]=a18;
+  a18=arg[1]? arg[1][4] : 0;
+  a18=(a35*a18);
+  a18=(a18-a38);
+  a18=(a18*a29);
+  if (res[0]!=0) res[0][29]=a18;
+  a18=arg[1]? arg[1][5] : 0;
+  a35=(a35*a18);
+  a35=(a35-a32);
+  a35=(a35*a29);
+  if (res[0]!=0) res[0][30]=a35;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  res[0] = o0;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_dynamics_fast_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_lqr_kernel_dynamics_fast_release(int mem) {
+}
+
+void hexa_x_full_lqr_kernel_dynamics_fast_incref(void) {
+}
+
+void hexa_x_full_lqr_kernel_dynamics_fast_decref(void) {
+}
+
+casadi_int hexa_x_full_lqr_kernel_dynamics_fast_n_in(void) { return 5;}
+
+casadi_int hexa_x_full_lqr_kernel_dynamics_fast_n_out(void) { return 1;}
+
+casadi_real hexa_x_full_lqr_kernel_dynamics_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_dynamics_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_dynamics_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_dynamics_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s6;
+    case 2: return casadi_s8;
+    case 3: return casadi_s3;
+    case 4: return casadi_s7;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_dynamics_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_lqr_kernel_dynamics_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_full_lqr_kernel_controller_setup:(i0[41],i1[231])->(o0[4]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0;
+  a0=arg[1]? arg[1][229] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[1]? arg[1][228] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[1]? arg[1][230] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][2]=a0;
+  a0=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][3]=a0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_setup_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_lqr_kernel_controller_setup_release(int mem) {
+}
+
+void hexa_x_full_lqr_kernel_controller_setup_incref(void) {
+}
+
+void hexa_x_full_lqr_kernel_controller_setup_decref(void) {
+}
+
+casadi_int hexa_x_full_lqr_kernel_controller_setup_n_in(void) { return 2;}
+
+casadi_int hexa_x_full_lqr_kernel_controller_setup_n_out(void) { return 1;}
+
+casadi_real hexa_x_full_lqr_kernel_controller_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_full_lqr_kernel_controller_fast:(i0[31],i1[4],i2[14],i3[41],i4[231],i5,i6[4])->(o0[6],o1[4]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38;
+  a00=arg[4]? arg[4][204] : 0;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[2]? arg[2][12] : 0;
+  a03=cos(a02);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=arg[2]? arg[2][0] : 0;
+  a04=(a04-a05);
+  a05=(a03*a04);
+  a06=sin(a02);
+  a07=arg[0]? arg[0][1] : 0;
+  a08=arg[2]? arg[2][1] : 0;
+  a07=(a07-a08);
+  a08=(a06*a07);
+  a05=(a05+a08);
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][1] : 0;
+  a09=cos(a02);
+  a07=(a09*a07);
+  a10=sin(a02);
+  a04=(a10*a04);
+  a07=(a07-a04);
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][2] : 0;
+  a04=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a04=(a04-a11);
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][3] : 0;
+  a11=arg[0]? arg[0][3] : 0;
+  a12=arg[2]? arg[2][3] : 0;
+  a11=(a11-a12);
+  a03=(a03*a11);
+  a12=arg[0]? arg[0][4] : 0;
+  a13=arg[2]? arg[2][4] : 0;
+  a12=(a12-a13);
+  a06=(a06*a12);
+  a03=(a03+a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a09=(a09*a12);
+  a10=(a10*a11);
+  a09=(a09-a10);
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a10=arg[0]? arg[0][5] : 0;
+  a11=arg[2]? arg[2][5] : 0;
+  a10=(a10-a11);
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][6] : 0;
+  a11=arg[6]? arg[6][3] : 0;
+  a12=(a02*a11);
+  a12=cos(a12);
+  a06=arg[0]? arg[0][6] : 0;
+  a13=(a12*a06);
+  a02=(a02*a11);
+  a02=sin(a02);
+  a11=arg[0]? arg[0][9] : 0;
+  a14=(a02*a11);
+  a13=(a13+a14);
+  a14=0.;
+  a13=(a13<a14);
+  a15=-1.;
+  a15=(a13?a15:0);
+  a13=(!a13);
+  a16=1.;
+  a13=(a13?a16:0);
+  a15=(a15+a13);
+  a15=(2.*a15);
+  a13=arg[0]? arg[0][7] : 0;
+  a17=(a12*a13);
+  a18=arg[0]? arg[0][8] : 0;
+  a19=(a02*a18);
+  a17=(a17+a19);
+  a17=(a15*a17);
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][7] : 0;
+  a18=(a12*a18);
+  a13=(a02*a13);
+  a18=(a18-a13);
+  a18=(a15*a18);
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][8] : 0;
+  a12=(a12*a11);
+  a02=(a02*a06);
+  a12=(a12-a02);
+  a15=(a15*a12);
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][9] : 0;
+  a12=arg[0]? arg[0][10] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][10] : 0;
+  a02=arg[0]? arg[0][11] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][11] : 0;
+  a06=arg[0]? arg[0][12] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][12] : 0;
+  a11=arg[0]? arg[0][13] : 0;
+  a13=arg[4]? arg[4][210] : 0;
+  a11=(a11-a13);
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a13=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][211] : 0;
+  a13=(a13-a19);
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][14] : 0;
+  a19=arg[0]? arg[0][15] : 0;
+  a20=arg[4]? arg[4][212] : 0;
+  a19=(a19-a20);
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][15] : 0;
+  a20=arg[0]? arg[0][16] : 0;
+  a21=arg[4]? arg[4][213] : 0;
+  a20=(a20-a21);
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][16] : 0;
+  a21=arg[0]? arg[0][17] : 0;
+  a22=arg[4]? arg[4][214] : 0;
+  a21=(a21-a22);
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][17] : 0;
+  a22=arg[0]? arg[0][18] : 0;
+  a23=arg[4]? arg[4][215] : 0;
+  a22=(a22-a23);
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][18] : 0;
+  a23=arg[0]? arg[0][19] : 0;
+  a24=arg[4]? arg[4][216] : 0;
+  a23=(a23-a24);
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][19] : 0;
+  a24=arg[0]? arg[0][20] : 0;
+  a25=arg[4]? arg[4][217] : 0;
+  a24=(a24-a25);
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][20] : 0;
+  a25=arg[0]? arg[0][21] : 0;
+  a26=arg[4]? arg[4][218] : 0;
+  a25=(a25-a26);
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][21] : 0;
+  a26=arg[0]? arg[0][22] : 0;
+  a27=arg[4]? arg[4][219] : 0;
+  a26=(a26-a27);
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][22] : 0;
+  a27=arg[0]? arg[0][23] : 0;
+  a28=arg[4]? arg[4][220] : 0;
+  a27=(a27-a28);
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][23] : 0;
+  a28=arg[0]? arg[0][24] : 0;
+  a29=arg[4]? arg[4][221] : 0;
+  a28=(a28-a29);
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][24] : 0;
+  a29=arg[0]? arg[0][25] : 0;
+  a30=arg[4]? arg[4][222] : 0;
+  a29=(a29-a30);
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][25] : 0;
+  a30=arg[0]? arg[0][26] : 0;
+  a31=arg[4]? arg[4][223] : 0;
+  a30=(a30-a31);
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][26] : 0;
+  a31=arg[0]? arg[0][27] : 0;
+  a32=arg[4]? arg[4][224] : 0;
+  a31=(a31-a32);
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][27] : 0;
+  a32=arg[0]? arg[0][28] : 0;
+  a33=arg[4]? arg[4][225] : 0;
+  a32=(a32-a33);
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][28] : 0;
+  a33=arg[0]? arg[0][29] : 0;
+  a34=arg[4]? arg[4][226] : 0;
+  a33=(a33-a34);
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][29] : 0;
+  a34=arg[0]? arg[0][30] : 0;
+  a35=arg[4]? arg[4][227] : 0;
+  a34=(a34-a35);
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][30] : 0;
+  a35=arg[1]? arg[1][0] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][31] : 0;
+  a36=arg[1]? arg[1][1] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][32] : 0;
+  a37=arg[1]? arg[1][2] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][33] : 0;
+  a38=arg[1]? arg[1][3] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][205] : 0;
+  a01=arg[4]? arg[4][34] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][35] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][36] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][37] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][38] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][39] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][40] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][42] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][43] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][44] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][45] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][46] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][48] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][49] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][50] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][51] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][52] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][53] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][54] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][55] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][56] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][57] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][58] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][59] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][60] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][61] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][62] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][63] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][64] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][65] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][66] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][67] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][206] : 0;
+  a01=arg[4]? arg[4][68] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][70] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][71] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][72] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][73] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][74] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][75] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][76] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][77] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][78] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][79] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][80] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][82] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][83] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][84] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][85] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][86] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][87] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][88] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][89] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][90] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][91] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][92] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][93] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][94] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][95] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][96] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][98] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][99] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][100] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][101] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[4]? arg[4][207] : 0;
+  a01=arg[4]? arg[4][102] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][103] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][104] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][105] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][106] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][107] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][108] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][109] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][110] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][111] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][112] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][113] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][114] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][115] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][116] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][117] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][118] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][119] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][120] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][121] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][122] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][123] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][124] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][125] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][126] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][127] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][128] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][129] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][130] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][131] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][132] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][133] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][134] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][135] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[4]? arg[4][208] : 0;
+  a01=arg[4]? arg[4][136] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][137] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][138] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][139] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][140] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][141] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][142] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][143] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][144] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][145] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][146] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][147] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][148] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][149] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][150] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][151] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][152] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][153] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][154] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][155] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][156] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][157] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][158] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][159] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][160] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][161] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][162] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][163] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][164] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][165] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][166] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][167] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][168] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][169] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][4]=a00;
+  a00=arg[4]? arg[4][209] : 0;
+  a01=arg[4]? arg[4][170] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][171] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][172] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][173] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][174] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][175] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][176] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][177] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][178] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][179] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][180] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][181] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][182] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][183] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][184] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][185] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][186] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][187] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][188] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][189] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][190] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][191] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][192] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][193] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][194] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][195] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][196] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][197] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][198] : 0;
+  a08=(a08*a33);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][199] : 0;
+  a08=(a08*a34);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][200] : 0;
+  a08=(a08*a35);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][201] : 0;
+  a08=(a08*a36);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][202] : 0;
+  a08=(a08*a37);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][203] : 0;
+  a08=(a08*a38);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][5]=a00;
+  a00=arg[6]? arg[6][0] : 0;
+  a05=casadi_fmax(a05,a00);
+  a16=arg[4]? arg[4][229] : 0;
+  a05=casadi_fmin(a05,a16);
+  a14=arg[5]? arg[5][0] : 0;
+  a05=(a05*a14);
+  a35=(a35+a05);
+  a05=arg[6]? arg[6][1] : 0;
+  a35=casadi_fmax(a35,a05);
+  a01=arg[4]? arg[4][228] : 0;
+  a35=casadi_fmin(a35,a01);
+  if (res[1]!=0) res[1][0]=a35;
+  a07=casadi_fmax(a07,a00);
+  a07=casadi_fmin(a07,a16);
+  a07=(a07*a14);
+  a36=(a36+a07);
+  a36=casadi_fmax(a36,a05);
+  a36=casadi_fmin(a36,a01);
+  if (res[1]!=0) res[1][1]=a36;
+  a04=casadi_fmax(a04,a00);
+  a04=casadi_fmin(a04,a16);
+  a04=(a04*a14);
+  a37=(a37+a04);
+  a37=casadi_fmax(a37,a05);
+  a37=casadi_fmin(a37,a01);
+  if (res[1]!=0) res[1][2]=a37;
+  a37=arg[6]? arg[6][2] : 0;
+  a15=casadi_fmax(a15,a37);
+  a37=arg[4]? arg[4][230] : 0;
+  a15=casadi_fmin(a15,a37);
+  a15=(a15*a14);
+  a38=(a38+a15);
+  a38=casadi_fmax(a38,a05);
+  a38=casadi_fmin(a38,a01);
+  if (res[1]!=0) res[1][3]=a38;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_lqr_kernel_controller_fast_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_lqr_kernel_controller_fast_release(int mem) {
+}
+
+void hexa_x_full_lqr_kernel_controller_fast_incref(void) {
+}
+
+void hexa_x_full_lqr_kernel_controller_fast_decref(void) {
+}
+
+casadi_int hexa_x_full_lqr_kernel_controller_fast_n_in(void) { return 7;}
+
+casadi_int hexa_x_full_lqr_kernel_controller_fast_n_out(void) { return 2;}
+
+casadi_real hexa_x_full_lqr_kernel_controller_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_lqr_kernel_controller_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s1;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_lqr_kernel_controller_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_lqr_kernel_controller_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_lqr_kernel_controller_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+

@@ -1,0 +1,2831 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) hummingbird_full_lqr_casadi_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_sq CASADI_PREFIX(sq)
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+/* Configuration this file was compiled with */
+void hummingbird_full_lqr_casadi_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+int hummingbird_full_lqr_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+int hummingbird_full_lqr_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {27, 1, 1};
+static const casadi_int casadi_s1[3] = {4, 1, 1};
+static const casadi_int casadi_s2[3] = {14, 1, 1};
+static const casadi_int casadi_s3[3] = {73, 1, 1};
+static const casadi_int casadi_s4[3] = {131, 1, 1};
+static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {49, 1, 1};
+static const casadi_int casadi_s7[3] = {3, 1, 1};
+
+/* hummingbird_full_lqr_kernel_controller:(i0[27],i1[4],i2[14],i3[73],i4[131],i5,i6)->(o0[4],o1[4]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32;
+  a00=arg[4]? arg[4][112] : 0;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[2]? arg[2][12] : 0;
+  a03=cos(a02);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=arg[2]? arg[2][0] : 0;
+  a04=(a04-a05);
+  a05=(a03*a04);
+  a06=sin(a02);
+  a07=arg[0]? arg[0][1] : 0;
+  a08=arg[2]? arg[2][1] : 0;
+  a07=(a07-a08);
+  a08=(a06*a07);
+  a05=(a05+a08);
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][1] : 0;
+  a09=cos(a02);
+  a07=(a09*a07);
+  a10=sin(a02);
+  a04=(a10*a04);
+  a07=(a07-a04);
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][2] : 0;
+  a04=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a04=(a04-a11);
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][3] : 0;
+  a11=arg[0]? arg[0][3] : 0;
+  a12=arg[2]? arg[2][3] : 0;
+  a11=(a11-a12);
+  a03=(a03*a11);
+  a12=arg[0]? arg[0][4] : 0;
+  a13=arg[2]? arg[2][4] : 0;
+  a12=(a12-a13);
+  a06=(a06*a12);
+  a03=(a03+a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a09=(a09*a12);
+  a10=(a10*a11);
+  a09=(a09-a10);
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a10=arg[0]? arg[0][5] : 0;
+  a11=arg[2]? arg[2][5] : 0;
+  a10=(a10-a11);
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][6] : 0;
+  a11=arg[6]? arg[6][0] : 0;
+  a12=(a02*a11);
+  a12=cos(a12);
+  a06=arg[0]? arg[0][6] : 0;
+  a13=(a12*a06);
+  a02=(a02*a11);
+  a02=sin(a02);
+  a11=arg[0]? arg[0][9] : 0;
+  a14=(a02*a11);
+  a13=(a13+a14);
+  a14=0.;
+  a13=(a13<a14);
+  a15=-1.;
+  a15=(a13?a15:0);
+  a13=(!a13);
+  a16=1.;
+  a13=(a13?a16:0);
+  a15=(a15+a13);
+  a15=(2.*a15);
+  a13=arg[0]? arg[0][7] : 0;
+  a17=(a12*a13);
+  a18=arg[0]? arg[0][8] : 0;
+  a19=(a02*a18);
+  a17=(a17+a19);
+  a17=(a15*a17);
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][7] : 0;
+  a18=(a12*a18);
+  a13=(a02*a13);
+  a18=(a18-a13);
+  a18=(a15*a18);
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][8] : 0;
+  a12=(a12*a11);
+  a02=(a02*a06);
+  a12=(a12-a02);
+  a15=(a15*a12);
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][9] : 0;
+  a12=arg[0]? arg[0][10] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][10] : 0;
+  a02=arg[0]? arg[0][11] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][11] : 0;
+  a06=arg[0]? arg[0][12] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][12] : 0;
+  a11=arg[0]? arg[0][13] : 0;
+  a13=arg[4]? arg[4][116] : 0;
+  a11=(a11-a13);
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a13=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][117] : 0;
+  a13=(a13-a19);
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][14] : 0;
+  a19=arg[0]? arg[0][15] : 0;
+  a20=arg[4]? arg[4][118] : 0;
+  a19=(a19-a20);
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][15] : 0;
+  a20=arg[0]? arg[0][16] : 0;
+  a21=arg[4]? arg[4][119] : 0;
+  a20=(a20-a21);
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][16] : 0;
+  a21=arg[0]? arg[0][17] : 0;
+  a22=arg[4]? arg[4][120] : 0;
+  a21=(a21-a22);
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][17] : 0;
+  a22=arg[0]? arg[0][18] : 0;
+  a23=arg[4]? arg[4][121] : 0;
+  a22=(a22-a23);
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][18] : 0;
+  a23=arg[0]? arg[0][19] : 0;
+  a24=arg[4]? arg[4][122] : 0;
+  a23=(a23-a24);
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][19] : 0;
+  a24=arg[0]? arg[0][20] : 0;
+  a25=arg[4]? arg[4][123] : 0;
+  a24=(a24-a25);
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][20] : 0;
+  a25=arg[0]? arg[0][21] : 0;
+  a26=arg[4]? arg[4][124] : 0;
+  a25=(a25-a26);
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][21] : 0;
+  a26=arg[0]? arg[0][22] : 0;
+  a27=arg[4]? arg[4][125] : 0;
+  a26=(a26-a27);
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][22] : 0;
+  a27=arg[0]? arg[0][23] : 0;
+  a28=arg[4]? arg[4][126] : 0;
+  a27=(a27-a28);
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][23] : 0;
+  a28=arg[0]? arg[0][24] : 0;
+  a29=arg[4]? arg[4][127] : 0;
+  a28=(a28-a29);
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][24] : 0;
+  a29=arg[1]? arg[1][0] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][25] : 0;
+  a30=arg[1]? arg[1][1] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][26] : 0;
+  a31=arg[1]? arg[1][2] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][27] : 0;
+  a32=arg[1]? arg[1][3] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][113] : 0;
+  a01=arg[4]? arg[4][28] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][29] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][30] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][31] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][32] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][33] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][34] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][35] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][36] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][37] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][38] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][39] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][40] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][42] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][43] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][44] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][45] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][46] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][48] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][49] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][50] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][51] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][52] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][53] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][54] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][55] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][114] : 0;
+  a01=arg[4]? arg[4][56] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][57] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][58] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][59] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][60] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][61] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][62] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][63] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][64] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][65] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][66] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][67] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][68] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][70] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][71] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][72] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][73] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][74] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][75] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][76] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][77] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][78] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][79] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][80] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][82] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][83] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[4]? arg[4][115] : 0;
+  a01=arg[4]? arg[4][84] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][85] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][86] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][87] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][88] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][89] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][90] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][91] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][92] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][93] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][94] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][95] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][96] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][98] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][99] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][100] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][101] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][102] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][103] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][104] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][105] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][106] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][107] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][108] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][109] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][110] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][111] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[4]? arg[4][129] : 0;
+  a16=(-a00);
+  a05=casadi_fmax(a05,a16);
+  a05=casadi_fmin(a05,a00);
+  a14=arg[5]? arg[5][0] : 0;
+  a05=(a05*a14);
+  a29=(a29+a05);
+  a05=arg[4]? arg[4][128] : 0;
+  a01=(-a05);
+  a29=casadi_fmax(a29,a01);
+  a29=casadi_fmin(a29,a05);
+  if (res[1]!=0) res[1][0]=a29;
+  a07=casadi_fmax(a07,a16);
+  a07=casadi_fmin(a07,a00);
+  a07=(a07*a14);
+  a30=(a30+a07);
+  a30=casadi_fmax(a30,a01);
+  a30=casadi_fmin(a30,a05);
+  if (res[1]!=0) res[1][1]=a30;
+  a04=casadi_fmax(a04,a16);
+  a04=casadi_fmin(a04,a00);
+  a04=(a04*a14);
+  a31=(a31+a04);
+  a31=casadi_fmax(a31,a01);
+  a31=casadi_fmin(a31,a05);
+  if (res[1]!=0) res[1][2]=a31;
+  a31=arg[4]? arg[4][130] : 0;
+  a04=(-a31);
+  a15=casadi_fmax(a15,a04);
+  a15=casadi_fmin(a15,a31);
+  a15=(a15*a14);
+  a32=(a32+a15);
+  a32=casadi_fmax(a32,a01);
+  a32=casadi_fmin(a32,a05);
+  if (res[1]!=0) res[1][3]=a32;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_checkout(void) {
+  return 0;
+}
+
+void hummingbird_full_lqr_kernel_controller_release(int mem) {
+}
+
+void hummingbird_full_lqr_kernel_controller_incref(void) {
+}
+
+void hummingbird_full_lqr_kernel_controller_decref(void) {
+}
+
+casadi_int hummingbird_full_lqr_kernel_controller_n_in(void) { return 7;}
+
+casadi_int hummingbird_full_lqr_kernel_controller_n_out(void) { return 2;}
+
+casadi_real hummingbird_full_lqr_kernel_controller_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s5;
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int hummingbird_full_lqr_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hummingbird_full_lqr_kernel_controller_reciprocals:(i0[73],i1[131])->(o0) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0;
+  a0=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][0]=a0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_reciprocals_checkout(void) {
+  return 0;
+}
+
+void hummingbird_full_lqr_kernel_controller_reciprocals_release(int mem) {
+}
+
+void hummingbird_full_lqr_kernel_controller_reciprocals_incref(void) {
+}
+
+void hummingbird_full_lqr_kernel_controller_reciprocals_decref(void) {
+}
+
+casadi_int hummingbird_full_lqr_kernel_controller_reciprocals_n_in(void) { return 2;}
+
+casadi_int hummingbird_full_lqr_kernel_controller_reciprocals_n_out(void) { return 1;}
+
+casadi_real hummingbird_full_lqr_kernel_controller_reciprocals_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_reciprocals_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_reciprocals_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+int hummingbird_full_lqr_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hummingbird_full_lqr_kernel_ground:(x[27])->(x_ground[27]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  a1=0.;
+  a2=(a0<a1);
+  a3=(!a2);
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][2]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][3] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][4] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][5] : 0;
+  a1=casadi_fmax(a3,a1);
+  a1=(a2?a1:0);
+  a2=(!a2);
+  a2=(a2?a3:0);
+  a1=(a1+a2);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a1;
+  a1=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a1;
+  a1=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a1;
+  a1=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a1;
+  a1=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a1;
+  a1=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a1;
+  a1=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a1;
+  a1=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a1;
+  a1=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a1;
+  a1=arg[0]? arg[0][17] : 0;
+  if (res[0]!=0) res[0][17]=a1;
+  a1=arg[0]? arg[0][18] : 0;
+  if (res[0]!=0) res[0][18]=a1;
+  a1=arg[0]? arg[0][19] : 0;
+  if (res[0]!=0) res[0][19]=a1;
+  a1=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a1;
+  a1=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a1;
+  a1=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a1;
+  a1=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a1;
+  a1=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a1;
+  a1=arg[0]? arg[0][25] : 0;
+  if (res[0]!=0) res[0][25]=a1;
+  a1=arg[0]? arg[0][26] : 0;
+  if (res[0]!=0) res[0][26]=a1;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  res[0] = x_ground;
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_ground_checkout(void) {
+  return 0;
+}
+
+void hummingbird_full_lqr_kernel_ground_release(int mem) {
+}
+
+void hummingbird_full_lqr_kernel_ground_incref(void) {
+}
+
+void hummingbird_full_lqr_kernel_ground_decref(void) {
+}
+
+casadi_int hummingbird_full_lqr_kernel_ground_n_in(void) { return 1;}
+
+casadi_int hummingbird_full_lqr_kernel_ground_n_out(void) { return 1;}
+
+casadi_real hummingbird_full_lqr_kernel_ground_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_ground_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_ground_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x_ground";
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_ground_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_ground_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int hummingbird_full_lqr_kernel_ground_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hummingbird_full_lqr_kernel_dynamics_setup:(i0[73])->(o0[49]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12;
+  a00=5.0000000000000000e-01;
+  a01=arg[0]? arg[0][40] : 0;
+  a00=(a00*a01);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=6.2500000000000000e-02;
+  a01=casadi_sq(a01);
+  a00=(a00*a01);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[0]? arg[0][2] : 0;
+  a01=arg[0]? arg[0][0] : 0;
+  a02=arg[0]? arg[0][19] : 0;
+  a03=casadi_sq(a02);
+  a04=arg[0]? arg[0][21] : 0;
+  a05=casadi_sq(a04);
+  a06=(a03+a05);
+  a06=(a01*a06);
+  a00=(a00-a06);
+  if (res[0]!=0) res[0][2]=a00;
+  a06=arg[0]? arg[0][6] : 0;
+  a07=arg[0]? arg[0][20] : 0;
+  a08=(a07*a04);
+  a08=(a08*a01);
+  a06=(a06+a08);
+  if (res[0]!=0) res[0][3]=a06;
+  a08=arg[0]? arg[0][4] : 0;
+  a09=(a02*a01);
+  a10=(a09*a07);
+  a08=(a08+a10);
+  if (res[0]!=0) res[0][4]=a08;
+  a10=arg[0]? arg[0][11] : 0;
+  a10=(a07-a10);
+  if (res[0]!=0) res[0][5]=a10;
+  a10=arg[0]? arg[0][15] : 0;
+  a10=(a04-a10);
+  if (res[0]!=0) res[0][6]=a10;
+  a10=arg[0]? arg[0][12] : 0;
+  a10=(a07-a10);
+  if (res[0]!=0) res[0][7]=a10;
+  a10=arg[0]? arg[0][16] : 0;
+  a10=(a04-a10);
+  if (res[0]!=0) res[0][8]=a10;
+  a10=arg[0]? arg[0][13] : 0;
+  a10=(a07-a10);
+  if (res[0]!=0) res[0][9]=a10;
+  a10=arg[0]? arg[0][17] : 0;
+  a10=(a04-a10);
+  if (res[0]!=0) res[0][10]=a10;
+  a10=arg[0]? arg[0][14] : 0;
+  a10=(a07-a10);
+  if (res[0]!=0) res[0][11]=a10;
+  a10=arg[0]? arg[0][18] : 0;
+  a10=(a04-a10);
+  if (res[0]!=0) res[0][12]=a10;
+  a10=arg[0]? arg[0][3] : 0;
+  a07=casadi_sq(a07);
+  a03=(a03+a07);
+  a03=(a01*a03);
+  a10=(a10-a03);
+  if (res[0]!=0) res[0][13]=a10;
+  a03=arg[0]? arg[0][5] : 0;
+  a09=(a09*a04);
+  a03=(a03+a09);
+  if (res[0]!=0) res[0][14]=a03;
+  a09=4.;
+  a04=arg[0]? arg[0][24] : 0;
+  a09=(a09*a04);
+  if (res[0]!=0) res[0][15]=a09;
+  a09=(a06*a08);
+  a11=(a03*a00);
+  a09=(a09-a11);
+  if (res[0]!=0) res[0][16]=a09;
+  a09=arg[0]? arg[0][31] : 0;
+  a09=casadi_sq(a09);
+  if (res[0]!=0) res[0][17]=a09;
+  a09=arg[0]? arg[0][1] : 0;
+  a07=(a07+a05);
+  a07=(a01*a07);
+  a09=(a09-a07);
+  a07=(a00*a09);
+  a05=casadi_sq(a08);
+  a07=(a07-a05);
+  if (res[0]!=0) res[0][18]=a07;
+  if (res[0]!=0) res[0][19]=a09;
+  a07=arg[0]? arg[0][7] : 0;
+  a07=(a02-a07);
+  if (res[0]!=0) res[0][20]=a07;
+  a07=arg[0]? arg[0][8] : 0;
+  a07=(a02-a07);
+  if (res[0]!=0) res[0][21]=a07;
+  a07=arg[0]? arg[0][9] : 0;
+  a07=(a02-a07);
+  if (res[0]!=0) res[0][22]=a07;
+  a07=arg[0]? arg[0][10] : 0;
+  a02=(a02-a07);
+  if (res[0]!=0) res[0][23]=a02;
+  a02=(a06*a09);
+  a07=(a03*a08);
+  a02=(a02-a07);
+  if (res[0]!=0) res[0][24]=a02;
+  a02=(a10*a00);
+  a02=(a02*a09);
+  a05=(a10*a05);
+  a07=casadi_sq(a03);
+  a11=(a07*a00);
+  a05=(a05+a11);
+  a11=casadi_sq(a06);
+  a12=(a11*a09);
+  a05=(a05+a12);
+  a02=(a02-a05);
+  a05=(2.*a03);
+  a05=(a05*a06);
+  a05=(a05*a08);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][25]=a02;
+  a03=(a03*a06);
+  a08=(a10*a08);
+  a03=(a03-a08);
+  if (res[0]!=0) res[0][26]=a03;
+  a00=(a10*a00);
+  a00=(a00-a11);
+  if (res[0]!=0) res[0][27]=a00;
+  a10=(a10*a09);
+  a10=(a10-a07);
+  if (res[0]!=0) res[0][28]=a10;
+  a10=arg[0]? arg[0][34] : 0;
+  a10=(a10*a01);
+  if (res[0]!=0) res[0][29]=a10;
+  a10=arg[0]? arg[0][70] : 0;
+  a07=arg[0]? arg[0][69] : 0;
+  a09=(a10-a07);
+  a00=arg[0]? arg[0][58] : 0;
+  a11=arg[0]? arg[0][57] : 0;
+  a03=(a00-a11);
+  a09=(a09/a03);
+  if (res[0]!=0) res[0][30]=a09;
+  a09=arg[0]? arg[0][62] : 0;
+  a03=arg[0]? arg[0][61] : 0;
+  a03=(a09-a03);
+  a08=arg[0]? arg[0][50] : 0;
+  a06=arg[0]? arg[0][49] : 0;
+  a06=(a08-a06);
+  a03=(a03/a06);
+  if (res[0]!=0) res[0][31]=a03;
+  a03=arg[0]? arg[0][71] : 0;
+  a10=(a03-a10);
+  a06=arg[0]? arg[0][59] : 0;
+  a00=(a06-a00);
+  a10=(a10/a00);
+  if (res[0]!=0) res[0][32]=a10;
+  a10=arg[0]? arg[0][72] : 0;
+  a10=(a10-a03);
+  a03=arg[0]? arg[0][60] : 0;
+  a03=(a03-a06);
+  a10=(a10/a03);
+  if (res[0]!=0) res[0][33]=a10;
+  a10=arg[0]? arg[0][63] : 0;
+  a09=(a10-a09);
+  a03=arg[0]? arg[0][51] : 0;
+  a08=(a03-a08);
+  a09=(a09/a08);
+  if (res[0]!=0) res[0][34]=a09;
+  a09=arg[0]? arg[0][64] : 0;
+  a10=(a09-a10);
+  a08=arg[0]? arg[0][52] : 0;
+  a03=(a08-a03);
+  a10=(a10/a03);
+  if (res[0]!=0) res[0][35]=a10;
+  a10=arg[0]? arg[0][65] : 0;
+  a09=(a10-a09);
+  a03=arg[0]? arg[0][53] : 0;
+  a08=(a03-a08);
+  a09=(a09/a08);
+  if (res[0]!=0) res[0][36]=a09;
+  a09=arg[0]? arg[0][66] : 0;
+  a10=(a09-a10);
+  a08=arg[0]? arg[0][54] : 0;
+  a03=(a08-a03);
+  a10=(a10/a03);
+  if (res[0]!=0) res[0][37]=a10;
+  a10=arg[0]? arg[0][67] : 0;
+  a09=(a10-a09);
+  a03=arg[0]? arg[0][55] : 0;
+  a08=(a03-a08);
+  a09=(a09/a08);
+  if (res[0]!=0) res[0][38]=a09;
+  a09=arg[0]? arg[0][68] : 0;
+  a10=(a09-a10);
+  a08=arg[0]? arg[0][56] : 0;
+  a03=(a08-a03);
+  a10=(a10/a03);
+  if (res[0]!=0) res[0][39]=a10;
+  a07=(a07-a09);
+  a11=(a11-a08);
+  a07=(a07/a11);
+  if (res[0]!=0) res[0][40]=a07;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][41]=a01;
+  a02=(1./a02);
+  if (res[0]!=0) res[0][42]=a02;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][43]=a04;
+  a04=arg[0]? arg[0][26] : 0;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][44]=a04;
+  a04=arg[0]? arg[0][33] : 0;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][45]=a04;
+  a04=arg[0]? arg[0][42] : 0;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][46]=a04;
+  a04=arg[0]? arg[0][45] : 0;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][47]=a04;
+  a04=arg[0]? arg[0][44] : 0;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][48]=a04;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  res[0] = o0;
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_dynamics_setup_checkout(void) {
+  return 0;
+}
+
+void hummingbird_full_lqr_kernel_dynamics_setup_release(int mem) {
+}
+
+void hummingbird_full_lqr_kernel_dynamics_setup_incref(void) {
+}
+
+void hummingbird_full_lqr_kernel_dynamics_setup_decref(void) {
+}
+
+casadi_int hummingbird_full_lqr_kernel_dynamics_setup_n_in(void) { return 1;}
+
+casadi_int hummingbird_full_lqr_kernel_dynamics_setup_n_out(void) { return 1;}
+
+casadi_real hummingbird_full_lqr_kernel_dynamics_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_dynamics_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_dynamics_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_dynamics_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_dynamics_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+int hummingbird_full_lqr_kernel_dynamics_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hummingbird_full_lqr_kernel_dynamics_fast:(i0[27],i1[4],i2[3],i3[73],i4[49])->(o0[27]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a02;
+  a03=arg[0]? arg[0][6] : 0;
+  a04=(2.*a03);
+  a05=arg[0]? arg[0][8] : 0;
+  a06=(a04*a05);
+  a07=arg[0]? arg[0][9] : 0;
+  a08=(2.*a07);
+  a09=arg[0]? arg[0][7] : 0;
+  a10=(a08*a09);
+  a10=(a06+a10);
+  a11=arg[0]? arg[0][13] : 0;
+  a12=casadi_sq(a11);
+  a13=arg[3]? arg[3][22] : 0;
+  a14=(a12*a13);
+  a15=1.;
+  a16=arg[4]? arg[4][1] : 0;
+  a17=arg[4]? arg[4][0] : 0;
+  a18=arg[0]? arg[0][2] : 0;
+  a19=(2.*a09);
+  a19=(a19*a07);
+  a19=(a19-a06);
+  a06=arg[3]? arg[3][7] : 0;
+  a20=(a19*a06);
+  a20=(a18+a20);
+  a21=(a04*a09);
+  a08=(a08*a05);
+  a08=(a21+a08);
+  a22=arg[3]? arg[3][11] : 0;
+  a23=(a08*a22);
+  a20=(a20+a23);
+  a23=casadi_sq(a05);
+  a23=(2.*a23);
+  a24=-1.;
+  a25=casadi_sq(a09);
+  a25=(2.*a25);
+  a24=(a24+a25);
+  a25=(a23+a24);
+  a26=arg[3]? arg[3][15] : 0;
+  a27=(a25*a26);
+  a20=(a20-a27);
+  a20=casadi_fmax(a17,a20);
+  a20=casadi_sq(a20);
+  a20=(a16/a20);
+  a20=(a15-a20);
+  a14=(a14/a20);
+  a20=arg[3]? arg[3][36] : 0;
+  a27=(a20*a11);
+  a28=arg[2]? arg[2][0] : 0;
+  a00=(a00-a28);
+  a28=(a00*a10);
+  a29=arg[2]? arg[2][1] : 0;
+  a01=(a01-a29);
+  a29=(2.*a05);
+  a29=(a29*a07);
+  a29=(a29-a21);
+  a21=(a01*a29);
+  a28=(a28+a21);
+  a21=arg[2]? arg[2][2] : 0;
+  a02=(a02-a21);
+  a21=(a02*a25);
+  a28=(a28-a21);
+  a21=arg[0]? arg[0][10] : 0;
+  a30=(a22*a21);
+  a30=(a28+a30);
+  a31=arg[0]? arg[0][11] : 0;
+  a32=(a06*a31);
+  a30=(a30-a32);
+  a27=(a27*a30);
+  a14=(a14-a27);
+  a27=(a10*a14);
+  a30=arg[0]? arg[0][14] : 0;
+  a32=casadi_sq(a30);
+  a33=(a32*a13);
+  a34=arg[3]? arg[3][8] : 0;
+  a35=(a19*a34);
+  a35=(a18+a35);
+  a36=arg[3]? arg[3][12] : 0;
+  a37=(a08*a36);
+  a35=(a35+a37);
+  a37=arg[3]? arg[3][16] : 0;
+  a38=(a25*a37);
+  a35=(a35-a38);
+  a35=casadi_fmax(a17,a35);
+  a35=casadi_sq(a35);
+  a35=(a16/a35);
+  a35=(a15-a35);
+  a33=(a33/a35);
+  a35=(a20*a30);
+  a38=(a36*a21);
+  a38=(a28+a38);
+  a39=(a34*a31);
+  a38=(a38-a39);
+  a35=(a35*a38);
+  a33=(a33-a35);
+  a35=(a10*a33);
+  a27=(a27+a35);
+  a35=arg[0]? arg[0][15] : 0;
+  a38=casadi_sq(a35);
+  a39=(a38*a13);
+  a40=arg[3]? arg[3][9] : 0;
+  a41=(a19*a40);
+  a41=(a18+a41);
+  a42=arg[3]? arg[3][13] : 0;
+  a43=(a08*a42);
+  a41=(a41+a43);
+  a43=arg[3]? arg[3][17] : 0;
+  a44=(a25*a43);
+  a41=(a41-a44);
+  a41=casadi_fmax(a17,a41);
+  a41=casadi_sq(a41);
+  a41=(a16/a41);
+  a41=(a15-a41);
+  a39=(a39/a41);
+  a41=(a20*a35);
+  a44=(a42*a21);
+  a44=(a28+a44);
+  a45=(a40*a31);
+  a44=(a44-a45);
+  a41=(a41*a44);
+  a39=(a39-a41);
+  a41=(a10*a39);
+  a27=(a27+a41);
+  a41=arg[0]? arg[0][16] : 0;
+  a44=casadi_sq(a41);
+  a13=(a44*a13);
+  a45=arg[3]? arg[3][10] : 0;
+  a46=(a19*a45);
+  a18=(a18+a46);
+  a46=arg[3]? arg[3][14] : 0;
+  a47=(a08*a46);
+  a18=(a18+a47);
+  a47=arg[3]? arg[3][18] : 0;
+  a48=(a25*a47);
+  a18=(a18-a48);
+  a17=casadi_fmax(a17,a18);
+  a17=casadi_sq(a17);
+  a16=(a16/a17);
+  a16=(a15-a16);
+  a13=(a13/a16);
+  a20=(a20*a41);
+  a16=(a46*a21);
+  a16=(a28+a16);
+  a17=(a45*a31);
+  a16=(a16-a17);
+  a20=(a20*a16);
+  a13=(a13-a20);
+  a20=(a10*a13);
+  a27=(a27+a20);
+  a15=(a15-a23);
+  a23=casadi_sq(a07);
+  a23=(2.*a23);
+  a15=(a15-a23);
+  a20=(a00*a15);
+  a04=(a04*a07);
+  a16=(2.*a09);
+  a16=(a16*a05);
+  a17=(a04+a16);
+  a18=(a01*a17);
+  a20=(a20+a18);
+  a18=(a02*a19);
+  a20=(a20+a18);
+  a18=arg[3]? arg[3][20] : 0;
+  a48=arg[0]? arg[0][12] : 0;
+  a49=(a18*a48);
+  a50=(a20-a49);
+  a51=arg[3]? arg[3][21] : 0;
+  a52=(a51*a31);
+  a50=(a50+a52);
+  a53=1.0000000000000001e-18;
+  a54=arg[3]? arg[3][19] : 0;
+  a55=(a54*a48);
+  a56=(a51*a21);
+  a55=(a55-a56);
+  a16=(a16-a04);
+  a00=(a16*a00);
+  a23=(a23+a24);
+  a01=(a01*a23);
+  a00=(a00-a01);
+  a02=(a02*a08);
+  a00=(a00+a02);
+  a02=(a55+a00);
+  a01=casadi_sq(a02);
+  a53=(a53+a01);
+  a01=(a54*a31);
+  a28=(a28-a01);
+  a24=(a18*a21);
+  a28=(a28+a24);
+  a04=casadi_sq(a28);
+  a53=(a53+a04);
+  a04=casadi_sq(a50);
+  a53=(a53+a04);
+  a53=sqrt(a53);
+  a50=(a50*a53);
+  a04=arg[3]? arg[3][37] : 0;
+  a50=(a50*a04);
+  a04=(a50*a15);
+  a27=(a27-a04);
+  a02=(a02*a53);
+  a04=arg[3]? arg[3][38] : 0;
+  a02=(a02*a04);
+  a04=(a02*a16);
+  a27=(a27-a04);
+  a28=(a28*a53);
+  a53=arg[3]? arg[3][39] : 0;
+  a28=(a28*a53);
+  a53=(a28*a10);
+  a27=(a27-a53);
+  a53=arg[3]? arg[3][35] : 0;
+  a04=(a53*a11);
+  a06=(a06*a48);
+  a06=(a00+a06);
+  a56=(a26*a21);
+  a06=(a06-a56);
+  a06=(a04*a06);
+  a56=(a16*a06);
+  a27=(a27-a56);
+  a56=(a53*a30);
+  a34=(a34*a48);
+  a34=(a00+a34);
+  a57=(a37*a21);
+  a34=(a34-a57);
+  a34=(a56*a34);
+  a57=(a16*a34);
+  a27=(a27-a57);
+  a57=(a53*a35);
+  a40=(a40*a48);
+  a40=(a00+a40);
+  a58=(a43*a21);
+  a40=(a40-a58);
+  a40=(a57*a40);
+  a58=(a16*a40);
+  a27=(a27-a58);
+  a53=(a53*a41);
+  a45=(a45*a48);
+  a00=(a00+a45);
+  a45=(a47*a21);
+  a00=(a00-a45);
+  a00=(a53*a00);
+  a45=(a16*a00);
+  a27=(a27-a45);
+  a26=(a26*a31);
+  a26=(a20+a26);
+  a22=(a22*a48);
+  a26=(a26-a22);
+  a04=(a04*a26);
+  a26=(a15*a04);
+  a27=(a27-a26);
+  a37=(a37*a31);
+  a37=(a20+a37);
+  a36=(a36*a48);
+  a37=(a37-a36);
+  a56=(a56*a37);
+  a37=(a15*a56);
+  a27=(a27-a37);
+  a43=(a43*a31);
+  a43=(a20+a43);
+  a42=(a42*a48);
+  a43=(a43-a42);
+  a57=(a57*a43);
+  a43=(a15*a57);
+  a27=(a27-a43);
+  a47=(a47*a31);
+  a20=(a20+a47);
+  a46=(a46*a48);
+  a20=(a20-a46);
+  a53=(a53*a20);
+  a20=(a15*a53);
+  a27=(a27-a20);
+  a20=arg[4]? arg[4][41] : 0;
+  a27=(a27*a20);
+  a46=arg[4]? arg[4][2] : 0;
+  a46=(a46*a31);
+  a47=arg[4]? arg[4][3] : 0;
+  a43=(a47*a48);
+  a46=(a46+a43);
+  a43=arg[4]? arg[4][4] : 0;
+  a42=(a43*a21);
+  a46=(a46+a42);
+  a42=(a46*a48);
+  a37=arg[3]? arg[3][24] : 0;
+  a36=(a37*a31);
+  a26=(a36*a11);
+  a42=(a42+a26);
+  a26=(a36*a35);
+  a42=(a42+a26);
+  a26=arg[4]? arg[4][5] : 0;
+  a22=(a26*a14);
+  a42=(a42-a22);
+  a22=arg[4]? arg[4][6] : 0;
+  a45=(a06*a22);
+  a42=(a42-a45);
+  a45=arg[4]? arg[4][7] : 0;
+  a58=(a45*a33);
+  a42=(a42-a58);
+  a58=arg[4]? arg[4][8] : 0;
+  a59=(a34*a58);
+  a42=(a42-a59);
+  a59=arg[4]? arg[4][9] : 0;
+  a60=(a59*a39);
+  a42=(a42-a60);
+  a60=arg[4]? arg[4][10] : 0;
+  a61=(a40*a60);
+  a42=(a42-a61);
+  a61=arg[4]? arg[4][11] : 0;
+  a62=(a61*a13);
+  a42=(a42-a62);
+  a62=arg[4]? arg[4][12] : 0;
+  a63=(a00*a62);
+  a42=(a42-a63);
+  a63=arg[4]? arg[4][13] : 0;
+  a63=(a63*a48);
+  a64=arg[4]? arg[4][14] : 0;
+  a65=(a64*a21);
+  a63=(a63+a65);
+  a47=(a47*a31);
+  a63=(a63+a47);
+  a47=arg[4]? arg[4][15] : 0;
+  a47=(a47*a48);
+  a63=(a63+a47);
+  a47=(a63*a31);
+  a42=(a42-a47);
+  a47=(a36*a30);
+  a42=(a42-a47);
+  a36=(a36*a41);
+  a42=(a42-a36);
+  a36=arg[4]? arg[4][16] : 0;
+  a47=(a42*a36);
+  a65=arg[4]? arg[4][18] : 0;
+  a66=arg[3]? arg[3][23] : 0;
+  a67=(a12*a66);
+  a68=arg[3]? arg[3][29] : 0;
+  a69=(a68*a11);
+  a69=(a67+a69);
+  a70=arg[0]? arg[0][17] : 0;
+  a71=arg[3]? arg[3][28] : 0;
+  a72=(a70*a71);
+  a69=(a69-a72);
+  a72=arg[3]? arg[3][30] : 0;
+  a73=(a72*a11);
+  a74=arg[4]? arg[4][17] : 0;
+  a12=(a74+a12);
+  a12=sqrt(a12);
+  a73=(a73/a12);
+  a69=(a69+a73);
+  a73=(a65*a69);
+  a47=(a47-a73);
+  a73=(a38*a66);
+  a12=(a68*a35);
+  a12=(a73+a12);
+  a75=arg[0]? arg[0][19] : 0;
+  a76=(a75*a71);
+  a12=(a12-a76);
+  a76=(a72*a35);
+  a38=(a74+a38);
+  a38=sqrt(a38);
+  a76=(a76/a38);
+  a12=(a12+a76);
+  a76=(a65*a12);
+  a47=(a47-a76);
+  a67=(a67+a73);
+  a73=(a32*a66);
+  a67=(a67-a73);
+  a66=(a44*a66);
+  a67=(a67-a66);
+  a64=(a64*a48);
+  a76=arg[4]? arg[4][19] : 0;
+  a76=(a76*a21);
+  a64=(a64+a76);
+  a43=(a43*a31);
+  a64=(a64+a43);
+  a43=(a64*a31);
+  a67=(a67+a43);
+  a43=arg[4]? arg[4][20] : 0;
+  a76=(a43*a06);
+  a67=(a67+a76);
+  a76=arg[4]? arg[4][21] : 0;
+  a38=(a76*a34);
+  a67=(a67+a38);
+  a38=arg[4]? arg[4][22] : 0;
+  a77=(a38*a40);
+  a67=(a67+a77);
+  a77=arg[4]? arg[4][23] : 0;
+  a78=(a77*a00);
+  a67=(a67+a78);
+  a46=(a46*a21);
+  a67=(a67-a46);
+  a26=(a26*a04);
+  a67=(a67-a26);
+  a45=(a45*a56);
+  a67=(a67-a45);
+  a59=(a59*a57);
+  a67=(a67-a59);
+  a61=(a61*a53);
+  a67=(a67-a61);
+  a61=(a65*a67);
+  a47=(a47+a61);
+  a61=(a68*a30);
+  a73=(a73+a61);
+  a61=arg[0]? arg[0][18] : 0;
+  a59=(a61*a71);
+  a73=(a73-a59);
+  a59=(a72*a30);
+  a32=(a32+a74);
+  a32=sqrt(a32);
+  a59=(a59/a32);
+  a73=(a73+a59);
+  a59=(a65*a73);
+  a47=(a47+a59);
+  a68=(a68*a41);
+  a66=(a66+a68);
+  a68=arg[0]? arg[0][20] : 0;
+  a71=(a68*a71);
+  a66=(a66-a71);
+  a72=(a72*a41);
+  a74=(a74+a44);
+  a74=sqrt(a74);
+  a72=(a72/a74);
+  a66=(a66+a72);
+  a65=(a65*a66);
+  a47=(a47+a65);
+  a65=arg[4]? arg[4][24] : 0;
+  a22=(a04*a22);
+  a43=(a43*a14);
+  a22=(a22+a43);
+  a58=(a56*a58);
+  a22=(a22+a58);
+  a76=(a76*a33);
+  a22=(a22+a76);
+  a60=(a57*a60);
+  a22=(a22+a60);
+  a38=(a38*a39);
+  a22=(a22+a38);
+  a62=(a53*a62);
+  a22=(a22+a62);
+  a77=(a77*a13);
+  a22=(a22+a77);
+  a63=(a63*a21);
+  a22=(a22+a63);
+  a64=(a64*a48);
+  a22=(a22-a64);
+  a64=(a37*a21);
+  a63=(a64*a11);
+  a22=(a22-a63);
+  a64=(a64*a35);
+  a22=(a22-a64);
+  a64=(a37*a30);
+  a64=(a64*a21);
+  a22=(a22+a64);
+  a64=(a37*a41);
+  a64=(a64*a21);
+  a22=(a22+a64);
+  a64=(a65*a22);
+  a47=(a47-a64);
+  a64=arg[4]? arg[4][42] : 0;
+  a47=(a47*a64);
+  a63=(a47*a54);
+  a52=(a52-a49);
+  a49=(a52*a48);
+  a63=(a63+a49);
+  a49=arg[4]? arg[4][26] : 0;
+  a77=(a49*a22);
+  a62=(a36*a73);
+  a77=(a77+a62);
+  a62=(a36*a66);
+  a77=(a77+a62);
+  a62=(a69*a36);
+  a77=(a77-a62);
+  a62=(a12*a36);
+  a77=(a77-a62);
+  a36=(a67*a36);
+  a77=(a77+a36);
+  a36=arg[4]? arg[4][27] : 0;
+  a36=(a42*a36);
+  a77=(a77+a36);
+  a36=(a77*a64);
+  a62=(a36*a51);
+  a63=(a63-a62);
+  a24=(a24-a01);
+  a01=(a24*a21);
+  a63=(a63-a01);
+  a16=(a63*a16);
+  a01=(a55*a21);
+  a42=(a42*a49);
+  a49=(a73*a65);
+  a42=(a42-a49);
+  a49=(a66*a65);
+  a42=(a42-a49);
+  a49=(a69*a65);
+  a42=(a42+a49);
+  a49=(a12*a65);
+  a42=(a42+a49);
+  a67=(a67*a65);
+  a42=(a42-a67);
+  a67=arg[4]? arg[4][28] : 0;
+  a22=(a22*a67);
+  a42=(a42+a22);
+  a22=(a42*a64);
+  a54=(a22*a54);
+  a01=(a01-a54);
+  a52=(a52*a31);
+  a01=(a01-a52);
+  a77=(a77*a64);
+  a77=(a77*a18);
+  a01=(a01+a77);
+  a10=(a01*a10);
+  a16=(a16+a10);
+  a24=(a24*a31);
+  a18=(a47*a18);
+  a24=(a24-a18);
+  a55=(a55*a48);
+  a24=(a24-a55);
+  a42=(a42*a64);
+  a42=(a42*a51);
+  a24=(a24+a42);
+  a15=(a24*a15);
+  a16=(a16+a15);
+  a27=(a27-a16);
+  if (res[0]!=0) res[0][3]=a27;
+  a27=(a63*a23);
+  a16=(a01*a29);
+  a27=(a27-a16);
+  a16=(a24*a17);
+  a27=(a27-a16);
+  a16=(a29*a14);
+  a15=(a29*a33);
+  a16=(a16+a15);
+  a15=(a29*a39);
+  a16=(a16+a15);
+  a15=(a29*a13);
+  a16=(a16+a15);
+  a15=(a50*a17);
+  a16=(a16-a15);
+  a15=(a02*a23);
+  a16=(a16+a15);
+  a29=(a28*a29);
+  a16=(a16-a29);
+  a29=(a17*a04);
+  a16=(a16-a29);
+  a29=(a17*a56);
+  a16=(a16-a29);
+  a29=(a17*a57);
+  a16=(a16-a29);
+  a17=(a17*a53);
+  a16=(a16-a17);
+  a17=(a23*a06);
+  a16=(a16+a17);
+  a17=(a23*a34);
+  a16=(a16+a17);
+  a17=(a23*a40);
+  a16=(a16+a17);
+  a23=(a23*a00);
+  a16=(a16+a23);
+  a16=(a16*a20);
+  a27=(a27+a16);
+  if (res[0]!=0) res[0][4]=a27;
+  a01=(a01*a25);
+  a63=(a63*a08);
+  a01=(a01-a63);
+  a24=(a24*a19);
+  a01=(a01-a24);
+  a28=(a28*a25);
+  a14=(a25*a14);
+  a33=(a25*a33);
+  a14=(a14+a33);
+  a39=(a25*a39);
+  a14=(a14+a39);
+  a25=(a25*a13);
+  a14=(a14+a25);
+  a50=(a50*a19);
+  a14=(a14+a50);
+  a02=(a02*a08);
+  a14=(a14+a02);
+  a28=(a28-a14);
+  a04=(a19*a04);
+  a28=(a28-a04);
+  a56=(a19*a56);
+  a28=(a28-a56);
+  a57=(a19*a57);
+  a28=(a28-a57);
+  a19=(a19*a53);
+  a28=(a28-a19);
+  a06=(a08*a06);
+  a28=(a28-a06);
+  a34=(a08*a34);
+  a28=(a28-a34);
+  a40=(a08*a40);
+  a28=(a28-a40);
+  a08=(a08*a00);
+  a28=(a28-a08);
+  a08=arg[4]? arg[4][29] : 0;
+  a28=(a28-a08);
+  a28=(a28*a20);
+  a01=(a01+a28);
+  if (res[0]!=0) res[0][5]=a01;
+  a01=5.0000000000000000e-01;
+  a21=(a01*a21);
+  a28=(a21*a09);
+  a20=(a01*a05);
+  a08=(a20*a31);
+  a28=(a28+a08);
+  a08=(a01*a07);
+  a00=(a08*a48);
+  a28=(a28+a00);
+  a28=(-a28);
+  if (res[0]!=0) res[0][6]=a28;
+  a28=(a21*a03);
+  a20=(a20*a48);
+  a28=(a28+a20);
+  a08=(a08*a31);
+  a28=(a28-a08);
+  if (res[0]!=0) res[0][7]=a28;
+  a07=(a21*a07);
+  a03=(a01*a03);
+  a28=(a03*a31);
+  a07=(a07+a28);
+  a01=(a01*a09);
+  a09=(a01*a48);
+  a07=(a07-a09);
+  if (res[0]!=0) res[0][8]=a07;
+  a03=(a03*a48);
+  a01=(a01*a31);
+  a03=(a03+a01);
+  a21=(a21*a05);
+  a03=(a03-a21);
+  if (res[0]!=0) res[0][9]=a03;
+  if (res[0]!=0) res[0][10]=a36;
+  if (res[0]!=0) res[0][11]=a22;
+  if (res[0]!=0) res[0][12]=a47;
+  a47=(a47*a37);
+  a69=(a47-a69);
+  a37=arg[4]? arg[4][43] : 0;
+  a69=(a69*a37);
+  if (res[0]!=0) res[0][13]=a69;
+  a73=(a47+a73);
+  a73=(a73*a37);
+  a73=(-a73);
+  if (res[0]!=0) res[0][14]=a73;
+  a12=(a47-a12);
+  a12=(a12*a37);
+  if (res[0]!=0) res[0][15]=a12;
+  a47=(a47+a66);
+  a47=(a47*a37);
+  a47=(-a47);
+  if (res[0]!=0) res[0][16]=a47;
+  a47=arg[0]? arg[0][21] : 0;
+  a37=arg[3]? arg[3][25] : 0;
+  a66=(a37*a70);
+  a66=(a47-a66);
+  a12=arg[3]? arg[3][27] : 0;
+  a11=(a12*a11);
+  a66=(a66-a11);
+  a11=arg[4]? arg[4][44] : 0;
+  a66=(a66*a11);
+  if (res[0]!=0) res[0][17]=a66;
+  a66=arg[0]? arg[0][22] : 0;
+  a73=(a37*a61);
+  a73=(a66-a73);
+  a30=(a12*a30);
+  a73=(a73-a30);
+  a73=(a73*a11);
+  if (res[0]!=0) res[0][18]=a73;
+  a73=arg[0]? arg[0][23] : 0;
+  a30=(a37*a75);
+  a30=(a73-a30);
+  a35=(a12*a35);
+  a30=(a30-a35);
+  a30=(a30*a11);
+  if (res[0]!=0) res[0][19]=a30;
+  a30=arg[0]? arg[0][24] : 0;
+  a37=(a37*a68);
+  a37=(a30-a37);
+  a12=(a12*a41);
+  a37=(a37-a12);
+  a37=(a37*a11);
+  if (res[0]!=0) res[0][20]=a37;
+  a37=arg[3]? arg[3][41] : 0;
+  a11=arg[3]? arg[3][61] : 0;
+  a12=arg[4]? arg[4][30] : 0;
+  a41=arg[3]? arg[3][58] : 0;
+  a35=arg[0]? arg[0][25] : 0;
+  a69=arg[3]? arg[3][57] : 0;
+  a22=casadi_fmax(a35,a69);
+  a22=casadi_fmin(a41,a22);
+  a22=(a22-a69);
+  a12=(a12*a22);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][31] : 0;
+  a22=arg[3]? arg[3][50] : 0;
+  a36=arg[3]? arg[3][49] : 0;
+  a03=casadi_fmax(a35,a36);
+  a03=casadi_fmin(a22,a03);
+  a03=(a03-a36);
+  a12=(a12*a03);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][32] : 0;
+  a03=arg[3]? arg[3][59] : 0;
+  a36=casadi_fmax(a35,a41);
+  a36=casadi_fmin(a03,a36);
+  a36=(a36-a41);
+  a12=(a12*a36);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][33] : 0;
+  a36=arg[3]? arg[3][60] : 0;
+  a41=casadi_fmax(a35,a03);
+  a36=casadi_fmin(a36,a41);
+  a36=(a36-a03);
+  a12=(a12*a36);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][34] : 0;
+  a36=arg[3]? arg[3][51] : 0;
+  a03=casadi_fmax(a35,a22);
+  a03=casadi_fmin(a36,a03);
+  a03=(a03-a22);
+  a12=(a12*a03);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][35] : 0;
+  a03=arg[3]? arg[3][52] : 0;
+  a22=casadi_fmax(a35,a36);
+  a22=casadi_fmin(a03,a22);
+  a22=(a22-a36);
+  a12=(a12*a22);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][36] : 0;
+  a22=arg[3]? arg[3][53] : 0;
+  a36=casadi_fmax(a35,a03);
+  a36=casadi_fmin(a22,a36);
+  a36=(a36-a03);
+  a12=(a12*a36);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][37] : 0;
+  a36=arg[3]? arg[3][54] : 0;
+  a03=casadi_fmax(a35,a22);
+  a03=casadi_fmin(a36,a03);
+  a03=(a03-a22);
+  a12=(a12*a03);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][38] : 0;
+  a03=arg[3]? arg[3][55] : 0;
+  a22=casadi_fmax(a35,a36);
+  a22=casadi_fmin(a03,a22);
+  a22=(a22-a36);
+  a12=(a12*a22);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][39] : 0;
+  a22=arg[3]? arg[3][56] : 0;
+  a36=casadi_fmax(a35,a03);
+  a36=casadi_fmin(a22,a36);
+  a36=(a36-a03);
+  a12=(a12*a36);
+  a11=(a11+a12);
+  a12=arg[4]? arg[4][40] : 0;
+  a35=casadi_fmax(a35,a22);
+  a69=casadi_fmin(a69,a35);
+  a69=(a69-a22);
+  a12=(a12*a69);
+  a11=(a11+a12);
+  a37=(a37*a11);
+  a11=arg[0]? arg[0][26] : 0;
+  a12=arg[3]? arg[3][47] : 0;
+  a69=arg[1]? arg[1][0] : 0;
+  a70=(a70*a69);
+  a12=(a12+a70);
+  a70=arg[1]? arg[1][1] : 0;
+  a61=(a61*a70);
+  a12=(a12+a61);
+  a61=arg[1]? arg[1][2] : 0;
+  a75=(a75*a61);
+  a12=(a12+a75);
+  a75=arg[1]? arg[1][3] : 0;
+  a68=(a68*a75);
+  a12=(a12+a68);
+  a68=arg[3]? arg[3][43] : 0;
+  a68=(a12*a68);
+  a68=(a11+a68);
+  a37=(a37-a68);
+  a69=(a37*a69);
+  a69=(a69-a47);
+  a47=arg[4]? arg[4][45] : 0;
+  a69=(a69*a47);
+  if (res[0]!=0) res[0][21]=a69;
+  a70=(a37*a70);
+  a70=(a70-a66);
+  a70=(a70*a47);
+  if (res[0]!=0) res[0][22]=a70;
+  a61=(a37*a61);
+  a61=(a61-a73);
+  a61=(a61*a47);
+  if (res[0]!=0) res[0][23]=a61;
+  a37=(a37*a75);
+  a37=(a37-a30);
+  a37=(a37*a47);
+  if (res[0]!=0) res[0][24]=a37;
+  a37=-2.7777777777777778e-04;
+  a37=(a37*a12);
+  a47=arg[4]? arg[4][46] : 0;
+  a37=(a37*a47);
+  if (res[0]!=0) res[0][25]=a37;
+  a37=arg[4]? arg[4][47] : 0;
+  a12=(a12*a37);
+  a11=(a11*a37);
+  a37=arg[4]? arg[4][48] : 0;
+  a11=(a11*a37);
+  a12=(a12-a11);
+  if (res[0]!=0) res[0][26]=a12;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  res[0] = o0;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_dynamics_fast_checkout(void) {
+  return 0;
+}
+
+void hummingbird_full_lqr_kernel_dynamics_fast_release(int mem) {
+}
+
+void hummingbird_full_lqr_kernel_dynamics_fast_incref(void) {
+}
+
+void hummingbird_full_lqr_kernel_dynamics_fast_decref(void) {
+}
+
+casadi_int hummingbird_full_lqr_kernel_dynamics_fast_n_in(void) { return 5;}
+
+casadi_int hummingbird_full_lqr_kernel_dynamics_fast_n_out(void) { return 1;}
+
+casadi_real hummingbird_full_lqr_kernel_dynamics_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_dynamics_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_dynamics_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_dynamics_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s7;
+    case 3: return casadi_s3;
+    case 4: return casadi_s6;
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_dynamics_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int hummingbird_full_lqr_kernel_dynamics_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hummingbird_full_lqr_kernel_controller_setup:(i0[73],i1[131])->(o0[4]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0;
+  a0=arg[1]? arg[1][129] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[1]? arg[1][128] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[1]? arg[1][130] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][2]=a0;
+  a0=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][3]=a0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_setup_checkout(void) {
+  return 0;
+}
+
+void hummingbird_full_lqr_kernel_controller_setup_release(int mem) {
+}
+
+void hummingbird_full_lqr_kernel_controller_setup_incref(void) {
+}
+
+void hummingbird_full_lqr_kernel_controller_setup_decref(void) {
+}
+
+casadi_int hummingbird_full_lqr_kernel_controller_setup_n_in(void) { return 2;}
+
+casadi_int hummingbird_full_lqr_kernel_controller_setup_n_out(void) { return 1;}
+
+casadi_real hummingbird_full_lqr_kernel_controller_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int hummingbird_full_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hummingbird_full_lqr_kernel_controller_fast:(i0[27],i1[4],i2[14],i3[73],i4[131],i5,i6[4])->(o0[4],o1[4]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32;
+  a00=arg[4]? arg[4][112] : 0;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[2]? arg[2][12] : 0;
+  a03=cos(a02);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=arg[2]? arg[2][0] : 0;
+  a04=(a04-a05);
+  a05=(a03*a04);
+  a06=sin(a02);
+  a07=arg[0]? arg[0][1] : 0;
+  a08=arg[2]? arg[2][1] : 0;
+  a07=(a07-a08);
+  a08=(a06*a07);
+  a05=(a05+a08);
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][1] : 0;
+  a09=cos(a02);
+  a07=(a09*a07);
+  a10=sin(a02);
+  a04=(a10*a04);
+  a07=(a07-a04);
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][2] : 0;
+  a04=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a04=(a04-a11);
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][3] : 0;
+  a11=arg[0]? arg[0][3] : 0;
+  a12=arg[2]? arg[2][3] : 0;
+  a11=(a11-a12);
+  a03=(a03*a11);
+  a12=arg[0]? arg[0][4] : 0;
+  a13=arg[2]? arg[2][4] : 0;
+  a12=(a12-a13);
+  a06=(a06*a12);
+  a03=(a03+a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a09=(a09*a12);
+  a10=(a10*a11);
+  a09=(a09-a10);
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a10=arg[0]? arg[0][5] : 0;
+  a11=arg[2]? arg[2][5] : 0;
+  a10=(a10-a11);
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][6] : 0;
+  a11=arg[6]? arg[6][3] : 0;
+  a12=(a02*a11);
+  a12=cos(a12);
+  a06=arg[0]? arg[0][6] : 0;
+  a13=(a12*a06);
+  a02=(a02*a11);
+  a02=sin(a02);
+  a11=arg[0]? arg[0][9] : 0;
+  a14=(a02*a11);
+  a13=(a13+a14);
+  a14=0.;
+  a13=(a13<a14);
+  a15=-1.;
+  a15=(a13?a15:0);
+  a13=(!a13);
+  a16=1.;
+  a13=(a13?a16:0);
+  a15=(a15+a13);
+  a15=(2.*a15);
+  a13=arg[0]? arg[0][7] : 0;
+  a17=(a12*a13);
+  a18=arg[0]? arg[0][8] : 0;
+  a19=(a02*a18);
+  a17=(a17+a19);
+  a17=(a15*a17);
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][7] : 0;
+  a18=(a12*a18);
+  a13=(a02*a13);
+  a18=(a18-a13);
+  a18=(a15*a18);
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][8] : 0;
+  a12=(a12*a11);
+  a02=(a02*a06);
+  a12=(a12-a02);
+  a15=(a15*a12);
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][9] : 0;
+  a12=arg[0]? arg[0][10] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][10] : 0;
+  a02=arg[0]? arg[0][11] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][11] : 0;
+  a06=arg[0]? arg[0][12] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][12] : 0;
+  a11=arg[0]? arg[0][13] : 0;
+  a13=arg[4]? arg[4][116] : 0;
+  a11=(a11-a13);
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a13=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][117] : 0;
+  a13=(a13-a19);
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][14] : 0;
+  a19=arg[0]? arg[0][15] : 0;
+  a20=arg[4]? arg[4][118] : 0;
+  a19=(a19-a20);
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][15] : 0;
+  a20=arg[0]? arg[0][16] : 0;
+  a21=arg[4]? arg[4][119] : 0;
+  a20=(a20-a21);
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][16] : 0;
+  a21=arg[0]? arg[0][17] : 0;
+  a22=arg[4]? arg[4][120] : 0;
+  a21=(a21-a22);
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][17] : 0;
+  a22=arg[0]? arg[0][18] : 0;
+  a23=arg[4]? arg[4][121] : 0;
+  a22=(a22-a23);
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][18] : 0;
+  a23=arg[0]? arg[0][19] : 0;
+  a24=arg[4]? arg[4][122] : 0;
+  a23=(a23-a24);
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][19] : 0;
+  a24=arg[0]? arg[0][20] : 0;
+  a25=arg[4]? arg[4][123] : 0;
+  a24=(a24-a25);
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][20] : 0;
+  a25=arg[0]? arg[0][21] : 0;
+  a26=arg[4]? arg[4][124] : 0;
+  a25=(a25-a26);
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][21] : 0;
+  a26=arg[0]? arg[0][22] : 0;
+  a27=arg[4]? arg[4][125] : 0;
+  a26=(a26-a27);
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][22] : 0;
+  a27=arg[0]? arg[0][23] : 0;
+  a28=arg[4]? arg[4][126] : 0;
+  a27=(a27-a28);
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][23] : 0;
+  a28=arg[0]? arg[0][24] : 0;
+  a29=arg[4]? arg[4][127] : 0;
+  a28=(a28-a29);
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][24] : 0;
+  a29=arg[1]? arg[1][0] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][25] : 0;
+  a30=arg[1]? arg[1][1] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][26] : 0;
+  a31=arg[1]? arg[1][2] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][27] : 0;
+  a32=arg[1]? arg[1][3] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][113] : 0;
+  a01=arg[4]? arg[4][28] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][29] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][30] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][31] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][32] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][33] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][34] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][35] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][36] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][37] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][38] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][39] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][40] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][42] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][43] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][44] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][45] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][46] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][48] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][49] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][50] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][51] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][52] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][53] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][54] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][55] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][114] : 0;
+  a01=arg[4]? arg[4][56] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][57] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][58] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][59] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][60] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][61] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][62] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][63] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][64] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][65] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][66] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][67] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][68] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][70] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][71] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][72] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][73] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][74] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][75] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][76] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][77] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][78] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][79] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][80] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][82] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][83] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[4]? arg[4][115] : 0;
+  a01=arg[4]? arg[4][84] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][85] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][86] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][87] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][88] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][89] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][90] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][91] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][92] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][93] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][94] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][95] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][96] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][98] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][99] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][100] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][101] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][102] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][103] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][104] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][105] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][106] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][107] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][108] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][109] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][110] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][111] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[6]? arg[6][0] : 0;
+  a05=casadi_fmax(a05,a00);
+  a16=arg[4]? arg[4][129] : 0;
+  a05=casadi_fmin(a05,a16);
+  a14=arg[5]? arg[5][0] : 0;
+  a05=(a05*a14);
+  a29=(a29+a05);
+  a05=arg[6]? arg[6][1] : 0;
+  a29=casadi_fmax(a29,a05);
+  a01=arg[4]? arg[4][128] : 0;
+  a29=casadi_fmin(a29,a01);
+  if (res[1]!=0) res[1][0]=a29;
+  a07=casadi_fmax(a07,a00);
+  a07=casadi_fmin(a07,a16);
+  a07=(a07*a14);
+  a30=(a30+a07);
+  a30=casadi_fmax(a30,a05);
+  a30=casadi_fmin(a30,a01);
+  if (res[1]!=0) res[1][1]=a30;
+  a04=casadi_fmax(a04,a00);
+  a04=casadi_fmin(a04,a16);
+  a04=(a04*a14);
+  a31=(a31+a04);
+  a31=casadi_fmax(a31,a05);
+  a31=casadi_fmin(a31,a01);
+  if (res[1]!=0) res[1][2]=a31;
+  a31=arg[6]? arg[6][2] : 0;
+  a15=casadi_fmax(a15,a31);
+  a31=arg[4]? arg[4][130] : 0;
+  a15=casadi_fmin(a15,a31);
+  a15=(a15*a14);
+  a32=(a32+a15);
+  a32=casadi_fmax(a32,a05);
+  a32=casadi_fmin(a32,a01);
+  if (res[1]!=0) res[1][3]=a32;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hummingbird_full_lqr_kernel_controller_fast_checkout(void) {
+  return 0;
+}
+
+void hummingbird_full_lqr_kernel_controller_fast_release(int mem) {
+}
+
+void hummingbird_full_lqr_kernel_controller_fast_incref(void) {
+}
+
+void hummingbird_full_lqr_kernel_controller_fast_decref(void) {
+}
+
+casadi_int hummingbird_full_lqr_kernel_controller_fast_n_in(void) { return 7;}
+
+casadi_int hummingbird_full_lqr_kernel_controller_fast_n_out(void) { return 2;}
+
+casadi_real hummingbird_full_lqr_kernel_controller_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* hummingbird_full_lqr_kernel_controller_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s1;
+    default: return 0;
+  }
+}
+
+const casadi_int* hummingbird_full_lqr_kernel_controller_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int hummingbird_full_lqr_kernel_controller_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hummingbird_full_lqr_kernel_controller_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+

@@ -1,0 +1,4592 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) quad_x450_camera_full_geometric_casadi_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_s8 CASADI_PREFIX(s8)
+#define casadi_s9 CASADI_PREFIX(s9)
+#define casadi_sq CASADI_PREFIX(sq)
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+/* Configuration this file was compiled with */
+void quad_x450_camera_full_geometric_casadi_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+int quad_x450_camera_full_geometric_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+int quad_x450_camera_full_geometric_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {25, 1, 1};
+static const casadi_int casadi_s1[3] = {3, 1, 1};
+static const casadi_int casadi_s2[3] = {14, 1, 1};
+static const casadi_int casadi_s3[3] = {35, 1, 1};
+static const casadi_int casadi_s4[3] = {13, 1, 1};
+static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {31, 1, 1};
+static const casadi_int casadi_s7[3] = {4, 1, 1};
+static const casadi_int casadi_s8[3] = {29, 1, 1};
+static const casadi_int casadi_s9[3] = {116, 1, 1};
+
+/* quad_x450_camera_full_geometric_kernel_controller:(i0[25],i1[3],i2[14],i3[35],i4[13],i5,i6[31])->(o0[4],o1[3]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78, a79;
+  a00=arg[3]? arg[3][0] : 0;
+  a01=arg[2]? arg[2][6] : 0;
+  a01=(a00*a01);
+  a02=arg[4]? arg[4][0] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=arg[2]? arg[2][0] : 0;
+  a03=(a03-a04);
+  a04=(a02*a03);
+  a05=arg[4]? arg[4][1] : 0;
+  a06=arg[0]? arg[0][3] : 0;
+  a07=arg[2]? arg[2][3] : 0;
+  a06=(a06-a07);
+  a06=(a05*a06);
+  a04=(a04+a06);
+  a06=arg[4]? arg[4][2] : 0;
+  a07=arg[1]? arg[1][0] : 0;
+  a08=(a06*a07);
+  a04=(a04+a08);
+  a01=(a01-a04);
+  a04=1.;
+  a08=arg[3]? arg[3][34] : 0;
+  a09=(a00*a08);
+  a10=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a10=(a10-a11);
+  a11=(a02*a10);
+  a12=arg[0]? arg[0][5] : 0;
+  a13=arg[2]? arg[2][5] : 0;
+  a12=(a12-a13);
+  a12=(a05*a12);
+  a11=(a11+a12);
+  a12=arg[1]? arg[1][2] : 0;
+  a13=(a06*a12);
+  a11=(a11+a13);
+  a09=(a09-a11);
+  a11=arg[2]? arg[2][8] : 0;
+  a11=(a00*a11);
+  a09=(a09+a11);
+  a11=1.0000000000000001e-01;
+  a11=(a11*a00);
+  a11=(a11*a08);
+  a09=casadi_fmax(a09,a11);
+  a11=arg[4]? arg[4][10] : 0;
+  a11=tan(a11);
+  a11=(a09*a11);
+  a08=casadi_sq(a01);
+  a13=arg[2]? arg[2][7] : 0;
+  a13=(a00*a13);
+  a14=arg[0]? arg[0][1] : 0;
+  a15=arg[2]? arg[2][1] : 0;
+  a14=(a14-a15);
+  a02=(a02*a14);
+  a15=arg[0]? arg[0][4] : 0;
+  a16=arg[2]? arg[2][4] : 0;
+  a15=(a15-a16);
+  a05=(a05*a15);
+  a02=(a02+a05);
+  a05=arg[1]? arg[1][1] : 0;
+  a06=(a06*a05);
+  a02=(a02+a06);
+  a13=(a13-a02);
+  a02=casadi_sq(a13);
+  a08=(a08+a02);
+  a02=9.9999999999999998e-13;
+  a08=(a08+a02);
+  a08=sqrt(a08);
+  a11=(a11/a08);
+  a11=casadi_fmin(a04,a11);
+  a01=(a01*a11);
+  a08=arg[0]? arg[0][7] : 0;
+  a06=arg[0]? arg[0][9] : 0;
+  a15=(a08*a06);
+  a16=arg[0]? arg[0][6] : 0;
+  a17=arg[0]? arg[0][8] : 0;
+  a18=(a16*a17);
+  a15=(a15+a18);
+  a15=(2.*a15);
+  a18=(a01*a15);
+  a13=(a13*a11);
+  a11=(a17*a06);
+  a19=(a16*a08);
+  a11=(a11-a19);
+  a11=(2.*a11);
+  a19=(a13*a11);
+  a18=(a18+a19);
+  a19=casadi_sq(a08);
+  a20=casadi_sq(a17);
+  a19=(a19+a20);
+  a19=(2.*a19);
+  a19=(a04-a19);
+  a20=(a09*a19);
+  a18=(a18+a20);
+  a20=0.;
+  a18=casadi_fmax(a18,a20);
+  a21=4.;
+  a22=arg[4]? arg[4][12] : 0;
+  a21=(a21*a22);
+  a18=casadi_fmin(a18,a21);
+  a21=arg[3]? arg[3][11] : 0;
+  a23=arg[3]? arg[3][20] : 0;
+  a24=(a21-a23);
+  a25=casadi_sq(a24);
+  a25=(a04+a25);
+  a26=arg[3]? arg[3][19] : 0;
+  a27=arg[3]? arg[3][7] : 0;
+  a28=(a26-a27);
+  a29=casadi_sq(a28);
+  a25=(a25+a29);
+  a29=arg[3]? arg[3][23] : 0;
+  a30=arg[6]? arg[6][0] : 0;
+  a31=(a29*a30);
+  a32=casadi_sq(a31);
+  a25=(a25+a32);
+  a25=sqrt(a25);
+  a32=(1./a25);
+  a25=(1./a25);
+  a33=arg[3]? arg[3][14] : 0;
+  a34=(a33-a23);
+  a35=arg[6]? arg[6][1] : 0;
+  a24=(a24*a35);
+  a36=(a34*a24);
+  a36=(a25+a36);
+  a37=arg[3]? arg[3][10] : 0;
+  a38=(a26-a37);
+  a28=(a28*a35);
+  a39=(a38*a28);
+  a36=(a36+a39);
+  a39=(a31*a35);
+  a40=(a31*a39);
+  a36=(a36-a40);
+  a40=(a36*a35);
+  a40=(a04-a40);
+  a41=arg[3]? arg[3][12] : 0;
+  a42=(a41-a23);
+  a43=(a42*a24);
+  a43=(a25+a43);
+  a44=arg[3]? arg[3][8] : 0;
+  a45=(a26-a44);
+  a46=(a45*a28);
+  a43=(a43+a46);
+  a46=(a31*a39);
+  a43=(a43+a46);
+  a46=(a43*a35);
+  a46=(a04-a46);
+  a47=arg[6]? arg[6][2] : 0;
+  a46=(a46*a47);
+  a48=(a40*a46);
+  a49=(a36*a24);
+  a34=(a34-a49);
+  a49=(a43*a24);
+  a42=(a42-a49);
+  a42=(a42*a47);
+  a49=(a34*a42);
+  a48=(a48+a49);
+  a49=(a36*a28);
+  a38=(a38-a49);
+  a49=(a43*a28);
+  a45=(a45-a49);
+  a45=(a45*a47);
+  a49=(a38*a45);
+  a48=(a48+a49);
+  a49=(a36*a39);
+  a49=(a31+a49);
+  a50=(a43*a39);
+  a50=(a50-a31);
+  a50=(a50*a47);
+  a51=(a49*a50);
+  a48=(a48+a51);
+  a51=(a48*a46);
+  a40=(a40-a51);
+  a51=arg[3]? arg[3][13] : 0;
+  a52=(a51-a23);
+  a53=(a52*a24);
+  a25=(a25+a53);
+  a53=arg[3]? arg[3][9] : 0;
+  a54=(a26-a53);
+  a55=(a54*a28);
+  a25=(a25+a55);
+  a55=(a31*a39);
+  a25=(a25-a55);
+  a55=(a25*a35);
+  a55=(a04-a55);
+  a56=(a55*a46);
+  a24=(a25*a24);
+  a52=(a52-a24);
+  a24=(a52*a42);
+  a56=(a56+a24);
+  a28=(a25*a28);
+  a54=(a54-a28);
+  a28=(a54*a45);
+  a56=(a56+a28);
+  a39=(a25*a39);
+  a31=(a31+a39);
+  a39=(a31*a50);
+  a56=(a56+a39);
+  a39=(a56*a46);
+  a55=(a55-a39);
+  a39=arg[6]? arg[6][3] : 0;
+  a55=(a55*a39);
+  a28=(a40*a55);
+  a24=(a48*a42);
+  a34=(a34-a24);
+  a42=(a56*a42);
+  a52=(a52-a42);
+  a52=(a52*a39);
+  a34=(a34*a52);
+  a28=(a28+a34);
+  a34=(a48*a45);
+  a38=(a38-a34);
+  a45=(a56*a45);
+  a54=(a54-a45);
+  a54=(a54*a39);
+  a38=(a38*a54);
+  a28=(a28+a38);
+  a38=(a48*a50);
+  a49=(a49-a38);
+  a50=(a56*a50);
+  a31=(a31-a50);
+  a31=(a31*a39);
+  a49=(a49*a31);
+  a28=(a28+a49);
+  a49=(a28*a55);
+  a40=(a40-a49);
+  a49=arg[6]? arg[6][4] : 0;
+  a40=(a40*a49);
+  a40=(a40*a49);
+  a36=(a36*a40);
+  a32=(a32-a36);
+  a28=(a28*a40);
+  a55=(a55-a28);
+  a55=(a55*a39);
+  a25=(a25*a55);
+  a32=(a32-a25);
+  a48=(a48*a40);
+  a46=(a46-a48);
+  a56=(a56*a55);
+  a46=(a46-a56);
+  a46=(a46*a47);
+  a43=(a43*a46);
+  a32=(a32-a43);
+  a32=(a32*a35);
+  a35=(a18*a32);
+  a43=(a21-a23);
+  a47=arg[6]? arg[6][5] : 0;
+  a56=(a43*a47);
+  a48=arg[0]? arg[0][11] : 0;
+  a25=arg[3]? arg[3][5] : 0;
+  a39=arg[3]? arg[3][21] : 0;
+  a28=(a39*a26);
+  a28=(a00*a28);
+  a28=(a25+a28);
+  a36=arg[0]? arg[0][10] : 0;
+  a28=(a28*a36);
+  a49=arg[3]? arg[3][6] : 0;
+  a31=(a39*a23);
+  a31=(a00*a31);
+  a31=(a49+a31);
+  a31=(a31*a48);
+  a28=(a28+a31);
+  a31=arg[3]? arg[3][3] : 0;
+  a50=casadi_sq(a26);
+  a38=casadi_sq(a23);
+  a50=(a50+a38);
+  a38=(a00*a50);
+  a31=(a31-a38);
+  a38=arg[0]? arg[0][12] : 0;
+  a31=(a31*a38);
+  a28=(a28+a31);
+  a31=(a48*a28);
+  a54=arg[3]? arg[3][4] : 0;
+  a45=(a23*a26);
+  a45=(a00*a45);
+  a45=(a54+a45);
+  a45=(a45*a36);
+  a34=arg[3]? arg[3][2] : 0;
+  a52=casadi_sq(a39);
+  a50=(a50+a52);
+  a52=casadi_sq(a23);
+  a52=(a50-a52);
+  a52=(a00*a52);
+  a34=(a34-a52);
+  a34=(a34*a48);
+  a45=(a45+a34);
+  a34=(a23*a39);
+  a34=(a00*a34);
+  a49=(a49+a34);
+  a49=(a49*a38);
+  a45=(a45+a49);
+  a49=(a38*a45);
+  a31=(a31-a49);
+  a49=arg[4]? arg[4][4] : 0;
+  a34=5.0000000000000000e-01;
+  a52=casadi_sq(a01);
+  a42=casadi_sq(a13);
+  a52=(a52+a42);
+  a42=casadi_sq(a09);
+  a52=(a52+a42);
+  a52=sqrt(a52);
+  a42=(a01/a52);
+  a24=(a08*a17);
+  a57=(a16*a06);
+  a24=(a24-a57);
+  a24=(2.*a24);
+  a57=(a42*a24);
+  a58=(a13/a52);
+  a59=casadi_sq(a08);
+  a60=casadi_sq(a06);
+  a59=(a59+a60);
+  a59=(2.*a59);
+  a59=(a04-a59);
+  a60=(a58*a59);
+  a57=(a57+a60);
+  a52=(a09/a52);
+  a60=(a17*a06);
+  a61=(a16*a08);
+  a60=(a60+a61);
+  a60=(2.*a60);
+  a61=(a52*a60);
+  a57=(a57+a61);
+  a61=arg[2]? arg[2][12] : 0;
+  a62=cos(a61);
+  a63=(a52*a62);
+  a61=sin(a61);
+  a64=(a52*a61);
+  a65=casadi_sq(a64);
+  a66=casadi_sq(a63);
+  a65=(a65+a66);
+  a61=(a42*a61);
+  a62=(a58*a62);
+  a61=(a61-a62);
+  a62=casadi_sq(a61);
+  a65=(a65+a62);
+  a65=sqrt(a65);
+  a63=(a63/a65);
+  a62=(a11*a63);
+  a64=(a64/a65);
+  a66=(a15*a64);
+  a62=(a62-a66);
+  a61=(a61/a65);
+  a65=(a19*a61);
+  a62=(a62+a65);
+  a57=(a57-a62);
+  a57=(a34*a57);
+  a49=(a49*a57);
+  a57=arg[4]? arg[4][7] : 0;
+  a62=(a08*a17);
+  a65=(a16*a06);
+  a62=(a62+a65);
+  a62=(2.*a62);
+  a65=(a62*a63);
+  a66=casadi_sq(a17);
+  a67=casadi_sq(a06);
+  a66=(a66+a67);
+  a66=(2.*a66);
+  a66=(a04-a66);
+  a67=(a66*a64);
+  a65=(a65-a67);
+  a08=(a08*a06);
+  a16=(a16*a17);
+  a08=(a08-a16);
+  a08=(2.*a08);
+  a16=(a08*a61);
+  a65=(a65+a16);
+  a16=arg[2]? arg[2][9] : 0;
+  a16=(a00*a16);
+  a17=(a42*a16);
+  a06=arg[2]? arg[2][10] : 0;
+  a06=(a00*a06);
+  a67=(a58*a06);
+  a17=(a17+a67);
+  a67=arg[2]? arg[2][11] : 0;
+  a67=(a00*a67);
+  a68=(a52*a67);
+  a17=(a17+a68);
+  a68=(a17*a42);
+  a16=(a16-a68);
+  a01=casadi_sq(a01);
+  a13=casadi_sq(a13);
+  a01=(a01+a13);
+  a09=casadi_sq(a09);
+  a01=(a01+a09);
+  a01=sqrt(a01);
+  a16=(a16/a01);
+  a09=(a63*a52);
+  a13=(a61*a58);
+  a09=(a09-a13);
+  a13=(a16*a09);
+  a68=(a17*a58);
+  a06=(a06-a68);
+  a06=(a06/a01);
+  a68=(a61*a42);
+  a69=(a64*a52);
+  a68=(a68+a69);
+  a69=(a06*a68);
+  a13=(a13+a69);
+  a17=(a17*a52);
+  a67=(a67-a17);
+  a67=(a67/a01);
+  a01=(a64*a58);
+  a17=(a63*a42);
+  a01=(a01+a17);
+  a17=(a67*a01);
+  a13=(a13-a17);
+  a65=(a65*a13);
+  a17=(a66*a09);
+  a69=(a62*a68);
+  a17=(a17+a69);
+  a69=(a08*a01);
+  a17=(a17-a69);
+  a06=(a06*a63);
+  a16=(a16*a64);
+  a06=(a06-a16);
+  a67=(a67*a61);
+  a06=(a06+a67);
+  a17=(a17*a06);
+  a65=(a65-a17);
+  a17=(a66*a42);
+  a67=(a62*a58);
+  a17=(a17+a67);
+  a67=(a08*a52);
+  a17=(a17+a67);
+  a67=arg[2]? arg[2][13] : 0;
+  a67=(a67*a52);
+  a17=(a17*a67);
+  a65=(a65+a17);
+  a65=(a36-a65);
+  a57=(a57*a65);
+  a49=(a49+a57);
+  a31=(a31-a49);
+  a49=(a56*a31);
+  a57=(a26-a27);
+  a65=(a57*a47);
+  a17=arg[3]? arg[3][1] : 0;
+  a16=casadi_sq(a26);
+  a50=(a50-a16);
+  a50=(a00*a50);
+  a17=(a17-a50);
+  a17=(a17*a36);
+  a50=(a26*a23);
+  a50=(a00*a50);
+  a54=(a54+a50);
+  a54=(a54*a48);
+  a17=(a17+a54);
+  a39=(a26*a39);
+  a00=(a00*a39);
+  a25=(a25+a00);
+  a25=(a25*a38);
+  a17=(a17+a25);
+  a25=(a38*a17);
+  a28=(a36*a28);
+  a25=(a25-a28);
+  a28=arg[4]? arg[4][5] : 0;
+  a00=(a09*a15);
+  a39=(a68*a11);
+  a00=(a00+a39);
+  a39=(a01*a19);
+  a00=(a00-a39);
+  a39=(a66*a42);
+  a54=(a62*a58);
+  a39=(a39+a54);
+  a54=(a08*a52);
+  a39=(a39+a54);
+  a00=(a00-a39);
+  a00=(a34*a00);
+  a28=(a28*a00);
+  a00=arg[4]? arg[4][8] : 0;
+  a39=(a59*a63);
+  a54=(a24*a64);
+  a39=(a39-a54);
+  a54=(a60*a61);
+  a39=(a39+a54);
+  a39=(a39*a13);
+  a54=(a24*a09);
+  a50=(a59*a68);
+  a54=(a54+a50);
+  a50=(a60*a01);
+  a54=(a54-a50);
+  a54=(a54*a06);
+  a39=(a39-a54);
+  a54=(a24*a42);
+  a50=(a59*a58);
+  a54=(a54+a50);
+  a50=(a60*a52);
+  a54=(a54+a50);
+  a54=(a54*a67);
+  a39=(a39+a54);
+  a39=(a48-a39);
+  a00=(a00*a39);
+  a28=(a28+a00);
+  a25=(a25-a28);
+  a28=(a65*a25);
+  a49=(a49+a28);
+  a43=casadi_sq(a43);
+  a43=(a04+a43);
+  a57=casadi_sq(a57);
+  a43=(a43+a57);
+  a57=(a29*a30);
+  a28=casadi_sq(a57);
+  a43=(a43+a28);
+  a43=sqrt(a43);
+  a43=(1./a43);
+  a28=(a33-a23);
+  a00=(a28*a56);
+  a00=(a43+a00);
+  a39=(a26-a37);
+  a54=(a39*a65);
+  a00=(a00+a54);
+  a54=(a57*a47);
+  a50=(a57*a54);
+  a00=(a00-a50);
+  a50=(a00*a56);
+  a28=(a28-a50);
+  a50=(a00*a47);
+  a50=(a04-a50);
+  a16=(a41-a23);
+  a69=(a16*a56);
+  a69=(a43+a69);
+  a70=(a26-a44);
+  a71=(a70*a65);
+  a69=(a69+a71);
+  a71=(a57*a54);
+  a69=(a69+a71);
+  a71=(a69*a47);
+  a71=(a04-a71);
+  a72=arg[6]? arg[6][6] : 0;
+  a71=(a71*a72);
+  a73=(a50*a71);
+  a74=(a69*a56);
+  a16=(a16-a74);
+  a16=(a16*a72);
+  a74=(a28*a16);
+  a73=(a73+a74);
+  a74=(a00*a65);
+  a39=(a39-a74);
+  a74=(a69*a65);
+  a70=(a70-a74);
+  a70=(a70*a72);
+  a74=(a39*a70);
+  a73=(a73+a74);
+  a74=(a00*a54);
+  a74=(a57+a74);
+  a75=(a69*a54);
+  a75=(a75-a57);
+  a75=(a75*a72);
+  a76=(a74*a75);
+  a73=(a73+a76);
+  a76=(a73*a16);
+  a28=(a28-a76);
+  a76=(a73*a71);
+  a50=(a50-a76);
+  a76=(a51-a23);
+  a77=(a76*a56);
+  a43=(a43+a77);
+  a77=(a26-a53);
+  a78=(a77*a65);
+  a43=(a43+a78);
+  a78=(a57*a54);
+  a43=(a43-a78);
+  a78=(a43*a47);
+  a78=(a04-a78);
+  a79=(a78*a71);
+  a56=(a43*a56);
+  a76=(a76-a56);
+  a56=(a76*a16);
+  a79=(a79+a56);
+  a65=(a43*a65);
+  a77=(a77-a65);
+  a65=(a77*a70);
+  a79=(a79+a65);
+  a54=(a43*a54);
+  a57=(a57+a54);
+  a54=(a57*a75);
+  a79=(a79+a54);
+  a71=(a79*a71);
+  a78=(a78-a71);
+  a71=arg[6]? arg[6][7] : 0;
+  a78=(a78*a71);
+  a50=(a50*a78);
+  a78=(a79*a16);
+  a76=(a76-a78);
+  a76=(a76*a71);
+  a78=(a28*a76);
+  a50=(a50+a78);
+  a78=(a73*a70);
+  a39=(a39-a78);
+  a78=(a79*a70);
+  a77=(a77-a78);
+  a77=(a77*a71);
+  a78=(a39*a77);
+  a50=(a50+a78);
+  a78=(a73*a75);
+  a74=(a74-a78);
+  a75=(a79*a75);
+  a57=(a57-a75);
+  a57=(a57*a71);
+  a74=(a74*a57);
+  a50=(a50+a74);
+  a74=(a50*a76);
+  a28=(a28-a74);
+  a74=arg[6]? arg[6][8] : 0;
+  a28=(a28*a74);
+  a28=(a28*a31);
+  a57=(a50*a77);
+  a39=(a39-a57);
+  a39=(a39*a74);
+  a39=(a39*a25);
+  a28=(a28+a39);
+  a28=(a28*a74);
+  a00=(a00*a28);
+  a49=(a49-a00);
+  a76=(a76*a31);
+  a77=(a77*a25);
+  a76=(a76+a77);
+  a50=(a50*a28);
+  a76=(a76-a50);
+  a76=(a76*a71);
+  a43=(a43*a76);
+  a49=(a49-a43);
+  a16=(a16*a31);
+  a70=(a70*a25);
+  a16=(a16+a70);
+  a73=(a73*a28);
+  a16=(a16-a73);
+  a79=(a79*a76);
+  a16=(a16-a79);
+  a16=(a16*a72);
+  a69=(a69*a16);
+  a49=(a49-a69);
+  a49=(a49*a47);
+  a47=arg[6]? arg[6][9] : 0;
+  a69=(a49*a47);
+  a72=arg[6]? arg[6][10] : 0;
+  a79=(a16*a72);
+  a73=casadi_fmin(a69,a79);
+  a70=arg[6]? arg[6][11] : 0;
+  a25=(a76*a70);
+  a73=casadi_fmin(a73,a25);
+  a31=arg[6]? arg[6][12] : 0;
+  a43=(a28*a31);
+  a73=casadi_fmin(a73,a43);
+  a69=(a69-a73);
+  a71=(a02<a69);
+  a47=(a22*a47);
+  a47=(a47/a69);
+  a47=(a71?a47:0);
+  a71=(!a71);
+  a71=(a71?a04:0);
+  a47=(a47+a71);
+  a47=casadi_fmin(a04,a47);
+  a79=(a79-a73);
+  a71=(a02<a79);
+  a72=(a22*a72);
+  a72=(a72/a79);
+  a72=(a71?a72:0);
+  a71=(!a71);
+  a71=(a71?a04:0);
+  a72=(a72+a71);
+  a47=casadi_fmin(a47,a72);
+  a25=(a25-a73);
+  a72=(a02<a25);
+  a70=(a22*a70);
+  a70=(a70/a25);
+  a70=(a72?a70:0);
+  a72=(!a72);
+  a72=(a72?a04:0);
+  a70=(a70+a72);
+  a47=casadi_fmin(a47,a70);
+  a43=(a43-a73);
+  a73=(a02<a43);
+  a31=(a22*a31);
+  a31=(a31/a43);
+  a31=(a73?a31:0);
+  a73=(!a73);
+  a73=(a73?a04:0);
+  a31=(a31+a73);
+  a47=casadi_fmin(a47,a31);
+  a49=(a47*a49);
+  a35=(a35+a49);
+  a49=casadi_fabs(a40);
+  a49=(a02<a49);
+  a31=casadi_fabs(a55);
+  a31=(a02<a31);
+  a73=casadi_fabs(a46);
+  a73=(a02<a73);
+  a43=casadi_fabs(a32);
+  a43=(a02<a43);
+  a70=-1.0000000000000000e+30;
+  a72=arg[6]? arg[6][13] : 0;
+  a25=(a35*a72);
+  a25=(-a25);
+  a25=(a43?a25:0);
+  a71=(a22-a35);
+  a71=(a71*a72);
+  a71=(a43?a71:0);
+  a72=casadi_fmin(a25,a71);
+  a72=casadi_fmax(a70,a72);
+  a72=(a43?a72:0);
+  a79=(!a43);
+  a79=(a79?a70:0);
+  a72=(a72+a79);
+  a79=(a18*a46);
+  a16=(a47*a16);
+  a79=(a79+a16);
+  a16=arg[6]? arg[6][14] : 0;
+  a69=(a79*a16);
+  a69=(-a69);
+  a69=(a73?a69:0);
+  a50=(a22-a79);
+  a50=(a50*a16);
+  a50=(a73?a50:0);
+  a16=casadi_fmin(a69,a50);
+  a16=casadi_fmax(a72,a16);
+  a16=(a73?a16:0);
+  a77=(!a73);
+  a77=(a77?a72:0);
+  a16=(a16+a77);
+  a77=(a18*a55);
+  a76=(a47*a76);
+  a77=(a77+a76);
+  a76=arg[6]? arg[6][15] : 0;
+  a72=(a77*a76);
+  a72=(-a72);
+  a72=(a31?a72:0);
+  a00=(a22-a77);
+  a00=(a00*a76);
+  a00=(a31?a00:0);
+  a76=casadi_fmin(a72,a00);
+  a76=casadi_fmax(a16,a76);
+  a76=(a31?a76:0);
+  a74=(!a31);
+  a74=(a74?a16:0);
+  a76=(a76+a74);
+  a18=(a18*a40);
+  a47=(a47*a28);
+  a18=(a18+a47);
+  a47=arg[6]? arg[6][16] : 0;
+  a28=(a18*a47);
+  a28=(-a28);
+  a28=(a49?a28:0);
+  a74=(a22-a18);
+  a74=(a74*a47);
+  a74=(a49?a74:0);
+  a47=casadi_fmin(a28,a74);
+  a47=casadi_fmax(a76,a47);
+  a47=(a49?a47:0);
+  a16=(!a49);
+  a16=(a16?a76:0);
+  a47=(a47+a16);
+  a47=casadi_fmax(a20,a47);
+  a16=1.0000000000000000e+30;
+  a25=casadi_fmax(a25,a71);
+  a25=casadi_fmin(a16,a25);
+  a25=(a43?a25:0);
+  a43=(!a43);
+  a43=(a43?a16:0);
+  a25=(a25+a43);
+  a69=casadi_fmax(a69,a50);
+  a69=casadi_fmin(a25,a69);
+  a69=(a73?a69:0);
+  a73=(!a73);
+  a73=(a73?a25:0);
+  a69=(a69+a73);
+  a72=casadi_fmax(a72,a00);
+  a72=casadi_fmin(a69,a72);
+  a72=(a31?a72:0);
+  a31=(!a31);
+  a31=(a31?a69:0);
+  a72=(a72+a31);
+  a28=casadi_fmax(a28,a74);
+  a28=casadi_fmin(a72,a28);
+  a28=(a49?a28:0);
+  a49=(!a49);
+  a49=(a49?a72:0);
+  a28=(a28+a49);
+  a47=casadi_fmin(a47,a28);
+  a32=(a47*a32);
+  a35=(a35+a32);
+  a36=(a36*a45);
+  a48=(a48*a17);
+  a36=(a36-a48);
+  a48=arg[4]? arg[4][6] : 0;
+  a62=(a63*a62);
+  a66=(a64*a66);
+  a62=(a62-a66);
+  a08=(a61*a08);
+  a62=(a62+a08);
+  a24=(a24*a09);
+  a59=(a59*a68);
+  a24=(a24+a59);
+  a60=(a60*a01);
+  a24=(a24-a60);
+  a62=(a62-a24);
+  a34=(a34*a62);
+  a48=(a48*a34);
+  a34=arg[4]? arg[4][9] : 0;
+  a63=(a11*a63);
+  a64=(a15*a64);
+  a63=(a63-a64);
+  a61=(a19*a61);
+  a63=(a63+a61);
+  a63=(a63*a13);
+  a09=(a15*a09);
+  a68=(a11*a68);
+  a09=(a09+a68);
+  a01=(a19*a01);
+  a09=(a09-a01);
+  a09=(a09*a06);
+  a63=(a63-a09);
+  a15=(a15*a42);
+  a11=(a11*a58);
+  a15=(a15+a11);
+  a19=(a19*a52);
+  a15=(a15+a19);
+  a15=(a15*a67);
+  a63=(a63+a15);
+  a38=(a38-a63);
+  a34=(a34*a38);
+  a48=(a48+a34);
+  a36=(a36-a48);
+  a48=arg[4]? arg[4][11] : 0;
+  a34=(-a48);
+  a36=casadi_fmax(a36,a34);
+  a36=casadi_fmin(a36,a48);
+  a48=(a29*a30);
+  a21=(a21-a23);
+  a34=casadi_sq(a21);
+  a34=(a04+a34);
+  a27=(a26-a27);
+  a38=casadi_sq(a27);
+  a34=(a34+a38);
+  a38=casadi_sq(a48);
+  a34=(a34+a38);
+  a34=sqrt(a34);
+  a34=(1./a34);
+  a33=(a33-a23);
+  a38=arg[6]? arg[6][17] : 0;
+  a21=(a21*a38);
+  a63=(a33*a21);
+  a63=(a34+a63);
+  a37=(a26-a37);
+  a27=(a27*a38);
+  a15=(a37*a27);
+  a63=(a63+a15);
+  a15=(a48*a38);
+  a67=(a48*a15);
+  a63=(a63-a67);
+  a67=(a63*a15);
+  a67=(a48+a67);
+  a19=(a63*a38);
+  a19=(a04-a19);
+  a41=(a41-a23);
+  a52=(a41*a21);
+  a52=(a34+a52);
+  a44=(a26-a44);
+  a11=(a44*a27);
+  a52=(a52+a11);
+  a11=(a48*a15);
+  a52=(a52+a11);
+  a11=(a52*a38);
+  a11=(a04-a11);
+  a58=arg[6]? arg[6][18] : 0;
+  a11=(a11*a58);
+  a42=(a19*a11);
+  a09=(a63*a21);
+  a33=(a33-a09);
+  a09=(a52*a21);
+  a41=(a41-a09);
+  a41=(a41*a58);
+  a09=(a33*a41);
+  a42=(a42+a09);
+  a09=(a63*a27);
+  a37=(a37-a09);
+  a09=(a52*a27);
+  a44=(a44-a09);
+  a44=(a44*a58);
+  a09=(a37*a44);
+  a42=(a42+a09);
+  a09=(a52*a15);
+  a09=(a09-a48);
+  a09=(a09*a58);
+  a06=(a67*a09);
+  a42=(a42+a06);
+  a06=(a42*a09);
+  a67=(a67-a06);
+  a06=(a42*a11);
+  a19=(a19-a06);
+  a51=(a51-a23);
+  a23=(a51*a21);
+  a34=(a34+a23);
+  a26=(a26-a53);
+  a53=(a26*a27);
+  a34=(a34+a53);
+  a53=(a48*a15);
+  a34=(a34-a53);
+  a53=(a34*a38);
+  a53=(a04-a53);
+  a23=(a53*a11);
+  a21=(a34*a21);
+  a51=(a51-a21);
+  a21=(a51*a41);
+  a23=(a23+a21);
+  a27=(a34*a27);
+  a26=(a26-a27);
+  a27=(a26*a44);
+  a23=(a23+a27);
+  a27=(a34*a15);
+  a48=(a48+a27);
+  a27=(a48*a09);
+  a23=(a23+a27);
+  a11=(a23*a11);
+  a53=(a53-a11);
+  a11=arg[6]? arg[6][19] : 0;
+  a53=(a53*a11);
+  a19=(a19*a53);
+  a53=(a42*a41);
+  a33=(a33-a53);
+  a41=(a23*a41);
+  a51=(a51-a41);
+  a51=(a51*a11);
+  a33=(a33*a51);
+  a19=(a19+a33);
+  a33=(a42*a44);
+  a37=(a37-a33);
+  a44=(a23*a44);
+  a26=(a26-a44);
+  a26=(a26*a11);
+  a37=(a37*a26);
+  a19=(a19+a37);
+  a37=(a23*a09);
+  a48=(a48-a37);
+  a48=(a48*a11);
+  a37=(a67*a48);
+  a19=(a19+a37);
+  a37=(a19*a48);
+  a67=(a67-a37);
+  a37=arg[6]? arg[6][20] : 0;
+  a67=(a67*a37);
+  a67=(a67*a37);
+  a37=casadi_fabs(a67);
+  a37=(a02<a37);
+  a19=(a19*a67);
+  a48=(a48-a19);
+  a48=(a48*a11);
+  a11=casadi_fabs(a48);
+  a11=(a02<a11);
+  a42=(a42*a67);
+  a09=(a09-a42);
+  a23=(a23*a48);
+  a09=(a09-a23);
+  a09=(a09*a58);
+  a58=casadi_fabs(a09);
+  a58=(a02<a58);
+  a63=(a63*a67);
+  a15=(a15+a63);
+  a34=(a34*a48);
+  a15=(a15+a34);
+  a52=(a52*a09);
+  a15=(a15+a52);
+  a15=(a15*a38);
+  a38=casadi_fabs(a15);
+  a02=(a02<a38);
+  a38=arg[6]? arg[6][21] : 0;
+  a52=(a35*a38);
+  a52=(a02?a52:0);
+  a34=(a22-a35);
+  a34=(a34*a38);
+  a34=(-a34);
+  a34=(a02?a34:0);
+  a38=casadi_fmin(a52,a34);
+  a38=casadi_fmax(a70,a38);
+  a38=(a02?a38:0);
+  a63=(!a02);
+  a63=(a63?a70:0);
+  a38=(a38+a63);
+  a46=(a47*a46);
+  a79=(a79+a46);
+  a46=arg[6]? arg[6][22] : 0;
+  a63=(a79*a46);
+  a63=(-a63);
+  a63=(a58?a63:0);
+  a70=(a22-a79);
+  a70=(a70*a46);
+  a70=(a58?a70:0);
+  a46=casadi_fmin(a63,a70);
+  a46=casadi_fmax(a38,a46);
+  a46=(a58?a46:0);
+  a23=(!a58);
+  a23=(a23?a38:0);
+  a46=(a46+a23);
+  a55=(a47*a55);
+  a77=(a77+a55);
+  a55=arg[6]? arg[6][23] : 0;
+  a23=(a77*a55);
+  a23=(-a23);
+  a23=(a11?a23:0);
+  a38=(a22-a77);
+  a38=(a38*a55);
+  a38=(a11?a38:0);
+  a55=casadi_fmin(a23,a38);
+  a55=casadi_fmax(a46,a55);
+  a55=(a11?a55:0);
+  a42=(!a11);
+  a42=(a42?a46:0);
+  a55=(a55+a42);
+  a47=(a47*a40);
+  a18=(a18+a47);
+  a47=arg[6]? arg[6][24] : 0;
+  a40=(a18*a47);
+  a40=(-a40);
+  a40=(a37?a40:0);
+  a42=(a22-a18);
+  a42=(a42*a47);
+  a42=(a37?a42:0);
+  a47=casadi_fmin(a40,a42);
+  a47=casadi_fmax(a55,a47);
+  a47=(a37?a47:0);
+  a46=(!a37);
+  a46=(a46?a55:0);
+  a47=(a47+a46);
+  a47=casadi_fmin(a47,a20);
+  a36=casadi_fmax(a36,a47);
+  a52=casadi_fmax(a52,a34);
+  a52=casadi_fmin(a16,a52);
+  a52=(a02?a52:0);
+  a02=(!a02);
+  a02=(a02?a16:0);
+  a52=(a52+a02);
+  a63=casadi_fmax(a63,a70);
+  a63=casadi_fmin(a52,a63);
+  a63=(a58?a63:0);
+  a58=(!a58);
+  a58=(a58?a52:0);
+  a63=(a63+a58);
+  a23=casadi_fmax(a23,a38);
+  a23=casadi_fmin(a63,a23);
+  a23=(a11?a23:0);
+  a11=(!a11);
+  a11=(a11?a63:0);
+  a23=(a23+a11);
+  a40=casadi_fmax(a40,a42);
+  a40=casadi_fmin(a23,a40);
+  a40=(a37?a40:0);
+  a37=(!a37);
+  a37=(a37?a23:0);
+  a40=(a40+a37);
+  a40=casadi_fmax(a40,a20);
+  a36=casadi_fmin(a36,a40);
+  a15=(a36*a15);
+  a35=(a35-a15);
+  a35=casadi_fmax(a35,a20);
+  a35=casadi_fmin(a35,a22);
+  a35=casadi_fmax(a35,a20);
+  a15=sqrt(a35);
+  a40=arg[6]? arg[6][25] : 0;
+  a37=(a15*a40);
+  a23=arg[6]? arg[6][26] : 0;
+  a37=(a37*a23);
+  a42=arg[3]? arg[3][27] : 0;
+  a11=arg[3]? arg[3][25] : 0;
+  a63=arg[3]? arg[3][29] : 0;
+  a38=(a11*a63);
+  a58=arg[6]? arg[6][27] : 0;
+  a38=(a38*a58);
+  a38=(a42+a38);
+  a52=(a11*a29);
+  a52=(a52*a15);
+  a52=(a52*a40);
+  a52=(a52*a58);
+  a38=(a38+a52);
+  a52=arg[3]? arg[3][30] : 0;
+  a40=(a52*a11);
+  a40=(a40*a58);
+  a15=arg[3]? arg[3][31] : 0;
+  a70=casadi_sq(a15);
+  a35=(a35*a30);
+  a70=(a70+a35);
+  a70=sqrt(a70);
+  a40=(a40/a70);
+  a38=(a38+a40);
+  a37=(a37*a38);
+  a37=casadi_fmax(a37,a20);
+  a37=casadi_fmin(a37,a04);
+  if (res[0]!=0) res[0][0]=a37;
+  a09=(a36*a09);
+  a79=(a79+a09);
+  a79=casadi_fmax(a79,a20);
+  a79=casadi_fmin(a79,a22);
+  a79=casadi_fmax(a79,a20);
+  a09=sqrt(a79);
+  a37=arg[6]? arg[6][28] : 0;
+  a38=(a09*a37);
+  a38=(a38*a23);
+  a40=(a11*a63);
+  a40=(a40*a58);
+  a40=(a42+a40);
+  a70=(a11*a29);
+  a70=(a70*a09);
+  a70=(a70*a37);
+  a70=(a70*a58);
+  a40=(a40+a70);
+  a70=(a52*a11);
+  a70=(a70*a58);
+  a37=casadi_sq(a15);
+  a79=(a79*a30);
+  a37=(a37+a79);
+  a37=sqrt(a37);
+  a70=(a70/a37);
+  a40=(a40+a70);
+  a38=(a38*a40);
+  a38=casadi_fmax(a38,a20);
+  a38=casadi_fmin(a38,a04);
+  if (res[0]!=0) res[0][1]=a38;
+  a48=(a36*a48);
+  a77=(a77+a48);
+  a77=casadi_fmax(a77,a20);
+  a77=casadi_fmin(a77,a22);
+  a77=casadi_fmax(a77,a20);
+  a48=sqrt(a77);
+  a38=arg[6]? arg[6][29] : 0;
+  a40=(a48*a38);
+  a40=(a40*a23);
+  a70=(a11*a63);
+  a70=(a70*a58);
+  a70=(a42+a70);
+  a37=(a11*a29);
+  a37=(a37*a48);
+  a37=(a37*a38);
+  a37=(a37*a58);
+  a70=(a70+a37);
+  a37=(a52*a11);
+  a37=(a37*a58);
+  a38=casadi_sq(a15);
+  a77=(a77*a30);
+  a38=(a38+a77);
+  a38=sqrt(a38);
+  a37=(a37/a38);
+  a70=(a70+a37);
+  a40=(a40*a70);
+  a40=casadi_fmax(a40,a20);
+  a40=casadi_fmin(a40,a04);
+  if (res[0]!=0) res[0][2]=a40;
+  a36=(a36*a67);
+  a18=(a18+a36);
+  a18=casadi_fmax(a18,a20);
+  a18=casadi_fmin(a18,a22);
+  a18=casadi_fmax(a18,a20);
+  a22=sqrt(a18);
+  a36=arg[6]? arg[6][30] : 0;
+  a67=(a22*a36);
+  a67=(a67*a23);
+  a63=(a11*a63);
+  a63=(a63*a58);
+  a42=(a42+a63);
+  a29=(a11*a29);
+  a29=(a29*a22);
+  a29=(a29*a36);
+  a29=(a29*a58);
+  a42=(a42+a29);
+  a52=(a52*a11);
+  a52=(a52*a58);
+  a15=casadi_sq(a15);
+  a18=(a18*a30);
+  a15=(a15+a18);
+  a15=sqrt(a15);
+  a52=(a52/a15);
+  a42=(a42+a52);
+  a67=(a67*a42);
+  a67=casadi_fmax(a67,a20);
+  a67=casadi_fmin(a67,a04);
+  if (res[0]!=0) res[0][3]=a67;
+  a67=arg[5]? arg[5][0] : 0;
+  a03=(a03*a67);
+  a07=(a07+a03);
+  a03=arg[4]? arg[4][3] : 0;
+  a04=(-a03);
+  a07=casadi_fmax(a07,a04);
+  a07=casadi_fmin(a07,a03);
+  if (res[1]!=0) res[1][0]=a07;
+  a14=(a14*a67);
+  a05=(a05+a14);
+  a05=casadi_fmax(a05,a04);
+  a05=casadi_fmin(a05,a03);
+  if (res[1]!=0) res[1][1]=a05;
+  a10=(a10*a67);
+  a12=(a12+a10);
+  a12=casadi_fmax(a12,a04);
+  a12=casadi_fmin(a12,a03);
+  if (res[1]!=0) res[1][2]=a12;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_release(int mem) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_incref(void) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_n_in(void) { return 7;}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_n_out(void) { return 2;}
+
+casadi_real quad_x450_camera_full_geometric_kernel_controller_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s6;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_geometric_kernel_controller_reciprocals:(i0[35],i1[13])->(o0[31]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43;
+  a00=arg[0]? arg[0][22] : 0;
+  a01=(1./a00);
+  if (res[0]!=0) res[0][0]=a01;
+  a01=1.;
+  a02=arg[0]? arg[0][11] : 0;
+  a03=arg[0]? arg[0][20] : 0;
+  a04=(a02-a03);
+  a05=casadi_sq(a04);
+  a05=(a01+a05);
+  a06=arg[0]? arg[0][19] : 0;
+  a07=arg[0]? arg[0][7] : 0;
+  a08=(a06-a07);
+  a09=casadi_sq(a08);
+  a05=(a05+a09);
+  a09=arg[0]? arg[0][23] : 0;
+  a10=(a09/a00);
+  a11=casadi_sq(a10);
+  a05=(a05+a11);
+  a05=sqrt(a05);
+  a11=(1./a05);
+  if (res[0]!=0) res[0][1]=a11;
+  a11=(1./a05);
+  a12=arg[0]? arg[0][12] : 0;
+  a13=(a12-a03);
+  a04=(a04/a05);
+  a14=(a13*a04);
+  a14=(a11+a14);
+  a15=arg[0]? arg[0][8] : 0;
+  a16=(a06-a15);
+  a08=(a08/a05);
+  a17=(a16*a08);
+  a14=(a14+a17);
+  a17=(a10/a05);
+  a18=(a10*a17);
+  a14=(a14+a18);
+  a18=(a14/a05);
+  a18=(a01-a18);
+  a19=casadi_sq(a18);
+  a20=(a14*a04);
+  a13=(a13-a20);
+  a20=casadi_sq(a13);
+  a19=(a19+a20);
+  a20=(a14*a08);
+  a16=(a16-a20);
+  a20=casadi_sq(a16);
+  a19=(a19+a20);
+  a20=(a14*a17);
+  a20=(a20-a10);
+  a21=casadi_sq(a20);
+  a19=(a19+a21);
+  a19=sqrt(a19);
+  a21=(1./a19);
+  if (res[0]!=0) res[0][2]=a21;
+  a21=arg[0]? arg[0][13] : 0;
+  a22=(a21-a03);
+  a23=(a22*a04);
+  a23=(a11+a23);
+  a24=arg[0]? arg[0][9] : 0;
+  a25=(a06-a24);
+  a26=(a25*a08);
+  a23=(a23+a26);
+  a26=(a10*a17);
+  a23=(a23-a26);
+  a26=(a23/a05);
+  a26=(a01-a26);
+  a18=(a18/a19);
+  a27=(a26*a18);
+  a28=(a23*a04);
+  a22=(a22-a28);
+  a13=(a13/a19);
+  a28=(a22*a13);
+  a27=(a27+a28);
+  a28=(a23*a08);
+  a25=(a25-a28);
+  a16=(a16/a19);
+  a28=(a25*a16);
+  a27=(a27+a28);
+  a28=(a23*a17);
+  a28=(a10+a28);
+  a20=(a20/a19);
+  a29=(a28*a20);
+  a27=(a27+a29);
+  a29=(a27*a18);
+  a26=(a26-a29);
+  a29=casadi_sq(a26);
+  a30=(a27*a13);
+  a22=(a22-a30);
+  a30=casadi_sq(a22);
+  a29=(a29+a30);
+  a30=(a27*a16);
+  a25=(a25-a30);
+  a30=casadi_sq(a25);
+  a29=(a29+a30);
+  a30=(a27*a20);
+  a28=(a28-a30);
+  a30=casadi_sq(a28);
+  a29=(a29+a30);
+  a29=sqrt(a29);
+  a30=(1./a29);
+  if (res[0]!=0) res[0][3]=a30;
+  a30=arg[0]? arg[0][14] : 0;
+  a31=(a30-a03);
+  a32=(a31*a04);
+  a11=(a11+a32);
+  a32=arg[0]? arg[0][10] : 0;
+  a33=(a06-a32);
+  a34=(a33*a08);
+  a11=(a11+a34);
+  a34=(a10*a17);
+  a11=(a11-a34);
+  a34=(a11/a05);
+  a34=(a01-a34);
+  a35=(a34*a18);
+  a04=(a11*a04);
+  a31=(a31-a04);
+  a04=(a31*a13);
+  a35=(a35+a04);
+  a08=(a11*a08);
+  a33=(a33-a08);
+  a08=(a33*a16);
+  a35=(a35+a08);
+  a17=(a11*a17);
+  a10=(a10+a17);
+  a17=(a10*a20);
+  a35=(a35+a17);
+  a17=(a35*a18);
+  a34=(a34-a17);
+  a26=(a26/a29);
+  a17=(a34*a26);
+  a13=(a35*a13);
+  a31=(a31-a13);
+  a22=(a22/a29);
+  a13=(a31*a22);
+  a17=(a17+a13);
+  a16=(a35*a16);
+  a33=(a33-a16);
+  a25=(a25/a29);
+  a16=(a33*a25);
+  a17=(a17+a16);
+  a20=(a35*a20);
+  a10=(a10-a20);
+  a28=(a28/a29);
+  a20=(a10*a28);
+  a17=(a17+a20);
+  a20=(a17*a26);
+  a34=(a34-a20);
+  a20=casadi_sq(a34);
+  a22=(a17*a22);
+  a31=(a31-a22);
+  a31=casadi_sq(a31);
+  a20=(a20+a31);
+  a25=(a17*a25);
+  a33=(a33-a25);
+  a33=casadi_sq(a33);
+  a20=(a20+a33);
+  a28=(a17*a28);
+  a10=(a10-a28);
+  a10=casadi_sq(a10);
+  a20=(a20+a10);
+  a20=sqrt(a20);
+  a10=(1./a20);
+  if (res[0]!=0) res[0][4]=a10;
+  a10=(a02-a03);
+  a28=casadi_sq(a10);
+  a28=(a01+a28);
+  a33=(a06-a07);
+  a25=casadi_sq(a33);
+  a28=(a28+a25);
+  a25=(a09/a00);
+  a31=casadi_sq(a25);
+  a28=(a28+a31);
+  a28=sqrt(a28);
+  a31=(1./a28);
+  if (res[0]!=0) res[0][5]=a31;
+  a31=(1./a28);
+  a22=(a12-a03);
+  a10=(a10/a28);
+  a16=(a22*a10);
+  a16=(a31+a16);
+  a13=(a06-a15);
+  a33=(a33/a28);
+  a08=(a13*a33);
+  a16=(a16+a08);
+  a08=(a25/a28);
+  a04=(a25*a08);
+  a16=(a16+a04);
+  a04=(a16/a28);
+  a04=(a01-a04);
+  a36=casadi_sq(a04);
+  a37=(a16*a10);
+  a22=(a22-a37);
+  a37=casadi_sq(a22);
+  a36=(a36+a37);
+  a37=(a16*a33);
+  a13=(a13-a37);
+  a37=casadi_sq(a13);
+  a36=(a36+a37);
+  a16=(a16*a08);
+  a16=(a16-a25);
+  a37=casadi_sq(a16);
+  a36=(a36+a37);
+  a36=sqrt(a36);
+  a37=(1./a36);
+  if (res[0]!=0) res[0][6]=a37;
+  a37=(a21-a03);
+  a38=(a37*a10);
+  a38=(a31+a38);
+  a39=(a06-a24);
+  a40=(a39*a33);
+  a38=(a38+a40);
+  a40=(a25*a08);
+  a38=(a38-a40);
+  a40=(a38/a28);
+  a40=(a01-a40);
+  a04=(a04/a36);
+  a41=(a40*a04);
+  a42=(a38*a10);
+  a37=(a37-a42);
+  a22=(a22/a36);
+  a42=(a37*a22);
+  a41=(a41+a42);
+  a42=(a38*a33);
+  a39=(a39-a42);
+  a13=(a13/a36);
+  a42=(a39*a13);
+  a41=(a41+a42);
+  a38=(a38*a08);
+  a38=(a25+a38);
+  a16=(a16/a36);
+  a36=(a38*a16);
+  a41=(a41+a36);
+  a36=(a41*a04);
+  a40=(a40-a36);
+  a36=casadi_sq(a40);
+  a42=(a41*a22);
+  a37=(a37-a42);
+  a42=casadi_sq(a37);
+  a36=(a36+a42);
+  a42=(a41*a13);
+  a39=(a39-a42);
+  a42=casadi_sq(a39);
+  a36=(a36+a42);
+  a41=(a41*a16);
+  a38=(a38-a41);
+  a41=casadi_sq(a38);
+  a36=(a36+a41);
+  a36=sqrt(a36);
+  a41=(1./a36);
+  if (res[0]!=0) res[0][7]=a41;
+  a41=(a30-a03);
+  a42=(a41*a10);
+  a31=(a31+a42);
+  a42=(a06-a32);
+  a43=(a42*a33);
+  a31=(a31+a43);
+  a43=(a25*a08);
+  a31=(a31-a43);
+  a28=(a31/a28);
+  a28=(a01-a28);
+  a43=(a28*a04);
+  a10=(a31*a10);
+  a41=(a41-a10);
+  a10=(a41*a22);
+  a43=(a43+a10);
+  a33=(a31*a33);
+  a42=(a42-a33);
+  a33=(a42*a13);
+  a43=(a43+a33);
+  a31=(a31*a08);
+  a25=(a25+a31);
+  a31=(a25*a16);
+  a43=(a43+a31);
+  a04=(a43*a04);
+  a28=(a28-a04);
+  a40=(a40/a36);
+  a04=(a28*a40);
+  a22=(a43*a22);
+  a41=(a41-a22);
+  a37=(a37/a36);
+  a22=(a41*a37);
+  a04=(a04+a22);
+  a13=(a43*a13);
+  a42=(a42-a13);
+  a39=(a39/a36);
+  a13=(a42*a39);
+  a04=(a04+a13);
+  a43=(a43*a16);
+  a25=(a25-a43);
+  a38=(a38/a36);
+  a36=(a25*a38);
+  a04=(a04+a36);
+  a40=(a04*a40);
+  a28=(a28-a40);
+  a28=casadi_sq(a28);
+  a37=(a04*a37);
+  a41=(a41-a37);
+  a41=casadi_sq(a41);
+  a28=(a28+a41);
+  a39=(a04*a39);
+  a42=(a42-a39);
+  a42=casadi_sq(a42);
+  a28=(a28+a42);
+  a04=(a04*a38);
+  a25=(a25-a04);
+  a25=casadi_sq(a25);
+  a28=(a28+a25);
+  a28=sqrt(a28);
+  a28=(1./a28);
+  if (res[0]!=0) res[0][8]=a28;
+  a28=(1./a05);
+  a34=(a34/a20);
+  a34=(a34/a20);
+  a11=(a11*a34);
+  a28=(a28-a11);
+  a17=(a17*a34);
+  a26=(a26-a17);
+  a26=(a26/a29);
+  a23=(a23*a26);
+  a28=(a28-a23);
+  a35=(a35*a34);
+  a18=(a18-a35);
+  a27=(a27*a26);
+  a18=(a18-a27);
+  a18=(a18/a19);
+  a14=(a14*a18);
+  a28=(a28-a14);
+  a28=(a28/a05);
+  a05=9.9999999999999998e-13;
+  a14=casadi_fmax(a28,a05);
+  a14=(1./a14);
+  if (res[0]!=0) res[0][9]=a14;
+  a14=casadi_fmax(a18,a05);
+  a14=(1./a14);
+  if (res[0]!=0) res[0][10]=a14;
+  a14=casadi_fmax(a26,a05);
+  a14=(1./a14);
+  if (res[0]!=0) res[0][11]=a14;
+  a05=casadi_fmax(a34,a05);
+  a05=(1./a05);
+  if (res[0]!=0) res[0][12]=a05;
+  a28=(1./a28);
+  if (res[0]!=0) res[0][13]=a28;
+  a18=(1./a18);
+  if (res[0]!=0) res[0][14]=a18;
+  a26=(1./a26);
+  if (res[0]!=0) res[0][15]=a26;
+  a34=(1./a34);
+  if (res[0]!=0) res[0][16]=a34;
+  a02=(a02-a03);
+  a34=casadi_sq(a02);
+  a34=(a01+a34);
+  a07=(a06-a07);
+  a26=casadi_sq(a07);
+  a34=(a34+a26);
+  a09=(a09/a00);
+  a26=casadi_sq(a09);
+  a34=(a34+a26);
+  a34=sqrt(a34);
+  a26=(1./a34);
+  if (res[0]!=0) res[0][17]=a26;
+  a26=(1./a34);
+  a12=(a12-a03);
+  a02=(a02/a34);
+  a18=(a12*a02);
+  a18=(a26+a18);
+  a15=(a06-a15);
+  a07=(a07/a34);
+  a28=(a15*a07);
+  a18=(a18+a28);
+  a28=(a09/a34);
+  a05=(a09*a28);
+  a18=(a18+a05);
+  a05=(a18/a34);
+  a05=(a01-a05);
+  a14=casadi_sq(a05);
+  a19=(a18*a02);
+  a12=(a12-a19);
+  a19=casadi_sq(a12);
+  a14=(a14+a19);
+  a19=(a18*a07);
+  a15=(a15-a19);
+  a19=casadi_sq(a15);
+  a14=(a14+a19);
+  a19=(a18*a28);
+  a19=(a19-a09);
+  a27=casadi_sq(a19);
+  a14=(a14+a27);
+  a14=sqrt(a14);
+  a27=(1./a14);
+  if (res[0]!=0) res[0][18]=a27;
+  a21=(a21-a03);
+  a27=(a21*a02);
+  a27=(a26+a27);
+  a24=(a06-a24);
+  a35=(a24*a07);
+  a27=(a27+a35);
+  a35=(a09*a28);
+  a27=(a27-a35);
+  a35=(a27/a34);
+  a35=(a01-a35);
+  a05=(a05/a14);
+  a23=(a35*a05);
+  a29=(a27*a02);
+  a21=(a21-a29);
+  a12=(a12/a14);
+  a29=(a21*a12);
+  a23=(a23+a29);
+  a29=(a27*a07);
+  a24=(a24-a29);
+  a15=(a15/a14);
+  a29=(a24*a15);
+  a23=(a23+a29);
+  a29=(a27*a28);
+  a29=(a09+a29);
+  a19=(a19/a14);
+  a17=(a29*a19);
+  a23=(a23+a17);
+  a17=(a23*a05);
+  a35=(a35-a17);
+  a17=casadi_sq(a35);
+  a11=(a23*a12);
+  a21=(a21-a11);
+  a11=casadi_sq(a21);
+  a17=(a17+a11);
+  a11=(a23*a15);
+  a24=(a24-a11);
+  a11=casadi_sq(a24);
+  a17=(a17+a11);
+  a11=(a23*a19);
+  a29=(a29-a11);
+  a11=casadi_sq(a29);
+  a17=(a17+a11);
+  a17=sqrt(a17);
+  a11=(1./a17);
+  if (res[0]!=0) res[0][19]=a11;
+  a30=(a30-a03);
+  a03=(a30*a02);
+  a26=(a26+a03);
+  a06=(a06-a32);
+  a32=(a06*a07);
+  a26=(a26+a32);
+  a32=(a09*a28);
+  a26=(a26-a32);
+  a32=(a26/a34);
+  a01=(a01-a32);
+  a32=(a01*a05);
+  a02=(a26*a02);
+  a30=(a30-a02);
+  a02=(a30*a12);
+  a32=(a32+a02);
+  a07=(a26*a07);
+  a06=(a06-a07);
+  a07=(a06*a15);
+  a32=(a32+a07);
+  a07=(a26*a28);
+  a09=(a09+a07);
+  a07=(a09*a19);
+  a32=(a32+a07);
+  a05=(a32*a05);
+  a01=(a01-a05);
+  a35=(a35/a17);
+  a05=(a01*a35);
+  a12=(a32*a12);
+  a30=(a30-a12);
+  a21=(a21/a17);
+  a12=(a30*a21);
+  a05=(a05+a12);
+  a15=(a32*a15);
+  a06=(a06-a15);
+  a24=(a24/a17);
+  a15=(a06*a24);
+  a05=(a05+a15);
+  a15=(a32*a19);
+  a09=(a09-a15);
+  a29=(a29/a17);
+  a15=(a09*a29);
+  a05=(a05+a15);
+  a35=(a05*a35);
+  a01=(a01-a35);
+  a01=casadi_sq(a01);
+  a21=(a05*a21);
+  a30=(a30-a21);
+  a30=casadi_sq(a30);
+  a01=(a01+a30);
+  a24=(a05*a24);
+  a06=(a06-a24);
+  a06=casadi_sq(a06);
+  a01=(a01+a06);
+  a06=(a05*a29);
+  a09=(a09-a06);
+  a06=casadi_sq(a09);
+  a01=(a01+a06);
+  a01=sqrt(a01);
+  a06=(1./a01);
+  if (res[0]!=0) res[0][20]=a06;
+  a09=(a09/a01);
+  a09=(a09/a01);
+  a26=(a26*a09);
+  a28=(a28+a26);
+  a05=(a05*a09);
+  a29=(a29-a05);
+  a29=(a29/a17);
+  a27=(a27*a29);
+  a28=(a28+a27);
+  a32=(a32*a09);
+  a19=(a19-a32);
+  a23=(a23*a29);
+  a19=(a19-a23);
+  a19=(a19/a14);
+  a18=(a18*a19);
+  a28=(a28+a18);
+  a28=(a28/a34);
+  a28=(1./a28);
+  if (res[0]!=0) res[0][21]=a28;
+  a19=(1./a19);
+  if (res[0]!=0) res[0][22]=a19;
+  a29=(1./a29);
+  if (res[0]!=0) res[0][23]=a29;
+  a09=(1./a09);
+  if (res[0]!=0) res[0][24]=a09;
+  a09=sqrt(a00);
+  a09=(1./a09);
+  if (res[0]!=0) res[0][25]=a09;
+  a09=arg[0]? arg[0][32] : 0;
+  a09=(1./a09);
+  if (res[0]!=0) res[0][26]=a09;
+  a09=arg[0]? arg[0][28] : 0;
+  a09=(1./a09);
+  if (res[0]!=0) res[0][27]=a09;
+  a09=sqrt(a00);
+  a09=(1./a09);
+  if (res[0]!=0) res[0][28]=a09;
+  a09=sqrt(a00);
+  a09=(1./a09);
+  if (res[0]!=0) res[0][29]=a09;
+  a00=sqrt(a00);
+  a00=(1./a00);
+  if (res[0]!=0) res[0][30]=a00;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_reciprocals_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_reciprocals_release(int mem) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_reciprocals_incref(void) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_reciprocals_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_reciprocals_n_in(void) { return 2;}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_reciprocals_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_geometric_kernel_controller_reciprocals_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_reciprocals_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_reciprocals_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_geometric_kernel_ground:(x[25])->(x_ground[25]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  a1=0.;
+  a2=(a0<a1);
+  a3=(!a2);
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][2]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][3] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][4] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][5] : 0;
+  a1=casadi_fmax(a3,a1);
+  a1=(a2?a1:0);
+  a2=(!a2);
+  a2=(a2?a3:0);
+  a1=(a1+a2);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a1;
+  a1=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a1;
+  a1=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a1;
+  a1=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a1;
+  a1=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a1;
+  a1=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a1;
+  a1=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a1;
+  a1=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a1;
+  a1=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a1;
+  a1=arg[0]? arg[0][17] : 0;
+  if (res[0]!=0) res[0][17]=a1;
+  a1=arg[0]? arg[0][18] : 0;
+  if (res[0]!=0) res[0][18]=a1;
+  a1=arg[0]? arg[0][19] : 0;
+  if (res[0]!=0) res[0][19]=a1;
+  a1=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a1;
+  a1=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a1;
+  a1=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a1;
+  a1=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a1;
+  a1=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a1;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  res[0] = x_ground;
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_ground_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_geometric_kernel_ground_release(int mem) {
+}
+
+void quad_x450_camera_full_geometric_kernel_ground_incref(void) {
+}
+
+void quad_x450_camera_full_geometric_kernel_ground_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_geometric_kernel_ground_n_in(void) { return 1;}
+
+casadi_int quad_x450_camera_full_geometric_kernel_ground_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_geometric_kernel_ground_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_ground_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_ground_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x_ground";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_ground_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_ground_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_geometric_kernel_ground_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_geometric_kernel_dynamics_setup:(i0[35])->(o0[29]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13;
+  a00=arg[0]? arg[0][5] : 0;
+  a01=arg[0]? arg[0][19] : 0;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][21] : 0;
+  a05=(a03*a04);
+  a00=(a00+a05);
+  if (res[0]!=0) res[0][0]=a00;
+  a05=arg[0]? arg[0][1] : 0;
+  a06=casadi_sq(a04);
+  a07=arg[0]? arg[0][20] : 0;
+  a08=casadi_sq(a07);
+  a09=(a06+a08);
+  a09=(a02*a09);
+  a05=(a05-a09);
+  if (res[0]!=0) res[0][1]=a05;
+  a09=arg[0]? arg[0][4] : 0;
+  a03=(a03*a07);
+  a09=(a09+a03);
+  if (res[0]!=0) res[0][2]=a09;
+  a03=arg[0]? arg[0][2] : 0;
+  a10=casadi_sq(a01);
+  a06=(a06+a10);
+  a06=(a02*a06);
+  a03=(a03-a06);
+  if (res[0]!=0) res[0][3]=a03;
+  a06=arg[0]? arg[0][6] : 0;
+  a04=(a07*a04);
+  a04=(a04*a02);
+  a06=(a06+a04);
+  if (res[0]!=0) res[0][4]=a06;
+  a04=(a03*a05);
+  a11=casadi_sq(a09);
+  a04=(a04-a11);
+  if (res[0]!=0) res[0][5]=a04;
+  a04=arg[0]? arg[0][31] : 0;
+  a04=casadi_sq(a04);
+  if (res[0]!=0) res[0][6]=a04;
+  a04=arg[0]? arg[0][3] : 0;
+  a10=(a10+a08);
+  a10=(a02*a10);
+  a04=(a04-a10);
+  if (res[0]!=0) res[0][7]=a04;
+  a10=4.;
+  a08=arg[0]? arg[0][24] : 0;
+  a10=(a10*a08);
+  if (res[0]!=0) res[0][8]=a10;
+  a10=arg[0]? arg[0][7] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][9]=a10;
+  a10=arg[0]? arg[0][8] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][10]=a10;
+  a10=arg[0]? arg[0][9] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][11]=a10;
+  a10=arg[0]? arg[0][10] : 0;
+  a01=(a01-a10);
+  if (res[0]!=0) res[0][12]=a01;
+  a01=(a06*a05);
+  a10=(a00*a09);
+  a01=(a01-a10);
+  if (res[0]!=0) res[0][13]=a01;
+  a01=arg[0]? arg[0][11] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][14]=a01;
+  a01=arg[0]? arg[0][12] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][15]=a01;
+  a01=arg[0]? arg[0][13] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][16]=a01;
+  a01=arg[0]? arg[0][14] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][17]=a01;
+  a01=(a06*a09);
+  a07=(a00*a03);
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][18]=a01;
+  a01=(a03*a05);
+  a01=(a01*a04);
+  a07=casadi_sq(a00);
+  a10=(a07*a03);
+  a12=casadi_sq(a06);
+  a13=(a12*a05);
+  a10=(a10+a13);
+  a11=(a11*a04);
+  a10=(a10+a11);
+  a01=(a01-a10);
+  a10=(2.*a00);
+  a10=(a10*a06);
+  a10=(a10*a09);
+  a01=(a01+a10);
+  if (res[0]!=0) res[0][19]=a01;
+  a00=(a00*a06);
+  a09=(a09*a04);
+  a00=(a00-a09);
+  if (res[0]!=0) res[0][20]=a00;
+  a05=(a05*a04);
+  a05=(a05-a07);
+  if (res[0]!=0) res[0][21]=a05;
+  a03=(a03*a04);
+  a03=(a03-a12);
+  if (res[0]!=0) res[0][22]=a03;
+  a03=arg[0]? arg[0][34] : 0;
+  a03=(a03*a02);
+  if (res[0]!=0) res[0][23]=a03;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][24]=a01;
+  a02=(1./a02);
+  if (res[0]!=0) res[0][25]=a02;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][26]=a08;
+  a08=arg[0]? arg[0][26] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][27]=a08;
+  a08=arg[0]? arg[0][33] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][28]=a08;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  res[0] = o0;
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_setup_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_geometric_kernel_dynamics_setup_release(int mem) {
+}
+
+void quad_x450_camera_full_geometric_kernel_dynamics_setup_incref(void) {
+}
+
+void quad_x450_camera_full_geometric_kernel_dynamics_setup_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_geometric_kernel_dynamics_setup_n_in(void) { return 1;}
+
+casadi_int quad_x450_camera_full_geometric_kernel_dynamics_setup_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_geometric_kernel_dynamics_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_dynamics_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_dynamics_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_dynamics_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_dynamics_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_geometric_kernel_dynamics_fast:(i0[25],i1[4],i2[3],i3[35],i4[29])->(o0[25]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[3]? arg[3][20] : 0;
+  a01=arg[0]? arg[0][10] : 0;
+  a02=(a00*a01);
+  a03=arg[3]? arg[3][19] : 0;
+  a04=arg[0]? arg[0][11] : 0;
+  a05=(a03*a04);
+  a02=(a02-a05);
+  a05=(a02*a04);
+  a06=arg[4]? arg[4][5] : 0;
+  a07=arg[0]? arg[0][15] : 0;
+  a08=casadi_sq(a07);
+  a09=arg[3]? arg[3][23] : 0;
+  a10=(a08*a09);
+  a11=arg[0]? arg[0][16] : 0;
+  a12=casadi_sq(a11);
+  a13=(a12*a09);
+  a14=(a10+a13);
+  a15=arg[0]? arg[0][13] : 0;
+  a16=casadi_sq(a15);
+  a17=(a16*a09);
+  a14=(a14-a17);
+  a18=arg[0]? arg[0][14] : 0;
+  a19=casadi_sq(a18);
+  a09=(a19*a09);
+  a14=(a14-a09);
+  a20=arg[4]? arg[4][0] : 0;
+  a21=arg[0]? arg[0][12] : 0;
+  a22=(a20*a21);
+  a23=arg[4]? arg[4][1] : 0;
+  a23=(a23*a01);
+  a22=(a22+a23);
+  a23=arg[4]? arg[4][2] : 0;
+  a24=(a23*a04);
+  a22=(a22+a24);
+  a24=(a22*a04);
+  a14=(a14+a24);
+  a24=arg[4]? arg[4][3] : 0;
+  a24=(a24*a04);
+  a25=arg[4]? arg[4][4] : 0;
+  a26=(a25*a21);
+  a24=(a24+a26);
+  a23=(a23*a01);
+  a24=(a24+a23);
+  a23=(a24*a01);
+  a14=(a14-a23);
+  a23=(a06*a14);
+  a26=arg[3]? arg[3][29] : 0;
+  a27=(a26*a07);
+  a10=(a10+a27);
+  a27=arg[0]? arg[0][19] : 0;
+  a28=arg[3]? arg[3][28] : 0;
+  a29=(a27*a28);
+  a10=(a10-a29);
+  a29=arg[3]? arg[3][30] : 0;
+  a30=(a29*a07);
+  a31=arg[4]? arg[4][6] : 0;
+  a32=(a31+a08);
+  a32=sqrt(a32);
+  a30=(a30/a32);
+  a10=(a10+a30);
+  a30=(a06*a10);
+  a32=(a26*a11);
+  a13=(a13+a32);
+  a32=arg[0]? arg[0][20] : 0;
+  a33=(a32*a28);
+  a13=(a13-a33);
+  a33=(a29*a11);
+  a34=(a31+a12);
+  a34=sqrt(a34);
+  a33=(a33/a34);
+  a13=(a13+a33);
+  a33=(a06*a13);
+  a30=(a30+a33);
+  a23=(a23-a30);
+  a30=(a26*a15);
+  a17=(a17+a30);
+  a30=arg[0]? arg[0][17] : 0;
+  a33=(a30*a28);
+  a17=(a17-a33);
+  a33=(a29*a15);
+  a34=(a16+a31);
+  a34=sqrt(a34);
+  a33=(a33/a34);
+  a17=(a17+a33);
+  a33=(a06*a17);
+  a23=(a23+a33);
+  a26=(a26*a18);
+  a09=(a09+a26);
+  a26=arg[0]? arg[0][18] : 0;
+  a28=(a26*a28);
+  a09=(a09-a28);
+  a29=(a29*a18);
+  a31=(a31+a19);
+  a31=sqrt(a31);
+  a29=(a29/a31);
+  a09=(a09+a29);
+  a06=(a06*a09);
+  a23=(a23+a06);
+  a06=arg[4]? arg[4][13] : 0;
+  a20=(a20*a01);
+  a25=(a25*a04);
+  a20=(a20+a25);
+  a25=arg[4]? arg[4][7] : 0;
+  a25=(a25*a21);
+  a20=(a20+a25);
+  a25=arg[4]? arg[4][8] : 0;
+  a25=(a25*a21);
+  a20=(a20+a25);
+  a25=(a20*a01);
+  a29=arg[3]? arg[3][24] : 0;
+  a31=(a29*a01);
+  a28=(a31*a15);
+  a25=(a25+a28);
+  a28=(a31*a18);
+  a25=(a25+a28);
+  a22=(a22*a21);
+  a25=(a25-a22);
+  a22=(a31*a07);
+  a25=(a25-a22);
+  a31=(a31*a11);
+  a25=(a25-a31);
+  a31=arg[3]? arg[3][22] : 0;
+  a22=(a16*a31);
+  a28=arg[4]? arg[4][9] : 0;
+  a28=(a22*a28);
+  a25=(a25+a28);
+  a28=(a19*a31);
+  a33=arg[4]? arg[4][10] : 0;
+  a33=(a28*a33);
+  a25=(a25+a33);
+  a33=(a08*a31);
+  a34=arg[4]? arg[4][11] : 0;
+  a34=(a33*a34);
+  a25=(a25+a34);
+  a34=(a12*a31);
+  a35=arg[4]? arg[4][12] : 0;
+  a35=(a34*a35);
+  a25=(a25+a35);
+  a35=(a06*a25);
+  a23=(a23-a35);
+  a35=arg[4]? arg[4][18] : 0;
+  a24=(a24*a21);
+  a36=(a29*a04);
+  a37=(a36*a07);
+  a24=(a24+a37);
+  a37=(a36*a11);
+  a24=(a24+a37);
+  a20=(a20*a04);
+  a24=(a24-a20);
+  a20=(a36*a15);
+  a24=(a24-a20);
+  a36=(a36*a18);
+  a24=(a24-a36);
+  a36=arg[4]? arg[4][14] : 0;
+  a36=(a22*a36);
+  a24=(a24+a36);
+  a36=arg[4]? arg[4][15] : 0;
+  a36=(a28*a36);
+  a24=(a24+a36);
+  a36=arg[4]? arg[4][16] : 0;
+  a36=(a33*a36);
+  a24=(a24+a36);
+  a36=arg[4]? arg[4][17] : 0;
+  a36=(a34*a36);
+  a24=(a24+a36);
+  a36=(a35*a24);
+  a23=(a23+a36);
+  a36=arg[4]? arg[4][24] : 0;
+  a23=(a23*a36);
+  a20=(a23*a00);
+  a05=(a05-a20);
+  a20=(a03*a21);
+  a37=arg[3]? arg[3][21] : 0;
+  a38=(a37*a01);
+  a20=(a20-a38);
+  a38=(a20*a21);
+  a05=(a05-a38);
+  a38=(a10*a06);
+  a39=(a17*a06);
+  a40=(a09*a06);
+  a39=(a39+a40);
+  a38=(a38-a39);
+  a39=(a13*a06);
+  a38=(a38+a39);
+  a06=(a14*a06);
+  a38=(a38-a06);
+  a06=arg[4]? arg[4][20] : 0;
+  a39=(a24*a06);
+  a38=(a38+a39);
+  a39=arg[4]? arg[4][21] : 0;
+  a39=(a25*a39);
+  a38=(a38+a39);
+  a39=(a38*a36);
+  a39=(a39*a37);
+  a05=(a05+a39);
+  a39=arg[0]? arg[0][8] : 0;
+  a40=casadi_sq(a39);
+  a40=(2.*a40);
+  a41=-1.;
+  a42=arg[0]? arg[0][9] : 0;
+  a43=casadi_sq(a42);
+  a43=(2.*a43);
+  a41=(a41+a43);
+  a43=(a40+a41);
+  a43=(a05*a43);
+  a44=arg[0]? arg[0][6] : 0;
+  a45=(2.*a44);
+  a46=(a45*a39);
+  a47=arg[0]? arg[0][7] : 0;
+  a48=(2.*a47);
+  a49=(a48*a42);
+  a49=(a46+a49);
+  a20=(a20*a01);
+  a50=(a37*a04);
+  a51=(a00*a21);
+  a50=(a50-a51);
+  a51=(a50*a04);
+  a20=(a20-a51);
+  a38=(a38*a36);
+  a51=(a38*a03);
+  a20=(a20-a51);
+  a51=(a17*a35);
+  a52=(a09*a35);
+  a51=(a51+a52);
+  a52=(a10*a35);
+  a51=(a51-a52);
+  a52=(a13*a35);
+  a51=(a51-a52);
+  a14=(a14*a35);
+  a51=(a51+a14);
+  a25=(a25*a06);
+  a51=(a51+a25);
+  a25=arg[4]? arg[4][22] : 0;
+  a24=(a24*a25);
+  a51=(a51+a24);
+  a24=(a51*a36);
+  a24=(a24*a00);
+  a20=(a20+a24);
+  a24=(a49*a20);
+  a43=(a43-a24);
+  a50=(a50*a21);
+  a03=(a23*a03);
+  a50=(a50+a03);
+  a02=(a02*a01);
+  a50=(a50-a02);
+  a51=(a51*a36);
+  a37=(a51*a37);
+  a50=(a50-a37);
+  a37=(2.*a47);
+  a37=(a37*a39);
+  a36=(a45*a42);
+  a37=(a37-a36);
+  a37=(a50*a37);
+  a43=(a43-a37);
+  a49=(a49*a31);
+  a16=(a16*a49);
+  a19=(a19*a49);
+  a16=(a16+a19);
+  a08=(a08*a49);
+  a16=(a16+a08);
+  a12=(a12*a49);
+  a16=(a16+a12);
+  a12=arg[4]? arg[4][25] : 0;
+  a16=(a16*a12);
+  a43=(a43+a16);
+  if (res[0]!=0) res[0][3]=a43;
+  a43=casadi_sq(a47);
+  a43=(2.*a43);
+  a41=(a41+a43);
+  a41=(a50*a41);
+  a16=(2.*a39);
+  a16=(a16*a42);
+  a45=(a45*a47);
+  a49=(a16-a45);
+  a08=(a20*a49);
+  a48=(a48*a39);
+  a36=(a36+a48);
+  a36=(a05*a36);
+  a08=(a08+a36);
+  a41=(a41-a08);
+  a08=(a22*a49);
+  a36=(a28*a49);
+  a08=(a08+a36);
+  a36=(a33*a49);
+  a08=(a08+a36);
+  a49=(a34*a49);
+  a08=(a08+a49);
+  a08=(a08*a12);
+  a41=(a41+a08);
+  if (res[0]!=0) res[0][4]=a41;
+  a41=1.;
+  a41=(a41-a40);
+  a41=(a41-a43);
+  a22=(a22*a41);
+  a28=(a28*a41);
+  a22=(a22+a28);
+  a33=(a33*a41);
+  a22=(a22+a33);
+  a34=(a34*a41);
+  a22=(a22+a34);
+  a34=arg[4]? arg[4][23] : 0;
+  a22=(a22-a34);
+  a22=(a22*a12);
+  a20=(a20*a41);
+  a45=(a45+a16);
+  a50=(a50*a45);
+  a20=(a20+a50);
+  a50=(2.*a47);
+  a50=(a50*a42);
+  a50=(a50-a46);
+  a05=(a05*a50);
+  a20=(a20+a05);
+  a22=(a22-a20);
+  if (res[0]!=0) res[0][5]=a22;
+  a22=5.0000000000000000e-01;
+  a01=(a22*a01);
+  a20=(a01*a47);
+  a05=(a22*a39);
+  a50=(a05*a04);
+  a20=(a20+a50);
+  a50=(a22*a42);
+  a46=(a50*a21);
+  a20=(a20+a46);
+  a20=(-a20);
+  if (res[0]!=0) res[0][6]=a20;
+  a20=(a01*a44);
+  a05=(a05*a21);
+  a20=(a20+a05);
+  a50=(a50*a04);
+  a20=(a20-a50);
+  if (res[0]!=0) res[0][7]=a20;
+  a42=(a01*a42);
+  a44=(a22*a44);
+  a20=(a44*a04);
+  a42=(a42+a20);
+  a22=(a22*a47);
+  a47=(a22*a21);
+  a42=(a42-a47);
+  if (res[0]!=0) res[0][8]=a42;
+  a44=(a44*a21);
+  a22=(a22*a04);
+  a44=(a44+a22);
+  a01=(a01*a39);
+  a44=(a44-a01);
+  if (res[0]!=0) res[0][9]=a44;
+  if (res[0]!=0) res[0][10]=a51;
+  if (res[0]!=0) res[0][11]=a38;
+  if (res[0]!=0) res[0][12]=a23;
+  a23=(a23*a29);
+  a17=(a17+a23);
+  a29=arg[4]? arg[4][26] : 0;
+  a17=(a17*a29);
+  a17=(-a17);
+  if (res[0]!=0) res[0][13]=a17;
+  a09=(a09+a23);
+  a09=(a09*a29);
+  a09=(-a09);
+  if (res[0]!=0) res[0][14]=a09;
+  a10=(a23-a10);
+  a10=(a10*a29);
+  if (res[0]!=0) res[0][15]=a10;
+  a23=(a23-a13);
+  a23=(a23*a29);
+  if (res[0]!=0) res[0][16]=a23;
+  a23=arg[0]? arg[0][21] : 0;
+  a29=arg[3]? arg[3][25] : 0;
+  a30=(a29*a30);
+  a30=(a23-a30);
+  a13=arg[3]? arg[3][27] : 0;
+  a15=(a13*a15);
+  a30=(a30-a15);
+  a15=arg[4]? arg[4][27] : 0;
+  a30=(a30*a15);
+  if (res[0]!=0) res[0][17]=a30;
+  a30=arg[0]? arg[0][22] : 0;
+  a26=(a29*a26);
+  a26=(a30-a26);
+  a18=(a13*a18);
+  a26=(a26-a18);
+  a26=(a26*a15);
+  if (res[0]!=0) res[0][18]=a26;
+  a26=arg[0]? arg[0][23] : 0;
+  a27=(a29*a27);
+  a27=(a26-a27);
+  a07=(a13*a07);
+  a27=(a27-a07);
+  a27=(a27*a15);
+  if (res[0]!=0) res[0][19]=a27;
+  a27=arg[0]? arg[0][24] : 0;
+  a29=(a29*a32);
+  a29=(a27-a29);
+  a13=(a13*a11);
+  a29=(a29-a13);
+  a29=(a29*a15);
+  if (res[0]!=0) res[0][20]=a29;
+  a29=arg[3]? arg[3][32] : 0;
+  a15=arg[1]? arg[1][0] : 0;
+  a15=(a29*a15);
+  a15=(a15-a23);
+  a23=arg[4]? arg[4][28] : 0;
+  a15=(a15*a23);
+  if (res[0]!=0) res[0][21]=a15;
+  a15=arg[1]? arg[1][1] : 0;
+  a15=(a29*a15);
+  a15=(a15-a30);
+  a15=(a15*a23);
+  if (res[0]!=0) res[0][22]=a15;
+  a15=arg[1]? arg[1][2] : 0;
+  a15=(a29*a15);
+  a15=(a15-a26);
+  a15=(a15*a23);
+  if (res[0]!=0) res[0][23]=a15;
+  a15=arg[1]? arg[1][3] : 0;
+  a29=(a29*a15);
+  a29=(a29-a27);
+  a29=(a29*a23);
+  if (res[0]!=0) res[0][24]=a29;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  res[0] = o0;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_fast_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_geometric_kernel_dynamics_fast_release(int mem) {
+}
+
+void quad_x450_camera_full_geometric_kernel_dynamics_fast_incref(void) {
+}
+
+void quad_x450_camera_full_geometric_kernel_dynamics_fast_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_geometric_kernel_dynamics_fast_n_in(void) { return 5;}
+
+casadi_int quad_x450_camera_full_geometric_kernel_dynamics_fast_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_geometric_kernel_dynamics_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_dynamics_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_dynamics_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_dynamics_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s8;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_dynamics_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_geometric_kernel_controller_setup:(i0[35],i1[13])->(o0[116]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][34] : 0;
+  a02=(a00*a01);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=1.0000000000000001e-01;
+  a02=(a02*a00);
+  a02=(a02*a01);
+  if (res[0]!=0) res[0][1]=a02;
+  a02=arg[1]? arg[1][10] : 0;
+  a02=tan(a02);
+  if (res[0]!=0) res[0][2]=a02;
+  a02=4.;
+  a01=arg[1]? arg[1][12] : 0;
+  a02=(a02*a01);
+  if (res[0]!=0) res[0][3]=a02;
+  a02=1.;
+  a03=arg[0]? arg[0][11] : 0;
+  a04=arg[0]? arg[0][20] : 0;
+  a05=(a03-a04);
+  a06=casadi_sq(a05);
+  a06=(a02+a06);
+  a07=arg[0]? arg[0][19] : 0;
+  a08=arg[0]? arg[0][7] : 0;
+  a09=(a07-a08);
+  a10=casadi_sq(a09);
+  a06=(a06+a10);
+  a10=arg[0]? arg[0][23] : 0;
+  a11=arg[0]? arg[0][22] : 0;
+  a12=(a10/a11);
+  a13=casadi_sq(a12);
+  a06=(a06+a13);
+  a06=sqrt(a06);
+  a13=(1./a06);
+  a14=(1./a06);
+  a15=arg[0]? arg[0][14] : 0;
+  a16=(a15-a04);
+  a05=(a05/a06);
+  a17=(a16*a05);
+  a17=(a14+a17);
+  a18=arg[0]? arg[0][10] : 0;
+  a19=(a07-a18);
+  a09=(a09/a06);
+  a20=(a19*a09);
+  a17=(a17+a20);
+  a20=(a12/a06);
+  a21=(a12*a20);
+  a17=(a17-a21);
+  a21=(a17/a06);
+  a21=(a02-a21);
+  a22=arg[0]? arg[0][12] : 0;
+  a23=(a22-a04);
+  a24=(a23*a05);
+  a24=(a14+a24);
+  a25=arg[0]? arg[0][8] : 0;
+  a26=(a07-a25);
+  a27=(a26*a09);
+  a24=(a24+a27);
+  a27=(a12*a20);
+  a24=(a24+a27);
+  a27=(a24/a06);
+  a27=(a02-a27);
+  a28=casadi_sq(a27);
+  a29=(a24*a05);
+  a23=(a23-a29);
+  a29=casadi_sq(a23);
+  a28=(a28+a29);
+  a29=(a24*a09);
+  a26=(a26-a29);
+  a29=casadi_sq(a26);
+  a28=(a28+a29);
+  a29=(a24*a20);
+  a29=(a29-a12);
+  a30=casadi_sq(a29);
+  a28=(a28+a30);
+  a28=sqrt(a28);
+  a27=(a27/a28);
+  a30=(a21*a27);
+  a31=(a17*a05);
+  a16=(a16-a31);
+  a23=(a23/a28);
+  a31=(a16*a23);
+  a30=(a30+a31);
+  a31=(a17*a09);
+  a19=(a19-a31);
+  a26=(a26/a28);
+  a31=(a19*a26);
+  a30=(a30+a31);
+  a31=(a17*a20);
+  a31=(a12+a31);
+  a29=(a29/a28);
+  a32=(a31*a29);
+  a30=(a30+a32);
+  a32=(a30*a27);
+  a21=(a21-a32);
+  a32=arg[0]? arg[0][13] : 0;
+  a33=(a32-a04);
+  a34=(a33*a05);
+  a14=(a14+a34);
+  a34=arg[0]? arg[0][9] : 0;
+  a35=(a07-a34);
+  a36=(a35*a09);
+  a14=(a14+a36);
+  a36=(a12*a20);
+  a14=(a14-a36);
+  a36=(a14/a06);
+  a36=(a02-a36);
+  a37=(a36*a27);
+  a05=(a14*a05);
+  a33=(a33-a05);
+  a05=(a33*a23);
+  a37=(a37+a05);
+  a09=(a14*a09);
+  a35=(a35-a09);
+  a09=(a35*a26);
+  a37=(a37+a09);
+  a20=(a14*a20);
+  a12=(a12+a20);
+  a20=(a12*a29);
+  a37=(a37+a20);
+  a20=(a37*a27);
+  a36=(a36-a20);
+  a20=casadi_sq(a36);
+  a09=(a37*a23);
+  a33=(a33-a09);
+  a09=casadi_sq(a33);
+  a20=(a20+a09);
+  a09=(a37*a26);
+  a35=(a35-a09);
+  a09=casadi_sq(a35);
+  a20=(a20+a09);
+  a09=(a37*a29);
+  a12=(a12-a09);
+  a09=casadi_sq(a12);
+  a20=(a20+a09);
+  a20=sqrt(a20);
+  a36=(a36/a20);
+  a09=(a21*a36);
+  a23=(a30*a23);
+  a16=(a16-a23);
+  a33=(a33/a20);
+  a23=(a16*a33);
+  a09=(a09+a23);
+  a26=(a30*a26);
+  a19=(a19-a26);
+  a35=(a35/a20);
+  a26=(a19*a35);
+  a09=(a09+a26);
+  a29=(a30*a29);
+  a31=(a31-a29);
+  a12=(a12/a20);
+  a29=(a31*a12);
+  a09=(a09+a29);
+  a29=(a09*a36);
+  a21=(a21-a29);
+  a29=casadi_sq(a21);
+  a33=(a09*a33);
+  a16=(a16-a33);
+  a16=casadi_sq(a16);
+  a29=(a29+a16);
+  a35=(a09*a35);
+  a19=(a19-a35);
+  a19=casadi_sq(a19);
+  a29=(a29+a19);
+  a12=(a09*a12);
+  a31=(a31-a12);
+  a31=casadi_sq(a31);
+  a29=(a29+a31);
+  a29=sqrt(a29);
+  a21=(a21/a29);
+  a21=(a21/a29);
+  a17=(a17*a21);
+  a13=(a13-a17);
+  a09=(a09*a21);
+  a36=(a36-a09);
+  a36=(a36/a20);
+  a14=(a14*a36);
+  a13=(a13-a14);
+  a30=(a30*a21);
+  a27=(a27-a30);
+  a37=(a37*a36);
+  a27=(a27-a37);
+  a27=(a27/a28);
+  a24=(a24*a27);
+  a13=(a13-a24);
+  a13=(a13/a06);
+  if (res[0]!=0) res[0][4]=a13;
+  a06=arg[0]? arg[0][5] : 0;
+  a24=arg[0]? arg[0][21] : 0;
+  a28=(a24*a07);
+  a28=(a00*a28);
+  a28=(a06+a28);
+  if (res[0]!=0) res[0][5]=a28;
+  a28=arg[0]? arg[0][6] : 0;
+  a37=(a24*a04);
+  a37=(a00*a37);
+  a37=(a28+a37);
+  if (res[0]!=0) res[0][6]=a37;
+  a37=arg[0]? arg[0][3] : 0;
+  a30=casadi_sq(a07);
+  a14=casadi_sq(a04);
+  a30=(a30+a14);
+  a14=(a00*a30);
+  a37=(a37-a14);
+  if (res[0]!=0) res[0][7]=a37;
+  a37=arg[0]? arg[0][4] : 0;
+  a14=(a04*a07);
+  a14=(a00*a14);
+  a14=(a37+a14);
+  if (res[0]!=0) res[0][8]=a14;
+  a14=arg[0]? arg[0][2] : 0;
+  a20=casadi_sq(a24);
+  a30=(a30+a20);
+  a20=casadi_sq(a04);
+  a20=(a30-a20);
+  a20=(a00*a20);
+  a14=(a14-a20);
+  if (res[0]!=0) res[0][9]=a14;
+  a14=(a04*a24);
+  a14=(a00*a14);
+  a28=(a28+a14);
+  if (res[0]!=0) res[0][10]=a28;
+  a28=(a03-a04);
+  a14=casadi_sq(a28);
+  a14=(a02+a14);
+  a20=(a07-a08);
+  a09=casadi_sq(a20);
+  a14=(a14+a09);
+  a09=(a10/a11);
+  a17=casadi_sq(a09);
+  a14=(a14+a17);
+  a14=sqrt(a14);
+  a28=(a28/a14);
+  if (res[0]!=0) res[0][11]=a28;
+  a17=arg[0]? arg[0][1] : 0;
+  a29=casadi_sq(a07);
+  a30=(a30-a29);
+  a30=(a00*a30);
+  a17=(a17-a30);
+  if (res[0]!=0) res[0][12]=a17;
+  a17=(a07*a04);
+  a17=(a00*a17);
+  a37=(a37+a17);
+  if (res[0]!=0) res[0][13]=a37;
+  a24=(a07*a24);
+  a00=(a00*a24);
+  a06=(a06+a00);
+  if (res[0]!=0) res[0][14]=a06;
+  a20=(a20/a14);
+  if (res[0]!=0) res[0][15]=a20;
+  a06=(a15-a04);
+  a00=(1./a14);
+  a24=(a06*a28);
+  a24=(a00+a24);
+  a37=(a07-a18);
+  a17=(a37*a20);
+  a24=(a24+a17);
+  a17=(a09/a14);
+  a30=(a09*a17);
+  a24=(a24-a30);
+  a30=(a24*a28);
+  a06=(a06-a30);
+  a30=(a24/a14);
+  a30=(a02-a30);
+  a29=(a22-a04);
+  a31=(a29*a28);
+  a31=(a00+a31);
+  a12=(a07-a25);
+  a19=(a12*a20);
+  a31=(a31+a19);
+  a19=(a09*a17);
+  a31=(a31+a19);
+  a19=(a31/a14);
+  a19=(a02-a19);
+  a35=casadi_sq(a19);
+  a16=(a31*a28);
+  a29=(a29-a16);
+  a16=casadi_sq(a29);
+  a35=(a35+a16);
+  a16=(a31*a20);
+  a12=(a12-a16);
+  a16=casadi_sq(a12);
+  a35=(a35+a16);
+  a16=(a31*a17);
+  a16=(a16-a09);
+  a33=casadi_sq(a16);
+  a35=(a35+a33);
+  a35=sqrt(a35);
+  a19=(a19/a35);
+  a33=(a30*a19);
+  a29=(a29/a35);
+  a26=(a06*a29);
+  a33=(a33+a26);
+  a26=(a24*a20);
+  a37=(a37-a26);
+  a12=(a12/a35);
+  a26=(a37*a12);
+  a33=(a33+a26);
+  a26=(a24*a17);
+  a26=(a09+a26);
+  a16=(a16/a35);
+  a23=(a26*a16);
+  a33=(a33+a23);
+  a23=(a33*a29);
+  a06=(a06-a23);
+  a23=(a33*a19);
+  a30=(a30-a23);
+  a23=(a32-a04);
+  a05=(a23*a28);
+  a00=(a00+a05);
+  a05=(a07-a34);
+  a38=(a05*a20);
+  a00=(a00+a38);
+  a38=(a09*a17);
+  a00=(a00-a38);
+  a38=(a00/a14);
+  a38=(a02-a38);
+  a39=(a38*a19);
+  a28=(a00*a28);
+  a23=(a23-a28);
+  a28=(a23*a29);
+  a39=(a39+a28);
+  a20=(a00*a20);
+  a05=(a05-a20);
+  a20=(a05*a12);
+  a39=(a39+a20);
+  a17=(a00*a17);
+  a09=(a09+a17);
+  a17=(a09*a16);
+  a39=(a39+a17);
+  a19=(a39*a19);
+  a38=(a38-a19);
+  a19=casadi_sq(a38);
+  a17=(a39*a29);
+  a23=(a23-a17);
+  a17=casadi_sq(a23);
+  a19=(a19+a17);
+  a17=(a39*a12);
+  a05=(a05-a17);
+  a17=casadi_sq(a05);
+  a19=(a19+a17);
+  a17=(a39*a16);
+  a09=(a09-a17);
+  a17=casadi_sq(a09);
+  a19=(a19+a17);
+  a19=sqrt(a19);
+  a38=(a38/a19);
+  a17=(a30*a38);
+  a23=(a23/a19);
+  a20=(a06*a23);
+  a17=(a17+a20);
+  a20=(a33*a12);
+  a37=(a37-a20);
+  a05=(a05/a19);
+  a20=(a37*a05);
+  a17=(a17+a20);
+  a16=(a33*a16);
+  a26=(a26-a16);
+  a09=(a09/a19);
+  a16=(a26*a09);
+  a17=(a17+a16);
+  a16=(a17*a23);
+  a06=(a06-a16);
+  a38=(a17*a38);
+  a30=(a30-a38);
+  a30=casadi_sq(a30);
+  a38=casadi_sq(a06);
+  a30=(a30+a38);
+  a38=(a17*a05);
+  a37=(a37-a38);
+  a38=casadi_sq(a37);
+  a30=(a30+a38);
+  a09=(a17*a09);
+  a26=(a26-a09);
+  a26=casadi_sq(a26);
+  a30=(a30+a26);
+  a30=sqrt(a30);
+  a06=(a06/a30);
+  if (res[0]!=0) res[0][16]=a06;
+  a37=(a37/a30);
+  if (res[0]!=0) res[0][17]=a37;
+  if (res[0]!=0) res[0][18]=a30;
+  if (res[0]!=0) res[0][19]=a24;
+  if (res[0]!=0) res[0][20]=a23;
+  if (res[0]!=0) res[0][21]=a05;
+  if (res[0]!=0) res[0][22]=a17;
+  if (res[0]!=0) res[0][23]=a19;
+  if (res[0]!=0) res[0][24]=a00;
+  if (res[0]!=0) res[0][25]=a29;
+  if (res[0]!=0) res[0][26]=a12;
+  if (res[0]!=0) res[0][27]=a33;
+  if (res[0]!=0) res[0][28]=a39;
+  if (res[0]!=0) res[0][29]=a35;
+  if (res[0]!=0) res[0][30]=a31;
+  if (res[0]!=0) res[0][31]=a14;
+  a31=9.9999999999999998e-13;
+  a39=casadi_fmax(a13,a31);
+  if (res[0]!=0) res[0][32]=a39;
+  a33=casadi_fmax(a27,a31);
+  if (res[0]!=0) res[0][33]=a33;
+  a12=casadi_fmax(a36,a31);
+  if (res[0]!=0) res[0][34]=a12;
+  a29=casadi_fmax(a21,a31);
+  if (res[0]!=0) res[0][35]=a29;
+  a00=(a01/a39);
+  if (res[0]!=0) res[0][36]=a00;
+  a00=(a01/a33);
+  if (res[0]!=0) res[0][37]=a00;
+  a00=(a01/a12);
+  if (res[0]!=0) res[0][38]=a00;
+  a01=(a01/a29);
+  if (res[0]!=0) res[0][39]=a01;
+  a01=casadi_fabs(a13);
+  a01=(a31<a01);
+  if (res[0]!=0) res[0][40]=a01;
+  a00=(!a01);
+  a17=-1.0000000000000000e+30;
+  a00=(a00?a17:0);
+  if (res[0]!=0) res[0][41]=a00;
+  if (res[0]!=0) res[0][42]=a27;
+  a00=casadi_fabs(a27);
+  a00=(a31<a00);
+  if (res[0]!=0) res[0][43]=a00;
+  a05=(!a00);
+  if (res[0]!=0) res[0][44]=a05;
+  if (res[0]!=0) res[0][45]=a36;
+  a05=casadi_fabs(a36);
+  a05=(a31<a05);
+  if (res[0]!=0) res[0][46]=a05;
+  a23=(!a05);
+  if (res[0]!=0) res[0][47]=a23;
+  if (res[0]!=0) res[0][48]=a21;
+  a23=casadi_fabs(a21);
+  a23=(a31<a23);
+  if (res[0]!=0) res[0][49]=a23;
+  a24=(!a23);
+  if (res[0]!=0) res[0][50]=a24;
+  a01=(!a01);
+  a24=1.0000000000000000e+30;
+  a01=(a01?a24:0);
+  if (res[0]!=0) res[0][51]=a01;
+  a00=(!a00);
+  if (res[0]!=0) res[0][52]=a00;
+  a05=(!a05);
+  if (res[0]!=0) res[0][53]=a05;
+  a23=(!a23);
+  if (res[0]!=0) res[0][54]=a23;
+  a23=arg[1]? arg[1][11] : 0;
+  a23=(-a23);
+  if (res[0]!=0) res[0][55]=a23;
+  a23=(a10/a11);
+  a03=(a03-a04);
+  a05=casadi_sq(a03);
+  a05=(a02+a05);
+  a08=(a07-a08);
+  a00=casadi_sq(a08);
+  a05=(a05+a00);
+  a00=casadi_sq(a23);
+  a05=(a05+a00);
+  a05=sqrt(a05);
+  a00=(a23/a05);
+  a01=(1./a05);
+  a15=(a15-a04);
+  a03=(a03/a05);
+  a37=(a15*a03);
+  a37=(a01+a37);
+  a18=(a07-a18);
+  a08=(a08/a05);
+  a06=(a18*a08);
+  a37=(a37+a06);
+  a06=(a23*a00);
+  a37=(a37-a06);
+  a06=(a37*a00);
+  a06=(a23+a06);
+  a26=(a37/a05);
+  a26=(a02-a26);
+  a22=(a22-a04);
+  a09=(a22*a03);
+  a09=(a01+a09);
+  a25=(a07-a25);
+  a38=(a25*a08);
+  a09=(a09+a38);
+  a38=(a23*a00);
+  a09=(a09+a38);
+  a38=(a09/a05);
+  a38=(a02-a38);
+  a16=casadi_sq(a38);
+  a20=(a09*a03);
+  a22=(a22-a20);
+  a20=casadi_sq(a22);
+  a16=(a16+a20);
+  a20=(a09*a08);
+  a25=(a25-a20);
+  a20=casadi_sq(a25);
+  a16=(a16+a20);
+  a20=(a09*a00);
+  a20=(a20-a23);
+  a28=casadi_sq(a20);
+  a16=(a16+a28);
+  a16=sqrt(a16);
+  a38=(a38/a16);
+  a28=(a26*a38);
+  a40=(a37*a03);
+  a15=(a15-a40);
+  a22=(a22/a16);
+  a40=(a15*a22);
+  a28=(a28+a40);
+  a40=(a37*a08);
+  a18=(a18-a40);
+  a25=(a25/a16);
+  a40=(a18*a25);
+  a28=(a28+a40);
+  a20=(a20/a16);
+  a40=(a06*a20);
+  a28=(a28+a40);
+  a40=(a28*a20);
+  a06=(a06-a40);
+  a40=(a28*a38);
+  a26=(a26-a40);
+  a32=(a32-a04);
+  a04=(a32*a03);
+  a01=(a01+a04);
+  a07=(a07-a34);
+  a34=(a07*a08);
+  a01=(a01+a34);
+  a34=(a23*a00);
+  a01=(a01-a34);
+  a34=(a01/a05);
+  a02=(a02-a34);
+  a34=(a02*a38);
+  a03=(a01*a03);
+  a32=(a32-a03);
+  a03=(a32*a22);
+  a34=(a34+a03);
+  a08=(a01*a08);
+  a07=(a07-a08);
+  a08=(a07*a25);
+  a34=(a34+a08);
+  a08=(a01*a00);
+  a23=(a23+a08);
+  a08=(a23*a20);
+  a34=(a34+a08);
+  a38=(a34*a38);
+  a02=(a02-a38);
+  a38=casadi_sq(a02);
+  a08=(a34*a22);
+  a32=(a32-a08);
+  a08=casadi_sq(a32);
+  a38=(a38+a08);
+  a08=(a34*a25);
+  a07=(a07-a08);
+  a08=casadi_sq(a07);
+  a38=(a38+a08);
+  a08=(a34*a20);
+  a23=(a23-a08);
+  a08=casadi_sq(a23);
+  a38=(a38+a08);
+  a38=sqrt(a38);
+  a02=(a02/a38);
+  a08=(a26*a02);
+  a22=(a28*a22);
+  a15=(a15-a22);
+  a32=(a32/a38);
+  a22=(a15*a32);
+  a08=(a08+a22);
+  a25=(a28*a25);
+  a18=(a18-a25);
+  a07=(a07/a38);
+  a25=(a18*a07);
+  a08=(a08+a25);
+  a23=(a23/a38);
+  a25=(a06*a23);
+  a08=(a08+a25);
+  a25=(a08*a23);
+  a06=(a06-a25);
+  a02=(a08*a02);
+  a26=(a26-a02);
+  a26=casadi_sq(a26);
+  a32=(a08*a32);
+  a15=(a15-a32);
+  a15=casadi_sq(a15);
+  a26=(a26+a15);
+  a07=(a08*a07);
+  a18=(a18-a07);
+  a18=casadi_sq(a18);
+  a26=(a26+a18);
+  a18=casadi_sq(a06);
+  a26=(a26+a18);
+  a26=sqrt(a26);
+  a06=(a06/a26);
+  a06=(a06/a26);
+  a37=(a37*a06);
+  a00=(a00+a37);
+  a08=(a08*a06);
+  a23=(a23-a08);
+  a23=(a23/a38);
+  a01=(a01*a23);
+  a00=(a00+a01);
+  a28=(a28*a06);
+  a20=(a20-a28);
+  a34=(a34*a23);
+  a20=(a20-a34);
+  a20=(a20/a16);
+  a09=(a09*a20);
+  a00=(a00+a09);
+  a00=(a00/a05);
+  if (res[0]!=0) res[0][56]=a00;
+  a05=casadi_fabs(a00);
+  a05=(a31<a05);
+  if (res[0]!=0) res[0][57]=a05;
+  a09=(!a05);
+  a09=(a09?a17:0);
+  if (res[0]!=0) res[0][58]=a09;
+  if (res[0]!=0) res[0][59]=a20;
+  a09=casadi_fabs(a20);
+  a09=(a31<a09);
+  if (res[0]!=0) res[0][60]=a09;
+  a17=(!a09);
+  if (res[0]!=0) res[0][61]=a17;
+  if (res[0]!=0) res[0][62]=a23;
+  a17=casadi_fabs(a23);
+  a17=(a31<a17);
+  if (res[0]!=0) res[0][63]=a17;
+  a16=(!a17);
+  if (res[0]!=0) res[0][64]=a16;
+  if (res[0]!=0) res[0][65]=a06;
+  a16=casadi_fabs(a06);
+  a31=(a31<a16);
+  if (res[0]!=0) res[0][66]=a31;
+  a16=(!a31);
+  if (res[0]!=0) res[0][67]=a16;
+  a05=(!a05);
+  a05=(a05?a24:0);
+  if (res[0]!=0) res[0][68]=a05;
+  a09=(!a09);
+  if (res[0]!=0) res[0][69]=a09;
+  a17=(!a17);
+  if (res[0]!=0) res[0][70]=a17;
+  a31=(!a31);
+  if (res[0]!=0) res[0][71]=a31;
+  a31=sqrt(a11);
+  if (res[0]!=0) res[0][72]=a31;
+  a17=arg[0]? arg[0][25] : 0;
+  a09=(a17*a10);
+  if (res[0]!=0) res[0][73]=a09;
+  a09=arg[0]? arg[0][27] : 0;
+  a05=arg[0]? arg[0][29] : 0;
+  a24=(a17*a05);
+  a16=arg[0]? arg[0][28] : 0;
+  a24=(a24/a16);
+  a24=(a09+a24);
+  if (res[0]!=0) res[0][74]=a24;
+  a24=arg[0]? arg[0][31] : 0;
+  a34=casadi_sq(a24);
+  if (res[0]!=0) res[0][75]=a34;
+  a34=arg[0]? arg[0][30] : 0;
+  a28=(a34*a17);
+  a28=(a28/a16);
+  if (res[0]!=0) res[0][76]=a28;
+  a28=sqrt(a11);
+  if (res[0]!=0) res[0][77]=a28;
+  a01=(a17*a10);
+  if (res[0]!=0) res[0][78]=a01;
+  a01=(a17*a05);
+  a01=(a01/a16);
+  a01=(a09+a01);
+  if (res[0]!=0) res[0][79]=a01;
+  a01=casadi_sq(a24);
+  if (res[0]!=0) res[0][80]=a01;
+  a01=(a34*a17);
+  a01=(a01/a16);
+  if (res[0]!=0) res[0][81]=a01;
+  a01=sqrt(a11);
+  if (res[0]!=0) res[0][82]=a01;
+  a38=(a17*a10);
+  if (res[0]!=0) res[0][83]=a38;
+  a38=(a17*a05);
+  a38=(a38/a16);
+  a38=(a09+a38);
+  if (res[0]!=0) res[0][84]=a38;
+  a38=casadi_sq(a24);
+  if (res[0]!=0) res[0][85]=a38;
+  a38=(a34*a17);
+  a38=(a38/a16);
+  if (res[0]!=0) res[0][86]=a38;
+  a38=sqrt(a11);
+  if (res[0]!=0) res[0][87]=a38;
+  a10=(a17*a10);
+  if (res[0]!=0) res[0][88]=a10;
+  a05=(a17*a05);
+  a05=(a05/a16);
+  a09=(a09+a05);
+  if (res[0]!=0) res[0][89]=a09;
+  a24=casadi_sq(a24);
+  if (res[0]!=0) res[0][90]=a24;
+  a34=(a34*a17);
+  a34=(a34/a16);
+  if (res[0]!=0) res[0][91]=a34;
+  a34=arg[1]? arg[1][3] : 0;
+  a34=(-a34);
+  if (res[0]!=0) res[0][92]=a34;
+  a30=(1./a30);
+  if (res[0]!=0) res[0][93]=a30;
+  a19=(1./a19);
+  if (res[0]!=0) res[0][94]=a19;
+  a35=(1./a35);
+  if (res[0]!=0) res[0][95]=a35;
+  a14=(1./a14);
+  if (res[0]!=0) res[0][96]=a14;
+  a39=(1./a39);
+  if (res[0]!=0) res[0][97]=a39;
+  a33=(1./a33);
+  if (res[0]!=0) res[0][98]=a33;
+  a12=(1./a12);
+  if (res[0]!=0) res[0][99]=a12;
+  a29=(1./a29);
+  if (res[0]!=0) res[0][100]=a29;
+  a13=(1./a13);
+  if (res[0]!=0) res[0][101]=a13;
+  a27=(1./a27);
+  if (res[0]!=0) res[0][102]=a27;
+  a36=(1./a36);
+  if (res[0]!=0) res[0][103]=a36;
+  a21=(1./a21);
+  if (res[0]!=0) res[0][104]=a21;
+  a00=(1./a00);
+  if (res[0]!=0) res[0][105]=a00;
+  a20=(1./a20);
+  if (res[0]!=0) res[0][106]=a20;
+  a23=(1./a23);
+  if (res[0]!=0) res[0][107]=a23;
+  a06=(1./a06);
+  if (res[0]!=0) res[0][108]=a06;
+  a31=(1./a31);
+  if (res[0]!=0) res[0][109]=a31;
+  a31=arg[0]? arg[0][32] : 0;
+  a31=(1./a31);
+  if (res[0]!=0) res[0][110]=a31;
+  a16=(1./a16);
+  if (res[0]!=0) res[0][111]=a16;
+  a11=(1./a11);
+  if (res[0]!=0) res[0][112]=a11;
+  a28=(1./a28);
+  if (res[0]!=0) res[0][113]=a28;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][114]=a01;
+  a38=(1./a38);
+  if (res[0]!=0) res[0][115]=a38;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_setup_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_setup_release(int mem) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_setup_incref(void) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_setup_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_setup_n_in(void) { return 2;}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_setup_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_geometric_kernel_controller_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_geometric_kernel_controller_fast:(i0[25],i1[3],i2[14],i3[35],i4[13],i5,i6[116])->(o0[4],o1[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  a00=arg[3]? arg[3][0] : 0;
+  a01=arg[2]? arg[2][6] : 0;
+  a01=(a00*a01);
+  a02=arg[4]? arg[4][0] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=arg[2]? arg[2][0] : 0;
+  a03=(a03-a04);
+  a04=(a02*a03);
+  a05=arg[4]? arg[4][1] : 0;
+  a06=arg[0]? arg[0][3] : 0;
+  a07=arg[2]? arg[2][3] : 0;
+  a06=(a06-a07);
+  a06=(a05*a06);
+  a04=(a04+a06);
+  a06=arg[4]? arg[4][2] : 0;
+  a07=arg[1]? arg[1][0] : 0;
+  a08=(a06*a07);
+  a04=(a04+a08);
+  a01=(a01-a04);
+  a04=1.;
+  a08=arg[6]? arg[6][0] : 0;
+  a09=arg[0]? arg[0][2] : 0;
+  a10=arg[2]? arg[2][2] : 0;
+  a09=(a09-a10);
+  a10=(a02*a09);
+  a11=arg[0]? arg[0][5] : 0;
+  a12=arg[2]? arg[2][5] : 0;
+  a11=(a11-a12);
+  a11=(a05*a11);
+  a10=(a10+a11);
+  a11=arg[1]? arg[1][2] : 0;
+  a12=(a06*a11);
+  a10=(a10+a12);
+  a08=(a08-a10);
+  a10=arg[2]? arg[2][8] : 0;
+  a10=(a00*a10);
+  a08=(a08+a10);
+  a10=arg[6]? arg[6][1] : 0;
+  a08=casadi_fmax(a08,a10);
+  a10=arg[6]? arg[6][2] : 0;
+  a10=(a08*a10);
+  a12=casadi_sq(a01);
+  a13=arg[2]? arg[2][7] : 0;
+  a13=(a00*a13);
+  a14=arg[0]? arg[0][1] : 0;
+  a15=arg[2]? arg[2][1] : 0;
+  a14=(a14-a15);
+  a02=(a02*a14);
+  a15=arg[0]? arg[0][4] : 0;
+  a16=arg[2]? arg[2][4] : 0;
+  a15=(a15-a16);
+  a05=(a05*a15);
+  a02=(a02+a05);
+  a05=arg[1]? arg[1][1] : 0;
+  a06=(a06*a05);
+  a02=(a02+a06);
+  a13=(a13-a02);
+  a02=casadi_sq(a13);
+  a12=(a12+a02);
+  a02=9.9999999999999998e-13;
+  a12=(a12+a02);
+  a12=sqrt(a12);
+  a10=(a10/a12);
+  a10=casadi_fmin(a04,a10);
+  a01=(a01*a10);
+  a12=arg[0]? arg[0][7] : 0;
+  a06=arg[0]? arg[0][9] : 0;
+  a15=(a12*a06);
+  a16=arg[0]? arg[0][6] : 0;
+  a17=arg[0]? arg[0][8] : 0;
+  a18=(a16*a17);
+  a15=(a15+a18);
+  a15=(2.*a15);
+  a18=(a01*a15);
+  a13=(a13*a10);
+  a10=(a17*a06);
+  a19=(a16*a12);
+  a10=(a10-a19);
+  a10=(2.*a10);
+  a19=(a13*a10);
+  a18=(a18+a19);
+  a19=casadi_sq(a12);
+  a20=casadi_sq(a17);
+  a19=(a19+a20);
+  a19=(2.*a19);
+  a19=(a04-a19);
+  a20=(a08*a19);
+  a18=(a18+a20);
+  a20=0.;
+  a18=casadi_fmax(a18,a20);
+  a21=arg[6]? arg[6][3] : 0;
+  a18=casadi_fmin(a18,a21);
+  a21=arg[6]? arg[6][4] : 0;
+  a22=(a18*a21);
+  a23=arg[6]? arg[6][11] : 0;
+  a24=arg[0]? arg[0][11] : 0;
+  a25=arg[6]? arg[6][5] : 0;
+  a26=arg[0]? arg[0][10] : 0;
+  a25=(a25*a26);
+  a27=arg[6]? arg[6][6] : 0;
+  a27=(a27*a24);
+  a25=(a25+a27);
+  a27=arg[6]? arg[6][7] : 0;
+  a28=arg[0]? arg[0][12] : 0;
+  a27=(a27*a28);
+  a25=(a25+a27);
+  a27=(a24*a25);
+  a29=arg[6]? arg[6][8] : 0;
+  a29=(a29*a26);
+  a30=arg[6]? arg[6][9] : 0;
+  a30=(a30*a24);
+  a29=(a29+a30);
+  a30=arg[6]? arg[6][10] : 0;
+  a30=(a30*a28);
+  a29=(a29+a30);
+  a30=(a28*a29);
+  a27=(a27-a30);
+  a30=arg[4]? arg[4][4] : 0;
+  a31=5.0000000000000000e-01;
+  a32=casadi_sq(a01);
+  a33=casadi_sq(a13);
+  a32=(a32+a33);
+  a33=casadi_sq(a08);
+  a32=(a32+a33);
+  a32=sqrt(a32);
+  a33=(a01/a32);
+  a34=(a12*a17);
+  a35=(a16*a06);
+  a34=(a34-a35);
+  a34=(2.*a34);
+  a35=(a33*a34);
+  a36=(a13/a32);
+  a37=casadi_sq(a12);
+  a38=casadi_sq(a06);
+  a37=(a37+a38);
+  a37=(2.*a37);
+  a37=(a04-a37);
+  a38=(a36*a37);
+  a35=(a35+a38);
+  a32=(a08/a32);
+  a38=(a17*a06);
+  a39=(a16*a12);
+  a38=(a38+a39);
+  a38=(2.*a38);
+  a39=(a32*a38);
+  a35=(a35+a39);
+  a39=arg[2]? arg[2][12] : 0;
+  a40=cos(a39);
+  a41=(a32*a40);
+  a39=sin(a39);
+  a42=(a32*a39);
+  a43=casadi_sq(a42);
+  a44=casadi_sq(a41);
+  a43=(a43+a44);
+  a39=(a33*a39);
+  a40=(a36*a40);
+  a39=(a39-a40);
+  a40=casadi_sq(a39);
+  a43=(a43+a40);
+  a43=sqrt(a43);
+  a41=(a41/a43);
+  a40=(a10*a41);
+  a42=(a42/a43);
+  a44=(a15*a42);
+  a40=(a40-a44);
+  a39=(a39/a43);
+  a43=(a19*a39);
+  a40=(a40+a43);
+  a35=(a35-a40);
+  a35=(a31*a35);
+  a30=(a30*a35);
+  a35=arg[4]? arg[4][7] : 0;
+  a40=(a12*a17);
+  a43=(a16*a06);
+  a40=(a40+a43);
+  a40=(2.*a40);
+  a43=(a40*a41);
+  a44=casadi_sq(a17);
+  a45=casadi_sq(a06);
+  a44=(a44+a45);
+  a44=(2.*a44);
+  a44=(a04-a44);
+  a45=(a44*a42);
+  a43=(a43-a45);
+  a12=(a12*a06);
+  a16=(a16*a17);
+  a12=(a12-a16);
+  a12=(2.*a12);
+  a16=(a12*a39);
+  a43=(a43+a16);
+  a16=arg[2]? arg[2][9] : 0;
+  a16=(a00*a16);
+  a17=(a33*a16);
+  a06=arg[2]? arg[2][10] : 0;
+  a06=(a00*a06);
+  a45=(a36*a06);
+  a17=(a17+a45);
+  a45=arg[2]? arg[2][11] : 0;
+  a00=(a00*a45);
+  a45=(a32*a00);
+  a17=(a17+a45);
+  a45=(a17*a33);
+  a16=(a16-a45);
+  a01=casadi_sq(a01);
+  a13=casadi_sq(a13);
+  a01=(a01+a13);
+  a08=casadi_sq(a08);
+  a01=(a01+a08);
+  a01=sqrt(a01);
+  a16=(a16/a01);
+  a08=(a41*a32);
+  a13=(a39*a36);
+  a08=(a08-a13);
+  a13=(a16*a08);
+  a45=(a17*a36);
+  a06=(a06-a45);
+  a06=(a06/a01);
+  a45=(a39*a33);
+  a46=(a42*a32);
+  a45=(a45+a46);
+  a46=(a06*a45);
+  a13=(a13+a46);
+  a17=(a17*a32);
+  a00=(a00-a17);
+  a00=(a00/a01);
+  a01=(a42*a36);
+  a17=(a41*a33);
+  a01=(a01+a17);
+  a17=(a00*a01);
+  a13=(a13-a17);
+  a43=(a43*a13);
+  a17=(a44*a08);
+  a46=(a40*a45);
+  a17=(a17+a46);
+  a46=(a12*a01);
+  a17=(a17-a46);
+  a06=(a06*a41);
+  a16=(a16*a42);
+  a06=(a06-a16);
+  a00=(a00*a39);
+  a06=(a06+a00);
+  a17=(a17*a06);
+  a43=(a43-a17);
+  a17=(a44*a33);
+  a00=(a40*a36);
+  a17=(a17+a00);
+  a00=(a12*a32);
+  a17=(a17+a00);
+  a00=arg[2]? arg[2][13] : 0;
+  a00=(a00*a32);
+  a17=(a17*a00);
+  a43=(a43+a17);
+  a43=(a26-a43);
+  a35=(a35*a43);
+  a30=(a30+a35);
+  a27=(a27-a30);
+  a23=(a23*a27);
+  a30=arg[6]? arg[6][15] : 0;
+  a35=arg[6]? arg[6][12] : 0;
+  a35=(a35*a26);
+  a43=arg[6]? arg[6][13] : 0;
+  a43=(a43*a24);
+  a35=(a35+a43);
+  a43=arg[6]? arg[6][14] : 0;
+  a43=(a43*a28);
+  a35=(a35+a43);
+  a43=(a28*a35);
+  a25=(a26*a25);
+  a43=(a43-a25);
+  a25=arg[4]? arg[4][5] : 0;
+  a17=(a08*a15);
+  a16=(a45*a10);
+  a17=(a17+a16);
+  a16=(a01*a19);
+  a17=(a17-a16);
+  a16=(a44*a33);
+  a46=(a40*a36);
+  a16=(a16+a46);
+  a46=(a12*a32);
+  a16=(a16+a46);
+  a17=(a17-a16);
+  a17=(a31*a17);
+  a25=(a25*a17);
+  a17=arg[4]? arg[4][8] : 0;
+  a16=(a37*a41);
+  a46=(a34*a42);
+  a16=(a16-a46);
+  a46=(a38*a39);
+  a16=(a16+a46);
+  a16=(a16*a13);
+  a46=(a34*a08);
+  a47=(a37*a45);
+  a46=(a46+a47);
+  a47=(a38*a01);
+  a46=(a46-a47);
+  a46=(a46*a06);
+  a16=(a16-a46);
+  a46=(a34*a33);
+  a47=(a37*a36);
+  a46=(a46+a47);
+  a47=(a38*a32);
+  a46=(a46+a47);
+  a46=(a46*a00);
+  a16=(a16+a46);
+  a16=(a24-a16);
+  a17=(a17*a16);
+  a25=(a25+a17);
+  a43=(a43-a25);
+  a30=(a30*a43);
+  a23=(a23+a30);
+  a30=arg[6]? arg[6][19] : 0;
+  a25=arg[6]? arg[6][16] : 0;
+  a25=(a25*a27);
+  a17=arg[6]? arg[6][17] : 0;
+  a17=(a17*a43);
+  a25=(a25+a17);
+  a17=arg[6]? arg[6][93] : 0;
+  a25=(a25*a17);
+  a30=(a30*a25);
+  a23=(a23-a30);
+  a30=arg[6]? arg[6][24] : 0;
+  a17=arg[6]? arg[6][20] : 0;
+  a17=(a17*a27);
+  a16=arg[6]? arg[6][21] : 0;
+  a16=(a16*a43);
+  a17=(a17+a16);
+  a16=arg[6]? arg[6][22] : 0;
+  a16=(a16*a25);
+  a17=(a17-a16);
+  a16=arg[6]? arg[6][94] : 0;
+  a17=(a17*a16);
+  a30=(a30*a17);
+  a23=(a23-a30);
+  a30=arg[6]? arg[6][30] : 0;
+  a16=arg[6]? arg[6][25] : 0;
+  a16=(a16*a27);
+  a27=arg[6]? arg[6][26] : 0;
+  a27=(a27*a43);
+  a16=(a16+a27);
+  a27=arg[6]? arg[6][27] : 0;
+  a27=(a27*a25);
+  a16=(a16-a27);
+  a27=arg[6]? arg[6][28] : 0;
+  a27=(a27*a17);
+  a16=(a16-a27);
+  a27=arg[6]? arg[6][95] : 0;
+  a16=(a16*a27);
+  a30=(a30*a16);
+  a23=(a23-a30);
+  a30=arg[6]? arg[6][96] : 0;
+  a23=(a23*a30);
+  a30=arg[6]? arg[6][97] : 0;
+  a30=(a23*a30);
+  a27=arg[6]? arg[6][98] : 0;
+  a27=(a16*a27);
+  a43=casadi_fmin(a30,a27);
+  a46=arg[6]? arg[6][99] : 0;
+  a46=(a17*a46);
+  a43=casadi_fmin(a43,a46);
+  a47=arg[6]? arg[6][100] : 0;
+  a47=(a25*a47);
+  a43=casadi_fmin(a43,a47);
+  a30=(a30-a43);
+  a48=(a02<a30);
+  a49=arg[6]? arg[6][36] : 0;
+  a49=(a49/a30);
+  a49=(a48?a49:0);
+  a48=(!a48);
+  a48=(a48?a04:0);
+  a49=(a49+a48);
+  a49=casadi_fmin(a04,a49);
+  a27=(a27-a43);
+  a48=(a02<a27);
+  a30=arg[6]? arg[6][37] : 0;
+  a30=(a30/a27);
+  a30=(a48?a30:0);
+  a48=(!a48);
+  a48=(a48?a04:0);
+  a30=(a30+a48);
+  a49=casadi_fmin(a49,a30);
+  a46=(a46-a43);
+  a30=(a02<a46);
+  a48=arg[6]? arg[6][38] : 0;
+  a48=(a48/a46);
+  a48=(a30?a48:0);
+  a30=(!a30);
+  a30=(a30?a04:0);
+  a48=(a48+a30);
+  a49=casadi_fmin(a49,a48);
+  a47=(a47-a43);
+  a02=(a02<a47);
+  a43=arg[6]? arg[6][39] : 0;
+  a43=(a43/a47);
+  a43=(a02?a43:0);
+  a02=(!a02);
+  a02=(a02?a04:0);
+  a43=(a43+a02);
+  a49=casadi_fmin(a49,a43);
+  a23=(a49*a23);
+  a22=(a22+a23);
+  a23=arg[6]? arg[6][49] : 0;
+  a43=arg[6]? arg[6][46] : 0;
+  a02=arg[6]? arg[6][43] : 0;
+  a47=arg[6]? arg[6][40] : 0;
+  a48=-1.0000000000000000e+30;
+  a30=arg[6]? arg[6][101] : 0;
+  a46=(a22*a30);
+  a46=(-a46);
+  a46=(a47?a46:0);
+  a27=arg[4]? arg[4][12] : 0;
+  a50=(a27-a22);
+  a50=(a50*a30);
+  a50=(a47?a50:0);
+  a30=casadi_fmin(a46,a50);
+  a30=casadi_fmax(a48,a30);
+  a30=(a47?a30:0);
+  a51=arg[6]? arg[6][41] : 0;
+  a30=(a30+a51);
+  a51=arg[6]? arg[6][42] : 0;
+  a52=(a18*a51);
+  a16=(a49*a16);
+  a52=(a52+a16);
+  a16=arg[6]? arg[6][102] : 0;
+  a53=(a52*a16);
+  a53=(-a53);
+  a53=(a02?a53:0);
+  a54=(a27-a52);
+  a54=(a54*a16);
+  a54=(a02?a54:0);
+  a16=casadi_fmin(a53,a54);
+  a16=casadi_fmax(a30,a16);
+  a16=(a02?a16:0);
+  a55=arg[6]? arg[6][44] : 0;
+  a55=(a55?a30:0);
+  a16=(a16+a55);
+  a55=arg[6]? arg[6][45] : 0;
+  a30=(a18*a55);
+  a17=(a49*a17);
+  a30=(a30+a17);
+  a17=arg[6]? arg[6][103] : 0;
+  a56=(a30*a17);
+  a56=(-a56);
+  a56=(a43?a56:0);
+  a57=(a27-a30);
+  a57=(a57*a17);
+  a57=(a43?a57:0);
+  a17=casadi_fmin(a56,a57);
+  a17=casadi_fmax(a16,a17);
+  a17=(a43?a17:0);
+  a58=arg[6]? arg[6][47] : 0;
+  a58=(a58?a16:0);
+  a17=(a17+a58);
+  a58=arg[6]? arg[6][48] : 0;
+  a18=(a18*a58);
+  a49=(a49*a25);
+  a18=(a18+a49);
+  a49=arg[6]? arg[6][104] : 0;
+  a25=(a18*a49);
+  a25=(-a25);
+  a25=(a23?a25:0);
+  a16=(a27-a18);
+  a16=(a16*a49);
+  a16=(a23?a16:0);
+  a49=casadi_fmin(a25,a16);
+  a49=casadi_fmax(a17,a49);
+  a49=(a23?a49:0);
+  a59=arg[6]? arg[6][50] : 0;
+  a59=(a59?a17:0);
+  a49=(a49+a59);
+  a49=casadi_fmax(a20,a49);
+  a59=1.0000000000000000e+30;
+  a46=casadi_fmax(a46,a50);
+  a46=casadi_fmin(a59,a46);
+  a47=(a47?a46:0);
+  a46=arg[6]? arg[6][51] : 0;
+  a47=(a47+a46);
+  a53=casadi_fmax(a53,a54);
+  a53=casadi_fmin(a47,a53);
+  a02=(a02?a53:0);
+  a53=arg[6]? arg[6][52] : 0;
+  a53=(a53?a47:0);
+  a02=(a02+a53);
+  a56=casadi_fmax(a56,a57);
+  a56=casadi_fmin(a02,a56);
+  a43=(a43?a56:0);
+  a56=arg[6]? arg[6][53] : 0;
+  a56=(a56?a02:0);
+  a43=(a43+a56);
+  a25=casadi_fmax(a25,a16);
+  a25=casadi_fmin(a43,a25);
+  a23=(a23?a25:0);
+  a25=arg[6]? arg[6][54] : 0;
+  a25=(a25?a43:0);
+  a23=(a23+a25);
+  a49=casadi_fmin(a49,a23);
+  a21=(a49*a21);
+  a22=(a22+a21);
+  a26=(a26*a29);
+  a24=(a24*a35);
+  a26=(a26-a24);
+  a24=arg[4]? arg[4][6] : 0;
+  a40=(a41*a40);
+  a44=(a42*a44);
+  a40=(a40-a44);
+  a12=(a39*a12);
+  a40=(a40+a12);
+  a34=(a34*a08);
+  a37=(a37*a45);
+  a34=(a34+a37);
+  a38=(a38*a01);
+  a34=(a34-a38);
+  a40=(a40-a34);
+  a31=(a31*a40);
+  a24=(a24*a31);
+  a31=arg[4]? arg[4][9] : 0;
+  a41=(a10*a41);
+  a42=(a15*a42);
+  a41=(a41-a42);
+  a39=(a19*a39);
+  a41=(a41+a39);
+  a41=(a41*a13);
+  a08=(a15*a08);
+  a45=(a10*a45);
+  a08=(a08+a45);
+  a01=(a19*a01);
+  a08=(a08-a01);
+  a08=(a08*a06);
+  a41=(a41-a08);
+  a15=(a15*a33);
+  a10=(a10*a36);
+  a15=(a15+a10);
+  a19=(a19*a32);
+  a15=(a15+a19);
+  a15=(a15*a00);
+  a41=(a41+a15);
+  a28=(a28-a41);
+  a31=(a31*a28);
+  a24=(a24+a31);
+  a26=(a26-a24);
+  a24=arg[6]? arg[6][55] : 0;
+  a26=casadi_fmax(a26,a24);
+  a24=arg[4]? arg[4][11] : 0;
+  a26=casadi_fmin(a26,a24);
+  a24=arg[6]? arg[6][66] : 0;
+  a31=arg[6]? arg[6][63] : 0;
+  a28=arg[6]? arg[6][60] : 0;
+  a41=arg[6]? arg[6][57] : 0;
+  a15=arg[6]? arg[6][105] : 0;
+  a00=(a22*a15);
+  a00=(a41?a00:0);
+  a19=(a27-a22);
+  a19=(a19*a15);
+  a19=(-a19);
+  a19=(a41?a19:0);
+  a15=casadi_fmin(a00,a19);
+  a48=casadi_fmax(a48,a15);
+  a48=(a41?a48:0);
+  a15=arg[6]? arg[6][58] : 0;
+  a48=(a48+a15);
+  a51=(a49*a51);
+  a52=(a52+a51);
+  a51=arg[6]? arg[6][106] : 0;
+  a15=(a52*a51);
+  a15=(-a15);
+  a15=(a28?a15:0);
+  a32=(a27-a52);
+  a32=(a32*a51);
+  a32=(a28?a32:0);
+  a51=casadi_fmin(a15,a32);
+  a51=casadi_fmax(a48,a51);
+  a51=(a28?a51:0);
+  a10=arg[6]? arg[6][61] : 0;
+  a10=(a10?a48:0);
+  a51=(a51+a10);
+  a55=(a49*a55);
+  a30=(a30+a55);
+  a55=arg[6]? arg[6][107] : 0;
+  a10=(a30*a55);
+  a10=(-a10);
+  a10=(a31?a10:0);
+  a48=(a27-a30);
+  a48=(a48*a55);
+  a48=(a31?a48:0);
+  a55=casadi_fmin(a10,a48);
+  a55=casadi_fmax(a51,a55);
+  a55=(a31?a55:0);
+  a36=arg[6]? arg[6][64] : 0;
+  a36=(a36?a51:0);
+  a55=(a55+a36);
+  a49=(a49*a58);
+  a18=(a18+a49);
+  a49=arg[6]? arg[6][108] : 0;
+  a58=(a18*a49);
+  a58=(-a58);
+  a58=(a24?a58:0);
+  a36=(a27-a18);
+  a36=(a36*a49);
+  a36=(a24?a36:0);
+  a49=casadi_fmin(a58,a36);
+  a49=casadi_fmax(a55,a49);
+  a49=(a24?a49:0);
+  a51=arg[6]? arg[6][67] : 0;
+  a51=(a51?a55:0);
+  a49=(a49+a51);
+  a49=casadi_fmin(a49,a20);
+  a26=casadi_fmax(a26,a49);
+  a00=casadi_fmax(a00,a19);
+  a59=casadi_fmin(a59,a00);
+  a41=(a41?a59:0);
+  a59=arg[6]? arg[6][68] : 0;
+  a41=(a41+a59);
+  a15=casadi_fmax(a15,a32);
+  a15=casadi_fmin(a41,a15);
+  a28=(a28?a15:0);
+  a15=arg[6]? arg[6][69] : 0;
+  a15=(a15?a41:0);
+  a28=(a28+a15);
+  a10=casadi_fmax(a10,a48);
+  a10=casadi_fmin(a28,a10);
+  a31=(a31?a10:0);
+  a10=arg[6]? arg[6][70] : 0;
+  a10=(a10?a28:0);
+  a31=(a31+a10);
+  a58=casadi_fmax(a58,a36);
+  a58=casadi_fmin(a31,a58);
+  a24=(a24?a58:0);
+  a58=arg[6]? arg[6][71] : 0;
+  a58=(a58?a31:0);
+  a24=(a24+a58);
+  a24=casadi_fmax(a24,a20);
+  a26=casadi_fmin(a26,a24);
+  a24=arg[6]? arg[6][56] : 0;
+  a24=(a26*a24);
+  a22=(a22-a24);
+  a22=casadi_fmax(a22,a20);
+  a22=casadi_fmin(a22,a27);
+  a22=casadi_fmax(a22,a20);
+  a24=sqrt(a22);
+  a58=arg[6]? arg[6][109] : 0;
+  a31=(a24*a58);
+  a36=arg[6]? arg[6][110] : 0;
+  a31=(a31*a36);
+  a10=arg[6]? arg[6][74] : 0;
+  a28=arg[6]? arg[6][73] : 0;
+  a28=(a28*a24);
+  a28=(a28*a58);
+  a58=arg[6]? arg[6][111] : 0;
+  a28=(a28*a58);
+  a10=(a10+a28);
+  a28=arg[6]? arg[6][76] : 0;
+  a24=arg[6]? arg[6][75] : 0;
+  a48=arg[6]? arg[6][112] : 0;
+  a22=(a22*a48);
+  a24=(a24+a22);
+  a24=sqrt(a24);
+  a28=(a28/a24);
+  a10=(a10+a28);
+  a31=(a31*a10);
+  a31=casadi_fmax(a31,a20);
+  a31=casadi_fmin(a31,a04);
+  if (res[0]!=0) res[0][0]=a31;
+  a31=arg[6]? arg[6][59] : 0;
+  a31=(a26*a31);
+  a52=(a52+a31);
+  a52=casadi_fmax(a52,a20);
+  a52=casadi_fmin(a52,a27);
+  a52=casadi_fmax(a52,a20);
+  a31=sqrt(a52);
+  a10=arg[6]? arg[6][113] : 0;
+  a28=(a31*a10);
+  a28=(a28*a36);
+  a24=arg[6]? arg[6][79] : 0;
+  a22=arg[6]? arg[6][78] : 0;
+  a22=(a22*a31);
+  a22=(a22*a10);
+  a22=(a22*a58);
+  a24=(a24+a22);
+  a22=arg[6]? arg[6][81] : 0;
+  a10=arg[6]? arg[6][80] : 0;
+  a52=(a52*a48);
+  a10=(a10+a52);
+  a10=sqrt(a10);
+  a22=(a22/a10);
+  a24=(a24+a22);
+  a28=(a28*a24);
+  a28=casadi_fmax(a28,a20);
+  a28=casadi_fmin(a28,a04);
+  if (res[0]!=0) res[0][1]=a28;
+  a28=arg[6]? arg[6][62] : 0;
+  a28=(a26*a28);
+  a30=(a30+a28);
+  a30=casadi_fmax(a30,a20);
+  a30=casadi_fmin(a30,a27);
+  a30=casadi_fmax(a30,a20);
+  a28=sqrt(a30);
+  a24=arg[6]? arg[6][114] : 0;
+  a22=(a28*a24);
+  a22=(a22*a36);
+  a10=arg[6]? arg[6][84] : 0;
+  a52=arg[6]? arg[6][83] : 0;
+  a52=(a52*a28);
+  a52=(a52*a24);
+  a52=(a52*a58);
+  a10=(a10+a52);
+  a52=arg[6]? arg[6][86] : 0;
+  a24=arg[6]? arg[6][85] : 0;
+  a30=(a30*a48);
+  a24=(a24+a30);
+  a24=sqrt(a24);
+  a52=(a52/a24);
+  a10=(a10+a52);
+  a22=(a22*a10);
+  a22=casadi_fmax(a22,a20);
+  a22=casadi_fmin(a22,a04);
+  if (res[0]!=0) res[0][2]=a22;
+  a22=arg[6]? arg[6][65] : 0;
+  a26=(a26*a22);
+  a18=(a18+a26);
+  a18=casadi_fmax(a18,a20);
+  a18=casadi_fmin(a18,a27);
+  a18=casadi_fmax(a18,a20);
+  a27=sqrt(a18);
+  a26=arg[6]? arg[6][115] : 0;
+  a22=(a27*a26);
+  a22=(a22*a36);
+  a36=arg[6]? arg[6][89] : 0;
+  a10=arg[6]? arg[6][88] : 0;
+  a10=(a10*a27);
+  a10=(a10*a26);
+  a10=(a10*a58);
+  a36=(a36+a10);
+  a10=arg[6]? arg[6][91] : 0;
+  a58=arg[6]? arg[6][90] : 0;
+  a18=(a18*a48);
+  a58=(a58+a18);
+  a58=sqrt(a58);
+  a10=(a10/a58);
+  a36=(a36+a10);
+  a22=(a22*a36);
+  a22=casadi_fmax(a22,a20);
+  a22=casadi_fmin(a22,a04);
+  if (res[0]!=0) res[0][3]=a22;
+  a22=arg[5]? arg[5][0] : 0;
+  a03=(a03*a22);
+  a07=(a07+a03);
+  a03=arg[6]? arg[6][92] : 0;
+  a07=casadi_fmax(a07,a03);
+  a04=arg[4]? arg[4][3] : 0;
+  a07=casadi_fmin(a07,a04);
+  if (res[1]!=0) res[1][0]=a07;
+  a14=(a14*a22);
+  a05=(a05+a14);
+  a05=casadi_fmax(a05,a03);
+  a05=casadi_fmin(a05,a04);
+  if (res[1]!=0) res[1][1]=a05;
+  a09=(a09*a22);
+  a11=(a11+a09);
+  a11=casadi_fmax(a11,a03);
+  a11=casadi_fmin(a11,a04);
+  if (res[1]!=0) res[1][2]=a11;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_fast_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_fast_release(int mem) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_fast_incref(void) {
+}
+
+void quad_x450_camera_full_geometric_kernel_controller_fast_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_fast_n_in(void) { return 7;}
+
+casadi_int quad_x450_camera_full_geometric_kernel_controller_fast_n_out(void) { return 2;}
+
+casadi_real quad_x450_camera_full_geometric_kernel_controller_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_geometric_kernel_controller_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s9;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_geometric_kernel_controller_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_geometric_kernel_controller_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+

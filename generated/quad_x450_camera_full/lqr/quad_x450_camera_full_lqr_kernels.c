@@ -1,0 +1,2342 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) quad_x450_camera_full_lqr_casadi_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_sq CASADI_PREFIX(sq)
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+/* Configuration this file was compiled with */
+void quad_x450_camera_full_lqr_casadi_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+int quad_x450_camera_full_lqr_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+int quad_x450_camera_full_lqr_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {25, 1, 1};
+static const casadi_int casadi_s1[3] = {4, 1, 1};
+static const casadi_int casadi_s2[3] = {14, 1, 1};
+static const casadi_int casadi_s3[3] = {35, 1, 1};
+static const casadi_int casadi_s4[3] = {131, 1, 1};
+static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {29, 1, 1};
+static const casadi_int casadi_s7[3] = {3, 1, 1};
+
+/* quad_x450_camera_full_lqr_kernel_controller:(i0[25],i1[4],i2[14],i3[35],i4[131],i5,i6)->(o0[4],o1[4]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32;
+  a00=arg[4]? arg[4][112] : 0;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[2]? arg[2][12] : 0;
+  a03=cos(a02);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=arg[2]? arg[2][0] : 0;
+  a04=(a04-a05);
+  a05=(a03*a04);
+  a06=sin(a02);
+  a07=arg[0]? arg[0][1] : 0;
+  a08=arg[2]? arg[2][1] : 0;
+  a07=(a07-a08);
+  a08=(a06*a07);
+  a05=(a05+a08);
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][1] : 0;
+  a09=cos(a02);
+  a07=(a09*a07);
+  a10=sin(a02);
+  a04=(a10*a04);
+  a07=(a07-a04);
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][2] : 0;
+  a04=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a04=(a04-a11);
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][3] : 0;
+  a11=arg[0]? arg[0][3] : 0;
+  a12=arg[2]? arg[2][3] : 0;
+  a11=(a11-a12);
+  a03=(a03*a11);
+  a12=arg[0]? arg[0][4] : 0;
+  a13=arg[2]? arg[2][4] : 0;
+  a12=(a12-a13);
+  a06=(a06*a12);
+  a03=(a03+a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a09=(a09*a12);
+  a10=(a10*a11);
+  a09=(a09-a10);
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a10=arg[0]? arg[0][5] : 0;
+  a11=arg[2]? arg[2][5] : 0;
+  a10=(a10-a11);
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][6] : 0;
+  a11=arg[6]? arg[6][0] : 0;
+  a12=(a02*a11);
+  a12=cos(a12);
+  a06=arg[0]? arg[0][6] : 0;
+  a13=(a12*a06);
+  a02=(a02*a11);
+  a02=sin(a02);
+  a11=arg[0]? arg[0][9] : 0;
+  a14=(a02*a11);
+  a13=(a13+a14);
+  a14=0.;
+  a13=(a13<a14);
+  a15=-1.;
+  a15=(a13?a15:0);
+  a13=(!a13);
+  a16=1.;
+  a13=(a13?a16:0);
+  a15=(a15+a13);
+  a15=(2.*a15);
+  a13=arg[0]? arg[0][7] : 0;
+  a17=(a12*a13);
+  a18=arg[0]? arg[0][8] : 0;
+  a19=(a02*a18);
+  a17=(a17+a19);
+  a17=(a15*a17);
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][7] : 0;
+  a18=(a12*a18);
+  a13=(a02*a13);
+  a18=(a18-a13);
+  a18=(a15*a18);
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][8] : 0;
+  a12=(a12*a11);
+  a02=(a02*a06);
+  a12=(a12-a02);
+  a15=(a15*a12);
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][9] : 0;
+  a12=arg[0]? arg[0][10] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][10] : 0;
+  a02=arg[0]? arg[0][11] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][11] : 0;
+  a06=arg[0]? arg[0][12] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][12] : 0;
+  a11=arg[0]? arg[0][13] : 0;
+  a13=arg[4]? arg[4][116] : 0;
+  a11=(a11-a13);
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a13=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][117] : 0;
+  a13=(a13-a19);
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][14] : 0;
+  a19=arg[0]? arg[0][15] : 0;
+  a20=arg[4]? arg[4][118] : 0;
+  a19=(a19-a20);
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][15] : 0;
+  a20=arg[0]? arg[0][16] : 0;
+  a21=arg[4]? arg[4][119] : 0;
+  a20=(a20-a21);
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][16] : 0;
+  a21=arg[0]? arg[0][17] : 0;
+  a22=arg[4]? arg[4][120] : 0;
+  a21=(a21-a22);
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][17] : 0;
+  a22=arg[0]? arg[0][18] : 0;
+  a23=arg[4]? arg[4][121] : 0;
+  a22=(a22-a23);
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][18] : 0;
+  a23=arg[0]? arg[0][19] : 0;
+  a24=arg[4]? arg[4][122] : 0;
+  a23=(a23-a24);
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][19] : 0;
+  a24=arg[0]? arg[0][20] : 0;
+  a25=arg[4]? arg[4][123] : 0;
+  a24=(a24-a25);
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][20] : 0;
+  a25=arg[0]? arg[0][21] : 0;
+  a26=arg[4]? arg[4][124] : 0;
+  a25=(a25-a26);
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][21] : 0;
+  a26=arg[0]? arg[0][22] : 0;
+  a27=arg[4]? arg[4][125] : 0;
+  a26=(a26-a27);
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][22] : 0;
+  a27=arg[0]? arg[0][23] : 0;
+  a28=arg[4]? arg[4][126] : 0;
+  a27=(a27-a28);
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][23] : 0;
+  a28=arg[0]? arg[0][24] : 0;
+  a29=arg[4]? arg[4][127] : 0;
+  a28=(a28-a29);
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][24] : 0;
+  a29=arg[1]? arg[1][0] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][25] : 0;
+  a30=arg[1]? arg[1][1] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][26] : 0;
+  a31=arg[1]? arg[1][2] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][27] : 0;
+  a32=arg[1]? arg[1][3] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][113] : 0;
+  a01=arg[4]? arg[4][28] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][29] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][30] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][31] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][32] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][33] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][34] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][35] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][36] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][37] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][38] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][39] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][40] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][42] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][43] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][44] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][45] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][46] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][48] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][49] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][50] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][51] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][52] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][53] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][54] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][55] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][114] : 0;
+  a01=arg[4]? arg[4][56] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][57] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][58] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][59] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][60] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][61] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][62] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][63] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][64] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][65] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][66] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][67] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][68] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][70] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][71] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][72] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][73] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][74] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][75] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][76] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][77] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][78] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][79] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][80] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][82] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][83] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[4]? arg[4][115] : 0;
+  a01=arg[4]? arg[4][84] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][85] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][86] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][87] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][88] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][89] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][90] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][91] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][92] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][93] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][94] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][95] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][96] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][98] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][99] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][100] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][101] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][102] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][103] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][104] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][105] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][106] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][107] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][108] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][109] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][110] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][111] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[4]? arg[4][129] : 0;
+  a16=(-a00);
+  a05=casadi_fmax(a05,a16);
+  a05=casadi_fmin(a05,a00);
+  a14=arg[5]? arg[5][0] : 0;
+  a05=(a05*a14);
+  a29=(a29+a05);
+  a05=arg[4]? arg[4][128] : 0;
+  a01=(-a05);
+  a29=casadi_fmax(a29,a01);
+  a29=casadi_fmin(a29,a05);
+  if (res[1]!=0) res[1][0]=a29;
+  a07=casadi_fmax(a07,a16);
+  a07=casadi_fmin(a07,a00);
+  a07=(a07*a14);
+  a30=(a30+a07);
+  a30=casadi_fmax(a30,a01);
+  a30=casadi_fmin(a30,a05);
+  if (res[1]!=0) res[1][1]=a30;
+  a04=casadi_fmax(a04,a16);
+  a04=casadi_fmin(a04,a00);
+  a04=(a04*a14);
+  a31=(a31+a04);
+  a31=casadi_fmax(a31,a01);
+  a31=casadi_fmin(a31,a05);
+  if (res[1]!=0) res[1][2]=a31;
+  a31=arg[4]? arg[4][130] : 0;
+  a04=(-a31);
+  a15=casadi_fmax(a15,a04);
+  a15=casadi_fmin(a15,a31);
+  a15=(a15*a14);
+  a32=(a32+a15);
+  a32=casadi_fmax(a32,a01);
+  a32=casadi_fmin(a32,a05);
+  if (res[1]!=0) res[1][3]=a32;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_release(int mem) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_incref(void) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_n_in(void) { return 7;}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_n_out(void) { return 2;}
+
+casadi_real quad_x450_camera_full_lqr_kernel_controller_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s5;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_lqr_kernel_controller_reciprocals:(i0[35],i1[131])->(o0) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0;
+  a0=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][0]=a0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_reciprocals_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_reciprocals_release(int mem) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_reciprocals_incref(void) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_reciprocals_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_reciprocals_n_in(void) { return 2;}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_reciprocals_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_lqr_kernel_controller_reciprocals_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_reciprocals_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_reciprocals_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_lqr_kernel_ground:(x[25])->(x_ground[25]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  a1=0.;
+  a2=(a0<a1);
+  a3=(!a2);
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][2]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][3] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][4] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][5] : 0;
+  a1=casadi_fmax(a3,a1);
+  a1=(a2?a1:0);
+  a2=(!a2);
+  a2=(a2?a3:0);
+  a1=(a1+a2);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a1;
+  a1=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a1;
+  a1=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a1;
+  a1=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a1;
+  a1=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a1;
+  a1=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a1;
+  a1=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a1;
+  a1=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a1;
+  a1=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a1;
+  a1=arg[0]? arg[0][17] : 0;
+  if (res[0]!=0) res[0][17]=a1;
+  a1=arg[0]? arg[0][18] : 0;
+  if (res[0]!=0) res[0][18]=a1;
+  a1=arg[0]? arg[0][19] : 0;
+  if (res[0]!=0) res[0][19]=a1;
+  a1=arg[0]? arg[0][20] : 0;
+  if (res[0]!=0) res[0][20]=a1;
+  a1=arg[0]? arg[0][21] : 0;
+  if (res[0]!=0) res[0][21]=a1;
+  a1=arg[0]? arg[0][22] : 0;
+  if (res[0]!=0) res[0][22]=a1;
+  a1=arg[0]? arg[0][23] : 0;
+  if (res[0]!=0) res[0][23]=a1;
+  a1=arg[0]? arg[0][24] : 0;
+  if (res[0]!=0) res[0][24]=a1;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  res[0] = x_ground;
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_ground_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_lqr_kernel_ground_release(int mem) {
+}
+
+void quad_x450_camera_full_lqr_kernel_ground_incref(void) {
+}
+
+void quad_x450_camera_full_lqr_kernel_ground_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_lqr_kernel_ground_n_in(void) { return 1;}
+
+casadi_int quad_x450_camera_full_lqr_kernel_ground_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_lqr_kernel_ground_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_ground_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_ground_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x_ground";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_ground_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_ground_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_lqr_kernel_ground_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_lqr_kernel_dynamics_setup:(i0[35])->(o0[29]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13;
+  a00=arg[0]? arg[0][5] : 0;
+  a01=arg[0]? arg[0][19] : 0;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][21] : 0;
+  a05=(a03*a04);
+  a00=(a00+a05);
+  if (res[0]!=0) res[0][0]=a00;
+  a05=arg[0]? arg[0][1] : 0;
+  a06=casadi_sq(a04);
+  a07=arg[0]? arg[0][20] : 0;
+  a08=casadi_sq(a07);
+  a09=(a06+a08);
+  a09=(a02*a09);
+  a05=(a05-a09);
+  if (res[0]!=0) res[0][1]=a05;
+  a09=arg[0]? arg[0][4] : 0;
+  a03=(a03*a07);
+  a09=(a09+a03);
+  if (res[0]!=0) res[0][2]=a09;
+  a03=arg[0]? arg[0][2] : 0;
+  a10=casadi_sq(a01);
+  a06=(a06+a10);
+  a06=(a02*a06);
+  a03=(a03-a06);
+  if (res[0]!=0) res[0][3]=a03;
+  a06=arg[0]? arg[0][6] : 0;
+  a04=(a07*a04);
+  a04=(a04*a02);
+  a06=(a06+a04);
+  if (res[0]!=0) res[0][4]=a06;
+  a04=(a03*a05);
+  a11=casadi_sq(a09);
+  a04=(a04-a11);
+  if (res[0]!=0) res[0][5]=a04;
+  a04=arg[0]? arg[0][31] : 0;
+  a04=casadi_sq(a04);
+  if (res[0]!=0) res[0][6]=a04;
+  a04=arg[0]? arg[0][3] : 0;
+  a10=(a10+a08);
+  a10=(a02*a10);
+  a04=(a04-a10);
+  if (res[0]!=0) res[0][7]=a04;
+  a10=4.;
+  a08=arg[0]? arg[0][24] : 0;
+  a10=(a10*a08);
+  if (res[0]!=0) res[0][8]=a10;
+  a10=arg[0]? arg[0][7] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][9]=a10;
+  a10=arg[0]? arg[0][8] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][10]=a10;
+  a10=arg[0]? arg[0][9] : 0;
+  a10=(a01-a10);
+  if (res[0]!=0) res[0][11]=a10;
+  a10=arg[0]? arg[0][10] : 0;
+  a01=(a01-a10);
+  if (res[0]!=0) res[0][12]=a01;
+  a01=(a06*a05);
+  a10=(a00*a09);
+  a01=(a01-a10);
+  if (res[0]!=0) res[0][13]=a01;
+  a01=arg[0]? arg[0][11] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][14]=a01;
+  a01=arg[0]? arg[0][12] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][15]=a01;
+  a01=arg[0]? arg[0][13] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][16]=a01;
+  a01=arg[0]? arg[0][14] : 0;
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][17]=a01;
+  a01=(a06*a09);
+  a07=(a00*a03);
+  a01=(a01-a07);
+  if (res[0]!=0) res[0][18]=a01;
+  a01=(a03*a05);
+  a01=(a01*a04);
+  a07=casadi_sq(a00);
+  a10=(a07*a03);
+  a12=casadi_sq(a06);
+  a13=(a12*a05);
+  a10=(a10+a13);
+  a11=(a11*a04);
+  a10=(a10+a11);
+  a01=(a01-a10);
+  a10=(2.*a00);
+  a10=(a10*a06);
+  a10=(a10*a09);
+  a01=(a01+a10);
+  if (res[0]!=0) res[0][19]=a01;
+  a00=(a00*a06);
+  a09=(a09*a04);
+  a00=(a00-a09);
+  if (res[0]!=0) res[0][20]=a00;
+  a05=(a05*a04);
+  a05=(a05-a07);
+  if (res[0]!=0) res[0][21]=a05;
+  a03=(a03*a04);
+  a03=(a03-a12);
+  if (res[0]!=0) res[0][22]=a03;
+  a03=arg[0]? arg[0][34] : 0;
+  a03=(a03*a02);
+  if (res[0]!=0) res[0][23]=a03;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][24]=a01;
+  a02=(1./a02);
+  if (res[0]!=0) res[0][25]=a02;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][26]=a08;
+  a08=arg[0]? arg[0][26] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][27]=a08;
+  a08=arg[0]? arg[0][33] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][28]=a08;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  res[0] = o0;
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_setup_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_lqr_kernel_dynamics_setup_release(int mem) {
+}
+
+void quad_x450_camera_full_lqr_kernel_dynamics_setup_incref(void) {
+}
+
+void quad_x450_camera_full_lqr_kernel_dynamics_setup_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_lqr_kernel_dynamics_setup_n_in(void) { return 1;}
+
+casadi_int quad_x450_camera_full_lqr_kernel_dynamics_setup_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_lqr_kernel_dynamics_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_dynamics_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_dynamics_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_dynamics_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_dynamics_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_lqr_kernel_dynamics_fast:(i0[25],i1[4],i2[3],i3[35],i4[29])->(o0[25]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[3]? arg[3][20] : 0;
+  a01=arg[0]? arg[0][10] : 0;
+  a02=(a00*a01);
+  a03=arg[3]? arg[3][19] : 0;
+  a04=arg[0]? arg[0][11] : 0;
+  a05=(a03*a04);
+  a02=(a02-a05);
+  a05=(a02*a04);
+  a06=arg[4]? arg[4][5] : 0;
+  a07=arg[0]? arg[0][15] : 0;
+  a08=casadi_sq(a07);
+  a09=arg[3]? arg[3][23] : 0;
+  a10=(a08*a09);
+  a11=arg[0]? arg[0][16] : 0;
+  a12=casadi_sq(a11);
+  a13=(a12*a09);
+  a14=(a10+a13);
+  a15=arg[0]? arg[0][13] : 0;
+  a16=casadi_sq(a15);
+  a17=(a16*a09);
+  a14=(a14-a17);
+  a18=arg[0]? arg[0][14] : 0;
+  a19=casadi_sq(a18);
+  a09=(a19*a09);
+  a14=(a14-a09);
+  a20=arg[4]? arg[4][0] : 0;
+  a21=arg[0]? arg[0][12] : 0;
+  a22=(a20*a21);
+  a23=arg[4]? arg[4][1] : 0;
+  a23=(a23*a01);
+  a22=(a22+a23);
+  a23=arg[4]? arg[4][2] : 0;
+  a24=(a23*a04);
+  a22=(a22+a24);
+  a24=(a22*a04);
+  a14=(a14+a24);
+  a24=arg[4]? arg[4][3] : 0;
+  a24=(a24*a04);
+  a25=arg[4]? arg[4][4] : 0;
+  a26=(a25*a21);
+  a24=(a24+a26);
+  a23=(a23*a01);
+  a24=(a24+a23);
+  a23=(a24*a01);
+  a14=(a14-a23);
+  a23=(a06*a14);
+  a26=arg[3]? arg[3][29] : 0;
+  a27=(a26*a07);
+  a10=(a10+a27);
+  a27=arg[0]? arg[0][19] : 0;
+  a28=arg[3]? arg[3][28] : 0;
+  a29=(a27*a28);
+  a10=(a10-a29);
+  a29=arg[3]? arg[3][30] : 0;
+  a30=(a29*a07);
+  a31=arg[4]? arg[4][6] : 0;
+  a32=(a31+a08);
+  a32=sqrt(a32);
+  a30=(a30/a32);
+  a10=(a10+a30);
+  a30=(a06*a10);
+  a32=(a26*a11);
+  a13=(a13+a32);
+  a32=arg[0]? arg[0][20] : 0;
+  a33=(a32*a28);
+  a13=(a13-a33);
+  a33=(a29*a11);
+  a34=(a31+a12);
+  a34=sqrt(a34);
+  a33=(a33/a34);
+  a13=(a13+a33);
+  a33=(a06*a13);
+  a30=(a30+a33);
+  a23=(a23-a30);
+  a30=(a26*a15);
+  a17=(a17+a30);
+  a30=arg[0]? arg[0][17] : 0;
+  a33=(a30*a28);
+  a17=(a17-a33);
+  a33=(a29*a15);
+  a34=(a16+a31);
+  a34=sqrt(a34);
+  a33=(a33/a34);
+  a17=(a17+a33);
+  a33=(a06*a17);
+  a23=(a23+a33);
+  a26=(a26*a18);
+  a09=(a09+a26);
+  a26=arg[0]? arg[0][18] : 0;
+  a28=(a26*a28);
+  a09=(a09-a28);
+  a29=(a29*a18);
+  a31=(a31+a19);
+  a31=sqrt(a31);
+  a29=(a29/a31);
+  a09=(a09+a29);
+  a06=(a06*a09);
+  a23=(a23+a06);
+  a06=arg[4]? arg[4][13] : 0;
+  a20=(a20*a01);
+  a25=(a25*a04);
+  a20=(a20+a25);
+  a25=arg[4]? arg[4][7] : 0;
+  a25=(a25*a21);
+  a20=(a20+a25);
+  a25=arg[4]? arg[4][8] : 0;
+  a25=(a25*a21);
+  a20=(a20+a25);
+  a25=(a20*a01);
+  a29=arg[3]? arg[3][24] : 0;
+  a31=(a29*a01);
+  a28=(a31*a15);
+  a25=(a25+a28);
+  a28=(a31*a18);
+  a25=(a25+a28);
+  a22=(a22*a21);
+  a25=(a25-a22);
+  a22=(a31*a07);
+  a25=(a25-a22);
+  a31=(a31*a11);
+  a25=(a25-a31);
+  a31=arg[3]? arg[3][22] : 0;
+  a22=(a16*a31);
+  a28=arg[4]? arg[4][9] : 0;
+  a28=(a22*a28);
+  a25=(a25+a28);
+  a28=(a19*a31);
+  a33=arg[4]? arg[4][10] : 0;
+  a33=(a28*a33);
+  a25=(a25+a33);
+  a33=(a08*a31);
+  a34=arg[4]? arg[4][11] : 0;
+  a34=(a33*a34);
+  a25=(a25+a34);
+  a34=(a12*a31);
+  a35=arg[4]? arg[4][12] : 0;
+  a35=(a34*a35);
+  a25=(a25+a35);
+  a35=(a06*a25);
+  a23=(a23-a35);
+  a35=arg[4]? arg[4][18] : 0;
+  a24=(a24*a21);
+  a36=(a29*a04);
+  a37=(a36*a07);
+  a24=(a24+a37);
+  a37=(a36*a11);
+  a24=(a24+a37);
+  a20=(a20*a04);
+  a24=(a24-a20);
+  a20=(a36*a15);
+  a24=(a24-a20);
+  a36=(a36*a18);
+  a24=(a24-a36);
+  a36=arg[4]? arg[4][14] : 0;
+  a36=(a22*a36);
+  a24=(a24+a36);
+  a36=arg[4]? arg[4][15] : 0;
+  a36=(a28*a36);
+  a24=(a24+a36);
+  a36=arg[4]? arg[4][16] : 0;
+  a36=(a33*a36);
+  a24=(a24+a36);
+  a36=arg[4]? arg[4][17] : 0;
+  a36=(a34*a36);
+  a24=(a24+a36);
+  a36=(a35*a24);
+  a23=(a23+a36);
+  a36=arg[4]? arg[4][24] : 0;
+  a23=(a23*a36);
+  a20=(a23*a00);
+  a05=(a05-a20);
+  a20=(a03*a21);
+  a37=arg[3]? arg[3][21] : 0;
+  a38=(a37*a01);
+  a20=(a20-a38);
+  a38=(a20*a21);
+  a05=(a05-a38);
+  a38=(a10*a06);
+  a39=(a17*a06);
+  a40=(a09*a06);
+  a39=(a39+a40);
+  a38=(a38-a39);
+  a39=(a13*a06);
+  a38=(a38+a39);
+  a06=(a14*a06);
+  a38=(a38-a06);
+  a06=arg[4]? arg[4][20] : 0;
+  a39=(a24*a06);
+  a38=(a38+a39);
+  a39=arg[4]? arg[4][21] : 0;
+  a39=(a25*a39);
+  a38=(a38+a39);
+  a39=(a38*a36);
+  a39=(a39*a37);
+  a05=(a05+a39);
+  a39=arg[0]? arg[0][8] : 0;
+  a40=casadi_sq(a39);
+  a40=(2.*a40);
+  a41=-1.;
+  a42=arg[0]? arg[0][9] : 0;
+  a43=casadi_sq(a42);
+  a43=(2.*a43);
+  a41=(a41+a43);
+  a43=(a40+a41);
+  a43=(a05*a43);
+  a44=arg[0]? arg[0][6] : 0;
+  a45=(2.*a44);
+  a46=(a45*a39);
+  a47=arg[0]? arg[0][7] : 0;
+  a48=(2.*a47);
+  a49=(a48*a42);
+  a49=(a46+a49);
+  a20=(a20*a01);
+  a50=(a37*a04);
+  a51=(a00*a21);
+  a50=(a50-a51);
+  a51=(a50*a04);
+  a20=(a20-a51);
+  a38=(a38*a36);
+  a51=(a38*a03);
+  a20=(a20-a51);
+  a51=(a17*a35);
+  a52=(a09*a35);
+  a51=(a51+a52);
+  a52=(a10*a35);
+  a51=(a51-a52);
+  a52=(a13*a35);
+  a51=(a51-a52);
+  a14=(a14*a35);
+  a51=(a51+a14);
+  a25=(a25*a06);
+  a51=(a51+a25);
+  a25=arg[4]? arg[4][22] : 0;
+  a24=(a24*a25);
+  a51=(a51+a24);
+  a24=(a51*a36);
+  a24=(a24*a00);
+  a20=(a20+a24);
+  a24=(a49*a20);
+  a43=(a43-a24);
+  a50=(a50*a21);
+  a03=(a23*a03);
+  a50=(a50+a03);
+  a02=(a02*a01);
+  a50=(a50-a02);
+  a51=(a51*a36);
+  a37=(a51*a37);
+  a50=(a50-a37);
+  a37=(2.*a47);
+  a37=(a37*a39);
+  a36=(a45*a42);
+  a37=(a37-a36);
+  a37=(a50*a37);
+  a43=(a43-a37);
+  a49=(a49*a31);
+  a16=(a16*a49);
+  a19=(a19*a49);
+  a16=(a16+a19);
+  a08=(a08*a49);
+  a16=(a16+a08);
+  a12=(a12*a49);
+  a16=(a16+a12);
+  a12=arg[4]? arg[4][25] : 0;
+  a16=(a16*a12);
+  a43=(a43+a16);
+  if (res[0]!=0) res[0][3]=a43;
+  a43=casadi_sq(a47);
+  a43=(2.*a43);
+  a41=(a41+a43);
+  a41=(a50*a41);
+  a16=(2.*a39);
+  a16=(a16*a42);
+  a45=(a45*a47);
+  a49=(a16-a45);
+  a08=(a20*a49);
+  a48=(a48*a39);
+  a36=(a36+a48);
+  a36=(a05*a36);
+  a08=(a08+a36);
+  a41=(a41-a08);
+  a08=(a22*a49);
+  a36=(a28*a49);
+  a08=(a08+a36);
+  a36=(a33*a49);
+  a08=(a08+a36);
+  a49=(a34*a49);
+  a08=(a08+a49);
+  a08=(a08*a12);
+  a41=(a41+a08);
+  if (res[0]!=0) res[0][4]=a41;
+  a41=1.;
+  a41=(a41-a40);
+  a41=(a41-a43);
+  a22=(a22*a41);
+  a28=(a28*a41);
+  a22=(a22+a28);
+  a33=(a33*a41);
+  a22=(a22+a33);
+  a34=(a34*a41);
+  a22=(a22+a34);
+  a34=arg[4]? arg[4][23] : 0;
+  a22=(a22-a34);
+  a22=(a22*a12);
+  a20=(a20*a41);
+  a45=(a45+a16);
+  a50=(a50*a45);
+  a20=(a20+a50);
+  a50=(2.*a47);
+  a50=(a50*a42);
+  a50=(a50-a46);
+  a05=(a05*a50);
+  a20=(a20+a05);
+  a22=(a22-a20);
+  if (res[0]!=0) res[0][5]=a22;
+  a22=5.0000000000000000e-01;
+  a01=(a22*a01);
+  a20=(a01*a47);
+  a05=(a22*a39);
+  a50=(a05*a04);
+  a20=(a20+a50);
+  a50=(a22*a42);
+  a46=(a50*a21);
+  a20=(a20+a46);
+  a20=(-a20);
+  if (res[0]!=0) res[0][6]=a20;
+  a20=(a01*a44);
+  a05=(a05*a21);
+  a20=(a20+a05);
+  a50=(a50*a04);
+  a20=(a20-a50);
+  if (res[0]!=0) res[0][7]=a20;
+  a42=(a01*a42);
+  a44=(a22*a44);
+  a20=(a44*a04);
+  a42=(a42+a20);
+  a22=(a22*a47);
+  a47=(a22*a21);
+  a42=(a42-a47);
+  if (res[0]!=0) res[0][8]=a42;
+  a44=(a44*a21);
+  a22=(a22*a04);
+  a44=(a44+a22);
+  a01=(a01*a39);
+  a44=(a44-a01);
+  if (res[0]!=0) res[0][9]=a44;
+  if (res[0]!=0) res[0][10]=a51;
+  if (res[0]!=0) res[0][11]=a38;
+  if (res[0]!=0) res[0][12]=a23;
+  a23=(a23*a29);
+  a17=(a17+a23);
+  a29=arg[4]? arg[4][26] : 0;
+  a17=(a17*a29);
+  a17=(-a17);
+  if (res[0]!=0) res[0][13]=a17;
+  a09=(a09+a23);
+  a09=(a09*a29);
+  a09=(-a09);
+  if (res[0]!=0) res[0][14]=a09;
+  a10=(a23-a10);
+  a10=(a10*a29);
+  if (res[0]!=0) res[0][15]=a10;
+  a23=(a23-a13);
+  a23=(a23*a29);
+  if (res[0]!=0) res[0][16]=a23;
+  a23=arg[0]? arg[0][21] : 0;
+  a29=arg[3]? arg[3][25] : 0;
+  a30=(a29*a30);
+  a30=(a23-a30);
+  a13=arg[3]? arg[3][27] : 0;
+  a15=(a13*a15);
+  a30=(a30-a15);
+  a15=arg[4]? arg[4][27] : 0;
+  a30=(a30*a15);
+  if (res[0]!=0) res[0][17]=a30;
+  a30=arg[0]? arg[0][22] : 0;
+  a26=(a29*a26);
+  a26=(a30-a26);
+  a18=(a13*a18);
+  a26=(a26-a18);
+  a26=(a26*a15);
+  if (res[0]!=0) res[0][18]=a26;
+  a26=arg[0]? arg[0][23] : 0;
+  a27=(a29*a27);
+  a27=(a26-a27);
+  a07=(a13*a07);
+  a27=(a27-a07);
+  a27=(a27*a15);
+  if (res[0]!=0) res[0][19]=a27;
+  a27=arg[0]? arg[0][24] : 0;
+  a29=(a29*a32);
+  a29=(a27-a29);
+  a13=(a13*a11);
+  a29=(a29-a13);
+  a29=(a29*a15);
+  if (res[0]!=0) res[0][20]=a29;
+  a29=arg[3]? arg[3][32] : 0;
+  a15=arg[1]? arg[1][0] : 0;
+  a15=(a29*a15);
+  a15=(a15-a23);
+  a23=arg[4]? arg[4][28] : 0;
+  a15=(a15*a23);
+  if (res[0]!=0) res[0][21]=a15;
+  a15=arg[1]? arg[1][1] : 0;
+  a15=(a29*a15);
+  a15=(a15-a30);
+  a15=(a15*a23);
+  if (res[0]!=0) res[0][22]=a15;
+  a15=arg[1]? arg[1][2] : 0;
+  a15=(a29*a15);
+  a15=(a15-a26);
+  a15=(a15*a23);
+  if (res[0]!=0) res[0][23]=a15;
+  a15=arg[1]? arg[1][3] : 0;
+  a29=(a29*a15);
+  a29=(a29-a27);
+  a29=(a29*a23);
+  if (res[0]!=0) res[0][24]=a29;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  res[0] = o0;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_fast_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_lqr_kernel_dynamics_fast_release(int mem) {
+}
+
+void quad_x450_camera_full_lqr_kernel_dynamics_fast_incref(void) {
+}
+
+void quad_x450_camera_full_lqr_kernel_dynamics_fast_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_lqr_kernel_dynamics_fast_n_in(void) { return 5;}
+
+casadi_int quad_x450_camera_full_lqr_kernel_dynamics_fast_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_lqr_kernel_dynamics_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_dynamics_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_dynamics_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_dynamics_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s7;
+    case 3: return casadi_s3;
+    case 4: return casadi_s6;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_dynamics_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_lqr_kernel_controller_setup:(i0[35],i1[131])->(o0[4]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0;
+  a0=arg[1]? arg[1][129] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[1]? arg[1][128] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[1]? arg[1][130] : 0;
+  a0=(-a0);
+  if (res[0]!=0) res[0][2]=a0;
+  a0=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][3]=a0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_setup_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_setup_release(int mem) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_setup_incref(void) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_setup_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_setup_n_in(void) { return 2;}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_setup_n_out(void) { return 1;}
+
+casadi_real quad_x450_camera_full_lqr_kernel_controller_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* quad_x450_camera_full_lqr_kernel_controller_fast:(i0[25],i1[4],i2[14],i3[35],i4[131],i5,i6[4])->(o0[4],o1[4]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32;
+  a00=arg[4]? arg[4][112] : 0;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[2]? arg[2][12] : 0;
+  a03=cos(a02);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=arg[2]? arg[2][0] : 0;
+  a04=(a04-a05);
+  a05=(a03*a04);
+  a06=sin(a02);
+  a07=arg[0]? arg[0][1] : 0;
+  a08=arg[2]? arg[2][1] : 0;
+  a07=(a07-a08);
+  a08=(a06*a07);
+  a05=(a05+a08);
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][1] : 0;
+  a09=cos(a02);
+  a07=(a09*a07);
+  a10=sin(a02);
+  a04=(a10*a04);
+  a07=(a07-a04);
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][2] : 0;
+  a04=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a04=(a04-a11);
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][3] : 0;
+  a11=arg[0]? arg[0][3] : 0;
+  a12=arg[2]? arg[2][3] : 0;
+  a11=(a11-a12);
+  a03=(a03*a11);
+  a12=arg[0]? arg[0][4] : 0;
+  a13=arg[2]? arg[2][4] : 0;
+  a12=(a12-a13);
+  a06=(a06*a12);
+  a03=(a03+a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a09=(a09*a12);
+  a10=(a10*a11);
+  a09=(a09-a10);
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a10=arg[0]? arg[0][5] : 0;
+  a11=arg[2]? arg[2][5] : 0;
+  a10=(a10-a11);
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][6] : 0;
+  a11=arg[6]? arg[6][3] : 0;
+  a12=(a02*a11);
+  a12=cos(a12);
+  a06=arg[0]? arg[0][6] : 0;
+  a13=(a12*a06);
+  a02=(a02*a11);
+  a02=sin(a02);
+  a11=arg[0]? arg[0][9] : 0;
+  a14=(a02*a11);
+  a13=(a13+a14);
+  a14=0.;
+  a13=(a13<a14);
+  a15=-1.;
+  a15=(a13?a15:0);
+  a13=(!a13);
+  a16=1.;
+  a13=(a13?a16:0);
+  a15=(a15+a13);
+  a15=(2.*a15);
+  a13=arg[0]? arg[0][7] : 0;
+  a17=(a12*a13);
+  a18=arg[0]? arg[0][8] : 0;
+  a19=(a02*a18);
+  a17=(a17+a19);
+  a17=(a15*a17);
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][7] : 0;
+  a18=(a12*a18);
+  a13=(a02*a13);
+  a18=(a18-a13);
+  a18=(a15*a18);
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][8] : 0;
+  a12=(a12*a11);
+  a02=(a02*a06);
+  a12=(a12-a02);
+  a15=(a15*a12);
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][9] : 0;
+  a12=arg[0]? arg[0][10] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][10] : 0;
+  a02=arg[0]? arg[0][11] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][11] : 0;
+  a06=arg[0]? arg[0][12] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][12] : 0;
+  a11=arg[0]? arg[0][13] : 0;
+  a13=arg[4]? arg[4][116] : 0;
+  a11=(a11-a13);
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a13=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][117] : 0;
+  a13=(a13-a19);
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][14] : 0;
+  a19=arg[0]? arg[0][15] : 0;
+  a20=arg[4]? arg[4][118] : 0;
+  a19=(a19-a20);
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][15] : 0;
+  a20=arg[0]? arg[0][16] : 0;
+  a21=arg[4]? arg[4][119] : 0;
+  a20=(a20-a21);
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][16] : 0;
+  a21=arg[0]? arg[0][17] : 0;
+  a22=arg[4]? arg[4][120] : 0;
+  a21=(a21-a22);
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][17] : 0;
+  a22=arg[0]? arg[0][18] : 0;
+  a23=arg[4]? arg[4][121] : 0;
+  a22=(a22-a23);
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][18] : 0;
+  a23=arg[0]? arg[0][19] : 0;
+  a24=arg[4]? arg[4][122] : 0;
+  a23=(a23-a24);
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][19] : 0;
+  a24=arg[0]? arg[0][20] : 0;
+  a25=arg[4]? arg[4][123] : 0;
+  a24=(a24-a25);
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][20] : 0;
+  a25=arg[0]? arg[0][21] : 0;
+  a26=arg[4]? arg[4][124] : 0;
+  a25=(a25-a26);
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][21] : 0;
+  a26=arg[0]? arg[0][22] : 0;
+  a27=arg[4]? arg[4][125] : 0;
+  a26=(a26-a27);
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][22] : 0;
+  a27=arg[0]? arg[0][23] : 0;
+  a28=arg[4]? arg[4][126] : 0;
+  a27=(a27-a28);
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][23] : 0;
+  a28=arg[0]? arg[0][24] : 0;
+  a29=arg[4]? arg[4][127] : 0;
+  a28=(a28-a29);
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][24] : 0;
+  a29=arg[1]? arg[1][0] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][25] : 0;
+  a30=arg[1]? arg[1][1] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][26] : 0;
+  a31=arg[1]? arg[1][2] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][27] : 0;
+  a32=arg[1]? arg[1][3] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][113] : 0;
+  a01=arg[4]? arg[4][28] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][29] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][30] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][31] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][32] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][33] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][34] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][35] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][36] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][37] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][38] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][39] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][40] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][42] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][43] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][44] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][45] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][46] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][48] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][49] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][50] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][51] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][52] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][53] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][54] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][55] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][114] : 0;
+  a01=arg[4]? arg[4][56] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][57] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][58] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][59] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][60] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][61] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][62] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][63] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][64] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][65] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][66] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][67] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][68] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][70] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][71] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][72] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][73] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][74] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][75] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][76] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][77] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][78] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][79] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][80] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][82] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][83] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[4]? arg[4][115] : 0;
+  a01=arg[4]? arg[4][84] : 0;
+  a01=(a01*a05);
+  a08=arg[4]? arg[4][85] : 0;
+  a08=(a08*a07);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][86] : 0;
+  a08=(a08*a04);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][87] : 0;
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][88] : 0;
+  a08=(a08*a09);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][89] : 0;
+  a08=(a08*a10);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][90] : 0;
+  a08=(a08*a17);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][91] : 0;
+  a08=(a08*a18);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][92] : 0;
+  a08=(a08*a15);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][93] : 0;
+  a08=(a08*a12);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][94] : 0;
+  a08=(a08*a02);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][95] : 0;
+  a08=(a08*a06);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][96] : 0;
+  a08=(a08*a11);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][98] : 0;
+  a08=(a08*a19);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][99] : 0;
+  a08=(a08*a20);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][100] : 0;
+  a08=(a08*a21);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][101] : 0;
+  a08=(a08*a22);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][102] : 0;
+  a08=(a08*a23);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][103] : 0;
+  a08=(a08*a24);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][104] : 0;
+  a08=(a08*a25);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][105] : 0;
+  a08=(a08*a26);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][106] : 0;
+  a08=(a08*a27);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][107] : 0;
+  a08=(a08*a28);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][108] : 0;
+  a08=(a08*a29);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][109] : 0;
+  a08=(a08*a30);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][110] : 0;
+  a08=(a08*a31);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][111] : 0;
+  a08=(a08*a32);
+  a01=(a01+a08);
+  a00=(a00-a01);
+  a00=casadi_fmax(a00,a14);
+  a00=casadi_fmin(a00,a16);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[6]? arg[6][0] : 0;
+  a05=casadi_fmax(a05,a00);
+  a16=arg[4]? arg[4][129] : 0;
+  a05=casadi_fmin(a05,a16);
+  a14=arg[5]? arg[5][0] : 0;
+  a05=(a05*a14);
+  a29=(a29+a05);
+  a05=arg[6]? arg[6][1] : 0;
+  a29=casadi_fmax(a29,a05);
+  a01=arg[4]? arg[4][128] : 0;
+  a29=casadi_fmin(a29,a01);
+  if (res[1]!=0) res[1][0]=a29;
+  a07=casadi_fmax(a07,a00);
+  a07=casadi_fmin(a07,a16);
+  a07=(a07*a14);
+  a30=(a30+a07);
+  a30=casadi_fmax(a30,a05);
+  a30=casadi_fmin(a30,a01);
+  if (res[1]!=0) res[1][1]=a30;
+  a04=casadi_fmax(a04,a00);
+  a04=casadi_fmin(a04,a16);
+  a04=(a04*a14);
+  a31=(a31+a04);
+  a31=casadi_fmax(a31,a05);
+  a31=casadi_fmin(a31,a01);
+  if (res[1]!=0) res[1][2]=a31;
+  a31=arg[6]? arg[6][2] : 0;
+  a15=casadi_fmax(a15,a31);
+  a31=arg[4]? arg[4][130] : 0;
+  a15=casadi_fmin(a15,a31);
+  a15=(a15*a14);
+  a32=(a32+a15);
+  a32=casadi_fmax(a32,a05);
+  a32=casadi_fmin(a32,a01);
+  if (res[1]!=0) res[1][3]=a32;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_fast_checkout(void) {
+  return 0;
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_fast_release(int mem) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_fast_incref(void) {
+}
+
+void quad_x450_camera_full_lqr_kernel_controller_fast_decref(void) {
+}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_fast_n_in(void) { return 7;}
+
+casadi_int quad_x450_camera_full_lqr_kernel_controller_fast_n_out(void) { return 2;}
+
+casadi_real quad_x450_camera_full_lqr_kernel_controller_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* quad_x450_camera_full_lqr_kernel_controller_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s1;
+    default: return 0;
+  }
+}
+
+const casadi_int* quad_x450_camera_full_lqr_kernel_controller_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int quad_x450_camera_full_lqr_kernel_controller_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+

@@ -1,0 +1,126 @@
+"""A control law compiled beside a vehicle's model: its folder (committed for the bundled frames and laws, else
+generated into the cache through the generator's `law` entry point), its manifest, its C loops.
+
+A law's cache entry is keyed by the model's manifest (what the law is emitted from), the law's own source and
+the generator's source, and checked against its manifest's recorded hashes before it is loaded."""
+
+from __future__ import annotations
+
+import hashlib
+import shutil
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from quadsym.runtime.control.law import GainContext, Law, law_digest
+from quadsym.runtime.errors import BuildError, CompileError
+from quadsym.runtime.files import folder_lock, install_folder, recover_folder, staging_folder
+from quadsym.runtime.spec.manifest import Manifest
+from quadsym.runtime.spec.quantities import Group
+from quadsym.runtime.vehicle.generator import generator
+from quadsym.runtime.vehicle.library import Library, cache_root, private_folder
+
+if TYPE_CHECKING:
+    from quadsym.runtime.vehicle.vehicle import Vehicle
+
+DEFAULT_PERIOD = 1e-3  # s, for the default gains written into a law's C
+
+
+@dataclass
+class Controller:
+    """One law on one vehicle's model: the compiled closed loops and the law's groups."""
+
+    law: Law
+    library: Library
+    _batch: Library | None = field(default=None, repr=False)
+
+    @property
+    def manifest(self) -> Manifest:
+        return self.library.manifest
+
+    def group(self, symbol: str) -> Group:
+        return self.manifest.groups[symbol]
+
+    @property
+    def batch(self) -> Library:
+        """The loops built for the batch kernel (this machine's vectors, `omp simd` lanes, libmvec); the plain build
+        where that does not compile."""
+        if self._batch is None:
+            c = self.manifest.c
+            try:
+                self._batch = Library(self.library.folder, self.manifest, c["batch_flags"], c["batch_libs"])
+            except CompileError:
+                self._batch = self.library
+        return self._batch
+
+
+def gain_context(vehicle: Vehicle, settings: dict[str, float], period: float, source: str = "") -> GainContext:
+    """What the law's rules read, from the vehicle's compiled model at its parameters."""
+    d = np.zeros(vehicle.manifest.size("d"))
+    nx, nu = vehicle.manifest.size("x"), vehicle.manifest.size("u")
+
+    def jacobians(x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        (a,) = vehicle.library.call("jac_x", x, u, d, vehicle.p)
+        (b,) = vehicle.library.call("jac_u", x, u, d, vehicle.p)
+        return a.reshape((nx, nx), order="F"), b.reshape((nx, nu), order="F")
+
+    return GainContext(
+        parameters=dict(zip(vehicle.group("p").names, vehicle.p.tolist(), strict=True)),
+        n_rotors=vehicle.n_rotors,
+        thrust_max=vehicle.thrust_max(),
+        period=period,
+        settings=settings,
+        hover=lambda: vehicle.hover(0.0),
+        jacobians=jacobians,
+        states=vehicle.states,
+        source=source,
+    )
+
+
+def law_key(vehicle: Vehicle, law: Law) -> str:
+    from quadsym.runtime.vehicle.vehicle import generator_digest
+
+    model = (vehicle.library.folder / "manifest.json").read_bytes()
+    parts = [hashlib.sha256(model).hexdigest(), law_digest(law), generator_digest()]
+    return hashlib.sha256("\0".join(parts).encode()).hexdigest()[:20]
+
+
+def _usable(folder: Path) -> bool:
+    try:
+        return not Manifest.read(folder).verify_files(folder)
+    except BuildError:
+        return False
+
+
+def cached_law(vehicle: Vehicle, law: Law, origin: str = "") -> Path:
+    """The law's folder beside this model in the cache, generated (and repaired) as needed."""
+    root = private_folder(cache_root() / "laws")
+    key = law_key(vehicle, law)
+    name = f"{vehicle.manifest.prefix}_{law.name}"
+    with folder_lock(root):
+        entry = root / key
+        recover_folder(entry)
+        if _usable(entry / name):
+            return entry / name
+        staging = staging_folder(root, key)
+        try:
+            generator("law")(law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin)
+            install_folder(staging, entry)
+        finally:
+            shutil.rmtree(staging, ignore_errors=True)
+    if not _usable(entry / name):
+        raise BuildError(f"{entry / name}: the generated files do not match their manifest")
+    return entry / name
+
+
+def law_folder(vehicle: Vehicle, law: Law, origin: str = "") -> Path:
+    """The committed folder of a bundled law beside a committed model, else the cache's."""
+    from quadsym.runtime.control.laws import BUNDLED, bundled
+
+    if law.name in BUNDLED and law.source == bundled(law.name).source:
+        committed = vehicle.library.folder / law.name
+        if (committed / "manifest.json").is_file():
+            return committed
+    return cached_law(vehicle, law, origin)
