@@ -47,7 +47,8 @@ def model_functions(files: Files) -> dict[str, ca.Function]:
 
 
 def _fail(law: Law, origin: str, problem: str) -> InputError:
-    return InputError(origin or law.source.split(":")[0], "controller.law", f"law {law.name}: {problem}"[:400])
+    one_line = " ".join(problem.split())
+    return InputError(origin or law.source.split(":")[0], "controller.law", f"law {law.name}: {one_line}"[:400])
 
 
 def build_controller(law: Law, f: dict[str, ca.Function], groups: dict[str, Group], origin: str = "") -> ca.Function:
@@ -86,7 +87,8 @@ def build_controller(law: Law, f: dict[str, ca.Function], groups: dict[str, Grou
             "controller", inputs, [ca.vec(u), ca.vec(xc_next)], ["x", "xc", "ref", "p", "k", "dt"], ["u", "xc_next"]
         )
     except RuntimeError as exc:
-        free = str(exc).split("free variables:")[-1].strip()[:120] if "free" in str(exc) else str(exc)[:120]
+        text = " ".join(str(exc).split())
+        free = text.split("free variables:")[-1].strip()[:120] if "free variables" in text else text[-120:]
         raise _fail(law, origin, f"its builder uses a symbol it was not given ({free})") from None
 
 

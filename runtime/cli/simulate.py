@@ -28,6 +28,10 @@ def arguments(sim: argparse.ArgumentParser) -> None:
         help="open loop: CSV with columns t,u_1..u_N (then optionally wind_x,wind_y,wind_z), from hover at the"
         " origin; each row held until the next, the last until --t-final (default: the scenario's duration)",
     )
+    sim.add_argument(
+        "--law",
+        help="control law: paper, geometric, lqr or a file, my_law.py:build (default: the scenario's [controller] law)",
+    )
     sim.add_argument("--t-final", type=float, help="seconds to simulate (default: the scenario's duration)")
     sim.add_argument("--sample", type=float, default=None, help="seconds between result rows (default 0.01)")
     sim.add_argument(
@@ -53,6 +57,10 @@ def run(args: argparse.Namespace) -> int:
     _positive(args.t_final, "--t-final")
     _positive(args.sample, "--sample")
     frame, scenario = frame_and_scenario(args.frame, args.scenario)
+    if args.law:
+        from quadsym.runtime.spec.scenario import with_law
+
+        scenario = with_law(scenario, args.law)
     sample = args.sample or scenario.sample
     whole_multiple(sample, scenario.period, "argument --sample", "--sample", "controller periods")
     t_final = args.t_final or scenario.duration

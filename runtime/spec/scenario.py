@@ -3,6 +3,7 @@ weather and events it flies through (wind, gusts, turbulence, a payload released
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from importlib import resources
@@ -268,6 +269,20 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
         law,
         trajectory,
     )
+
+
+def with_law(scenario: Scenario, spec: str, source: str = "argument --law") -> Scenario:
+    """The scenario flown by another law, with that law's default keys; refused where it cannot follow the
+    scenario's commands."""
+    law = load_law(spec, source, "--law")
+    if law.source == scenario.control.source:
+        return scenario
+    r = Reader(scenario.source)
+    try:
+        _followed(r, law, scenario.commands, scenario.trajectory)
+    except InputError as exc:
+        raise InputError(source, "--law", f"{scenario.source}: {exc.key}: {exc.problem}") from None
+    return dataclasses.replace(scenario, law=law, gains={}, gains_auto=False)
 
 
 def _followed(r: Reader, law: Law, commands: list[Command], trajectory: Trajectory | None) -> None:
