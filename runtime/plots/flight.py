@@ -44,8 +44,9 @@ def figure5(flight: Flight, path: str | Path, title: str = "") -> Path:
     rotor_lines(axes[0], t, flight.family("omega"), "ω")
     axes[0].set_ylabel("rotor speed,\nrad/s")
     euler = np.degrees(flight.angles)
+    altitude = "z_cmd" if flight.refs is not None and "z_cmd" in flight.groups["ref"] else "altitude_cmd"
     panels = [
-        (axes[1], flight["z"], "altitude_cmd", 1.0, "altitude, m", "m"),
+        (axes[1], flight["z"], altitude, 1.0, "altitude, m", "m"),
         (axes[2], euler[:, 2], "psi_cmd", np.degrees(1), "yaw ψ, °", "°"),
         (axes[3], euler[:, 0], "phi_cmd", np.degrees(1), "roll φ, °\n(right side down +)", "°"),
         (axes[4], -euler[:, 1], "theta_cmd", -np.degrees(1), "pitch, °\n(nose up +, = −θ,\nas the paper)", "°"),
@@ -53,7 +54,7 @@ def figure5(flight: Flight, path: str | Path, title: str = "") -> Path:
     for ax, values, ref, scale, label, unit in panels:
         ax.plot(t, values, label="model")
         shown = [values]
-        if flight.refs is not None:
+        if flight.refs is not None and ref in flight.groups["ref"]:  # a position law commands no roll or pitch
             ax.plot(t, flight[ref] * scale, "--", color="gray", label="command")
             shown.append(flight[ref] * scale)
         keep_span(ax, np.concatenate(shown), unit)

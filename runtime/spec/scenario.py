@@ -281,7 +281,7 @@ def with_law(scenario: Scenario, spec: str, source: str = "argument --law") -> S
     try:
         _followed(r, law, scenario.commands, scenario.trajectory)
     except InputError as exc:
-        raise InputError(source, "--law", f"{scenario.source}: {exc.key}: {exc.problem}") from None
+        raise InputError(source, "", f"{scenario.source}: key '{exc.key}': {exc.problem}") from None
     return dataclasses.replace(scenario, law=law, gains={}, gains_auto=False)
 
 
