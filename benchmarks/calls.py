@@ -17,11 +17,11 @@ from benchmarks.sympy_c import sympy_dynamics_source
 from quadsym.derive.codegen.backends.c.config import BUILD_FLAGS, HOST_FLAGS
 from quadsym.derive.model import derive_model
 from quadsym.runtime.spec.frame import FRAMES, PAPER_FRAME, bundled_frames
+from quadsym.runtime.spec.manifest import Manifest
 from quadsym.runtime.spec.options import Variant
+from quadsym.runtime.spec.structure import GENERATED
 from quadsym.runtime.vehicle.functions import load_functions
 from quadsym.runtime.vehicle.library import compiler
-from quadsym.runtime.spec.manifest import Manifest
-from quadsym.runtime.vehicle.vehicle import GENERATED
 
 DRIVER = Path(__file__).with_name("dynamics_driver.c")
 PORTABLE = [f for f in BUILD_FLAGS if f != "-fPIC"]  # the portable build, as an executable

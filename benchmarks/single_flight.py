@@ -28,11 +28,15 @@ def continuous_loop(
     piecewise constant in time."""
     scenario = load_scenario()
     p_plan = plan(vehicle, scenario)
-    controller = vehicle.library.hot("controller")
-    x_in, xc_in, ref_in, p_in, k_in = controller.inputs
+    controller = p_plan.controller.library.hot("controller")
+    x_in, xc_in, ref_in, p_in, k_in, dt_in = controller.inputs
     u_out, xc_out = controller.outputs
-    p_in[:], k_in[:] = vehicle.p, p_plan.k
-    casadi_controller = vehicle.casadi["controller"] if controller_kind == "casadi" else None
+    p_in[:], k_in[:], dt_in[:] = vehicle.p, p_plan.k, scenario.period
+    casadi_controller = None
+    if controller_kind == "casadi":
+        import casadi as ca
+
+        casadi_controller = ca.Function.load(str(p_plan.controller.library.folder / "controller.casadi"))
     s = vehicle.states
     z, vz = s.index("z"), s.index("vz")
     nx, period = len(s), scenario.period
@@ -44,7 +48,7 @@ def continuous_loop(
         if casadi_controller is None:
             controller.call()
         else:
-            u, xc = casadi_controller(x_in, xc_in, ref_in, p_in, k_in)
+            u, xc = casadi_controller(x_in, xc_in, ref_in, p_in, k_in, dt_in)
             u_out[:], xc_out[:] = np.asarray(u).ravel(), np.asarray(xc).ravel()
         out = np.empty_like(y)
         out[:nx] = rhs(y[:nx], u_out, d, vehicle.p)

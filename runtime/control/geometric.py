@@ -19,7 +19,8 @@ if TYPE_CHECKING:
 
 _FRACTION = Bounds(0.0, 2.0, low_open=True)
 KEYS = (
-    Entry("position_frequency", "rad/s", "natural frequency of the position loop", POSITIVE, "controller.position_frequency"),
+    Entry("position_frequency", "rad/s", "natural frequency of the position loop", POSITIVE,
+          "controller.position_frequency"),
     Entry("position_damping", "1", "damping ratio of the position loop", _FRACTION, "controller.position_damping"),
     Entry("attitude_frequency", "rad/s", "natural frequency of the roll and pitch loops", POSITIVE,
           "controller.attitude_frequency"),

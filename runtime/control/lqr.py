@@ -39,8 +39,8 @@ KEYS = (
     Entry("integral_limit", "m·s", "bound of each error integral in the loop", POSITIVE, "controller.integral_limit"),
     Entry("integral_band", "m", "the position error integrated at most this much (anti-windup)", POSITIVE,
           "controller.integral_band"),
-    Entry("yaw_band", "rad", "the yaw error integrated at most this much (anti-windup)", POSITIVE, "controller.yaw_band",
-          "deg"),
+    Entry("yaw_band", "rad", "the yaw error integrated at most this much (anti-windup)", POSITIVE,
+          "controller.yaw_band", "deg"),
 )  # fmt: skip
 DEFAULTS = {
     "max_position": 0.3,

@@ -9,7 +9,7 @@ from quadsym.runtime.spec.scenario import Trajectory
 
 
 def _periodic(t: np.ndarray, tr: Trajectory) -> np.ndarray:
-    """(4, 3, n) of a circle, c + r·(cos ωτ, sin ωτ, 0), or a Lissajous figure, c + A ⊙ sin(ω ⊙ τ + φ), τ = t − start."""
+    """(4, 3, n) of a circle, c + r·(cos ωτ, sin ωτ, 0), or a Lissajous figure, c + A ⊙ sin(ωτ + φ); τ = t − start."""
     tau = (t - tr.start)[None, :]
     c = np.array(tr.centre)[:, None]
     if tr.kind == "circle":

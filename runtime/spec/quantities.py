@@ -1,9 +1,10 @@
 """One definition of every quantity: name, unit, meaning and bounds, one table per kind.
 
 The tables drive everything that names a number: the frame and scenario schemas, the order of the vectors the
-generated functions take (x, u, d, p; a control law's xc, ref, k: runtime/control/), the C header's macros, manifest.json and
-the checks the runtime makes before an array reaches C. A per-rotor entry holds `{i}` in its name and meaning
-and stands for rotors 1..N; an entry with `{j}` stands for the points 1..K of the battery's charge table.
+generated functions take (x, u, d, p; a control law's xc, ref, k: runtime/control/), the C header's macros,
+manifest.json and the checks the runtime makes before an array reaches C. A per-rotor entry holds `{i}` in its
+name and meaning and stands for rotors 1..N; an entry with `{j}` stands for the points 1..K of the battery's
+charge table.
 """
 
 from __future__ import annotations
