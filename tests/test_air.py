@@ -233,7 +233,9 @@ def test_a_released_payload_climbs_as_the_altitude_loop_predicts(plain: Path, tm
     flight = simulate(vehicle, load_scenario(path), t_final=8.0, sample=0.001)
     p = vehicle.parameter
     m1, dm = p("m") - 0.1, 0.1
-    gains = dict(zip(vehicle.group("k").names, plan_gains(vehicle, load_scenario(path)), strict=True))
+    scenario = load_scenario(path)
+    controller = vehicle.controller(scenario.control)
+    gains = dict(zip(controller.group("k").names, plan_gains(vehicle, scenario, controller), strict=True))
     omega = vehicle.hover(5.0)[0][vehicle.states.family("omega")][0]
     tau = p("tau_esc") + p("I_rot") / (p("k_t") * p("k_e") / p("R") + 2 * p("k_m") * omega + p("eta"))
     den = np.polyadd(np.polymul([m1, 0, 0, 0], [tau, 1]), [gains["kd_h"], gains["kp_h"], gains["ki_h"]])

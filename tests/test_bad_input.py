@@ -15,6 +15,7 @@ from support import one_line_failure, paper_frame_text, replace_once, scenario_f
 from quadsym.derive.codegen import emit
 from quadsym.runtime.spec.frame import PAPER_FRAME, load_frame
 from quadsym.runtime.spec.options import ModelOptions, Variant
+from quadsym.runtime.spec.scenario import load_scenario
 
 HUGE = "9" * 400  # a 400-digit integer: no float holds it
 ENORMOUS = "9" * 4400  # beyond the 4300 digits Python converts from text at all
@@ -199,7 +200,8 @@ def test_two_generations_into_one_folder_at_once_both_succeed(tmp_path: Path) ->
     for run in runs:
         _, err = run.communicate(timeout=120)
         assert run.returncode == 0, err
-    assert emit.check(load_frame(), [ModelOptions(Variant.PAPER)], out) == []
+    # quadsym generate flies the laws' default gains from the frame's default scenario, the paper's
+    assert emit.check(load_frame(), [ModelOptions(Variant.PAPER)], out, load_scenario()) == []
     assert sorted(p.name for p in out.iterdir()) == ["paper_paper"]  # nothing staged is left over
 
 
@@ -220,14 +222,15 @@ def test_the_c_loops_index_with_64_bits(generated_root: Path) -> None:
     """A 1 kHz run longer than 23.9 h overflows an int index of xs: the loops count in int64_t."""
     from quadsym.runtime.spec.manifest import Manifest
 
-    manifest = Manifest.read(generated_root / "paper_full")
-    for name in ("simulate", "replay"):
-        spec = manifest.functions[name]
+    model = generated_root / "paper_full"
+    law = model / "paper"  # the paper law's closed loop beside the model's open-loop replay
+    for folder, name in ((law, "simulate"), (model, "replay")):
+        spec = Manifest.read(folder).functions[name]
         counts = [a for a in spec.args if a.kind == "int"]
         assert counts and all(a.c_type == "int64_t" for a in counts) and spec.returns == "int64_t"
         assert next(a for a in counts if a.name == "n_periods").high >= 2**40
-    source = (generated_root / "paper_full" / "paper_full.c").read_text()
-    assert "int64_t j;" in source and "int j" not in source
+    for source in ((model / "paper_full.c").read_text(), (law / "paper_full_paper.c").read_text()):
+        assert "int64_t j;" in source and "int j" not in source
 
 
 def test_an_unknown_bare_name_lists_the_bundled_frames(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:

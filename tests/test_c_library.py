@@ -344,12 +344,18 @@ def test_manifest_api_thrust_to_command_at_hover_is_hover_command(
     assert np.array_equal(zero, np.zeros(4))
 
 
-def test_c_defaults_equal_manifest_defaults(manifest_libraries: dict[str, ManifestLibrary], variant: str) -> None:
-    lib = manifest_libraries[variant]
-    for symbol in ("p", "k"):
-        n = lib.manifest["sizes"][symbol]
-        in_c = np.array((ctypes.c_double * n).in_dll(lib.lib, f"paper_{variant}_{symbol}_default"))
-        assert np.array_equal(in_c, lib.manifest["defaults"][symbol])
+def test_c_defaults_equal_manifest_defaults(
+    generated_root: Path, manifest_libraries: dict[str, ManifestLibrary], variant: str
+) -> None:
+    """The model's C its parameters, the paper law's C beside it (paper/) its parameters and gains."""
+    model = manifest_libraries[variant]
+    law = ManifestLibrary(_folder(generated_root, variant) / "paper")
+    for lib, symbols in ((model, ("p",)), (law, ("p", "k"))):
+        for symbol in symbols:
+            n = lib.manifest["sizes"][symbol]
+            in_c = np.array((ctypes.c_double * n).in_dll(lib.lib, f"{lib.manifest['prefix']}_{symbol}_default"))
+            assert np.array_equal(in_c, lib.manifest["defaults"][symbol])
+    assert law.manifest["defaults"]["p"] == model.manifest["defaults"]["p"]
 
 
 def test_library_is_built_once_into_the_cache(generated_root: Path, c_cache: Path) -> None:
