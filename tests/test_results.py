@@ -105,7 +105,8 @@ def _flight_with(angles_deg: np.ndarray, commands_deg: np.ndarray, t: np.ndarray
     """A flight whose pitch (as the paper plots it, nose up) and its command are given; yaw and roll at 0."""
     vehicle = Vehicle.load()
     n = len(t)
-    groups = {s: vehicle.group(s) for s in ("x", "u", "euler", "ref", "d")}
+    groups = {s: vehicle.group(s) for s in ("x", "u", "euler", "d")}
+    groups["ref"] = vehicle.controller("paper").group("ref")  # the paper law's φ, θ, ψ and altitude commands
     euler = np.zeros((n, 3))
     euler[:, 1] = -np.radians(angles_deg)
     refs = np.zeros((n, 4))

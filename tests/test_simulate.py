@@ -17,6 +17,7 @@ from quadsym.runtime.flight.simulate import replay, simulate
 from quadsym.runtime.spec.frame import PAPER_FRAME
 from quadsym.runtime.spec.options import Variant
 from quadsym.runtime.spec.scenario import PAPER_SCENARIO, load_scenario
+from quadsym.runtime.vehicle.functions import load_functions
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 
@@ -93,15 +94,19 @@ def test_open_loop_rk4_matches_cvodes(variant: Variant) -> None:
 
 def test_c_controller_equals_casadi_controller() -> None:
     vehicle = Vehicle.load(None, Variant.FULL)
-    k = gains(vehicle, load_scenario())
+    scenario = load_scenario()
+    controller = vehicle.controller("paper")
+    k = gains(vehicle, scenario, controller)
+    casadi = load_functions(controller.library.folder, controller.manifest)["controller"]  # paper/controller.casadi
+    dt = scenario.period
     rng = np.random.default_rng(3)
     x, _ = vehicle.hover()
     for _ in range(50):
         state = x + rng.normal(scale=0.1, size=x.size)
         ref = rng.uniform([0, -0.5, -0.5, -3], [10, 0.5, 0.5, 3])
         xc = rng.normal(size=1)
-        u_c, xc_c = vehicle.library.call("controller", state, xc, ref, vehicle.p, k)
-        u_ca, xc_ca = (np.array(v).ravel() for v in vehicle.casadi["controller"](state, xc, ref, vehicle.p, k))
+        u_c, xc_c = controller.library.call("controller", state, xc, ref, vehicle.p, k, dt)
+        u_ca, xc_ca = (np.array(v).ravel() for v in casadi(state, xc, ref, vehicle.p, k, dt))
         np.testing.assert_allclose(u_c, u_ca, rtol=1e-12, atol=1e-14)
         np.testing.assert_allclose(xc_c, xc_ca, rtol=1e-12, atol=1e-14)
 

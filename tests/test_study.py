@@ -20,6 +20,7 @@ from quadsym.runtime.spec.study import load_study
 from quadsym.runtime.study import metrics, sampling
 from quadsym.runtime.study.runs import fly
 from quadsym.runtime.study.sweep import run_study
+from quadsym.runtime.vehicle.controller import Controller
 from quadsym.runtime.vehicle.library import Library
 from quadsym.runtime.vehicle.vehicle import Vehicle
 from quadsym.runtime.verify import table2
@@ -106,6 +107,9 @@ def test_batch_kernel_flies_each_run_as_the_single_loop(method: str) -> None:
     vehicle = dataclasses.replace(host, library=Library(host.library.folder, host.manifest, host=False))
     scenario = dataclasses.replace(load_scenario("paper"), duration=6.0, method=method, substeps=1)
     p_plan = plan(vehicle, scenario)
+    law = p_plan.controller  # the paper law's loops: simulate and simulate_batch are its C, built portably here
+    portable = Library(law.library.folder, law.manifest, host=False)
+    p_plan = dataclasses.replace(p_plan, controller=Controller(law.law, portable))
     ps = np.tile(vehicle.p, (11, 1))
     ps[:, vehicle.group("p").index("m")] *= np.linspace(0.9, 1.1, 11)
     single = []
@@ -117,10 +121,10 @@ def test_batch_kernel_flies_each_run_as_the_single_loop(method: str) -> None:
             == 0
         )
         single.append(xs)
-    plain, status = _batch(vehicle, vehicle.library, ps, p_plan)
+    plain, status = _batch(vehicle, portable, ps, p_plan)
     assert not status.any()
     np.testing.assert_array_equal(plain, np.array(single))
-    for build in (host.library, host.batch):
+    for build in (law.library, law.batch):
         vector, status = _batch(host, build, ps, p_plan)
         assert not status.any()
         assert np.abs(vector - plain).max() <= 1e-9 * np.abs(plain).max()
@@ -145,9 +149,9 @@ def test_one_shared_wind_series_flies_as_that_series_given_to_every_run() -> Non
         loop.compiled_batch(vehicle, p_plan, x0s, np.tile(p_plan.winds, (2, 1, 1)), ps)
     m, n = vehicle.manifest, p_plan.n_periods
     out = [np.zeros(3 * (p_plan.n_samples + 1) * m.size(g)) for g in ("x", "u")]
-    code = vehicle.batch["simulate_batch"](
+    code = p_plan.controller.batch["simulate_batch"](
         3, x0s, np.tile(p_plan.xc0, (3, 1)), p_plan.refs, 2, np.tile(p_plan.winds, (2, 1, 1)), n, p_plan.substeps,
-        p_plan.method, p_plan.stride, ps, ps, np.tile(p_plan.k, (3, 1)), 1, *out, np.zeros(3),
+        p_plan.method, p_plan.stride, p_plan.period, ps, ps, np.tile(p_plan.k, (3, 1)), 1, *out, np.zeros(3),
     )  # fmt: skip
     assert code == -1
 
@@ -158,7 +162,7 @@ def test_batch_kernel_marks_a_non_finite_run_and_flies_the_others() -> None:
     p_plan = plan(vehicle, scenario)
     ps = np.tile(vehicle.p, (3, 1))
     ps[1, vehicle.group("p").index("L")] = 1e-9  # L/R of 7 ns: RK at 1 ms blows up
-    xs, status = _batch(vehicle, vehicle.batch, ps, p_plan)
+    xs, status = _batch(vehicle, p_plan.controller.batch, ps, p_plan)
     assert status[0] == status[2] == 0 and status[1] > 0
     assert np.isfinite(xs[[0, 2]]).all()
 
