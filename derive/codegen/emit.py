@@ -16,6 +16,7 @@ from quadsym.derive.codegen.backends.reference.backend import FILE as REFERENCE_
 from quadsym.derive.codegen.backends.reference.backend import REPOSITORY_DOCS
 from quadsym.derive.codegen.context import build_context
 from quadsym.derive.model import SymbolicModel, derive_model
+from quadsym.runtime.control.law import DEFAULT_PERIOD
 from quadsym.runtime.control.laws import BUNDLED, bundled
 from quadsym.runtime.files import (
     atomic_write_bytes,
@@ -30,9 +31,6 @@ from quadsym.runtime.spec.options import ModelOptions
 from quadsym.runtime.spec.scenario import Scenario
 
 BACKENDS: tuple[Backend, ...] = (CASADI, C, MJCF, MANIFEST)  # the manifest last: it records the others' hashes
-
-
-DEFAULT_PERIOD = 1e-3  # s: the controller period the bundled laws' default gains are placed for
 
 
 def render_model(model: SymbolicModel) -> Files:

@@ -20,7 +20,7 @@ from quadsym.derive.codegen.backends.c.loops import law_loop_specs
 from quadsym.derive.codegen.backends.casadi.backend import BACKEND as CASADI
 from quadsym.derive.codegen.backends.manifest.backend import BACKEND as MANIFEST
 from quadsym.derive.codegen.context import EmitContext, Emitted, spec_of
-from quadsym.runtime.control.law import GainContext, Law, ModelView, law_digest, named
+from quadsym.runtime.control.law import GainContext, Law, ModelView, gain_vector, law_digest, named
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.spec.manifest import Manifest
 from quadsym.runtime.spec.quantities import Group, Layout
@@ -120,21 +120,6 @@ def gain_context(
         jacobians=jacobians,
         states=manifest.groups["x"],
     )
-
-
-def gain_vector(law: Law, table: Group, ctx: GainContext, origin: str = "") -> list[float]:
-    values = law.rules(ctx)
-    missing = [name for name in table.names if name not in values]
-    if missing:
-        raise _fail(law, origin, f"its rules give no value for {', '.join(missing)}")
-    out = []
-    for q in table.quantities:
-        value = float(values[q.name])
-        problem = q.bounds.problem(value) if np.isfinite(value) else f"is not finite ({value})"
-        if problem:
-            raise InputError(origin or law.source, f"controller.{q.name}", f"gain {q.name} {problem}")
-        out.append(value)
-    return out
 
 
 def law_context(

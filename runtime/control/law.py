@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from quadsym.runtime.errors import InputError
 from quadsym.runtime.spec.quantities import Entry, Group, Layout, Table
 
 if TYPE_CHECKING:
@@ -107,6 +108,9 @@ class GainContext:
         return tensor - v["m"] * ((c @ c) * np.eye(3) - np.outer(c, c))
 
 
+DEFAULT_PERIOD = 1e-3  # s: the controller period of the default gains written into a law's C
+
+
 Builder = Callable[[ModelView], "tuple[ca.SX, ca.SX] | ca.SX"]  # → u (NU), or (u, xc_next)
 Rules = Callable[[GainContext], dict[str, float]]  # → every gain of k by name
 
@@ -174,3 +178,22 @@ def law_digest(law: Law) -> str:
     path = Path(law.source.split(":")[0])
     data = path.read_bytes() if path.is_file() else b""
     return hashlib.sha256(data + law.source.encode()).hexdigest()
+
+
+def gain_vector(law: Law, group: Group, ctx: GainContext, source: str = "") -> list[float]:
+    """The law's gains k in the group's order, by its rules, each checked against its bounds: an InputError
+    naming the scenario key it comes from (or controller.<gain>) where one is out of them."""
+    values = law.rules(ctx)
+    where = source or law.source.split(":")[0]
+    missing = [name for name in group.names if name not in values]
+    if missing:
+        raise InputError(where, "controller.law", f"law {law.name}: its rules give no value for {', '.join(missing)}")
+    out = []
+    for q in group.quantities:
+        value = float(values[q.name])
+        problem = q.bounds.problem(value) if math.isfinite(value) else f"is not finite ({value})"
+        if problem:
+            key = next((e.source for e in law.keys if e.name == q.name), f"controller.{q.name}")
+            raise InputError(where, key, f"law {law.name}: gain {q.name} {problem}")
+        out.append(value)
+    return out

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from quadsym.runtime.control.law import gain_vector
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.flight.commands import references
 from quadsym.runtime.flight.wind import wind_series
@@ -74,16 +75,7 @@ def gains(vehicle: Vehicle, scenario: Scenario, controller: Controller) -> np.nd
     each value checked against its bounds."""
     law = controller.law
     ctx = gain_context(vehicle, law.settings(scenario.gains), scenario.period, scenario.source)
-    values = law.rules(ctx)
-    out = []
-    for q in controller.group("k").quantities:
-        value = float(values[q.name])
-        problem = q.bounds.problem(value) if math.isfinite(value) else f"is not finite ({value})"
-        if problem:
-            key = next((e.source for e in law.keys if e.name == q.name), f"controller.{q.name}")
-            raise InputError(scenario.source, key, f"law {law.name}: gain {q.name} {problem}")
-        out.append(value)
-    return np.array(out)
+    return np.array(gain_vector(law, controller.group("k"), ctx, scenario.source))
 
 
 def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:

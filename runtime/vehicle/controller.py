@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from quadsym.runtime.control.law import GainContext, Law, law_digest
+from quadsym.runtime.control.law import DEFAULT_PERIOD, GainContext, Law, law_digest
 from quadsym.runtime.errors import BuildError, CompileError
 from quadsym.runtime.files import folder_lock, install_folder, recover_folder, staging_folder
 from quadsym.runtime.spec.manifest import Manifest
@@ -24,8 +24,6 @@ from quadsym.runtime.vehicle.library import Library, cache_root, private_folder
 
 if TYPE_CHECKING:
     from quadsym.runtime.vehicle.vehicle import Vehicle
-
-DEFAULT_PERIOD = 1e-3  # s, for the default gains written into a law's C
 
 
 @dataclass

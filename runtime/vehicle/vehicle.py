@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from quadsym.runtime.errors import BuildError, CompileError
+from quadsym.runtime.errors import BuildError
 from quadsym.runtime.files import folder_lock, install_folder, recover_folder, staging_folder
 from quadsym.runtime.spec.authority import check_authority, check_hover, flight_warnings
 from quadsym.runtime.spec.frame import Frame, load_frame
@@ -125,7 +125,6 @@ class Vehicle:
     p: np.ndarray
     frame: Frame | None = None
     _casadi: dict[str, ca.Function] | None = field(default=None, repr=False)
-    _batch: Library | None = field(default=None, repr=False)
     _controllers: dict[str, Controller] = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -168,18 +167,6 @@ class Vehicle:
     @property
     def label(self) -> str:
         return self.manifest.options.describe()
-
-    @property
-    def batch(self) -> Library:
-        """The same C built for the batch loop: this machine's vector unit, `omp simd` lanes and glibc's vector
-        math (manifest c.batch_flags); the plain build where that does not compile (another compiler or libc)."""
-        if self._batch is None:
-            c = self.manifest.c
-            try:
-                self._batch = Library(self.library.folder, self.manifest, c["batch_flags"], c["batch_libs"])
-            except CompileError:
-                self._batch = self.library
-        return self._batch
 
     @property
     def casadi(self) -> dict[str, ca.Function]:
