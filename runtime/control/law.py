@@ -175,9 +175,10 @@ def law_digest(law: Law) -> str:
     import hashlib
     from pathlib import Path
 
-    path = Path(law.source.split(":")[0])
-    data = path.read_bytes() if path.is_file() else b""
-    return hashlib.sha256(data + law.source.encode()).hexdigest()
+    path, *rest = law.source.split(":")
+    data = Path(path).read_bytes() if Path(path).is_file() else b""
+    where = ":".join([Path(path).name, *rest])  # no absolute path: a checkout elsewhere gives the same digest
+    return hashlib.sha256(data + where.encode()).hexdigest()
 
 
 def gain_vector(law: Law, group: Group, ctx: GainContext, source: str = "") -> list[float]:
