@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from support import random_states, rows_agree
 
+from quadsym.runtime.control.laws import BUNDLED
 from quadsym.runtime.vehicle.library import Library, build, cache_root
 
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
@@ -55,6 +56,17 @@ def test_c_compiles_strictly(cc: str, generated_root: Path, variant: str, tmp_pa
     )
     assert result.returncode == 0, result.stderr
     assert result.stderr == ""
+
+
+@pytest.mark.parametrize("law", BUNDLED)
+def test_each_laws_c_compiles_strictly(law: str, generated_root: Path, variant: str, tmp_path: Path) -> None:
+    """Without a warning: no two macros of its header the same name (the names of a group differ in more than
+    case)."""
+    source = _folder(generated_root, variant) / law / f"paper_{variant}_{law}.c"
+    result = subprocess.run(
+        [COMPILERS[0], *STRICT, "-O1", "-c", str(source), "-o", str(tmp_path / "law.o")], capture_output=True, text=True
+    )
+    assert result.returncode == 0 and result.stderr == "", result.stderr
 
 
 @pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler")

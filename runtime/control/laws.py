@@ -8,7 +8,7 @@ from pathlib import Path
 from quadsym.runtime.control.law import Law
 from quadsym.runtime.errors import InputError
 
-BUNDLED = ("paper", "geometric", "lqr")
+BUNDLED = ("paper", "px4", "geometric", "lqr")
 
 
 def bundled(name: str) -> Law:

@@ -69,7 +69,7 @@ def gain_table(layout: Layout) -> Table:
         for i in range(1, n + 1)
         for c in coordinates(n)
     ]
-    entries += [Entry(f"u0_{i}", "1", f"ESC {i} command at the trim") for i in range(1, n + 1)]
+    entries += [Entry(f"esc0_{i}", "1", f"ESC {i} command at the trim") for i in range(1, n + 1)]
     entries += [Entry(f"{s}0_{i}", unit, f"rotor {i} {s} at the trim") for s, unit in zip(ROTOR, ("rad/s", "A", "V"),
                 strict=True) for i in range(1, n + 1)]  # fmt: skip
     entries.append(Entry("integral_limit", "m·s", "bound of each error integral", POSITIVE))
@@ -159,7 +159,7 @@ def design(ctx: GainContext) -> Design:
 def rules(ctx: GainContext) -> dict[str, float]:
     d, n = design(ctx), ctx.n_rotors
     out = {f"K_{i + 1}_{c}": float(d.K[i, j]) for i in range(n) for j, c in enumerate(d.names)}
-    out |= {f"u0_{i + 1}": float(d.u_trim[i]) for i in range(n)}
+    out |= {f"esc0_{i + 1}": float(d.u_trim[i]) for i in range(n)}
     for r in ROTOR:
         out |= {f"{r}0_{i}": float(d.x_trim[ctx.states.index(f"{r}_{i}")]) for i in range(1, n + 1)}
     return out | {k: ctx.settings[k] for k in ("integral_limit", "integral_band", "yaw_band")}
@@ -191,7 +191,7 @@ def build(view: ModelView) -> tuple[ca.SX, ca.SX]:
     xc = ca.vertcat(*(view.xc[name] for name in INTEGRALS))
     delta = ca.vertcat(e_p, e_v, attitude, rates, *rotor, xc)
     names = coordinates(n)
-    u = [g[f"u0_{i}"] - sum(g[f"K_{i}_{c}"] * delta[j] for j, c in enumerate(names)) for i in range(1, n + 1)]
+    u = [g[f"esc0_{i}"] - sum(g[f"K_{i}_{c}"] * delta[j] for j, c in enumerate(names)) for i in range(1, n + 1)]
     grow = ca.vertcat(clip(e_p, -g["integral_band"], g["integral_band"]), clip(attitude[2], -g["yaw_band"],
                       g["yaw_band"])) * view.dt  # fmt: skip
     return clip(ca.vertcat(*u), 0, 1), clip(xc + grow, -g["integral_limit"], g["integral_limit"])

@@ -181,6 +181,8 @@ class Group:
         object.__setattr__(self, "_index", {q.name: k for k, q in enumerate(self.quantities)})
         if len(self._index) != len(self.quantities):
             raise ValueError(f"group {self.symbol}: duplicate names")
+        if len({name.upper() for name in self._index}) != len(self.quantities):  # the C header's macros
+            raise ValueError(f"group {self.symbol}: names that differ only in case")
 
     def __len__(self) -> int:
         return len(self.quantities)

@@ -348,12 +348,12 @@ extern "C" {
 #define HEXA_TILTED_FULL_LQR_K_K_6_INT_Y 201  /* 1/(unit), feedback of coordinate int_y on ESC 6 */
 #define HEXA_TILTED_FULL_LQR_K_K_6_INT_Z 202  /* 1/(unit), feedback of coordinate int_z on ESC 6 */
 #define HEXA_TILTED_FULL_LQR_K_K_6_INT_PSI 203  /* 1/(unit), feedback of coordinate int_psi on ESC 6 */
-#define HEXA_TILTED_FULL_LQR_K_U0_1 204  /* 1, ESC 1 command at the trim */
-#define HEXA_TILTED_FULL_LQR_K_U0_2 205  /* 1, ESC 2 command at the trim */
-#define HEXA_TILTED_FULL_LQR_K_U0_3 206  /* 1, ESC 3 command at the trim */
-#define HEXA_TILTED_FULL_LQR_K_U0_4 207  /* 1, ESC 4 command at the trim */
-#define HEXA_TILTED_FULL_LQR_K_U0_5 208  /* 1, ESC 5 command at the trim */
-#define HEXA_TILTED_FULL_LQR_K_U0_6 209  /* 1, ESC 6 command at the trim */
+#define HEXA_TILTED_FULL_LQR_K_ESC0_1 204  /* 1, ESC 1 command at the trim */
+#define HEXA_TILTED_FULL_LQR_K_ESC0_2 205  /* 1, ESC 2 command at the trim */
+#define HEXA_TILTED_FULL_LQR_K_ESC0_3 206  /* 1, ESC 3 command at the trim */
+#define HEXA_TILTED_FULL_LQR_K_ESC0_4 207  /* 1, ESC 4 command at the trim */
+#define HEXA_TILTED_FULL_LQR_K_ESC0_5 208  /* 1, ESC 5 command at the trim */
+#define HEXA_TILTED_FULL_LQR_K_ESC0_6 209  /* 1, ESC 6 command at the trim */
 #define HEXA_TILTED_FULL_LQR_K_OMEGA0_1 210  /* rad/s, rotor 1 omega at the trim */
 #define HEXA_TILTED_FULL_LQR_K_OMEGA0_2 211  /* rad/s, rotor 2 omega at the trim */
 #define HEXA_TILTED_FULL_LQR_K_OMEGA0_3 212  /* rad/s, rotor 3 omega at the trim */

@@ -460,14 +460,14 @@ extern "C" {
 #define OCTO_COAX_X8_PAPER_LQR_K_K_8_INT_Y 317  /* 1/(unit), feedback of coordinate int_y on ESC 8 */
 #define OCTO_COAX_X8_PAPER_LQR_K_K_8_INT_Z 318  /* 1/(unit), feedback of coordinate int_z on ESC 8 */
 #define OCTO_COAX_X8_PAPER_LQR_K_K_8_INT_PSI 319  /* 1/(unit), feedback of coordinate int_psi on ESC 8 */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_1 320  /* 1, ESC 1 command at the trim */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_2 321  /* 1, ESC 2 command at the trim */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_3 322  /* 1, ESC 3 command at the trim */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_4 323  /* 1, ESC 4 command at the trim */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_5 324  /* 1, ESC 5 command at the trim */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_6 325  /* 1, ESC 6 command at the trim */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_7 326  /* 1, ESC 7 command at the trim */
-#define OCTO_COAX_X8_PAPER_LQR_K_U0_8 327  /* 1, ESC 8 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_1 320  /* 1, ESC 1 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_2 321  /* 1, ESC 2 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_3 322  /* 1, ESC 3 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_4 323  /* 1, ESC 4 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_5 324  /* 1, ESC 5 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_6 325  /* 1, ESC 6 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_7 326  /* 1, ESC 7 command at the trim */
+#define OCTO_COAX_X8_PAPER_LQR_K_ESC0_8 327  /* 1, ESC 8 command at the trim */
 #define OCTO_COAX_X8_PAPER_LQR_K_OMEGA0_1 328  /* rad/s, rotor 1 omega at the trim */
 #define OCTO_COAX_X8_PAPER_LQR_K_OMEGA0_2 329  /* rad/s, rotor 2 omega at the trim */
 #define OCTO_COAX_X8_PAPER_LQR_K_OMEGA0_3 330  /* rad/s, rotor 3 omega at the trim */

@@ -224,10 +224,10 @@ extern "C" {
 #define QUAD_X450_CAMERA_PAPER_LQR_K_K_4_INT_Y 109  /* 1/(unit), feedback of coordinate int_y on ESC 4 */
 #define QUAD_X450_CAMERA_PAPER_LQR_K_K_4_INT_Z 110  /* 1/(unit), feedback of coordinate int_z on ESC 4 */
 #define QUAD_X450_CAMERA_PAPER_LQR_K_K_4_INT_PSI 111  /* 1/(unit), feedback of coordinate int_psi on ESC 4 */
-#define QUAD_X450_CAMERA_PAPER_LQR_K_U0_1 112  /* 1, ESC 1 command at the trim */
-#define QUAD_X450_CAMERA_PAPER_LQR_K_U0_2 113  /* 1, ESC 2 command at the trim */
-#define QUAD_X450_CAMERA_PAPER_LQR_K_U0_3 114  /* 1, ESC 3 command at the trim */
-#define QUAD_X450_CAMERA_PAPER_LQR_K_U0_4 115  /* 1, ESC 4 command at the trim */
+#define QUAD_X450_CAMERA_PAPER_LQR_K_ESC0_1 112  /* 1, ESC 1 command at the trim */
+#define QUAD_X450_CAMERA_PAPER_LQR_K_ESC0_2 113  /* 1, ESC 2 command at the trim */
+#define QUAD_X450_CAMERA_PAPER_LQR_K_ESC0_3 114  /* 1, ESC 3 command at the trim */
+#define QUAD_X450_CAMERA_PAPER_LQR_K_ESC0_4 115  /* 1, ESC 4 command at the trim */
 #define QUAD_X450_CAMERA_PAPER_LQR_K_OMEGA0_1 116  /* rad/s, rotor 1 omega at the trim */
 #define QUAD_X450_CAMERA_PAPER_LQR_K_OMEGA0_2 117  /* rad/s, rotor 2 omega at the trim */
 #define QUAD_X450_CAMERA_PAPER_LQR_K_OMEGA0_3 118  /* rad/s, rotor 3 omega at the trim */
