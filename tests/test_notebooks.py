@@ -93,3 +93,25 @@ def test_monte_carlo_notebook() -> None:
     assert number(out, r"linear fit R² = ([\d.]+)") > 0.5
     # varied alone, the top driver gives most of the spread that all of them give together
     assert number(out, r"with all dispersed: ([\d.]+)") > 0.5
+
+
+@pytest.mark.slow
+def test_control_design_notebook() -> None:
+    out = run("06_control_design")
+    residuals = [float(v) for v in re.findall(r"residual ([\d.e+-]+),", out)]
+    assert len(residuals) == 3 and max(residuals) <= 1e-10
+    assert number(out, r"hummingbird 5 m/s: residual [\d.e+-]+, roll [-\d.]+°, pitch ([-\d.]+)°") > 0.5  # into drag
+    assert "controllable: 24 of 25 states" in out  # all but the quaternion's norm
+    assert number(out, r"LQR gain vs python-control: ([\d.e+-]+)") <= 1e-8
+    assert number(out, r"closed-loop eigenvalues vs python-control: ([\d.e+-]+)") <= 1e-8
+    assert number(out, r"largest closed-loop \|z\| = ([\d.]+)") < 1.0
+    rows = re.findall(
+        r"^(\w+)\s+(altitude step|position step|figure-eight)\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)$", out, re.M
+    )
+    assert len(rows) == 7  # the paper law's altitude step, then each position law on both
+    eight = {law: float(err) for law, scenario, err, _, _ in rows if scenario == "figure-eight"}
+    # feed-forward of jerk and acceleration, of acceleration, of velocity only
+    assert eight["geometric"] < eight["px4"] < eight["lqr"] < 1.0
+    for law, _, err, peak, saturated in rows:
+        assert float(err) < 1.0 and 0.0 <= float(saturated) < 0.1 and 600 < float(peak) < 800, law
+    assert 45.0 <= number(out, r"phase margin ([\d.]+)°") < 180.0  # an LQR loop keeps a wide phase margin
