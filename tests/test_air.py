@@ -270,9 +270,11 @@ def test_mujoco_agrees_in_wind_with_every_effect_on(hummingbird: Vehicle) -> Non
 
 @pytest.mark.slow
 def test_mujoco_agrees_over_the_gust_scenario(hummingbird: Vehicle) -> None:
-    scenario = load_scenario("gust")
-    analytical = simulate(hummingbird, scenario, sample=scenario.period)
-    engine = simulate(hummingbird, scenario, sample=scenario.period, plant=MujocoPlant(hummingbird, 1e-3, 5))
+    scenario = load_scenario("gust")  # to 12 s: the take-off, the gust (7-9 s), the roll and pitch steps
+    analytical = simulate(hummingbird, scenario, t_final=12.0, sample=scenario.period)
+    engine = simulate(
+        hummingbird, scenario, t_final=12.0, sample=scenario.period, plant=MujocoPlant(hummingbird, 1e-3, 5)
+    )
     assert max(max_difference(analytical, engine).values()) <= 1e-6
 
 

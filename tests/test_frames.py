@@ -94,12 +94,17 @@ def test_each_frame_agrees_with_mujoco_open_loop(vehicle: Vehicle) -> None:
     assert np.degrees(np.abs(analytical.angles[-1])).max() > 5.0  # it did turn
 
 
+MUJOCO_SECONDS = 12.0
+
+
 @pytest.mark.slow
 def test_each_frame_agrees_with_mujoco_over_the_paper_scenario(vehicle: Vehicle) -> None:
     scenario = load_scenario(default_scenario(vehicle.frame.name))
-    analytical = simulate(vehicle, scenario, sample=scenario.period)
+    # to 12 s: every command of the scenario (the pitch step at 11 s) and a second after it; the paper frame's
+    # whole 20 s is test_verify's
+    analytical = simulate(vehicle, scenario, t_final=MUJOCO_SECONDS, sample=scenario.period)
     plant = MujocoPlant(vehicle, scenario.period, scenario.substeps)
-    engine = simulate(vehicle, scenario, sample=scenario.period, plant=plant)
+    engine = simulate(vehicle, scenario, t_final=MUJOCO_SECONDS, sample=scenario.period, plant=plant)
     assert max(max_difference(analytical, engine).values()) <= 1e-6
 
 

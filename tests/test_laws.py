@@ -15,6 +15,7 @@ from quadsym.runtime import Vehicle, load_scenario, simulate
 from quadsym.runtime.control import lqr
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.flight.trajectory import evaluate
+from quadsym.runtime.spec.frame import bundled_frames
 from quadsym.runtime.spec.scenario import Trajectory, with_law
 from quadsym.runtime.vehicle.controller import gain_context
 
@@ -183,3 +184,26 @@ def test_trajectory_derivatives_are_those_of_its_path(trajectory: Trajectory) ->
     for order in range(1, 4):
         central = (evaluate(trajectory, t + h)[order - 1] - evaluate(trajectory, t - h)[order - 1]) / (2 * h)
         assert np.allclose(values[order], central, atol=1e-4 * max(1.0, np.abs(values[order]).max()))
+
+
+POSITION_LAWS = ("px4", "geometric", "lqr")
+FRAMES = {path.stem: path for path in bundled_frames()}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("frame", sorted(FRAMES))
+def test_every_position_law_flies_every_bundled_frame(frame: str) -> None:
+    """The position step (within 0.15 m of its 1.7 m and 10° of its 90° after 4 s or more) and the 2 m circle (within
+    0.6 m: the lqr law, designed about hover, lags it most) with each position law; the paper law flies every frame
+    in test_frames."""
+    vehicle = Vehicle.load(FRAMES[frame])
+    step, circle = load_scenario("position_step"), load_scenario("circle")
+    path = evaluate(circle.trajectory, np.arange(8.0, 16.0 + 1e-9, 0.01))[0]
+    for law in POSITION_LAWS:
+        f = simulate(vehicle, with_law(step, law))
+        end = np.array([f.at(10.0, n) for n in ("x", "y", "z")])
+        assert np.abs(end - [1.0, 1.0, 3.0]).max() < 0.15, (law, end)
+        assert abs(np.degrees(f.at(10.0, "psi")) - 90.0) < 10.0, law
+        g = simulate(vehicle, with_law(circle, law))
+        flown = np.array([[g.at(t, n) for n in ("x", "y", "z")] for t in np.arange(8.0, 16.0 + 1e-9, 0.01)])
+        assert np.linalg.norm(flown - path.T, axis=1).max() < 0.6, (law, frame)
