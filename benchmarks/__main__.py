@@ -1,10 +1,10 @@
-"""python -m benchmarks [calls|scenario|single_flight|batch|work_precision|all]"""
+"""python -m benchmarks [calls|scenario|single_flight|laws|batch|work_precision|all]"""
 
 from __future__ import annotations
 
 import sys
 
-from benchmarks import batch, calls, scenario, single_flight, work_precision
+from benchmarks import batch, calls, laws, scenario, single_flight, work_precision
 
 
 def main(argv: list[str]) -> int:
@@ -13,6 +13,7 @@ def main(argv: list[str]) -> int:
         "calls": calls.report,
         "scenario": scenario.report,
         "single_flight": single_flight.report,
+        "laws": laws.report,
         "batch": batch.report,
         "work_precision": work_precision.report,
     }

@@ -1,0 +1,139 @@
+"""Each bundled law on the paper frame (full model): ns per controller call in C, built as the runtime builds the
+loops (host flags), at hover with the law's default gains; the paper law beside the fused controller of the round
+before the laws (commit fab533e, built from its committed C in the same run); the closed loop's cost per period;
+and the batch kernel's drone-seconds per second with each law."""
+
+from __future__ import annotations
+
+import dataclasses
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from quadsym.runtime.control.laws import BUNDLED
+from quadsym.runtime.flight.loop import compiled_batch
+from quadsym.runtime.flight.plan import plan
+from quadsym.runtime.flight.simulate import simulate
+from quadsym.runtime.spec.scenario import load_scenario, with_law
+from quadsym.runtime.vehicle.library import compiler
+from quadsym.runtime.vehicle.vehicle import Vehicle
+
+HERE = Path(__file__).parent
+DRIVER = HERE / "controller_driver.c"
+BEFORE = "fab533e"  # the last commit with the fused paper controller
+GOALS = {"paper": None, "px4": 150.0, "geometric": 150.0, "lqr": 60.0}  # ns per call
+
+
+def _flags(manifest_c: dict) -> list[str]:
+    return [f for f in manifest_c["flags"] if f != "-fPIC"] + list(manifest_c["host_flags"])
+
+
+def controller_ns(source: Path, prefix: str, flags: list[str], stdin: str, extra: tuple[str, ...] = ()) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        exe = Path(tmp) / "bench"
+        names = [
+            f"-DCONTROLLER={prefix}_controller",
+            f"-DP_DEFAULT={prefix}_p_default",
+            f"-DK_DEFAULT={prefix}_k_default",
+        ]
+        cmd = [
+            compiler(),
+            *flags,
+            *extra,
+            *names,
+            f"-I{source.parent}",
+            "-o",
+            str(exe),
+            str(DRIVER),
+            str(source),
+            "-lm",
+        ]
+        subprocess.run(cmd, check=True)
+        out = subprocess.run([str(exe), "1000000"], input=stdin, check=True, capture_output=True, text=True)
+        return float(out.stdout.split()[0])
+
+
+def _stdin(x: np.ndarray, nxc: int, nref: int, ref: dict[int, float]) -> str:
+    refs = np.zeros(nref)
+    for i, v in ref.items():
+        refs[i] = v
+    return " ".join([str(len(x)), str(nxc), str(nref), *map(repr, x.tolist()), *map(repr, refs.tolist())])
+
+
+def before_ns(vehicle: Vehicle, x: np.ndarray) -> float | None:
+    """The fused paper controller of commit BEFORE, from its committed C (None outside a git checkout)."""
+    root = HERE.parent
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        for name in ("paper_full.c", "paper_full.h", "paper_full_kernels.c"):
+            out = subprocess.run(["git", "show", f"{BEFORE}:generated/paper_full/{name}"], cwd=root,
+                                 capture_output=True)  # fmt: skip
+            if out.returncode:
+                return None
+            (folder / name).write_bytes(out.stdout)
+        flags = _flags(vehicle.manifest.c)
+        stdin = _stdin(x, 1, 4, {0: float(x[2])})
+        return controller_ns(folder / "paper_full.c", "paper_full", flags, stdin, ("-DPERIOD_IN_K",))
+
+
+def scenario_for(law: str):
+    return load_scenario() if law == "paper" else with_law(load_scenario("position_step"), law)
+
+
+def loop_ns(vehicle: Vehicle, law: str) -> float:
+    """The compiled closed loop's ns per 1 ms period at RK3, one step per period, 20 s (best of 3)."""
+    scenario = dataclasses.replace(scenario_for(law), duration=20.0, method="rk3", substeps=1)
+    simulate(vehicle, scenario)
+    best = min(_timed(lambda: simulate(vehicle, scenario)) for _ in range(3))
+    return best / 20_000 * 1e9
+
+
+def _timed(fn) -> float:
+    start = time.perf_counter()
+    fn()
+    return time.perf_counter() - start
+
+
+def batch_rate(vehicle: Vehicle, law: str, n_runs: int = 1024, seconds: float = 2.0) -> float:
+    """Drone-seconds per wall second of the batch kernel with the law, on one process, in calls of 64 runs."""
+    scenario = dataclasses.replace(scenario_for(law), duration=seconds, sample=0.1, method="rk3", substeps=1)
+    p_plan = plan(vehicle, scenario)
+    ps = np.tile(vehicle.p, (64, 1))
+    x0s = np.tile(p_plan.x0, (64, 1))
+    compiled_batch(vehicle, p_plan, x0s, p_plan.winds[None], ps)
+    start = time.perf_counter()
+    for _ in range(n_runs // 64):
+        compiled_batch(vehicle, p_plan, x0s, p_plan.winds[None], ps)
+    return n_runs * seconds / (time.perf_counter() - start)
+
+
+def report() -> list[str]:
+    vehicle = Vehicle.load()
+    x, _ = vehicle.hover(2.0)
+    lines = ["control laws on the paper frame (full model), default gains, at hover"]
+    results = {}
+    for law in BUNDLED:
+        controller = vehicle.controller(law)
+        m = controller.manifest
+        ref_names = controller.group("ref").names
+        altitude = next(n for n in ("altitude_cmd", "z_cmd") if n in ref_names)
+        stdin = _stdin(x, m.size("xc"), m.size("ref"), {ref_names.index(altitude): float(x[2])})
+        source = controller.library.folder / m.c["source"]
+        results[law] = controller_ns(source, m.prefix, _flags(m.c), stdin)
+    before = before_ns(vehicle, x)
+    for law, ns in results.items():
+        goal = GOALS.get(law)
+        note = f" (goal ≤ {goal:.0f} ns)" if goal else ""
+        if law == "paper" and before:
+            note = f"; the fused controller before the laws ({BEFORE}): {before:.1f} ns → {ns / before:.2f}×"
+        lines.append(f"  {law:10} controller call {ns:7.1f} ns{note}")
+    for law in BUNDLED:
+        lines.append(
+            f"  {law:10} closed loop {loop_ns(vehicle, law):7.0f} ns per period (RK3, 1 ms), batch"
+            f" {batch_rate(vehicle, law):,.0f} drone-s/s on one process"
+        )
+    lines.append("  (crazyflow's batched simulator, for the ratio: python -m benchmarks batch)")
+    return lines
