@@ -4,6 +4,7 @@ processes or on a Dask cluster, and write its tables, summary and report (docs/s
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from quadsym.runtime.errors import InputError
@@ -52,5 +53,10 @@ def run(args: argparse.Namespace) -> int:
         if name in summary["metrics"]:
             m = summary["metrics"][name]
             print(f"  {name}: median {m['p50']:.3f}°, 95th percentile {m['p95']:.3f}°, worst {m['max']:.3f}°")
-    print(f"results: {out}/runs.parquet, envelopes.parquet, summary.json, report.png")
+    if "report_error" in summary:
+        problem = summary["report_error"]
+        print(f"quadsym: warning: report.png not drawn ({problem}); the runs are saved", file=sys.stderr)
+        print(f"results: {out}/runs.parquet, envelopes.parquet, summary.json")
+    else:
+        print(f"results: {out}/runs.parquet, envelopes.parquet, summary.json, report.png")
     return 0

@@ -22,6 +22,34 @@ def headline(runs: pa.Table) -> list[str]:
     return picks[:6]
 
 
+CONSTANT = 1e-12  # a spread below this fraction of the values' size is round-off: one bar, not a histogram
+
+
+def histogram(ax: plt.Axes, values: np.ndarray) -> None:
+    """A histogram of the finite values; one bar and a note where they are constant to round-off (numpy cannot
+    cut a range of a few ulps into bins), a note where there are none."""
+    if not len(values):
+        ax.text(0.5, 0.5, "no finite values", ha="center", va="center", transform=ax.transAxes)
+        return
+    lo, hi = float(values.min()), float(values.max())
+    scale = max(abs(lo), abs(hi))
+    edges = None
+    if hi - lo > CONSTANT * scale:
+        try:
+            edges = np.histogram_bin_edges(values, bins=min(40, max(5, len(values) // 10)))
+        except ValueError:  # too many bins for the range: constant after all
+            edges = None
+    if edges is not None:
+        ax.hist(values, bins=edges, color="C0", alpha=0.8)
+        return
+    middle = 0.5 * (lo + hi)
+    width = 0.1 * abs(middle) if middle else 1.0
+    ax.bar([middle], [len(values)], width=width, color="C0", alpha=0.8)
+    ax.set_xlim(middle - 5 * width, middle + 5 * width)
+    note = f"all {len(values)} runs: {middle:.6g}" + (f"\n(spread {hi - lo:.2g})" if hi > lo else "")
+    ax.text(0.03, 0.95, note, ha="left", va="top", fontsize=8, transform=ax.transAxes)
+
+
 def figure(
     study: Study, runs: pa.Table, times: np.ndarray, bands: np.ndarray, nominal: np.ndarray, channels: list[str]
 ) -> plt.Figure:
@@ -34,8 +62,7 @@ def figure(
     fig, axes = plt.subplots(rows, 3, figsize=(13, 3.2 * rows), squeeze=False)
     for ax, name in zip(axes[:2].ravel(), metrics, strict=False):
         values = runs.column(name).to_numpy(zero_copy_only=False).astype(float)
-        values = values[np.isfinite(values)]
-        ax.hist(values, bins=min(40, max(5, len(values) // 10)), color="C0", alpha=0.8)
+        histogram(ax, values[np.isfinite(values)])
         ax.set_title(name, fontsize=9)
         ax.set_ylabel("runs")
     for ax in axes[:2].ravel()[len(metrics) :]:

@@ -100,11 +100,18 @@ class Store:
     def envelopes(self) -> np.ndarray:
         return np.concatenate([np.load(self._paths(c[0])[1]) for c in self.chunks()])
 
-    def finish(self, runs: pa.Table, envelopes: pa.Table, summary: dict[str, object], report: bytes) -> None:
+    def write_tables(self, runs: pa.Table, envelopes: pa.Table) -> None:
+        """runs.parquet and envelopes.parquet: written before the report is drawn, so that no report loses them."""
         self._parquet(runs, self.folder / "runs.parquet")
         self._parquet(envelopes, self.folder / "envelopes.parquet")
+
+    def finish(self, summary: dict[str, object], report: bytes | None) -> None:
+        """report.png (or, where it could not be drawn, no stale one), then summary.json last."""
+        if report is None:
+            (self.folder / "report.png").unlink(missing_ok=True)
+        else:
+            atomic_write(self.folder / "report.png", lambda tmp: tmp.write_bytes(report))
         atomic_write_text(self.folder / "summary.json", json.dumps(summary, indent=2, default=float))
-        atomic_write(self.folder / "report.png", lambda tmp: tmp.write_bytes(report))
 
 
 def rows_table(rows: Iterable[dict[str, float]]) -> pa.Table:

@@ -66,18 +66,32 @@ def run_study(
     quantiles = dict(zip(qs, percentiles(envelopes, qs), strict=True))
     bands = np.array([quantiles[q] for q in FAN])
     env_table = envelope_table(times, quantiles, nominal_channels, channel_names(vehicle), study.keep.percentiles)
-    from quadsym.runtime.plots import study as report
-
-    figure = report.figure(study, runs, times, bands, nominal_channels, channel_names(vehicle))
+    store.write_tables(runs, env_table)  # the flown runs are saved before the report can fail
     try:
-        image = png_bytes(figure)
-    finally:
-        report.plt.close(figure)
+        image: bytes | None = report_png(study, runs, times, bands, nominal_channels, channel_names(vehicle))
+        problem = None
+    except Exception as exc:  # a report that cannot be drawn must not cost the runs: say so and keep the rest
+        image, problem = None, (f"{type(exc).__name__}: {exc}".splitlines() or ["?"])[0]
     summary = summarize(study, runs, time.perf_counter() - start)
     summary["timings_s"] = {"runs": flown - start, "tables_and_report": time.perf_counter() - flown}
     summary["flown_now"] = sum(len(c) for c in todo)
-    store.finish(runs, env_table, summary, image)
+    if problem is not None:
+        summary["report_error"] = problem
+    store.finish(summary, image)
     return summary
+
+
+def report_png(
+    study: Study, runs: pa.Table, times: np.ndarray, bands: np.ndarray, nominal: np.ndarray, names: list[str]
+) -> bytes:
+    """report.png's bytes: the figure drawn and closed."""
+    from quadsym.runtime.plots import study as report
+
+    figure = report.figure(study, runs, times, bands, nominal, names)
+    try:
+        return png_bytes(figure)
+    finally:
+        report.plt.close(figure)
 
 
 def _results(study: Study, todo: list[list[int]], executor: cf.Executor | None) -> Iterator[Batch]:

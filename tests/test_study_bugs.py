@@ -1,0 +1,116 @@
+"""Studies: the tester's bugs, each held by a test that failed before its fix (a report of a metric constant to
+round-off, a refused study's leftovers, the distributions' edges, the sweep's arguments, a resumed study's count
+and progress, a corrupted chunk)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+import pytest
+from test_study import SHORT_SCENARIO
+
+from quadsym.runtime.cli import main
+from quadsym.runtime.plots import plt
+from quadsym.runtime.plots import study as report
+from quadsym.runtime.spec.study import load_study
+from quadsym.runtime.study import runs as study_runs
+
+# 4 s, no turbulence: a run takes a few tens of milliseconds
+QUIET = (
+    SHORT_SCENARIO.replace("duration = 12.0", "duration = 4.0")
+    .replace("t = 6.0", "t = 2.0")
+    .replace('[turbulence]\nseed = 3\nintensity = "light"\n', "")
+)
+
+SMALL = """
+scenario = "short.toml"
+runs = {runs}
+seed = 5
+[[vary]]
+key = "body.mass"
+dist = "normal"
+std = {std}
+[metrics]
+windows = [[2.0, 4.0]]
+"""
+
+
+def _study(tmp_path: Path, runs: int = 4, std: float = 0.05, scenario: str = QUIET, extra: str = "") -> Path:
+    (tmp_path / "short.toml").write_text(scenario)
+    path = tmp_path / "study.toml"
+    path.write_text(SMALL.format(runs=runs, std=std) + extra)
+    return path
+
+
+def _mtimes(folder: Path) -> dict[Path, int]:
+    return {p: p.stat().st_mtime_ns for p in folder.rglob("*") if p.is_file()}
+
+
+# ---- 1: a report of a metric constant to round-off -----------------------------------------------------------------
+
+
+def test_report_of_a_metric_constant_to_round_off_draws_one_bar(tmp_path: Path) -> None:
+    """Values an ulp apart: numpy cannot cut them into 5 bins ("too many bins"); the report draws one bar."""
+    study = load_study(_study(tmp_path))
+    value = 707.9906545276789
+    values = np.array([value, np.nextafter(value, 1e4)] * 3)
+    with pytest.raises(ValueError, match="[Tt]oo many bins"):
+        np.histogram(values, bins=5)  # what the report called
+    runs = pa.table({"run": np.arange(6), "omega_max": values, "roll_max_error_2_4": np.linspace(0.1, 0.2, 6)})
+    times = np.linspace(0.0, 4.0, 41)
+    channels = ["yaw_deg", "roll_deg", "pitch_deg", "z", "omega_1", "omega_2", "omega_3", "omega_4"]
+    bands = np.zeros((7, len(times), len(channels)))
+    fig = report.figure(study, runs, times, bands, np.zeros((len(times), len(channels))), channels)
+    try:
+        omega_ax = next(ax for ax in fig.axes if ax.get_title() == "omega_max")
+        heights = [bar.get_height() for bar in omega_ax.patches]
+        assert heights == [6.0]  # one bar of all six runs
+        assert any("all 6 runs: 707.991" in t.get_text() for t in omega_ax.texts)
+        roll_ax = next(ax for ax in fig.axes if ax.get_title() == "roll_max_error_2_4")
+        assert sum(bar.get_height() for bar in roll_ax.patches) == 6.0 and len(roll_ax.patches) == 5
+    finally:
+        plt.close(fig)
+
+
+def test_sweep_with_a_metric_constant_to_round_off_finishes_with_its_report(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The whole sweep, each run's omega_max set an ulp apart (as lanes of the batch kernel can give)."""
+    real = study_runs.run_metrics
+
+    def ulps(trace, windows, which):  # noqa: ANN001, ANN202
+        row = real(trace, windows, which)
+        row["omega_max"] = float(np.nextafter(700.0, 800.0)) if trace.z[-1] > 1.99 else 700.0
+        return row
+
+    monkeypatch.setattr(study_runs, "run_metrics", ulps)
+    out = tmp_path / "out"
+    assert main(["sweep", str(_study(tmp_path, runs=6)), "--out", str(out)]) == 0
+    assert (out / "report.png").stat().st_size > 10_000
+    assert pq.read_table(out / "runs.parquet").num_rows == 6
+    assert "report_error" not in json.loads((out / "summary.json").read_text())
+
+
+def test_a_report_that_fails_keeps_the_runs_and_a_rerun_flies_none(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    def broken(*args: object) -> None:
+        raise ValueError("the report broke")
+
+    monkeypatch.setattr(report, "figure", broken)
+    path, out = _study(tmp_path), tmp_path / "out"
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "report.png not drawn (ValueError: the report broke)" in err and "Traceback" not in err
+    assert pq.read_table(out / "runs.parquet").column("run").to_pylist() == [0, 1, 2, 3]
+    assert (out / "envelopes.parquet").exists() and not (out / "report.png").exists()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["runs"] == 4 and summary["report_error"] == "ValueError: the report broke"
+    chunks = _mtimes(out / "chunks")
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    assert _mtimes(out / "chunks") == chunks  # nothing flown again
+    assert json.loads((out / "summary.json").read_text())["flown_now"] == 0
