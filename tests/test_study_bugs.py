@@ -11,6 +11,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
+from support import one_line_failure
 from test_study import SHORT_SCENARIO
 
 from quadsym.runtime.cli import main
@@ -114,3 +115,26 @@ def test_a_report_that_fails_keeps_the_runs_and_a_rerun_flies_none(
     assert main(["sweep", str(path), "--out", str(out)]) == 0
     assert _mtimes(out / "chunks") == chunks  # nothing flown again
     assert json.loads((out / "summary.json").read_text())["flown_now"] == 0
+
+
+# ---- 2: a study refused for a bad draw leaves nothing behind -------------------------------------------------------
+
+
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_a_study_refused_for_a_bad_draw_leaves_nothing_and_the_corrected_one_runs(
+    workers: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Seed 5, std 1 kg: run 75 draws a negative mass, after chunk 0 (runs 0-49) could be written."""
+    out = tmp_path / "out"
+    argv = ["sweep", str(_study(tmp_path, runs=100, std=1.0)), "--out", str(out), "--workers", workers]
+    err = one_line_failure(capsys, argv, [out])
+    assert "key 'vary': run 75 drew a frame that does not hold: body.mass" in err
+    assert main(["sweep", str(_study(tmp_path, runs=4, std=0.05)), "--out", str(out), "--workers", workers]) == 0
+    assert pq.read_table(out / "runs.parquet").num_rows == 4
+
+
+def test_a_refused_study_keeps_a_folder_it_did_not_make(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "out"
+    out.mkdir()
+    assert main(["sweep", str(_study(tmp_path, runs=100, std=1.0)), "--out", str(out)]) == 2
+    assert out.is_dir() and not list(out.iterdir())

@@ -7,6 +7,7 @@ whose stamp or shape is not this study's is flown again rather than trusted."""
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 from collections.abc import Iterable
@@ -28,6 +29,7 @@ class Store:
     def __init__(self, folder: str | Path, digest: str, source: str, total: int, n_samples: int, channels: int) -> None:
         self.folder, self.digest, self.source = Path(folder), digest, source
         self.total, self.n_samples, self.channels = total, n_samples, channels
+        self.created = False  # whether claim() made the folder
 
     # ---- the folder ----------------------------------------------------------------------------------------------
 
@@ -54,7 +56,27 @@ class Store:
             raise InputError(
                 self.source, "--out", f"{self.folder} is not empty and holds no study: choose another --out"
             )
+        self.created = not self.folder.exists()
         atomic_write_text(self.record, json.dumps({"digest": self.digest, **meta}, indent=2))
+
+    def discard(self) -> None:
+        """Remove what this study wrote here, for a study refused while flying (a bad draw): its results can never
+        be finished, and the corrected study must find the folder free. Only the files of a study's layout go."""
+        for sub, pattern in (
+            ("chunks", "runs_*"),
+            ("chunks", ".runs_*.part"),
+            ("trajectories", "run_*.parquet"),
+            ("trajectories", ".run_*.part"),
+        ):
+            for path in (self.folder / sub).glob(pattern):
+                path.unlink(missing_ok=True)
+        for sub in ("chunks", "trajectories"):
+            with contextlib.suppress(OSError):  # only where empty
+                (self.folder / sub).rmdir()
+        self.record.unlink(missing_ok=True)
+        if self.created:
+            with contextlib.suppress(OSError):
+                self.folder.rmdir()
 
     def chunks(self) -> list[list[int]]:
         return [list(range(s, min(s + CHUNK, self.total))) for s in range(0, self.total, CHUNK)]

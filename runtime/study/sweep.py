@@ -26,9 +26,20 @@ from quadsym.runtime.verify import paper_angles
 MAX_WORKERS = 1024
 
 
+class RunInputError(InputError):
+    """An InputError of a worker's run, rebuilt whole in the caller's process (InputError's own pickling passes
+    its message as the one argument of a constructor that takes three)."""
+
+    def __reduce__(self) -> tuple[type, tuple[str, str, str]]:
+        return (RunInputError, (self.source, self.key, self.problem))
+
+
 def fly_chunk(study: Study, runs: list[int]) -> Batch:
     """One task: a chunk of runs through the compiled batch loop (what a worker runs)."""
-    return fly(study, runs)
+    try:
+        return fly(study, runs)
+    except InputError as exc:
+        raise RunInputError(exc.source, exc.key, exc.problem) from None
 
 
 def trajectory_columns(study: Study) -> list[str]:
@@ -55,6 +66,9 @@ def run_study(
         for batch in _results(study, todo, executor):
             store.write(batch, columns)
             bar.update(len(batch.runs))
+    except InputError:  # a run drew numbers out of bounds: refused, and nothing of it left in the folder
+        store.discard()
+        raise
     finally:
         bar.close()
     flown = time.perf_counter()
