@@ -19,6 +19,7 @@ from quadsym.runtime.plots import plt
 from quadsym.runtime.plots import study as report
 from quadsym.runtime.spec.study import load_study
 from quadsym.runtime.study import runs as study_runs
+from quadsym.runtime.study import sampling
 
 # 4 s, no turbulence: a run takes a few tens of milliseconds
 QUIET = (
@@ -138,3 +139,58 @@ def test_a_refused_study_keeps_a_folder_it_did_not_make(tmp_path: Path, capsys: 
     out.mkdir()
     assert main(["sweep", str(_study(tmp_path, runs=100, std=1.0)), "--out", str(out)]) == 2
     assert out.is_dir() and not list(out.iterdir())
+
+
+# ---- 3: the distributions' edges --------------------------------------------------------------------------------
+
+
+def test_truncnormal_far_from_its_mean_draws_the_truncated_normal(tmp_path: Path) -> None:
+    """motor.R: mean 0.15 Ω (the file's), std 1 mΩ, on [0.16, 0.17]: 10 to 20 σ away, where 1 − Φ(10) is below
+    double precision and the old inverse CDF put every draw at a bound. Each draw is checked against the
+    inverse CDF in 50 digits (mpmath) at the run's own uniform number."""
+    import mpmath
+
+    mpmath.mp.dps = 50
+    vary = '[[vary]]\nkey = "motor.R"\ndist = "truncnormal"\nstd = 0.001\nlow = 0.16\nhigh = 0.17\n'
+    path = tmp_path / "tn.toml"
+    (tmp_path / "short.toml").write_text(QUIET)
+    path.write_text('scenario = "short.toml"\nruns = 40\nseed = 9\n' + vary)
+    study = load_study(path)
+    a, b = mpmath.ncdf(10), mpmath.ncdf(20)  # (low - mean) / std, (high - mean) / std
+    drawn = []
+    for run in range(40):
+        u = np.random.default_rng(np.random.SeedSequence(9, spawn_key=(run,))).random(1)[0]
+        z = mpmath.sqrt(2) * mpmath.erfinv(2 * (a + mpmath.mpf(float(u)) * (b - a)) - 1)
+        expected = 0.15 + 0.001 * float(z)
+        value = sampling.draw(study, run).values["motor.R"][0]
+        assert value == pytest.approx(expected, rel=1e-9, abs=1e-12)
+        drawn.append(value)
+    assert 0.16 < min(drawn) and max(drawn) < 0.1605 and len(set(drawn)) == 40  # inside, near low, all different
+
+
+def test_lognormal_whose_median_defaults_to_a_negative_value_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """rotor[0].position is [-0.35, 0.35, 0.15]: median·exp(…) of -0.35 is negative, never a lognormal draw."""
+    path = tmp_path / "ln.toml"
+    path.write_text('runs = 3\nseed = 1\n[[vary]]\nkey = "rotor[0].position"\ndist = "lognormal"\nsigma = 0.1\n')
+    out = tmp_path / "out"
+    err = one_line_failure(capsys, ["sweep", str(path), "--out", str(out)], [out])
+    assert "key 'vary[1].median'" in err and "rotor[0].position" in err and "-0.35" in err and str(path) in err
+    # a positive median given in the file is drawn from as before
+    path.write_text(path.read_text() + "median = [0.35, 0.35, 0.15]\n")
+    study = load_study(path)
+    assert all(x > 0 for x in sampling.draw(study, 0).values["rotor[0].position"])
+
+
+def test_varying_the_turbulence_seed_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Each run's own turbulence seed would silently replace the varied one."""
+    (tmp_path / "short.toml").write_text(SHORT_SCENARIO)
+    path = tmp_path / "seed.toml"
+    path.write_text(
+        'scenario = "short.toml"\nruns = 2\nseed = 1\n'
+        '[[vary]]\nkey = "turbulence.seed"\ndist = "choice"\nvalues = [1, 2]\n'
+    )
+    out = tmp_path / "out"
+    err = one_line_failure(capsys, ["sweep", str(path), "--out", str(out)], [out])
+    assert "key 'vary[1].key'" in err and "own turbulence seed" in err and "vary the study's seed" in err

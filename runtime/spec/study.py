@@ -274,6 +274,12 @@ def _vary(r: Reader, table: dict[str, Any], n: int, frame: dict[str, Any], scena
     target = "scenario" if parts[0] in SCENARIO_SECTIONS else "frame"
     if parts[-1] in STRUCTURAL:
         raise r.fail(f"{where}.key", f"{key} changes the generated code's structure; vary numbers, not the layout")
+    if parts == ["turbulence", "seed"]:
+        raise r.fail(
+            f"{where}.key",
+            "each run flies its own turbulence seed, drawn from the study's seed (column turbulence_seed), which"
+            " would replace the varied one: vary the study's seed instead",
+        )
     try:
         value = get_key(frame if target == "frame" else scenario, parts)
     except KeyError:
@@ -291,6 +297,11 @@ def _vary(r: Reader, table: dict[str, Any], n: int, frame: dict[str, Any], scena
         if k not in numbers:
             raise r.fail(f"{where}.{k}", f"is required for dist = {dist!r}")
     numbers = _check_numbers(r, where, dist, numbers, len(nominal))
+    if dist == "lognormal" and "median" not in numbers and min(nominal) <= 0:
+        raise r.fail(
+            f"{where}.median",
+            f"defaults to {key}'s value in the {target} file, {min(nominal):g}, and must be positive: give a median",
+        )
     column = key.replace("[", "_").replace("]", "").replace(".", "_")
     return Vary(key, target, dist, numbers, nominal, column)
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.special import ndtr, ndtri
+from scipy.stats import truncnorm
 
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.spec.frame import Frame, parse_frame
@@ -35,12 +35,13 @@ def _draw(v: Vary, rng: np.random.Generator) -> tuple[float, ...]:
     n, k = v.size, v.numbers
     if v.dist == "normal":
         return tuple(rng.normal(k.get("mean", v.nominal), k["std"], n))
-    if v.dist == "truncnormal":  # by the inverse CDF of the normal over [low, high]
+    if v.dist == "truncnormal":  # by the inverse CDF of the normal over [low, high]: scipy's, exact in the tails
         mean, std = np.array(k.get("mean", v.nominal)), np.array(k["std"])
+        low, high = np.array(k["low"]), np.array(k["high"])
         safe = np.where(std > 0, std, 1.0)
-        a, b = ndtr((np.array(k["low"]) - mean) / safe), ndtr((np.array(k["high"]) - mean) / safe)
-        drawn = np.clip(mean + safe * ndtri(a + (b - a) * rng.random(n)), k["low"], k["high"])
-        return tuple(np.where(std > 0, drawn, np.clip(mean, k["low"], k["high"])))
+        u = rng.random(n)
+        drawn = np.clip(truncnorm.ppf(u, (low - mean) / safe, (high - mean) / safe, loc=mean, scale=safe), low, high)
+        return tuple(np.where(std > 0, drawn, np.clip(mean, low, high)))
     if v.dist == "uniform":
         return tuple(rng.uniform(k["low"], k["high"], n))
     if v.dist == "lognormal":
