@@ -19,6 +19,7 @@ PAPER_FRAME = FRAMES / "paper.toml"
 REFERENCES = ("body_centre", "centre_of_mass")
 N_ROTORS = (4, 12)  # the rotor counts the derivation accepts
 COINCIDENT = 1e-9  # m: two hubs closer than this are one place
+LIFTLESS = 1e-9  # an axis with no more z component than this gives no lift
 DISC_CLEARANCE = 0.1  # of the propeller radius: discs closer than this along their axis share a plane
 SHAPES = {"box": ("size",), "cylinder": ("radius", "length"), "rod": ("length",), "sphere": ("radius",), "point": ()}
 E_Z = (0.0, 0.0, 1.0)
@@ -159,6 +160,7 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
     rotors = _rotors(reader, data, values["propeller.radius"])
     payloads = _payloads(reader, data)
     parts = _parts(reader, data)
+    _check_names(reader, payloads, parts, len(rotors))
     reference, override = _inertia(reader, data)
     body = Body(values["body.mass"], (values["body.a"], values["body.b"], values["body.c"]))
     aerodynamics = _aerodynamics(reader, data)
@@ -166,7 +168,7 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
     ground_effect = reader.boolean(ground, "enabled", "ground_effect") if "ground_effect" in data else False
     battery = _battery(reader, data)
     values |= _section_values(aerodynamics, battery)
-    return Frame(
+    frame = Frame(
         name,
         source,
         sha256,
@@ -181,6 +183,27 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
         ground_effect,
         battery,
     )
+    if override is not None:
+        from quadsym.runtime.spec.mass import check_measured_inertia  # mass.py reads frames: imported here
+
+        check_measured_inertia(frame)
+    return frame
+
+
+def _check_names(reader: Reader, payloads: tuple[PointMass, ...], parts: tuple[Part, ...], n_rotors: int) -> None:
+    """A release drops every mass of its name: payload and part names must be unique and not those the mass
+    properties give the body and the rotors (runtime/spec/mass.py frame_parts)."""
+    reserved = {"body": "the body", "payloads": "the payloads joined"}
+    reserved |= {f"rotor{i}": f"rotor[{i}]" for i in range(1, n_rotors + 1)}
+    seen: dict[str, str] = {}
+    keyed = [(f"payload[{i}]", p.name) for i, p in enumerate(payloads, 1)]
+    keyed += [(f"part[{i}]", p.name) for i, p in enumerate(parts, 1)]
+    for prefix, name in keyed:
+        if name in reserved:
+            raise reader.fail(f"{prefix}.name", f"{name!r} is the name of {reserved[name]}: choose another")
+        if name in seen:
+            raise reader.fail(f"{prefix}.name", f"{name!r} is already {seen[name]}'s name: names must be unique")
+        seen[name] = prefix
 
 
 def _number(reader: Reader, table: dict[str, Any], key: str, default: float | None = None) -> float:
@@ -265,10 +288,11 @@ def _axis(reader: Reader, table: dict[str, Any], prefix: str) -> tuple[float, fl
     if "axis" not in table:
         return E_Z
     vector = np.array(reader.vector(table, "axis", prefix))
-    norm = float(np.linalg.norm(vector))
-    if not norm > 1e-9:
+    largest = float(np.abs(vector).max())
+    if not largest > 0:
         raise reader.fail(f"{prefix}.axis", f"must not be zero (got {vector.tolist()})")
-    unit = vector / norm
+    scaled = vector / largest  # first to a largest component of 1: the norm of huge components cannot overflow
+    unit = scaled / float(np.linalg.norm(scaled))
     return (float(unit[0]), float(unit[1]), float(unit[2]))
 
 
@@ -308,6 +332,12 @@ def _rotors(reader: Reader, data: dict[str, Any], radius: float) -> tuple[Rotor,
                     " away, or along the axis for a coaxial pair",
                 )
         rotors.append(rotor)
+    if all(r.axis[2] <= LIFTLESS for r in rotors):
+        raise reader.fail(
+            "rotor[1].axis",
+            f"no rotor's axis points up (their z components {[round(r.axis[2], 6) for r in rotors]}): nothing carries"
+            " the weight; give each rotor.axis a positive z component (body z is up)",
+        )
     return tuple(rotors)
 
 

@@ -8,12 +8,14 @@ numbers (the number itself here, a symbol there).
 from __future__ import annotations
 
 import dataclasses
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
 import numpy as np
 
+from quadsym.runtime.errors import InputError
 from quadsym.runtime.spec.frame import Frame
 from quadsym.runtime.spec.frame import Part as FramePart
 from quadsym.runtime.spec.quantities import PARAMETERS, Group
@@ -174,6 +176,66 @@ def inertia_about_origin(frame: Frame, props: MassProperties) -> np.ndarray:
     return props.inertia_centre_of_mass if frame.reference == "centre_of_mass" else props.inertia_body_centre
 
 
+class FrameWarning(UserWarning):
+    """A frame that can be flown but whose numbers disagree with each other."""
+
+
+MEASURED_SLACK = 0.02  # of its largest principal value: how far a measured tensor may fall below the masses' bound
+
+
+def physical_problem(tensor: np.ndarray) -> str:
+    """What keeps a tensor about a centre of mass from being a rigid body's ("" if nothing): positive definite,
+    and the triangle inequality of principal moments A + B ≥ C."""
+    eig = np.linalg.eigvalsh((tensor + tensor.T) / 2)
+    values = [float(f"{v:.6g}") for v in eig]
+    if eig.min() <= 1e-12 * max(1.0, float(np.abs(eig).max())):
+        return f"is not positive definite (principal values {values} kg·m²)"
+    if eig[0] + eig[1] < eig[2] * (1 - 1e-12):
+        return f"violates the triangle inequality of principal moments (A + B < C: {values} kg·m²)"
+    return ""
+
+
+def check_measured_inertia(frame: Frame) -> None:
+    """Refuse a measured [inertia] tensor that is no rigid body's about the centre of mass; warn where it is smaller
+    than the frame's own masses at their positions allow (each taken as a point, the least it can add): the tensor
+    was measured before parts moved or were added."""
+    assert frame.inertia_override is not None
+    props = mass_properties(frame)
+    measured = np.array(frame.inertia_override, dtype=float)
+    central = measured
+    if frame.reference == "body_centre":  # moved to the centre of mass (parallel axes)
+        central = measured - np.array(point_tensor(props.mass, props.centre))
+    problem = physical_problem(central)
+    if problem:
+        where = (
+            ""
+            if frame.reference == "centre_of_mass"
+            else (
+                f" (moved from the body centre to the centre of mass {np.round(props.centre, 6).tolist()} m,"
+                f" {props.mass:g} kg)"
+            )
+        )
+        raise InputError(frame.source, "inertia.tensor", f"about the centre of mass{where} it {problem}")
+    masses = [(p.name, p.mass, p.position) for p in frame_parts(frame)]
+    bound = {name: np.array(point_tensor(m, np.subtract(r, props.centre))) for name, m, r in masses}
+    eig, vectors = np.linalg.eigh(central - sum(bound.values()))
+    if eig[0] >= -MEASURED_SLACK * float(np.linalg.eigvalsh(central).max()):
+        return
+    axis = vectors[:, 0] * np.sign(vectors[np.argmax(np.abs(vectors[:, 0])), 0])
+    share = {name: float(axis @ t @ axis) for name, t in bound.items()}
+    rotors = sum(v for k, v in share.items() if k.startswith("rotor") and k[5:].isdigit())
+    named = [(v, repr(k)) for k, v in share.items() if k != "body" and not (k.startswith("rotor") and k[5:].isdigit())]
+    named += [(rotors, "the rotor hubs")]
+    ignored = [name for v, name in sorted(named, reverse=True) if v > 0][:4]
+    warnings.warn(
+        f"{frame.source}: key 'inertia.tensor': the measured tensor is {-eig[0]:.3g} kg·m² smaller, about the axis"
+        f" {np.round(axis, 3).tolist()}, than the frame's masses alone give where they are: it ignores where"
+        f" {', '.join(ignored)} are now (measure it again, or leave it out so that the parts' sum stands)",
+        FrameWarning,
+        stacklevel=3,
+    )
+
+
 _TENSOR = {"I_xx": (0, 0), "I_yy": (1, 1), "I_zz": (2, 2), "I_xy": (0, 1), "I_xz": (0, 2), "I_yz": (1, 2)}
 
 
@@ -201,6 +263,21 @@ def _released_tensor(frame: Frame, names: Sequence[str], point: np.ndarray) -> n
     return total
 
 
+def _check_release(frame: Frame, names: Sequence[str], kept: MassProperties, central: np.ndarray) -> None:
+    """Refuse a release that leaves no rigid body: the measured tensor less what the released masses added must
+    stay positive definite about the new centre of mass (a tensor too small for what it is said to hold)."""
+    problem = "has no mass left" if kept.mass <= 0 else physical_problem(central)
+    if problem:
+        keys = {p.name: f"payload[{i}]" for i, p in enumerate(frame.payloads, 1)}
+        keys |= {p.name: f"part[{i}]" for i, p in enumerate(frame.parts, 1)}
+        raise InputError(
+            frame.source,
+            keys[names[-1]],
+            f"releasing {list(names)} leaves a body whose inertia about its centre of mass {problem}: the measured"
+            " inertia.tensor is smaller than what these masses add to it",
+        )
+
+
 def parameter_values(frame: Frame, group: Group | None = None, released_names: Sequence[str] = ()) -> dict[str, float]:
     """The frame's value of every parameter, in the order of the parameter table; with `released_names`, after
     those payloads and parts have gone, about the same model origin (a measured tensor less what they added)."""
@@ -210,6 +287,9 @@ def parameter_values(frame: Frame, group: Group | None = None, released_names: S
     props = mass_properties(kept)
     if frame.inertia_override is not None:
         tensor = np.array(frame.inertia_override, dtype=float) - _released_tensor(frame, released_names, point)
+        if released_names:
+            central = tensor - np.array(point_tensor(props.mass, props.centre - point))
+            _check_release(frame, released_names, props, central)
     else:  # the parts' sum about the body centre, moved to the origin
         tensor = props.inertia_body_centre - np.array(point_tensor(props.mass, props.centre))
         tensor += np.array(point_tensor(props.mass, props.centre - point))
