@@ -9,13 +9,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
-from quadsym.derive.mechanics import actuators, battery, effects, mixer, trim
+from quadsym.derive.mechanics import actuators, battery, effects, mixer
 from quadsym.derive.mechanics.air import Air, ground_factor, vehicle_loads
 from quadsym.derive.mechanics.equations_of_motion import BodyRateForm, body_rate_form, solve_accelerations
 from quadsym.derive.mechanics.inertia import SymbolicMass, mass_properties
 from quadsym.derive.mechanics.kinematics import quaternion_rate, quaternion_rotation
 from quadsym.derive.mechanics.loads import Rotor
-from quadsym.runtime.spec.authority import check_authority, check_hover
+from quadsym.runtime.spec.authority import check_authority, level_hover
 from quadsym.runtime.spec.frame import Frame, load_frame
 from quadsym.runtime.spec.mass import parameter_values, point_tensor
 from quadsym.runtime.spec.options import ModelOptions, Variant
@@ -190,6 +190,11 @@ def electrical_rows(p: SymbolGroup, x: SymbolGroup, rotors: tuple[Rotor, ...], l
     return sp.Matrix([*escs, *own])
 
 
+def _numeric(matrix: sp.Matrix, numbers: dict[sp.Symbol, sp.Float]) -> np.ndarray:
+    """A matrix of the model at the frame's numbers (xreplace: exact symbol replacement, much faster than subs)."""
+    return np.array(matrix.xreplace(numbers).evalf(), dtype=float)
+
+
 def derive_model(frame: Frame | None = None, options: ModelOptions | Variant | None = None) -> SymbolicModel:
     start = time.perf_counter()
     frame = frame or load_frame()
@@ -224,9 +229,13 @@ def derive_model(frame: Frame | None = None, options: ModelOptions | Variant | N
     model = SymbolicModel(
         frame, options, x, u, d, p, rotors, defaults, mass_properties(frame), form, f, centre, inertia, central, ground
     )
-    numbers = {p[k]: v for k, v in defaults.items()}
-    check_authority(np.array(mixer.thrust_mixer(model).subs(numbers), dtype=float), frame.spins, frame.source)
-    check_hover(np.array(trim.hover_squares(model, numbers), dtype=float).ravel(), frame.source)
+    numbers = {p[k]: sp.Float(v) for k, v in defaults.items()}
+    axes = [r.axis for r in frame.rotors]
+    check_authority(_numeric(mixer.thrust_mixer(model), numbers), frame.spins, frame.source, axes)
+    # On the rank the mixer has: a singular one (one tilted rotor) is refused with the reason, not a SymPy error.
+    level_hover(
+        _numeric(mixer.mixer(model), numbers), _numeric(mixer.hover_wrench(model), numbers).ravel(), frame.source, axes
+    )
     if options.ideal_rotors:
         model = effects.ideal_rotors(model)
     model.seconds = time.perf_counter() - start
