@@ -194,3 +194,59 @@ def test_varying_the_turbulence_seed_is_refused(tmp_path: Path, capsys: pytest.C
     out = tmp_path / "out"
     err = one_line_failure(capsys, ["sweep", str(path), "--out", str(out)], [out])
     assert "key 'vary[1].key'" in err and "own turbulence seed" in err and "vary the study's seed" in err
+
+
+# ---- 4: the sweep's arguments ------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("where", [[], ["--workers", "2"], ["--dask", "tcp://127.0.0.1:8786"]])
+def test_dask_workers_without_dask_local_is_refused(
+    where: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "out"
+    argv = ["sweep", str(_study(tmp_path)), "--out", str(out), "--dask-workers", "3", *where]
+    err = one_line_failure(capsys, argv, [out])
+    assert "argument --dask-workers 3: key '--dask-workers': counts the workers of --dask local only" in err
+
+
+@pytest.mark.parametrize("address", ["foo", "tcp://", "tcp://host:port", "bogus://x:1"])
+def test_a_malformed_dask_address_is_refused(address: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("dask.distributed")
+    out = tmp_path / "out"
+    err = one_line_failure(capsys, ["sweep", str(_study(tmp_path)), "--out", str(out), "--dask", address], [out])
+    assert f"argument --dask {address}: key '--dask': not a scheduler address such as tcp://host:8786" in err
+
+
+def test_a_scheduler_that_never_answers_is_refused_in_bounded_time(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A server that accepts the connection and says nothing: Client(timeout=...) alone waits for ever."""
+    import socket
+    import threading
+    import time
+
+    pytest.importorskip("dask.distributed")
+    from quadsym.runtime.study import sweep
+
+    monkeypatch.setattr(sweep, "DASK_TIMEOUT", 1.0, raising=False)
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen(4)
+    accepted: list[socket.socket] = []
+    threading.Thread(target=lambda: accepted.append(server.accept()[0]), daemon=True).start()
+    out = tmp_path / "out"
+    argv = ["sweep", str(_study(tmp_path)), "--out", str(out), "--dask", f"tcp://127.0.0.1:{server.getsockname()[1]}"]
+    status: list[int] = []
+    start = time.monotonic()
+    caller = threading.Thread(target=lambda: status.append(main(argv)), daemon=True)
+    caller.start()
+    caller.join(20.0)
+    try:
+        assert not caller.is_alive() and status == [2]
+        assert time.monotonic() - start < 10.0 and not out.exists()
+        err = capsys.readouterr().err
+        assert "key '--dask': no answer from a Dask scheduler there within 1 s" in err and err.count("\n") == 1
+    finally:
+        server.close()
+        for conn in accepted:
+            conn.close()

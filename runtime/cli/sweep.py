@@ -21,7 +21,7 @@ def arguments(sw: argparse.ArgumentParser) -> None:
         metavar="ADDRESS",
         help="a Dask scheduler (tcp://host:8786), or `local` for a LocalCluster of --dask-workers processes here",
     )
-    sw.add_argument("--dask-workers", type=int, default=2, help="workers of `--dask local` (default 2)")
+    sw.add_argument("--dask-workers", type=int, default=None, help="workers of `--dask local` (default 2)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -32,8 +32,18 @@ def run(args: argparse.Namespace) -> int:
     check_path_length(out, f"argument --out {out}", "--out")
     if out.exists() and not out.is_dir():
         raise InputError(f"argument --out {out}", "--out", "is a file, not a folder")
+    if args.dask_workers is not None and args.dask != "local":  # it would be ignored: say so
+        raise InputError(
+            f"argument --dask-workers {args.dask_workers}",
+            "--dask-workers",
+            "counts the workers of --dask local only"
+            + (" (a cluster has its own)" if args.dask else "; without --dask, use --workers N"),
+        )
     flag = "--dask-workers" if args.dask == "local" else "--workers"
-    workers = args.dask_workers if args.dask == "local" else (1 if args.workers is None else args.workers)
+    if args.dask == "local":
+        workers = 2 if args.dask_workers is None else args.dask_workers
+    else:
+        workers = 1 if args.workers is None else args.workers
 
     from quadsym.runtime.study.sweep import executor_for, run_study
 

@@ -201,9 +201,39 @@ def executor_for(workers: int, dask: str | None, flag: str = "--workers") -> Ite
             with Client(cluster) as client:
                 yield client.get_executor()
         return
-    try:
-        client = Client(dask, timeout=10)
-    except OSError as exc:
-        raise InputError(f"argument --dask {dask}", "--dask", f"no Dask scheduler there ({exc})") from None
-    with client:
+    with _client(dask) as client:
         yield client.get_executor()
+
+
+DASK_TIMEOUT = 10.0  # s: the whole start-up of a Dask client, from the connect to the scheduler's first answer
+
+
+def _client(address: str) -> Any:
+    """A Client of the scheduler at `address`, or an InputError within DASK_TIMEOUT (plus a second): Client's own
+    timeout bounds the connect only, and a server that accepts and never answers would hang its handshake, so the
+    start-up runs in a daemon thread that is left behind if it does not finish."""
+    import threading
+
+    from dask.distributed import Client
+
+    source = f"argument --dask {address}"
+    box: dict[str, Any] = {}
+
+    def start() -> None:
+        try:
+            box["client"] = Client(address, timeout=DASK_TIMEOUT)
+        except Exception as exc:  # noqa: BLE001 - reported below, as one line
+            box["error"] = exc
+
+    thread = threading.Thread(target=start, name="dask-client-start", daemon=True)
+    thread.start()
+    thread.join(DASK_TIMEOUT + 1.0)
+    if thread.is_alive():
+        raise InputError(source, "--dask", f"no answer from a Dask scheduler there within {DASK_TIMEOUT:g} s")
+    error = box.get("error")
+    if isinstance(error, OSError):
+        raise InputError(source, "--dask", f"no Dask scheduler there ({error})")
+    if error is not None:  # a malformed address: dask says ValueError (no port, unknown scheme, ...)
+        problem = str(error).splitlines()[0] if str(error) else type(error).__name__
+        raise InputError(source, "--dask", f"not a scheduler address such as tcp://host:8786 ({problem})")
+    return box["client"]
