@@ -8,7 +8,7 @@ from pathlib import Path
 
 from quadsym.derive import require_sympy
 from quadsym.runtime.errors import InputError
-from quadsym.runtime.files import check_output
+from quadsym.runtime.files import check_output, check_writable
 from quadsym.runtime.spec.options import ModelOptions, Variant
 
 VARIANTS = [v.value for v in Variant]
@@ -71,6 +71,8 @@ def _out(args: argparse.Namespace, bundled: bool) -> Path:
     source = f"argument --out {out}"
     if out.exists() and not out.is_dir():
         raise InputError(source, "--out", "is a file, not a folder")
+    if not args.check:
+        check_writable(out, source, "--out")
     if not bundled and out.resolve() == GENERATED.resolve():
         raise InputError(source, "--out", "is the bundled frame's generated/: choose another folder")
     return out
@@ -91,7 +93,7 @@ def run_generate(args: argparse.Namespace) -> int:
     from quadsym.runtime.spec.structure import is_bundled
 
     frames = [load_frame(args.frame)] if args.frame else [load_frame(path) for path in bundled_frames()]
-    scenarios = {f.name: load_scenario(args.scenario or default_scenario(f.name)) for f in frames}
+    scenarios = {f.name: load_scenario(args.scenario or default_scenario(f)) for f in frames}
     bundled = all(is_bundled(f) for f in frames) and not args.out
     out = _out(args, all(is_bundled(f) for f in frames))
     options = [ModelOptions(Variant(args.model))] if args.model else [ModelOptions(v) for v in Variant]

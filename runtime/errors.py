@@ -16,8 +16,8 @@ class QuadsymError(Exception):
     exit_status = 1
 
 
-class InputError(QuadsymError):
-    """Names the file (or argument), the key and what is wrong with it."""
+class InputError(QuadsymError, ValueError):
+    """Names the file (or argument), the key and what is wrong with it; from the Python API, a ValueError."""
 
     exit_status = 2
 

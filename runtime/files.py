@@ -83,14 +83,25 @@ def check_output(path: str | Path, flag: str, suffixes: Iterable[str]) -> Path:
     check_path_length(path, source, flag)
     if path.is_dir():
         raise InputError(source, flag, "is a folder, not a file")
-    for parent in path.parents:
-        if parent.exists():
-            if not parent.is_dir():
-                raise InputError(source, flag, f"{parent} is a file, not a folder")
-            if not os.access(parent, os.W_OK):
-                raise InputError(source, flag, f"{parent} is not writable")
-            break
+    if path.is_symlink() and not path.exists():
+        raise InputError(source, flag, f"is a link to {os.readlink(path)}, which does not exist")
+    check_writable(path.parent, source, flag)
     return path
+
+
+def check_writable(folder: Path, source: str, flag: str) -> None:
+    """The folder, or the nearest of its parents that exists, is a folder this process can create a file in: tried
+    (a read-only mount, /proc or a folder of another user fail here, before any work, as they would after it)."""
+    for parent in (folder, *folder.parents):
+        if parent.exists() or parent.is_symlink():
+            if not parent.is_dir():
+                raise InputError(source, flag, f"{parent} is not a folder")
+            try:
+                with tempfile.TemporaryFile(dir=parent):
+                    pass
+            except OSError as exc:
+                raise InputError(source, flag, f"cannot write in {parent} ({exc.strerror})") from None
+            return
 
 
 def check_path_length(path: Path, source: str, key: str) -> None:
@@ -100,11 +111,15 @@ def check_path_length(path: Path, source: str, key: str) -> None:
             raise InputError(source, key, f"the name {part[:40]!r}… is too long ({len(part.encode())} bytes)")
 
 
-def check_outputs(paths: dict[str, Path]) -> None:
-    """Several outputs of one run: each one checked, and no two the same file."""
+def check_outputs(paths: dict[str, Path], inputs: dict[str, Path | str | None] | None = None) -> None:
+    """Several outputs of one run: no two the same file, and none of them a file the run reads (named by what it
+    is: "the inputs file", "the scenario", "the frame")."""
+    read = {Path(path).resolve(): what for what, path in (inputs or {}).items() if path}
     seen: dict[Path, str] = {}
     for flag, path in paths.items():
         resolved = path.resolve()
+        if resolved in read:
+            raise InputError(f"argument {flag} {path}", flag, f"is {read[resolved]}: an output may not replace it")
         if resolved in seen:
             raise InputError(f"argument {flag} {path}", flag, f"is the same file as {seen[resolved]}")
         seen[resolved] = flag

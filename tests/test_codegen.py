@@ -132,7 +132,7 @@ def test_every_bundled_frames_generated_folder_is_in_sync(generated_root: Path) 
     names = {"paper", "quad_x450", "quad_x450_camera", "hexa_x", "hexa_tilted", "octo_coax_x8", "hummingbird"}
     assert {f.name for f in frames} == names
     for frame in frames:
-        assert emit.check(frame, BOTH, generated_root, load_scenario(default_scenario(frame.name))) == [], frame.name
+        assert emit.check(frame, BOTH, generated_root, load_scenario(default_scenario(frame))) == [], frame.name
     expected = {o.folder_name(f.name) for f in frames for o in BOTH}
     assert {p.name for p in generated_root.iterdir() if p.is_dir() and p.name != "__pycache__"} == expected
 

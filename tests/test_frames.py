@@ -65,7 +65,7 @@ def test_each_frame_hovers_at_its_trim(vehicle: Vehicle) -> None:
 def test_each_frame_flies_the_paper_scenario_with_its_own_gains(vehicle: Vehicle) -> None:
     """Fig. 5's behaviour on vehicles of 1.4 to 5.6 kg with 4, 6 or 8 rotors, tilted or not, no hand tuning."""
     frame = vehicle.frame
-    scenario = load_scenario(default_scenario(frame.name))
+    scenario = load_scenario(default_scenario(frame))
     assert scenario.gains_auto == (frame.name != "paper")
     flight = simulate(vehicle, scenario)
 
@@ -99,7 +99,7 @@ MUJOCO_SECONDS = 12.0
 
 @pytest.mark.slow
 def test_each_frame_agrees_with_mujoco_over_the_paper_scenario(vehicle: Vehicle) -> None:
-    scenario = load_scenario(default_scenario(vehicle.frame.name))
+    scenario = load_scenario(default_scenario(vehicle.frame))
     # to 12 s: every command of the scenario (the pitch step at 11 s) and a second after it; the paper frame's
     # whole 20 s is test_verify's
     analytical = simulate(vehicle, scenario, t_final=MUJOCO_SECONDS, sample=scenario.period)

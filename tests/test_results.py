@@ -27,7 +27,7 @@ def test_results_are_named_for_frame_scenario_and_model(
     assert main(["simulate", "--frame", str(frame), "--t-final", "0.5"]) == 0
     out = capsys.readouterr().out
     names = sorted(p.name for p in (tmp_path / "results").iterdir())
-    stem = "mine_paper_auto_full"  # another frame flies the paper scenario with gains placed from it
+    stem = "mine_paper_full"  # the paper's frame by content, renamed: the paper's gains (by content, not by name)
     assert names == [f"{stem}.csv", f"{stem}.json", f"{stem}.png", f"{stem}_path.png"]
     assert "frame mine" in out
     assert main(["simulate", "--t-final", "0.5", "--model", "paper"]) == 0  # the bundled frame's own names

@@ -6,12 +6,16 @@ import argparse
 import math
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.files import check_output, check_outputs
 from quadsym.runtime.spec.options import Variant
 
-METHODS = ("rk4", "cvodes", "mujoco")
+if TYPE_CHECKING:
+    from quadsym.runtime.spec.scenario import Scenario
+
+METHODS = ("rk4", "rk3", "rk2", "cvodes", "mujoco")  # flight.simulate.METHODS (not imported: --help stays fast)
 
 
 def arguments(sim: argparse.ArgumentParser) -> None:
@@ -30,7 +34,8 @@ def arguments(sim: argparse.ArgumentParser) -> None:
     )
     sim.add_argument(
         "--law",
-        help="control law: paper, geometric, lqr or a file, my_law.py:build (default: the scenario's [controller] law)",
+        help="control law: paper, px4, geometric, lqr or a file, my_law.py:build (default: the scenario's"
+        " [controller] law)",
     )
     sim.add_argument("--t-final", type=float, help="seconds to simulate (default: the scenario's duration)")
     sim.add_argument("--sample", type=float, default=None, help="seconds between result rows (default 0.01)")
@@ -41,7 +46,10 @@ def arguments(sim: argparse.ArgumentParser) -> None:
         help="the compiled loop with classical RK4, Kutta's RK3 or the midpoint rule (default: the scenario's"
         " [integration] method, rk4 unless it says), CasADi's CVODES for reference accuracy, or MuJoCo's rigid bodies",
     )
-    sim.add_argument("--out", help="results CSV (default: results/<scenario>_<model>.csv)")
+    sim.add_argument(
+        "--out",
+        help="results CSV (default: results/<frame>_<scenario>_<model>.csv, the inputs file's name for a scenario)",
+    )
     sim.add_argument("--plot", help="Fig. 5-style PNG (default: beside the CSV)")
 
 
@@ -72,19 +80,26 @@ def run(args: argparse.Namespace) -> int:
     plot = check_output(args.plot or out.with_suffix(".png"), "--plot", (".png", ".pdf", ".svg"))
     path_png = check_output(plot.with_name(plot.stem + "_path.png"), "--plot", (".png",))
     sidecar = check_output(out.with_suffix(".json"), "--out", (".json",))
-    check_outputs({"--out": out, "--out (columns)": sidecar, "--plot": plot, "--plot (path)": path_png})
+    read = {"the inputs file": args.inputs, "the scenario": scenario.source, "the frame": frame.source}
+    check_outputs({"--out": out, "--out (columns)": sidecar, "--plot": plot, "--plot (path)": path_png}, read)
+    if inputs is not None:
+        _open_loop_drops_nothing(scenario, args.inputs)
 
     from quadsym.runtime.flight.results import battery_notes
     from quadsym.runtime.flight.simulate import replay, simulate
     from quadsym.runtime.plots import flight as plots
     from quadsym.runtime.vehicle.vehicle import Vehicle
 
+    set_up = time.perf_counter()
     vehicle = Vehicle.load(frame, Variant(args.model))
+    if inputs is None:
+        vehicle.controller(scenario.control, scenario.source)  # generated and compiled before the clock starts
     notes = vehicle.warnings() + (scenario.notes if inputs is None else inputs.check_horizon(t_final))
     for note in notes:
         print(f"note: {note}")
     method = args.method or scenario.method
     start = time.perf_counter()
+    set_up = start - set_up
     if inputs is None:
         flight = simulate(vehicle, scenario, t_final, sample, method=method)
     else:
@@ -113,7 +128,27 @@ def run(args: argparse.Namespace) -> int:
     t_end = flight.t[-1]
     print(
         f"frame {frame.name}: simulated {t_end:g} s of {label} ({args.model} model, {method}) in"
-        f" {wall * 1e3:.1f} ms ({t_end / wall:.0f}× real time)"
+        f" {wall * 1e3:.1f} ms ({t_end / wall:.0f}× real time; set-up {set_up:.2f} s: loading or generating and"
+        " compiling the model and law)"
     )
     print(f"results: {out} (columns and units: {sidecar})\nplot:    {plot}\npath:    {path_png}")
     return 0
+
+
+def _open_loop_drops_nothing(scenario: Scenario, inputs: str) -> None:
+    """An open-loop flight has the inputs file's commands and winds only: a scenario that adds air or events to
+    them is refused, naming what would be dropped."""
+    parts = {
+        "[wind]": any(scenario.wind),
+        "[[gust]]": bool(scenario.gusts),
+        "[turbulence]": scenario.turbulence is not None,
+        "[[event]]": bool(scenario.events),
+    }
+    dropped = [name for name, present in parts.items() if present]
+    if dropped:
+        raise InputError(
+            f"argument --inputs {inputs}",
+            "--inputs",
+            f"{scenario.source} has {', '.join(dropped)}, which an open-loop flight does not fly: put the wind in the"
+            " inputs' wind_x, wind_y, wind_z columns, or use a scenario without them",
+        )

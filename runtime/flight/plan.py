@@ -8,11 +8,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from quadsym.runtime.control.law import gain_vector
-from quadsym.runtime.errors import InputError
+from quadsym.runtime.errors import InputError, QuadsymError
 from quadsym.runtime.flight.commands import references
 from quadsym.runtime.flight.wind import wind_series
 from quadsym.runtime.spec.mass import parameter_vector
-from quadsym.runtime.spec.scenario import RK_METHODS, Scenario, whole_multiple
+from quadsym.runtime.spec.scenario import MAX_SUBSTEPS, RK_METHODS, Scenario, whole_multiple
 from quadsym.runtime.vehicle.controller import Controller, gain_context
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
@@ -87,6 +87,51 @@ def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
     return x
 
 
+def positive(value: float, name: str) -> float:
+    """A positive, finite number of seconds (an InputError, a ValueError, naming the argument otherwise)."""
+    if not isinstance(value, (int, float, np.floating, np.integer)) or not math.isfinite(value) or value <= 0:
+        raise InputError(f"argument {name}", name, f"must be a positive number of seconds (got {value!r})")
+    return float(value)
+
+
+STAGES = {"rk4": 4, "rk3": 3, "rk2": 2}  # each an explicit method whose stability function is exp's Taylor polynomial
+
+
+def stable_substeps(poles: np.ndarray, method: str, period: float) -> int:
+    """The fewest substeps per period for which every decaying mode stays decaying: |R(λ·h)| ≤ 1 with
+    R(z) = Σ_{k ≤ s} z^k/k! for the method's s stages."""
+    decaying = poles[poles.real < -1e-9]
+    s = STAGES[method]
+    for n in range(1, MAX_SUBSTEPS + 1):
+        z = decaying * (period / n)
+        if (np.abs(sum(z**k / math.factorial(k) for k in range(s + 1))) <= 1 + 1e-12).all():
+            return n
+    return MAX_SUBSTEPS + 1
+
+
+def check_step(vehicle: Vehicle, method: str, period: float, substeps: int, source: str) -> None:
+    """Refuse a fixed step outside the method's stability region for the vehicle's fastest poles at hover."""
+    if method not in STAGES:
+        return
+    try:
+        poles = vehicle.poles()
+    except QuadsymError:  # no finite linearisation (e.g. an inductance of 0): the flight itself will say where
+        return
+    if not np.isfinite(poles).all():
+        return
+    need = stable_substeps(poles, method, period)
+    if substeps < need:
+        fastest = poles[np.argmax(np.abs(poles) * (poles.real < 0))]
+        h = period / substeps
+        raise InputError(
+            source,
+            "integration.substeps",
+            f"{method} with {substeps} step(s) per {period * 1e3:g} ms period (h = {h:.3g} s) is unstable for this"
+            f" vehicle: its fastest pole λ = {fastest.real:.4g} 1/s gives |λ·h| = {abs(fastest) * h:.3g}; use"
+            f" substeps ≥ {need}" + (" or another method" if need > MAX_SUBSTEPS else ""),
+        )
+
+
 def plan(
     vehicle: Vehicle,
     scenario: Scenario,
@@ -95,13 +140,14 @@ def plan(
     x0: np.ndarray | None = None,
 ) -> Plan:
     """The scenario's flight on the vehicle, from its initial state (or x0) to t_final (default: its duration)."""
-    t_final = t_final or scenario.duration
-    sample = sample or scenario.sample
+    t_final = scenario.duration if t_final is None else positive(t_final, "t_final")
+    sample = scenario.sample if sample is None else positive(sample, "sample")
     n = periods(t_final, scenario.period, f"t_final {t_final:g} s", "t_final")
     stride = whole_multiple(sample, scenario.period, f"sample {sample:g} s", "sample", "controller periods")
     whole_multiple(t_final, sample, f"t_final {t_final:g} s", "t_final", "samples")
     events = event_parameters(vehicle, scenario, n)
     check_size(vehicle, n, 1 if events else stride, scenario.source, "duration")
+    check_step(vehicle, scenario.method, scenario.period, scenario.substeps, scenario.source)
     start = initial_state(vehicle, scenario) if x0 is None else np.array(x0, dtype=float)
     controller = vehicle.controller(scenario.control, scenario.source)
     return Plan(

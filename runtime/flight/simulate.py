@@ -6,11 +6,12 @@ import dataclasses
 
 import numpy as np
 
+from quadsym.runtime.errors import InputError
 from quadsym.runtime.flight import loop
-from quadsym.runtime.flight.plan import Plan, check_size, periods, plan
+from quadsym.runtime.flight.plan import Plan, check_size, check_step, periods, plan, positive
 from quadsym.runtime.flight.plants import Plant, make_plant
 from quadsym.runtime.flight.results import Flight, flight
-from quadsym.runtime.spec.scenario import RK_METHODS, Scenario, whole_multiple
+from quadsym.runtime.spec.scenario import MAX_SUBSTEPS, RK_METHODS, Scenario, whole_multiple
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 METHODS = (*RK_METHODS, "cvodes", "mujoco")
@@ -36,6 +37,8 @@ def simulate(
     loop over that plant with the same controller and ground."""
     p = plan(vehicle, scenario, t_final, sample)
     method = method or scenario.method
+    if plant is None:
+        check_step(vehicle, method, p.period, p.substeps, f"{scenario.source} with method {method}")
     if plant is None and method in RK_METHODS:
         p = dataclasses.replace(p, method=RK_METHODS.index(method))
         periods_ = loop.compiled_closed_loop(vehicle, p)
@@ -94,6 +97,13 @@ def replay(
 ) -> Flight:
     """Open loop from the hover equilibrium at the origin (or from x0): inputs[i] (and winds[i], world m/s, still
     air by default) held from times[i] to times[i+1]."""
+    inputs, times = _replay_arrays(vehicle, inputs, times, winds)
+    for name, value in (("t_final", t_final), ("period", period), ("sample", sample)):
+        positive(value, name)
+    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or not 1 <= substeps <= MAX_SUBSTEPS:
+        raise InputError("argument substeps", "substeps", f"must be a whole number from 1 to {MAX_SUBSTEPS}")
+    if plant is None:
+        check_step(vehicle, method, period, substeps, f"argument substeps of replay ({method})")
     p = replay_plan(vehicle, t_final, period, substeps, sample, ground)
     if x0 is not None:
         p = dataclasses.replace(p, x0=np.array(x0, dtype=float))
@@ -108,3 +118,24 @@ def replay(
         method = plant.name
         periods_ = loop.replay(vehicle, plant, p, commands)
     return flight(vehicle, p, periods_, False, _meta(vehicle, method, "replay"))
+
+
+def _replay_arrays(
+    vehicle: Vehicle, inputs: np.ndarray, times: np.ndarray, winds: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The commands (rows × rotors, each in [0, 1]), their times (increasing, from ≥ 0, one per row) and the
+    winds (rows × 3), checked: an InputError (a ValueError) naming the argument."""
+    nu = vehicle.manifest.size("u")
+    u = np.asarray(inputs, dtype=float)
+    t = np.asarray(times, dtype=float)
+    if u.ndim != 2 or u.shape[1] != nu:
+        raise InputError("argument inputs", "inputs", f"must be rows × {nu} ESC commands (got shape {u.shape})")
+    if not np.isfinite(u).all() or (u < 0).any() or (u > 1).any():
+        raise InputError("argument inputs", "inputs", "every ESC command must be a number in [0, 1]")
+    if t.shape != (len(u),):
+        raise InputError("argument times", "times", f"must be one time per row of inputs ({len(u)}, got {t.shape})")
+    if not np.isfinite(t).all() or (t < 0).any() or (np.diff(t) <= 0).any():
+        raise InputError("argument times", "times", "must start at ≥ 0 and increase")
+    if winds is not None and np.asarray(winds, dtype=float).shape != (len(u), vehicle.manifest.size("d")):
+        raise InputError("argument winds", "winds", "must be one wind row (world m/s) per row of inputs")
+    return u, t

@@ -43,7 +43,7 @@ def load_inputs(path: str | Path, n_rotors: int) -> Inputs:
     try:
         if Path(path).stat().st_size > LARGEST_FILE:
             raise InputError(source, "", f"the file is larger than {LARGEST_FILE >> 20} MiB")
-        with open(path, newline="", encoding="utf-8") as handle:
+        with open(path, newline="", encoding="utf-8-sig") as handle:  # a byte-order mark (Excel) is read past
             rows = list(csv.reader(handle))
     except OSError as exc:
         raise InputError(source, "", f"cannot read the file ({exc.strerror})") from None

@@ -149,9 +149,20 @@ def whole_multiple(value: float, step: float, source: str, key: str, what: str) 
     return round(ratio)
 
 
-def default_scenario(frame_name: str) -> Path:
-    """The paper scenario: with the paper's gains for the paper's frame, with gains = "auto" for any other."""
-    return PAPER_SCENARIO if frame_name == "paper" else PAPER_AUTO_SCENARIO
+def default_scenario(frame: Frame) -> Path:
+    """The paper scenario: with the paper's hand-tuned gains for the paper's frame (by its content, whatever its
+    file's name), with gains = "auto" for any other."""
+    return PAPER_SCENARIO if is_papers(frame) else PAPER_AUTO_SCENARIO
+
+
+def is_papers(frame: Frame) -> bool:
+    """The frame has the paper frame's content: every number, part and option, whatever it is named."""
+    from quadsym.runtime.spec.frame import PAPER_FRAME, load_frame
+
+    def content(f: Frame) -> Frame:
+        return dataclasses.replace(f, name="", source="", sha256="")
+
+    return frame.sha256 == load_frame(PAPER_FRAME).sha256 or content(frame) == content(load_frame(PAPER_FRAME))
 
 
 def frame_and_scenario(frame_arg: str | None, scenario_arg: str | None) -> tuple[Frame, Scenario]:
@@ -163,7 +174,7 @@ def frame_and_scenario(frame_arg: str | None, scenario_arg: str | None) -> tuple
         scenario = load_scenario(scenario_arg)
         return load_frame(scenario.frame), scenario
     frame = load_frame(frame_arg)
-    return frame, load_scenario(scenario_arg or default_scenario(frame.name))
+    return frame, load_scenario(scenario_arg or default_scenario(frame))
 
 
 def load_scenario(path: str | Path | None = None) -> Scenario:

@@ -150,7 +150,7 @@ def parse_study(data: dict[str, Any], source: str) -> Study:
     else:
         frame_path = _resolve(_text(r, data, "frame", "paper"), folder, FRAMES)
         frame_data, frame = _frame(r, frame_path)
-        scenario_path = default_scenario(frame.name)
+        scenario_path = default_scenario(frame)
         scenario_data, scenario = _scenario(r, scenario_path)
     if scenario.events:
         raise r.fail("scenario", f"{scenario_path} has [[event]]s, which studies do not fly yet")

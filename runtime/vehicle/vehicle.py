@@ -14,6 +14,7 @@ import dataclasses
 import functools
 import hashlib
 import json
+import math
 import shutil
 from dataclasses import dataclass, field
 from importlib import resources
@@ -126,6 +127,7 @@ class Vehicle:
     frame: Frame | None = None
     _casadi: dict[str, ca.Function] | None = field(default=None, repr=False)
     _controllers: dict[str, Controller] = field(default_factory=dict, repr=False)
+    _poles: dict[bytes, np.ndarray] = field(default_factory=dict, repr=False)
 
     @classmethod
     def load(cls, frame: str | Path | Frame | None = None, options: ModelOptions | Variant | None = None) -> Vehicle:
@@ -194,10 +196,22 @@ class Vehicle:
         return float(self.p[self.group("p").index(name)])
 
     def with_parameters(self, **values: float) -> Vehicle:
-        """The same compiled model with some parameters changed."""
-        p = self.p.copy()
+        """The same compiled model with some parameters changed: each a finite number, and the rigid body still a
+        body (its mass and moments within their bounds, its inertia about the centre of mass positive definite);
+        a ValueError names the parameter otherwise."""
+        group, p = self.group("p"), self.p.copy()
         for name, value in values.items():
-            p[self.group("p").index(name)] = value
+            if name not in group:
+                raise ValueError(f"with_parameters: {name} is not a parameter of this model ({', '.join(group.names)})")
+            if not isinstance(value, (int, float, np.floating, np.integer)) or not math.isfinite(value):
+                raise ValueError(f"with_parameters: {name} must be a finite number (got {value!r})")
+            q = group.quantities[group.index(name)]
+            problem = q.bounds.problem(float(value)) if name in RIGID_BODY else None
+            if problem:
+                raise ValueError(f"with_parameters: {name} {problem}")
+            p[group.index(name)] = value
+        if RIGID_BODY.intersection(values) or {"cx", "cy", "cz"}.intersection(values):
+            _check_central_inertia(dict(zip(group.names, p.tolist(), strict=True)), sorted(values))
         return dataclasses.replace(self, p=p)
 
     # ---- derived numbers ---------------------------------------------------------------------------------------
@@ -243,6 +257,16 @@ class Vehicle:
         x, u = self.library.call("hover_trim", np.array([float(altitude)]), self.p)
         return x, u
 
+    def poles(self) -> np.ndarray:
+        """The eigenvalues of ∂f/∂x at hover, 1/s (cached for these parameters): what bounds an explicit step."""
+        key = self.p.tobytes()
+        if key not in self._poles:
+            x, u = self.hover(2.0)
+            (a,) = self.library.call("jac_x", x, u, np.zeros(self.manifest.size("d")), self.p)
+            n = len(x)
+            self._poles[key] = np.linalg.eigvals(a.reshape((n, n), order="F"))
+        return self._poles[key]
+
     def thrust_max(self) -> float:
         """One rotor's steady thrust at u = 1 (eq. 38): where the steady-state command reaches 1."""
         return _thrust_max(self.library, self.p.tobytes())
@@ -254,3 +278,21 @@ def _thrust_max(library: Library, p_bytes: bytes) -> float:
     p = np.frombuffer(p_bytes)
     n = len(library.manifest.groups["u"])
     return full_command_thrust(lambda f: float(library.call("thrust_to_command", np.full(n, f), p)[0][0]))
+
+
+RIGID_BODY = frozenset({"m", "I_xx", "I_yy", "I_zz", "I_xy", "I_xz", "I_yz"})
+
+
+def _check_central_inertia(v: dict[str, float], changed: list[str]) -> None:
+    """The inertia about the centre of mass, J = I − m·(|c|²·E − c·cᵀ), must be positive definite."""
+    tensor = np.array(
+        [[v["I_xx"], v["I_xy"], v["I_xz"]], [v["I_xy"], v["I_yy"], v["I_yz"]], [v["I_xz"], v["I_yz"], v["I_zz"]]]
+    )
+    c = np.array([v["cx"], v["cy"], v["cz"]])
+    central = tensor - v["m"] * ((c @ c) * np.eye(3) - np.outer(c, c))
+    smallest = float(np.linalg.eigvalsh(central).min())
+    if smallest <= 0:
+        raise ValueError(
+            f"with_parameters: {', '.join(changed)} leave an inertia about the centre of mass that is not positive"
+            f" definite (smallest principal moment {smallest:.3g} kg·m²)"
+        )
