@@ -204,3 +204,60 @@ def test_the_command_lines_methods_are_the_runtimes() -> None:
     from quadsym.runtime.flight.simulate import METHODS
 
     assert CLI == METHODS
+
+
+# ---- air and positions at the edges ------------------------------------------------------------------------------
+
+TURBULENT = """
+duration = 1.0
+[initial]
+on_ground = false
+position = {position}
+[[command]]
+t = 0.0
+altitude = 0.0
+[limits]
+altitude_max = 50.0
+roll_max = 45.0
+pitch_max = 45.0
+yaw_rate_max = 90.0
+[integration]
+controller_rate = 1000.0
+substeps = 5
+[controller]
+gains = "auto"
+[wind]
+mean = {wind}
+[turbulence]
+seed = 1
+wind_6m = {wind_6m}
+airspeed = {airspeed}
+"""
+
+
+@pytest.mark.parametrize(
+    ("values", "key"),
+    [
+        ({"airspeed": 1e-300}, "turbulence.airspeed"),
+        ({"airspeed": 1e300}, "turbulence.airspeed"),
+        ({"wind_6m": 1e300}, "turbulence.wind_6m"),
+        ({"wind": "[1e300, 0.0, 0.0]"}, "wind.mean"),
+        ({"position": "[0.0, 0.0, 1.7e308]"}, "initial.position"),
+    ],
+)
+def test_air_and_positions_beyond_the_physics_are_refused(
+    values: dict[str, object], key: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    fields = {"position": "[0.0, 0.0, 2.0]", "wind": "[2.0, 0.0, 0.0]", "wind_6m": 10.0, "airspeed": 5.0} | values
+    path = tmp_path / "air.toml"
+    path.write_text(TURBULENT.format(**fields))
+    _one_line_exit_2(capsys, ["simulate", "--scenario", str(path), "--out", str(tmp_path / "r.csv")], key)
+    assert not list(tmp_path.glob("r.*"))
+
+
+def test_air_at_the_bounds_flies_finite(tmp_path: Path) -> None:
+    path = tmp_path / "air.toml"
+    text = TURBULENT.format(position="[0.0, 0.0, 2.0]", wind="[2.0, 0.0, 0.0]", wind_6m=100.0, airspeed=0.1)
+    path.write_text(text)
+    flight = simulate(Vehicle.load(), load_scenario(path))
+    assert np.isfinite(flight.winds).all() and np.abs(flight.winds).max() > 1.0

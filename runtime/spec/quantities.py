@@ -506,7 +506,12 @@ SCENARIO = Table(
             POSITIVE,
         ),
         Entry("initial.on_ground", "", "true (default): at rest on the ground, motors stopped; false: in hover"),
-        Entry("initial.position", "m", "start position of the model origin, world (3 numbers; z = 0 on the ground)"),
+        Entry(
+            "initial.position",
+            "m",
+            "start position of the model origin, world (3 numbers; z = 0 on the ground)",
+            Bounds(-1e6, 1e6),
+        ),
         Entry("initial.yaw", "deg", "start yaw (default 0)"),
         Entry(
             "command.t",
@@ -538,10 +543,10 @@ SCENARIO = Table(
             " (midpoint)",
         ),
         Entry("frame", "", "the frame flown when the command line names none: a bundled name or a path"),
-        Entry("wind.mean", "m/s", "steady wind, world axes (3 numbers; default none)"),
+        Entry("wind.mean", "m/s", "steady wind, world axes (3 numbers; default none)", Bounds(-100.0, 100.0)),
         Entry("gust.start", "s", "when a 1 − cos gust begins", NONNEGATIVE),
         Entry("gust.duration", "s", "its length: the wind rises to the peak at half of it and falls back", POSITIVE),
-        Entry("gust.peak", "m/s", "the gust's largest wind, world axes (3 numbers)"),
+        Entry("gust.peak", "m/s", "the gust's largest wind, world axes (3 numbers)", Bounds(-100.0, 100.0)),
         Entry(
             "turbulence.seed",
             "1",
@@ -553,7 +558,9 @@ SCENARIO = Table(
             "",
             "light, moderate or severe: the wind at 6 m (20 ft) of 15, 30, 45 kt (MIL-HDBK-1797)",
         ),
-        Entry("turbulence.wind_6m", "m/s", "the wind at 6 m instead of an intensity: σ_w = 0.1 × it", NONNEGATIVE),
+        Entry(
+            "turbulence.wind_6m", "m/s", "the wind at 6 m instead of an intensity: σ_w = 0.1 × it", Bounds(0.0, 100.0)
+        ),
         Entry(
             "turbulence.altitude",
             "m",
@@ -564,7 +571,7 @@ SCENARIO = Table(
             "turbulence.airspeed",
             "m/s",
             "the speed the air passes the vehicle at, V of the filters (default: |wind.mean|, at least 1)",
-            POSITIVE,
+            Bounds(0.1, 300.0),
         ),
         Entry(
             "event.t", "s", "when the event happens (at the start of the controller period it falls in)", NONNEGATIVE

@@ -178,14 +178,21 @@ class Reader:
             raise self.fail(join(prefix, key), f"must be one of {', '.join(options)} (got {value!r})"[:200])
         return value
 
-    def vector(self, data: dict[str, Any], key: str, prefix: str = "", size: int = 3) -> tuple[float, ...]:
+    def vector(
+        self, data: dict[str, Any], key: str, prefix: str = "", size: int = 3, bounds: Bounds | None = None
+    ) -> tuple[float, ...]:
         full = join(prefix, key)
         if key not in data:
             raise self.fail(full, "missing key")
         value = data[key]
         if not isinstance(value, list) or len(value) != size:
             raise self.fail(full, f"must be a list of {size} numbers (got {value!r})"[:200])
-        return tuple(self.real(v, full) for v in value)
+        out = tuple(self.real(v, full) for v in value)
+        for v in out if bounds is not None else ():
+            problem = bounds.problem(v)
+            if problem:
+                raise self.fail(full, f"each number {problem} (got {v:g})")
+        return out
 
     def name(self, data: dict[str, Any], key: str, fallback: str) -> str:
         """A model or scenario name: it prefixes file names and C symbols. Absent, the file's stem stands in."""

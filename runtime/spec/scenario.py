@@ -233,7 +233,11 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
     sample = r.number(data, "sample", "", _bounds("sample"), default=0.01)
     initial = r.table(data, "initial", ("on_ground", "position", "yaw"), required=False)
     on_ground = r.boolean(initial, "on_ground", "initial", default=True)
-    position = r.vector(initial, "position", "initial") if "position" in initial else (0.0, 0.0, 0.0)
+    position = (
+        r.vector(initial, "position", "initial", bounds=_bounds("initial.position"))
+        if "position" in initial
+        else (0.0, 0.0, 0.0)
+    )
     if on_ground and position[2] != 0:
         raise r.fail("initial.position", "an on_ground start needs z = 0")
     limits_raw = r.table(data, "limits", LIMITS)
@@ -254,7 +258,7 @@ def parse_scenario(data: dict[str, Any], source: str) -> Scenario:
     _followed(r, law, commands, trajectory)
     yaw = math.radians(r.number(initial, "yaw", "initial", default=0.0))
     wind = r.table(data, "wind", ("mean",), required=False)
-    mean = r.vector(wind, "mean", "wind") if wind else (0.0, 0.0, 0.0)
+    mean = r.vector(wind, "mean", "wind", bounds=_bounds("wind.mean")) if wind else (0.0, 0.0, 0.0)
     events = _events(r, data, duration, notes)
     return Scenario(
         name,
@@ -373,7 +377,7 @@ def _gusts(r: Reader, data: dict[str, Any]) -> tuple[Gust, ...]:
         where = f"gust[{index}]"
         start = r.number(table, "start", where, _bounds("gust.start"))
         length = r.number(table, "duration", where, _bounds("gust.duration"))
-        peak = r.vector(table, "peak", where)
+        peak = r.vector(table, "peak", where, bounds=_bounds("gust.peak"))
         out.append(Gust(start, length, (peak[0], peak[1], peak[2])))
     return tuple(out)
 
