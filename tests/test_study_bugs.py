@@ -250,3 +250,50 @@ def test_a_scheduler_that_never_answers_is_refused_in_bounded_time(
         server.close()
         for conn in accepted:
             conn.close()
+
+
+# ---- 5: what a resumed study says, and its progress -----------------------------------------------------------
+
+
+def test_a_resumed_study_says_how_many_runs_it_flew(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from quadsym.runtime.study import store
+
+    monkeypatch.setattr(store, "CHUNK", 4)  # chunks of runs 0-3 and 4-5
+    path, out = _study(tmp_path, runs=6), tmp_path / "out"
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    assert "\n6 runs flown in " in capsys.readouterr().out
+    (out / "chunks" / "runs_0000004.parquet").unlink()  # the second chunk
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    assert "\n6 runs (2 flown, 4 read from disk) in " in capsys.readouterr().out
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    assert "\n6 runs (0 flown, 6 read from disk) in " in capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    assert (summary["flown_now"], summary["read_from_disk"]) == (0, 6)
+
+
+class _Bar:
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        self.updates: list[int] = []
+        _Bar.last = self
+
+    def update(self, n: int) -> None:
+        self.updates.append(n)
+
+    def close(self) -> None:
+        pass
+
+
+def test_the_progress_bar_moves_every_8_runs_not_every_chunk(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A chunk of 20 runs flies as tasks of 8, 8 and 4 (the batch kernel's block of lanes), written as one chunk."""
+    from quadsym.runtime.study import sweep
+
+    monkeypatch.setattr(sweep, "progress", _Bar)
+    path, out = _study(tmp_path, runs=20), tmp_path / "out"
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    assert _Bar.last.updates == [0, 8, 8, 4]
+    assert pq.read_table(out / "chunks" / "runs_0000000.parquet").column("run").to_pylist() == list(range(20))
+    assert np.load(out / "chunks" / "runs_0000000.npy").shape[0] == 20
+    assert main(["sweep", str(path), "--out", str(out), "--workers", "2"]) == 0  # resumed: all read at once
+    assert _Bar.last.updates == [20]

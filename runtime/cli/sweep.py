@@ -55,10 +55,9 @@ def run(args: argparse.Namespace) -> int:
         )
         print(f"study {study.name}: {study.total_runs} runs of {study.scenario.name} on {study.frame.name}, {where}")
         summary = run_study(study, out, executor)
-    print(
-        f"{summary['runs']} runs in {summary['wall_s']:.1f} s: {summary['crashed']} crashed, {summary['nonfinite']}"
-        " non-finite"
-    )
+    flown, read = summary["flown_now"], summary["read_from_disk"]
+    what = f"{flown} runs flown" if not read else f"{summary['runs']} runs ({flown} flown, {read} read from disk)"
+    print(f"{what} in {summary['wall_s']:.1f} s: {summary['crashed']} crashed, {summary['nonfinite']} non-finite")
     for name in ("yaw_max_error_11_15", "roll_max_error_11_15", "pitch_max_error_11_15"):
         if name in summary["metrics"]:
             m = summary["metrics"][name]

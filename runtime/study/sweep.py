@@ -63,9 +63,10 @@ def run_study(
     bar = progress(study.total_runs, label, unit="run", delay=0.5)
     bar.update(study.total_runs - sum(len(c) for c in todo))
     try:
-        for batch in _results(study, todo, executor):
-            store.write(batch, columns)
-            bar.update(len(batch.runs))
+        for flown_runs, chunk in _chunks(study, todo, executor):
+            if chunk is not None:
+                store.write(chunk, columns)
+            bar.update(flown_runs)
     except InputError:  # a run drew numbers out of bounds: refused, and nothing of it left in the folder
         store.discard()
         raise
@@ -89,6 +90,7 @@ def run_study(
     summary = summarize(study, runs, time.perf_counter() - start)
     summary["timings_s"] = {"runs": flown - start, "tables_and_report": time.perf_counter() - flown}
     summary["flown_now"] = sum(len(c) for c in todo)
+    summary["read_from_disk"] = study.total_runs - summary["flown_now"]
     if problem is not None:
         summary["report_error"] = problem
     store.finish(summary, image)
@@ -108,15 +110,41 @@ def report_png(
         report.plt.close(figure)
 
 
-def _results(study: Study, todo: list[list[int]], executor: cf.Executor | None) -> Iterator[Batch]:
+PIECE = 8  # runs per task: the batch kernel's block of lanes, so the bar moves every 8 runs at no cost in speed
+
+
+def _chunks(study: Study, todo: list[list[int]], executor: cf.Executor | None) -> Iterator[tuple[int, Batch | None]]:
+    """Per task of PIECE runs: how many runs it flew, and its chunk where that chunk is now whole (else None)."""
+    tasks = [(i, chunk[k : k + PIECE]) for i, chunk in enumerate(todo) for k in range(0, len(chunk), PIECE)]
+    parts: dict[int, list[Batch]] = {}
+    for i, piece in _results(study, tasks, executor):
+        parts.setdefault(i, []).append(piece)
+        whole = sum(len(b.runs) for b in parts[i]) == len(todo[i])
+        yield len(piece.runs), (merge(parts.pop(i)) if whole else None)
+
+
+def merge(pieces: list[Batch]) -> Batch:
+    """One chunk's batch from its pieces, in run order."""
+    pieces = sorted(pieces, key=lambda b: b.runs[0])
+    return Batch(
+        [r for b in pieces for r in b.runs],
+        [row for b in pieces for row in b.rows],
+        np.concatenate([b.envelopes for b in pieces]),
+        {run: kept for b in pieces for run, kept in b.kept.items()},
+    )
+
+
+def _results(
+    study: Study, tasks: list[tuple[int, list[int]]], executor: cf.Executor | None
+) -> Iterator[tuple[int, Batch]]:
     if executor is None:
-        for chunk in todo:
-            yield fly_chunk(study, chunk)
+        for i, runs in tasks:
+            yield i, fly_chunk(study, runs)
         return
-    futures = [executor.submit(fly_chunk, study, chunk) for chunk in todo]
+    futures = {executor.submit(fly_chunk, study, runs): i for i, runs in tasks}
     try:
         for future in cf.as_completed(futures):
-            yield future.result()
+            yield futures[future], future.result()
     finally:
         for future in futures:
             future.cancel()
