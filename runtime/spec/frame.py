@@ -19,6 +19,7 @@ PAPER_FRAME = FRAMES / "paper.toml"
 REFERENCES = ("body_centre", "centre_of_mass")
 N_ROTORS = (4, 12)  # the rotor counts the derivation accepts
 COINCIDENT = 1e-9  # m: two hubs closer than this are one place
+AXIS_PLAIN = (1e-150, 1e150)  # an axis whose largest component lies here is normalised as it is
 LIFTLESS = 1e-9  # an axis with no more z component than this gives no lift
 DISC_CLEARANCE = 0.1  # of the propeller radius: discs closer than this along their axis share a plane
 SHAPES = {"box": ("size",), "cylinder": ("radius", "length"), "rod": ("length",), "sphere": ("radius",), "point": ()}
@@ -291,8 +292,9 @@ def _axis(reader: Reader, table: dict[str, Any], prefix: str) -> tuple[float, fl
     largest = float(np.abs(vector).max())
     if not largest > 0:
         raise reader.fail(f"{prefix}.axis", f"must not be zero (got {vector.tolist()})")
-    scaled = vector / largest  # first to a largest component of 1: the norm of huge components cannot overflow
-    unit = scaled / float(np.linalg.norm(scaled))
+    if not AXIS_PLAIN[0] < largest < AXIS_PLAIN[1]:  # the squares would overflow or underflow: scale first
+        vector = vector / largest
+    unit = vector / float(np.linalg.norm(vector))  # unscaled where it can be: the bundled frames' axes to the bit
     return (float(unit[0]), float(unit[1]), float(unit[2]))
 
 
