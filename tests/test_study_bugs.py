@@ -297,3 +297,41 @@ def test_the_progress_bar_moves_every_8_runs_not_every_chunk(tmp_path: Path, mon
     assert np.load(out / "chunks" / "runs_0000000.npy").shape[0] == 20
     assert main(["sweep", str(path), "--out", str(out), "--workers", "2"]) == 0  # resumed: all read at once
     assert _Bar.last.updates == [20]
+
+
+# ---- 6: resuming: a chunk whose data were damaged, a `chunks` that is a file ------------------------------------
+
+
+@pytest.mark.parametrize("name", ["runs_0000000.parquet", "runs_0000000.npy", "run_0000001.parquet"])
+def test_resume_flies_again_a_chunk_whose_data_were_damaged(name: str, tmp_path: Path) -> None:
+    """One byte of the data (not the Parquet footer or the .npy header) changed: the sha256 recorded when the
+    chunk was written no longer matches, so the chunk is flown again and the results are the first ones."""
+    path, out = _study(tmp_path, runs=4, extra="[keep]\nruns = [1]\n"), tmp_path / "out"
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    first = {f: (out / f).read_bytes() for f in ("runs.parquet", "envelopes.parquet")}
+    damaged = out / ("trajectories" if name.startswith("run_") else "chunks") / name
+    data = bytearray(damaged.read_bytes())
+    k = 200 if name.endswith(".npy") else len(data) // 3  # past the .npy header; the table's data pages
+    data[k] ^= 0x5A
+    damaged.write_bytes(bytes(data))
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    assert json.loads((out / "summary.json").read_text())["flown_now"] == 4  # flown again
+    assert damaged.read_bytes() != bytes(data)
+    assert {f: (out / f).read_bytes() for f in first} == first
+
+
+@pytest.mark.parametrize("sub", ["chunks", "trajectories"])
+def test_resume_into_a_folder_whose_chunks_is_a_file_is_refused(
+    sub: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path, out = _study(tmp_path), tmp_path / "out"
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    capsys.readouterr()
+    import shutil
+
+    shutil.rmtree(out / sub, ignore_errors=True)
+    (out / sub).write_text("not a folder")
+    before = _mtimes(out)
+    err = one_line_failure(capsys, ["sweep", str(path), "--out", str(out)], [])
+    assert f"key '--out': {out / sub} is a file, not a folder" in err
+    assert _mtimes(out) == before

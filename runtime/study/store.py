@@ -8,6 +8,7 @@ whose stamp or shape is not this study's is flown again rather than trusted."""
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import io
 import json
 from collections.abc import Iterable
@@ -39,6 +40,10 @@ class Store:
 
     def claim(self, meta: dict[str, object]) -> None:
         """Make the folder this study's, or refuse one that belongs to another study (or to nothing we wrote)."""
+        for sub in ("chunks", "trajectories"):
+            if (self.folder / sub).exists() and not (self.folder / sub).is_dir():
+                problem = f"{self.folder / sub} is a file, not a folder: remove it or choose another --out"
+                raise InputError(self.source, "--out", problem)
         if self.record.exists():
             try:
                 found = json.loads(self.record.read_text()).get("digest")
@@ -85,14 +90,32 @@ class Store:
         base = self.folder / "chunks" / f"runs_{first:07d}"
         return base.with_suffix(".parquet"), base.with_suffix(".npy")
 
+    def _sums(self, first: int) -> Path:
+        """The chunk's record of its files' sha256, written last: it marks the chunk done."""
+        return self.folder / "chunks" / f"runs_{first:07d}.sha256.json"
+
+    def _trajectory(self, run: int) -> Path:
+        return self.folder / "trajectories" / f"run_{run:07d}.parquet"
+
     def done(self, runs: list[int]) -> bool:
-        """Whether a chunk is on disk whole and stamped with this study's digest."""
+        """Whether a chunk is on disk whole, stamped with this study's digest, and every file of it (table,
+        envelopes, kept trajectories) has the sha256 recorded when it was written: a chunk whose data were
+        changed or damaged since is flown again, not trusted."""
         table_path, env_path = self._paths(runs[0])
         try:
+            record = json.loads(self._sums(runs[0]).read_text())
+            files = record["files"]
+            ours = {table_path.name, env_path.name} | {self._trajectory(r).name for r in runs}
+            if record.get("digest") != self.digest or not {table_path.name, env_path.name} <= set(files) <= ours:
+                return False
+            for name, digest in files.items():
+                path = self.folder / ("trajectories" if name.startswith("run_") else "chunks") / name
+                if sha256(path) != digest:
+                    return False
             meta = pq.read_metadata(table_path)
             stamp = (meta.metadata or {}).get(DIGEST_KEY, b"").decode()
             envelopes = np.load(env_path, mmap_mode="r")
-        except (OSError, ValueError, pa.ArrowInvalid):
+        except (OSError, ValueError, KeyError, TypeError, AttributeError, pa.ArrowInvalid):
             return False
         return (
             stamp == self.digest and meta.num_rows == len(runs) and envelopes.shape[:2] == (len(runs), self.n_samples)
@@ -101,17 +124,21 @@ class Store:
     # ---- writing ------------------------------------------------------------------------------------------------
 
     def write(self, batch: Batch, columns: list[str]) -> None:
-        """The kept trajectories, then the envelopes, then the table last: the table marks the chunk done."""
+        """The kept trajectories, then the envelopes, then the table, then the record of their sha256 last: the
+        record marks the chunk done."""
+        written = []
         for run, trajectory in batch.kept.items():
             table = pa.table({name: trajectory[:, k] for k, name in enumerate(columns)})
-            self._parquet(table, self.folder / "trajectories" / f"run_{run:07d}.parquet")
+            written.append(self._parquet(table, self._trajectory(run)))
         table_path, env_path = self._paths(batch.runs[0])
-        atomic_write(env_path, lambda tmp: np.save(tmp.open("wb"), batch.envelopes))
-        self._parquet(rows_table(batch.rows), table_path)
+        written.append(atomic_write(env_path, lambda tmp: np.save(tmp.open("wb"), batch.envelopes)))
+        written.append(self._parquet(rows_table(batch.rows), table_path))
+        sums = {"digest": self.digest, "files": {path.name: sha256(path) for path in written}}
+        atomic_write_text(self._sums(batch.runs[0]), json.dumps(sums, indent=2))
 
-    def _parquet(self, table: pa.Table, path: Path) -> None:
+    def _parquet(self, table: pa.Table, path: Path) -> Path:
         stamped = table.replace_schema_metadata({DIGEST_KEY: self.digest.encode()})
-        atomic_write(path, lambda tmp: pq.write_table(stamped, tmp))
+        return atomic_write(path, lambda tmp: pq.write_table(stamped, tmp))
 
     # ---- reading back ---------------------------------------------------------------------------------------------
 
@@ -148,6 +175,10 @@ def rows_table(rows: Iterable[dict[str, float]]) -> pa.Table:
         for name in names
     }
     return pa.table(data)
+
+
+def sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def png_bytes(figure: object) -> bytes:
