@@ -3,6 +3,7 @@ recorded when they were made, a damaged entry is rebuilt, and a cache others cou
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import shutil
@@ -121,6 +122,25 @@ def test_an_edited_generated_file_is_refused(tmp_path: Path) -> None:
         Library(copy)
 
 
+def _edit_manifest(folder: Path, edit) -> None:  # noqa: ANN001
+    data = json.loads((folder / "manifest.json").read_text())
+    edit(data, folder)
+    (folder / "manifest.json").write_text(json.dumps(data))
+
+
+def _grow_x(data: dict, folder: Path) -> None:
+    data["sizes"]["x"] = 3  # valid JSON, the sizes the runtime allocates by smaller than the C writes
+    data["groups"]["x"]["size"] = 3
+    data["groups"]["x"]["quantities"] = data["groups"]["x"]["quantities"][:3]
+
+
+def _other_source(data: dict, folder: Path) -> None:
+    planted = folder / "planted.c"
+    planted.write_text("int planted(void) { return 1; }\n")
+    data["c"]["source"] = "planted.c"
+    data["files"]["planted.c"] = hashlib.sha256(planted.read_bytes()).hexdigest()
+
+
 @pytest.mark.parametrize(
     "damage",
     [
@@ -135,6 +155,8 @@ def test_an_edited_generated_file_is_refused(tmp_path: Path) -> None:
             id="truncated_manifest",
         ),
         pytest.param(lambda f: f.joinpath("dynamics.casadi").unlink(), id="missing_casadi_file"),
+        pytest.param(lambda f: _edit_manifest(f, _grow_x), id="edited_sizes"),  # the C would write past buffers
+        pytest.param(lambda f: _edit_manifest(f, _other_source), id="another_c_source"),
     ],
 )
 def test_a_damaged_structure_is_generated_again(cache: Path, mine: Path, damage) -> None:  # noqa: ANN001

@@ -20,7 +20,7 @@ from quadsym.runtime.files import folder_lock, install_folder, recover_folder, s
 from quadsym.runtime.spec.manifest import Manifest
 from quadsym.runtime.spec.quantities import Group
 from quadsym.runtime.vehicle.generator import generator
-from quadsym.runtime.vehicle.library import Library, cache_root, private_folder
+from quadsym.runtime.vehicle.library import Library, cache_root, manifest_recorded, private_folder, record_manifest
 
 if TYPE_CHECKING:
     from quadsym.runtime.vehicle.vehicle import Vehicle
@@ -86,6 +86,8 @@ def law_key(vehicle: Vehicle, law: Law) -> str:
 
 
 def _usable(folder: Path) -> bool:
+    if not manifest_recorded(folder):
+        return False
     try:
         return not Manifest.read(folder).verify_files(folder)
     except BuildError:
@@ -105,6 +107,7 @@ def cached_law(vehicle: Vehicle, law: Law, origin: str = "") -> Path:
         staging = staging_folder(root, key)
         try:
             generator("law")(law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin)
+            record_manifest(staging / name)
             install_folder(staging, entry)
         finally:
             shutil.rmtree(staging, ignore_errors=True)

@@ -66,6 +66,26 @@ def trusted(path: Path) -> bool:
     )
 
 
+def record_manifest(folder: Path) -> None:
+    """Beside a generated folder, before it is installed: the sha256 of its manifest.json, which names every
+    other file with its digest (so that sizes and C sources are read only from what was generated)."""
+    record = folder.with_name(folder.name + ".manifest.sha256")
+    record.write_text(_sha256(folder / "manifest.json") + "\n")
+    os.chmod(record, 0o600)
+
+
+def manifest_recorded(folder: Path) -> bool:
+    """The folder's manifest.json is the one recorded when it was generated (record and manifest ours alone)."""
+    record = folder.with_name(folder.name + ".manifest.sha256")
+    manifest = folder / "manifest.json"
+    try:
+        if not (trusted(record) and trusted(manifest)):
+            return False
+        return record.read_text().strip() == _sha256(manifest)
+    except OSError:
+        return False
+
+
 def compiler() -> str:
     found = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
     if not found:

@@ -33,7 +33,7 @@ from quadsym.runtime.spec.options import ModelOptions, Variant
 from quadsym.runtime.spec.quantities import Group
 from quadsym.runtime.spec.structure import GENERATED, full_command_thrust, is_bundled, structure
 from quadsym.runtime.vehicle.generator import generator
-from quadsym.runtime.vehicle.library import Library, cache_root, private_folder
+from quadsym.runtime.vehicle.library import Library, cache_root, manifest_recorded, private_folder, record_manifest
 
 if TYPE_CHECKING:
     import casadi as ca
@@ -70,7 +70,9 @@ def structure_key(frame: Frame, options: ModelOptions) -> str:
 
 
 def _usable(folder: Path) -> Manifest | None:
-    """The folder's manifest if every file it lists is intact, else None."""
+    """The folder's manifest if it is the one recorded at generation and every file it lists is intact."""
+    if not manifest_recorded(folder):
+        return None
     try:
         manifest = Manifest.read(folder)
     except BuildError:
@@ -91,6 +93,7 @@ def cached_model(frame: Frame, options: ModelOptions) -> Path:
         staging = staging_folder(root, key)
         try:
             _generate(frame, options, staging / options.folder_name(frame.name))
+            record_manifest(staging / options.folder_name(frame.name))
             install_folder(staging, entry)
         finally:
             shutil.rmtree(staging, ignore_errors=True)
