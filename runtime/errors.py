@@ -28,6 +28,9 @@ class InputError(QuadsymError, ValueError):
         where = f"key '{key}'" if key else "file"
         super().__init__(f"{self.source}: {where}: {problem}")
 
+    def __reduce__(self) -> tuple[type, tuple[str, str, str]]:  # across processes (a study's pool) intact
+        return (type(self), (self.source, self.key, self.problem))
+
 
 class BuildError(QuadsymError):
     """Generating or compiling a model failed, or what a cache holds is not what was built."""

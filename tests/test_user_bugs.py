@@ -261,3 +261,21 @@ def test_air_at_the_bounds_flies_finite(tmp_path: Path) -> None:
     path.write_text(text)
     flight = simulate(Vehicle.load(), load_scenario(path))
     assert np.isfinite(flight.winds).all() and np.abs(flight.winds).max() > 1.0
+
+
+def test_matrices_come_back_shaped_row_by_column(vehicle: Vehicle) -> None:
+    x, u = vehicle.hover(2.0)
+    d = np.zeros(3)
+    (a,) = vehicle.library.call("jac_x", x, u, d, vehicle.p)
+    assert a.shape == (len(x), len(x))
+    h = 1e-6 * max(1.0, abs(x[10]))
+    up, down = x.copy(), x.copy()
+    up[10] += h  # ωx: its column is ∂f/∂ωx
+    down[10] -= h
+    (f_up,), (f_down,) = (
+        vehicle.library.call("dynamics", up, u, d, vehicle.p),
+        vehicle.library.call("dynamics", down, u, d, vehicle.p),
+    )
+    np.testing.assert_allclose(a[:, 10], (f_up - f_down) / (2 * h), rtol=1e-5, atol=1e-6)
+    mixer, _ = vehicle.library.call("mixer", vehicle.p)
+    assert mixer.shape == (4, 4)

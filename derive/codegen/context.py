@@ -51,13 +51,22 @@ class EmitContext:
     split: tuple[str, ...] = ("dynamics",)  # functions the loops take in two parts (per flight, per call)
 
 
+def _matrix(f: ca.Function, i: int) -> tuple[int, ...]:
+    """(rows, columns) of a dense matrix output; () for a vector."""
+    rows, cols = f.size1_out(i), f.size2_out(i)
+    return (rows, cols) if cols > 1 and rows > 1 and f.nnz_out(i) == rows * cols else ()
+
+
 def spec_of(name: str, emitted: Emitted, known: dict[str, Group]) -> FunctionSpec:
     """The C API entry of a CasADi function: its inputs, then its outputs, by name and size."""
     f = emitted.function
     args = [
         Arg(f.name_in(i), "in", f.nnz_in(i), f.name_in(i) if f.name_in(i) in known else "") for i in range(f.n_in())
     ]
-    args += [Arg(f.name_out(i), "out", f.nnz_out(i), emitted.outputs.get(f.name_out(i), "")) for i in range(f.n_out())]
+    args += [
+        Arg(f.name_out(i), "out", f.nnz_out(i), emitted.outputs.get(f.name_out(i), ""), shape=_matrix(f, i))
+        for i in range(f.n_out())
+    ]
     return FunctionSpec(name, emitted.doc, tuple(args), f"{name}.casadi")
 
 

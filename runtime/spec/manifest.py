@@ -37,6 +37,7 @@ class Arg:
     low: float | None = None  # bounds of a scalar
     high: float | None = None
     doc: str = ""
+    shape: tuple[int, ...] = ()  # rows, columns of a matrix output (stored column-major, as CasADi's)
 
     @property
     def is_array(self) -> bool:
@@ -63,12 +64,15 @@ class Arg:
             value = getattr(self, key)
             if value is not None and (key in ("low", "high") or value not in (0, "")):  # a bound of 0 is a bound
                 out[key] = value
+        if self.shape:
+            out["shape"] = list(self.shape)
         return out
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> Arg:
         keys = ("size", "group", "rows", "per", "extra_rows", "runs", "low", "high", "doc")
-        return cls(data["name"], data["kind"], **{k: data[k] for k in keys if k in data})
+        shape = tuple(int(n) for n in data.get("shape", ()))
+        return cls(data["name"], data["kind"], **{k: data[k] for k in keys if k in data}, shape=shape)
 
 
 @dataclass(frozen=True)

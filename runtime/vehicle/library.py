@@ -267,7 +267,8 @@ class Library:
             raise KeyError(f"{self.prefix} has no function {name!r} (it has {', '.join(self.functions)})") from None
 
     def call(self, name: str, *inputs: object) -> list[np.ndarray]:
-        """Call a function with its inputs; its outputs come back new (matrices column-major, as CasADi's)."""
+        """Call a function with its inputs; its outputs come back new, vectors flat and matrices shaped as the manifest
+        records them (jac_x: NX × NX, mixer: rows × rotors), A[i, j] the entry of row i and column j."""
         fn = self[name]
         if len(inputs) != len(fn.spec.inputs):
             names = ", ".join(a.name for a in fn.spec.inputs)
@@ -287,7 +288,8 @@ class Library:
         status = fn(*args)
         if status != 0:
             raise SimulationError(f"{fn.spec.c_name(self.prefix)} returned {status}: an output is not finite")
-        return outputs
+        shapes = [a.shape for a in fn.spec.args if a.kind in ("out", "inout")]
+        return [out.reshape(shape, order="F") if shape else out for out, shape in zip(outputs, shapes, strict=True)]
 
     def hot(self, name: str) -> HotCall:
         fn = self[name]
