@@ -13,6 +13,7 @@ from quadsym.derive.paper import errata
 from quadsym.runtime.spec.authority import flight_warnings
 from quadsym.runtime.spec.mass import mass_properties, origin
 from quadsym.runtime.spec.options import Variant
+from quadsym.runtime.spec.scenario import is_papers
 
 
 def _matrix(rows: np.ndarray, fmt: str = "{:>11.5g}") -> list[str]:
@@ -65,11 +66,12 @@ def summary(model: SymbolicModel) -> str:
         "    i (A)      " + "  ".join(f"{v:.2f}" for v in hover.currents),
         "    U (V)      " + "  ".join(f"{v:.3f}" for v in hover.voltages),
         "    u          " + "  ".join(f"{v:.4f}" for v in hover.commands),
-        "  checks against the paper's printed equations",
     ]
-    for f in errata.all_findings(model):
-        mark = "agrees " if f.agrees else "ERRATUM"
-        lines.append(f"    {mark} {f.label}: {f.detail}")
+    if is_papers(frame):  # the paper's equations are of its own frame: elsewhere they mean nothing
+        lines.append("  checks against the paper's printed equations")
+        for f in errata.all_findings(model):
+            mark = "agrees " if f.agrees else "ERRATUM"
+            lines.append(f"    {mark} {f.label}: {f.detail}")
     thrust_mixer = np.array(mixer.thrust_mixer(model).subs(values), dtype=float)
     for note in flight_warnings(thrust_mixer, np.array(hover.commands), frame.source):
         lines.append(f"  note: {note}")

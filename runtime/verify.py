@@ -145,23 +145,27 @@ TABLE2_DEFINITION = (
 )
 
 
-def format_table2(table: dict, window: tuple[float, float] = WINDOW, engine: str = "MuJoCo") -> str:
-    """Table 2's layout, with the paper's numbers beside ours."""
+def format_table2(table: dict, window: tuple[float, float] = WINDOW, engine: str = "MuJoCo", paper: bool = True) -> str:
+    """Table 2's layout, with the paper's numbers beside ours where `paper` (its frame and scenario)."""
     lines = [
         f"Table 2 over [{window[0]:g}, {window[1]:g}] s, degrees",
         "(" + TABLE2_DEFINITION.format(start=window[0], end=window[1]) + ")",
         f"{'angle':<6} {'indicator':<11} {'analytical':>12} {engine:>12} {'difference':>12}"
-        f"   | paper: {'Fig. 2':>6} {'Fig. 6':>6} {'error':>6}",
+        + (f"   | paper: {'Fig. 2':>6} {'Fig. 6':>6} {'error':>6}" if paper else ""),
     ]
     for name in ANGLES:
         for key, label in (("deviation", "deviation"), ("max_error", "max. error")):
-            row = table[name]
-            paper = PAPER_TABLE2[name]
-            lines.append(
+            row, printed = table[name], PAPER_TABLE2[name]
+            line = (
                 f"{name if key == 'deviation' else '':<6} {label:<11} {row['analytical'][key]:>12.4g} "
-                f"{row['engine'][key]:>12.4g} {row['difference'][key]:>12.3g}   |        "
-                f"{paper['analytical'][key]:>6g} {paper['engine'][key]:>6g} {paper['difference'][key]:>6g}"
+                f"{row['engine'][key]:>12.4g} {row['difference'][key]:>12.3g}"
             )
+            if paper:
+                line += (
+                    f"   |        {printed['analytical'][key]:>6g} {printed['engine'][key]:>6g}"
+                    f" {printed['difference'][key]:>6g}"
+                )
+            lines.append(line)
     return "\n".join(lines)
 
 
@@ -275,6 +279,10 @@ def effect_sizes(
     sizes_window: dict[str, dict[str, float]] = {}
     skipped: dict[str, str] = {}
     for name, effect in EFFECT_LIST.items():
+        if effect.zeroed and all(full.parameter(n) == 0.0 for n in effect.zeroed):
+            skipped[name] = f"{', '.join(effect.zeroed)} are already 0 on this frame: the effect is not there"
+            done(1)
+            continue
         try:
             other = effect.vehicle(frame, full)
         except BuildError as exc:

@@ -279,3 +279,45 @@ def test_matrices_come_back_shaped_row_by_column(vehicle: Vehicle) -> None:
     np.testing.assert_allclose(a[:, 10], (f_up - f_down) / (2 * h), rtol=1e-5, atol=1e-6)
     mixer, _ = vehicle.library.call("mixer", vehicle.p)
     assert mixer.shape == (4, 4)
+
+
+# ---- what a command prints for a frame that is not the paper's -------------------------------------------------
+
+
+def test_a_frame_warning_prints_as_a_note(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from support import paper_frame_text, replace_once, write_frame
+
+    text = replace_once(paper_frame_text(), r"^# tensor = .*$", "tensor = [[0.5, 0, 0], [0, 0.57, 0], [0, 0, 0.9]]")
+    frame = write_frame(tmp_path, "long_arms", text.replace("0.35", "0.5"))
+    assert main(["simulate", "--frame", str(frame), "--t-final", "0.1", "--out", str(tmp_path / "r.csv")]) == 0
+    out = capsys.readouterr().out
+    notes = [line for line in out.splitlines() if "tensor" in line]
+    assert notes and all(line.startswith("note: ") for line in notes), out
+    assert ".py:" not in out  # no source file and line of a raw Python warning
+
+
+def test_derive_prints_the_papers_errata_for_the_papers_frame_only(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["derive", "hexa_x", "--model", "paper"]) == 0
+    assert "ERRATUM" not in capsys.readouterr().out
+    assert main(["derive", "paper", "--model", "paper"]) == 0
+    assert "ERRATUM eq. 37" in capsys.readouterr().out
+
+
+def test_table2_shows_the_papers_columns_only_beside_its_own_flight() -> None:
+    from quadsym.runtime.verify import ANGLES, format_table2
+
+    row = {"deviation": 0.1, "max_error": 0.2}
+    table = {a: {"analytical": row, "engine": row, "difference": row} for a in ANGLES}
+    assert "Fig. 2" in format_table2(table) and "Fig. 2" not in format_table2(table, paper=False)
+
+
+def test_the_centre_of_mass_effect_is_skipped_where_the_centre_is_the_origin() -> None:
+    from quadsym.runtime.verify import effect_sizes
+
+    hexa = Vehicle.load(FRAMES / "quad_x450.toml")  # its centre of mass at the model origin
+    assert all(hexa.parameter(n) == 0.0 for n in ("cx", "cy", "cz"))
+    scenario = dataclasses.replace(load_scenario("paper_auto"), duration=0.1)
+    flown = simulate(hexa, scenario, sample=scenario.period)
+    sizes, _, skipped = effect_sizes(hexa.frame, hexa, scenario, flown, (0.0, 0.1), {})
+    assert "centre_of_mass_offset" in skipped and "centre_of_mass_offset" not in sizes
+    assert "gyroscopic" in sizes

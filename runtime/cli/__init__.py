@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 from dataclasses import dataclass
 
 from quadsym.runtime import __version__
@@ -82,12 +83,19 @@ def parser(chosen: str | None = None) -> argparse.ArgumentParser:
     return top
 
 
+def _note(message: Warning | str, category: type[Warning], *_: object, **__: object) -> None:
+    """A warning as the commands print their other notes: one line, without the source file and line."""
+    print(f"note: {message}")
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     chosen = next((a for a in argv if not a.startswith("-")), None)
     try:
         args = parser(chosen if chosen in COMMANDS else None).parse_args(argv)
-        return args.handler(args)
+        with warnings.catch_warnings():
+            warnings.showwarning = _note
+            return args.handler(args)
     except QuadsymError as exc:
         label = "error" if exc.exit_status == 2 else "the run failed"
         print(f"quadsym: {label}: {exc}", file=sys.stderr)

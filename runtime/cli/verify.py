@@ -69,7 +69,10 @@ def run(args: argparse.Namespace) -> int:
     for note in scenario.notes:
         print(f"note: {note}")
     result = verify.verify(frame, scenario, window, effects=not args.no_effects)
-    print(verify.format_table2(result.table, window))
+    from quadsym.runtime.spec.scenario import PAPER_SCENARIO, is_papers
+
+    papers = is_papers(frame) and Path(scenario.source).resolve() == PAPER_SCENARIO.resolve()
+    print(verify.format_table2(result.table, window, paper=papers))
     worst = result.max_difference
     print(
         "largest difference over the whole scenario, full − MuJoCo: "

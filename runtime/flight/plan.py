@@ -186,6 +186,8 @@ def event_parameters(vehicle: Vehicle, scenario: Scenario, n_periods: int) -> tu
                 key,
                 f"frame {vehicle.frame.name} has no payload or part {event.drop!r} (it has {names})",
             ) from None
+        except InputError as exc:  # the frame refuses what the release leaves: say which event asked for it
+            raise InputError(scenario.source, key, f"releasing {event.drop!r}: {exc}") from None
         start = math.floor(event.t / scenario.period + 1e-9)
         if start < n_periods:
             out.append((start, p))

@@ -142,8 +142,9 @@ class Vehicle:
         library = Library(folder)
         vehicle = cls(library, parameter_vector(frame, library.manifest.groups["p"]), frame)
         if not is_bundled(frame):
-            check_authority(vehicle.allocation_mixer(), frame.spins, frame.source)
-            check_hover(vehicle.hover_squares(), frame.source)
+            axes = [r.axis for r in frame.rotors]
+            check_authority(vehicle.allocation_mixer(), frame.spins, frame.source, axes)
+            check_hover(vehicle.hover_squares(), frame.source, axes)
         return vehicle
 
     @classmethod
