@@ -81,6 +81,7 @@ gains = "auto"
 # ---- with every effect off, nothing changes ---------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_effects_off_fly_the_flight_of_before(plain: Path, tmp_path: Path) -> None:
     """The air model with zero drag and a vanishing ground effect, in a wind, flies as the frame without them."""
     text = _without("battery").replace('name = "hummingbird"', 'name = "air"')
@@ -253,6 +254,7 @@ def test_a_released_payload_climbs_as_the_altitude_loop_predicts(plain: Path, tm
 # ---- MuJoCo computes the same loads from its own velocities ------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_mujoco_agrees_in_wind_with_every_effect_on(hummingbird: Vehicle) -> None:
     """2 s open loop from the hover trim (in ground effect at the origin) into gusting wind: drag on rotors and
     body, the ground effect as it climbs, the battery sagging: ≤ 1e-9° and ≤ 1e-9 m."""

@@ -183,6 +183,7 @@ def test_many_payloads_cost_the_symbolic_mass_properties_nothing(tmp_path: Path)
 # ---- generated folders are replaced whole ----------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_two_generations_into_one_folder_at_once_both_succeed(tmp_path: Path) -> None:
     quadsym = Path(sys.executable).with_name("quadsym")
     out = tmp_path / "gen"

@@ -139,6 +139,7 @@ int main(void) {
 """
 
 
+@pytest.mark.slow
 def test_c_is_clean_under_address_and_undefined_behaviour_sanitizers(
     generated_root: Path, variant: str, tmp_path: Path, c_models: dict[str, Library]
 ) -> None:

@@ -75,6 +75,7 @@ def test_a_library_planted_under_the_expected_name_is_not_loaded(cache: Path) ->
     assert json.loads(target.with_suffix(".json").read_text())["sha256"] == record["sha256"]  # rebuilt the same
 
 
+@pytest.mark.slow
 def test_a_build_for_another_instruction_set_is_another_library(cache: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """A cache shared by machines: a library built for one machine's -march=native is not loaded on another."""
     folder = GENERATED / "paper_paper"
@@ -141,6 +142,7 @@ def _other_source(data: dict, folder: Path) -> None:
     data["files"]["planted.c"] = hashlib.sha256(planted.read_bytes()).hexdigest()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "damage",
     [

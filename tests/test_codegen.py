@@ -184,6 +184,7 @@ def test_two_renders_give_identical_bytes(model_full: SymbolicModel, rendered_fu
     assert emit.render(model_full) == rendered_full
 
 
+@pytest.mark.slow
 def test_generate_in_two_processes_with_different_hash_seeds_is_identical(tmp_path: Path) -> None:
     runs = []
     for seed in ("0", "4242"):

@@ -79,6 +79,7 @@ def test_each_frame_flies_the_paper_scenario_with_its_own_gains(vehicle: Vehicle
     assert flight["z"].min() >= 0.0 and 0.0 <= flight.u.min() and flight.u.max() <= 1.0
 
 
+@pytest.mark.slow
 def test_each_frame_agrees_with_mujoco_open_loop(vehicle: Vehicle) -> None:
     """2 s from the hover trim with differential inputs: ≤ 1e-9° and ≤ 1e-9 m."""
     n = vehicle.n_rotors

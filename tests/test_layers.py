@@ -37,6 +37,7 @@ def test_sympy_is_blocked_by_the_harness() -> None:
     assert result.returncode == 1 and "import of sympy halted" in result.stderr
 
 
+@pytest.mark.slow
 def test_runtime_flies_the_bundled_frame_without_sympy(tmp_path: Path) -> None:
     env = dict(os.environ, QUADSYM_CACHE=str(tmp_path / "cache"))  # nothing cached: only generated/ to fly from
     out = tmp_path / "closed.csv"

@@ -245,6 +245,7 @@ def _files(folder: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in [folder / "runs.parquet", folder / "envelopes.parquet"]}
 
 
+@pytest.mark.slow
 def test_sweep_is_the_same_on_one_worker_two_and_resumed(study_file: Path, tmp_path: Path) -> None:
     one, two = tmp_path / "one", tmp_path / "two"
     assert main(["sweep", str(study_file), "--out", str(one)]) == 0
@@ -262,6 +263,7 @@ def test_sweep_is_the_same_on_one_worker_two_and_resumed(study_file: Path, tmp_p
     assert _files(one) == _files(two)
 
 
+@pytest.mark.slow
 def test_sweep_on_a_dask_local_cluster_matches_the_local_result(study_file: Path, tmp_path: Path) -> None:
     pytest.importorskip("dask.distributed")
     local, dask = tmp_path / "local", tmp_path / "dask"
@@ -335,6 +337,7 @@ def test_results_of_another_study_are_refused(
     assert before == {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file()}
 
 
+@pytest.mark.slow
 def test_ctrl_c_keeps_the_chunks_written_and_a_rerun_finishes(study_file: Path, tmp_path: Path) -> None:
     import signal
     import subprocess

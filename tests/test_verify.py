@@ -147,6 +147,7 @@ def test_callbacks_are_reset_even_when_a_step_fails(full: Vehicle, monkeypatch: 
 # ---- open loop: the coupling alone -----------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_open_loop_from_hover_matches_replay(full: Vehicle) -> None:
     """2 s from hover with small differential inputs, no controller: a fourth-order coupling of MuJoCo's RK4
     stages with the actuator model (an earlier prototype measured 3.6e-8° at 1e-4 s)."""
