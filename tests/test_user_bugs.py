@@ -321,3 +321,21 @@ def test_the_centre_of_mass_effect_is_skipped_where_the_centre_is_the_origin() -
     sizes, _, skipped = effect_sizes(hexa.frame, hexa, scenario, flown, (0.0, 0.1), {})
     assert "centre_of_mass_offset" in skipped and "centre_of_mass_offset" not in sizes
     assert "gyroscopic" in sizes
+
+
+def test_the_reference_page_has_every_table_and_key_the_readers_read() -> None:
+    from quadsym.derive.codegen.backends.reference.backend import render
+    from quadsym.runtime.spec.frame import BATTERY_KEYS, OPTIONAL_SECTIONS
+
+    page = render()
+    sections = {block.split("\n", 1)[0]: block for block in page.split("\n### ")[1:]}
+    for table in ("[[part]]", *(f"[{s}] (optional)" for s in OPTIONAL_SECTIONS)):
+        assert table in sections, table
+    for key in BATTERY_KEYS:
+        assert f"| `{key}` |" in sections["[battery] (optional)"], key
+    for key in ("k_d", "k_z", "c_d"):
+        assert f"| `{key}` |" in sections["[aerodynamics] (optional)"], key
+    assert "| `enabled` |" in sections["[ground_effect] (optional)"]
+    assert "| `name` |" in sections["[[payload]]"] and "| `shape` |" in sections["[[part]]"]
+    assert "| `V_batt` |" in page and "| `I_batt` |" in page
+    assert 'gains = "auto"' in page

@@ -460,6 +460,9 @@ FRAME = Table(
         ),
         Entry("payload.position", "m", "point mass position in body axes about the body centre (3 numbers)"),
         Entry("payload.mass", "kg", "point mass", POSITIVE),
+        Entry(
+            "payload.name", "", "a label, unique among payloads and parts (default payload<k>): what an [[event]] drops"
+        ),
         Entry("part.name", "", "a label (default part<k>)"),
         Entry("part.shape", "", "box, cylinder (solid, along its own z), rod (thin, along its own z), sphere or point"),
         Entry("part.mass", "kg", "mass of the part", POSITIVE),

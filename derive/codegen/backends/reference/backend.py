@@ -9,7 +9,7 @@ from quadsym.derive.codegen.templates import environment
 from quadsym.runtime.control.laws import BUNDLED, bundled
 from quadsym.runtime.spec import quantities as q
 from quadsym.runtime.spec.columns import csv_columns
-from quadsym.runtime.spec.frame import SECTIONS
+from quadsym.runtime.spec.frame import OPTIONAL_SECTIONS, SECTIONS
 
 TEMPLATES = Path(__file__).parent / "templates"
 REPOSITORY_DOCS = Path(__file__).resolve().parents[4] / "docs"  # the checkout's docs/, where there is one
@@ -17,15 +17,26 @@ FILE = "reference.md"
 
 
 def _frame_sections() -> list[tuple[str, list[q.Entry]]]:
+    """Every table a frame reader reads, with the keys it reads: the scalar sections, the repeated tables, and the
+    optional sections from the parameters they set and the frame keys of their own."""
     keyed = {e.name: e for e in q.FRAME.entries}
     out = [(f"[{name}]", entries) for name, entries in SECTIONS.items()]
-    for table in ("rotor", "payload", "inertia"):
+    for table in ("rotor", "payload", "part", "inertia"):
         entries = [
             q.Entry(k.split(".", 1)[1], e.unit, e.meaning, e.bounds)
             for k, e in keyed.items()
             if k.startswith(f"{table}.")
         ]
         out.append((f"[[{table}]]" if table != "inertia" else "[inertia]", entries))
+    for section in OPTIONAL_SECTIONS:
+        found: dict[str, q.Entry] = {}
+        for e in (*q.FRAME.entries, *q.PARAMETERS.entries):
+            name = e.source if e in q.PARAMETERS.entries else e.name
+            if name.startswith(f"{section}.") and name.split(".", 1)[1] not in found:
+                found[name.split(".", 1)[1]] = q.Entry(
+                    name.split(".", 1)[1], e.file_unit or e.unit, e.meaning, e.bounds
+                )
+        out.append((f"[{section}] (optional)", list(found.values())))
     return out
 
 
@@ -61,6 +72,7 @@ def render() -> str:
                 q.INPUTS.entries,
                 q.ATTITUDE_REFERENCES.entries,
                 q.DISTURBANCES.entries,
+                q.PACK.entries,
             ),
         )
     )
