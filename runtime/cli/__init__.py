@@ -60,6 +60,12 @@ COMMANDS = {
         "run",
         "linearise the model about a trim: A, B, E, C, D, the modes and the controllability rank",
     ),
+    "fit": Command(
+        "quadsym.runtime.cli.fit",
+        "arguments",
+        "run",
+        "fit a vehicle's numbers from measurements: a thrust stand's k_F, k_m, command map and motor → a frame",
+    ),
     "sweep": Command(
         "quadsym.runtime.cli.sweep",
         "arguments",

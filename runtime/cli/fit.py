@@ -1,0 +1,44 @@
+"""`quadsym fit stand`: a thrust-stand file → a frame with the fitted numbers and a JSON report (docs/fitting.md)."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+
+def arguments(parser: argparse.ArgumentParser) -> None:
+    kinds = parser.add_subparsers(dest="kind", required=True, metavar="KIND")
+    stand = kinds.add_parser(
+        "stand",
+        help="k_F, k_m, the command → speed map and the motor from a thrust-stand CSV",
+        description=(
+            "Fit k_F (thrust = k_F·Σω²), k_m where torque is measured, the command → speed map, the rotor time "
+            "constants where the file has time and steps, and the motor's k_e, R (and k_t with torque) where voltage "
+            "and current are measured; write the frame with those numbers and a JSON report (docs/fitting.md)."
+        ),
+    )
+    stand.add_argument("data", metavar="DATA.csv", help="the stand's CSV file, one header line of column names")
+    which = stand.add_mutually_exclusive_group()
+    which.add_argument("--format", metavar="NAME", help="a bundled column map (crazyflie21); default: detected")
+    which.add_argument("--columns", metavar="MAP.toml", help="a column map: each quantity's column and unit")
+    stand.add_argument("--frame", help="the frame to put the numbers in (default: paper), a file or a bundled name")
+    stand.add_argument("--out", required=True, metavar="FRAME.toml", help="the fitted frame")
+    stand.add_argument("--report", required=True, metavar="REPORT.json", help="every fitted number with its 1σ")
+    stand.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from quadsym.runtime.fit import fit_stand
+
+    start = time.perf_counter()
+    fit = fit_stand(args.data, args.out, args.report, format=args.format, columns=args.columns, frame=args.frame)
+    wall = time.perf_counter() - start
+    print(f"{Path(args.data).name}: {fit.data.rows} rows, {fit.points} steady points, {fit.data.rotors} rotors")
+    for name, e in fit.parameters.items():
+        lo, hi = e.ci95
+        print(f"  {name:<16} {e.value:.5g} ± {e.std:.2g} {e.unit}  (95 %: {lo:.5g} … {hi:.5g}; {e.points} points)")
+    for name, why in fit.not_fitted.items():
+        print(f"  {name:<16} not fitted: {why}")
+    print(f"frame:  {args.out}\nreport: {args.report}\nfitted in {wall * 1e3:.0f} ms")
+    return 0

@@ -1,0 +1,66 @@
+"""Fitting a vehicle's numbers from measurements (issue 21): `fit_stand` reads a thrust-stand CSV through a column
+map and writes a frame with the fitted numbers and a JSON report (docs/fitting.md)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from quadsym.runtime.errors import InputError
+from quadsym.runtime.files import atomic_write_all, check_output, check_outputs
+from quadsym.runtime.fit.columns import ColumnMap, StandData, detect_format, format_names, format_path, read_map
+from quadsym.runtime.fit.columns import read_stand as read_stand_file
+from quadsym.runtime.fit.stand import Estimate, StandFit
+from quadsym.runtime.fit.stand import fit_stand as fit_stand_data
+from quadsym.runtime.spec.frame import FRAMES, PAPER_FRAME, load_frame
+from quadsym.runtime.spec.reader import bundled_or_path
+
+__all__ = ["ColumnMap", "Estimate", "StandData", "StandFit", "column_map", "fit_stand", "read_stand"]
+
+
+def column_map(data: str | Path, format: str | None = None, columns: str | Path | None = None) -> ColumnMap:
+    """The map of --columns, of --format, or of the one bundled format whose columns the file has."""
+    if format is not None and columns is not None:
+        raise InputError("arguments --format and --columns", "--columns", "give one of them, not both")
+    if columns is not None:
+        return read_map(columns)
+    name = format or detect_format(data)
+    if name is None:
+        raise InputError(
+            str(data),
+            "",
+            f"no column map: give --columns MAP.toml or --format NAME (known: {', '.join(format_names())})",
+        )
+    return read_map(format_path(name), f"--format {name}")
+
+
+def read_stand(data: str | Path, format: str | None = None, columns: str | Path | None = None) -> StandData:
+    return read_stand_file(data, column_map(data, format, columns))
+
+
+def fit_stand(
+    data: str | Path,
+    out: str | Path,
+    report: str | Path,
+    *,
+    format: str | None = None,
+    columns: str | Path | None = None,
+    frame: str | Path | None = None,
+) -> StandFit:
+    """Fit the stand file, write the frame (`frame`, default the paper's, with the fitted numbers) and the report."""
+    from quadsym.runtime.fit.output import render
+
+    out = check_output(out, "--out", (".toml",))
+    report = check_output(report, "--report", (".json",))
+    frame_path = bundled_or_path(frame, FRAMES) if frame is not None else PAPER_FRAME
+    inputs = {"the data file": data, "the frame": frame_path, "the column map": columns}
+    check_outputs({"--out": out, "--report": report}, inputs)  # before any work
+    load_frame(frame_path)  # the input frame itself must be sound
+    fit = fit_stand_data(read_stand(data, format, columns))
+    rendered = render(fit, Path(frame_path), out, report)
+    atomic_write_all(
+        {
+            out: lambda tmp: tmp.write_text(rendered.frame_text, encoding="utf-8"),
+            report: lambda tmp: tmp.write_text(rendered.report_text, encoding="utf-8"),
+        }
+    )
+    return fit
