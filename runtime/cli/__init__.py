@@ -72,6 +72,12 @@ COMMANDS = {
         "run",
         "fly a study: many runs with dispersed numbers and disturbances, locally or on a Dask cluster",
     ),
+    "export": Command(
+        "quadsym.runtime.cli.export",
+        "arguments",
+        "run",
+        "export the generated C for other tools: an FMI 2.0 FMU (co-simulation or model exchange)",
+    ),
 }
 
 
