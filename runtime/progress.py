@@ -3,8 +3,11 @@ silent in logs and pipes (QUADSYM_PROGRESS=1 or 0 overrides)."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
+import time
+from collections.abc import Iterator
 from typing import TextIO
 
 from tqdm import tqdm
@@ -33,3 +36,17 @@ def progress(total: int, label: str, unit: str = "period", delay: float = DELAY,
         leave=False,
         dynamic_ncols=True,
     )
+
+
+@contextlib.contextmanager
+def stage(message: str, stream: TextIO | None = None) -> Iterator[None]:
+    """One line as a long step starts (deriving, generating, compiling: seconds, once) and one when it ends, where
+    progress is shown at all."""
+    if not wanted(stream):
+        yield
+        return
+    out = stream or sys.stderr
+    print(f"quadsym: {message} …", file=out, flush=True)
+    start = time.perf_counter()
+    yield
+    print(f"quadsym: {message}: done in {time.perf_counter() - start:.1f} s", file=out, flush=True)

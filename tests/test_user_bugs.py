@@ -339,3 +339,21 @@ def test_the_reference_page_has_every_table_and_key_the_readers_read() -> None:
     assert "| `name` |" in sections["[[payload]]"] and "| `shape` |" in sections["[[part]]"]
     assert "| `V_batt` |" in page and "| `I_batt` |" in page
     assert 'gains = "auto"' in page
+
+
+def test_a_first_flight_says_what_it_builds(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import subprocess
+    import sys
+
+    law = tmp_path / "hold.py"
+    law.write_text(
+        "import casadi as ca\nGAINS = {}\nREFERENCES = 'attitude'\n\n\n"
+        "def build(m):\n    return ca.vertcat(*[0.5874] * m.n_rotors)\n"
+    )
+    env = dict(os.environ, QUADSYM_PROGRESS="1", QUADSYM_CACHE=str(tmp_path / "cache"))
+    cmd = [sys.executable, "-m", "quadsym.runtime.cli", "simulate", "--law", f"{law}:build", "--t-final", "0.1",
+           "--out", str(tmp_path / "r.csv")]  # fmt: skip
+    result = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "law hold_build: generating its loops" in result.stderr and "compiling" in result.stderr
+    assert "done in" in result.stderr

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -121,10 +122,14 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - start
     for note in battery_notes(vehicle, flight):
         print(f"note: {note}")
-    flight.to_csv(out)
     title = f"frame {frame.name}: {label}, {args.model} model, {method}"
-    plots.figure5(flight, plot, title)
-    plots.path3d(flight, path_png, title)
+    _write_all(
+        [
+            (plot, lambda: plots.figure5(flight, plot, title)),
+            (path_png, lambda: plots.path3d(flight, path_png, title)),
+            (out, lambda: flight.to_csv(out)),
+        ]  # fmt: skip
+    )
     t_end = flight.t[-1]
     print(
         f"frame {frame.name}: simulated {t_end:g} s of {label} ({args.model} model, {method}) in"
@@ -152,3 +157,17 @@ def _open_loop_drops_nothing(scenario: Scenario, inputs: str) -> None:
             f"{scenario.source} has {', '.join(dropped)}, which an open-loop flight does not fly: put the wind in the"
             " inputs' wind_x, wind_y, wind_z columns, or use a scenario without them",
         )
+
+
+def _write_all(outputs: list[tuple[Path, Callable[[], object]]]) -> None:
+    """Each output in turn (the plots before the results, which never fail to draw); all or none: those written
+    are removed again where a later one fails."""
+    done: list[Path] = []
+    try:
+        for path, write in outputs:
+            write()
+            done.append(path)
+    except BaseException:
+        for path in done:
+            path.unlink(missing_ok=True)
+        raise

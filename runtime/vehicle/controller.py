@@ -17,6 +17,7 @@ import numpy as np
 from quadsym.runtime.control.law import DEFAULT_PERIOD, GainContext, Law, law_digest
 from quadsym.runtime.errors import BuildError, CompileError
 from quadsym.runtime.files import folder_lock, install_folder, recover_folder, staging_folder
+from quadsym.runtime.progress import stage
 from quadsym.runtime.spec.manifest import Manifest
 from quadsym.runtime.spec.quantities import Group
 from quadsym.runtime.vehicle.generator import generator
@@ -106,7 +107,8 @@ def cached_law(vehicle: Vehicle, law: Law, origin: str = "") -> Path:
             return entry / name
         staging = staging_folder(root, key)
         try:
-            generator("law")(law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin)
+            with stage(f"law {law.name}: generating its loops around {vehicle.manifest.prefix} (once)"):
+                generator("law")(law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin)
             record_manifest(staging / name)
             install_folder(staging, entry)
         finally:

@@ -26,6 +26,7 @@ import numpy as np
 
 from quadsym.runtime.errors import BuildError, CompileError, InputError, SimulationError
 from quadsym.runtime.files import atomic_write_text
+from quadsym.runtime.progress import stage
 from quadsym.runtime.spec.manifest import Arg, FunctionSpec, Manifest
 
 _DOUBLE_P = ctypes.POINTER(ctypes.c_double)
@@ -148,7 +149,8 @@ def _compile(
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         partial = Path(tmp) / target.name
         cmd = [compiler(), *flags, *extra, "-shared", "-o", str(partial), *map(str, sources), *libs, "-lm"]
-        result = subprocess.run(cmd, capture_output=True, text=True)
+        with stage(f"compiling {sources[0].name} (once for this machine)"):
+            result = subprocess.run(cmd, capture_output=True, text=True)
         if result.returncode != 0:
             raise CompileError(f"compiling {sources[0].name} failed: {result.stderr.strip()[:2000]}")
         os.chmod(partial, 0o700)

@@ -25,6 +25,7 @@ import numpy as np
 
 from quadsym.runtime.errors import BuildError
 from quadsym.runtime.files import folder_lock, install_folder, recover_folder, staging_folder
+from quadsym.runtime.progress import stage
 from quadsym.runtime.spec.authority import check_authority, check_hover, flight_warnings
 from quadsym.runtime.spec.frame import Frame, load_frame
 from quadsym.runtime.spec.manifest import Manifest
@@ -92,7 +93,9 @@ def cached_model(frame: Frame, options: ModelOptions) -> Path:
             return found[0].parent
         staging = staging_folder(root, key)
         try:
-            _generate(frame, options, staging / options.folder_name(frame.name))
+            what = f"frame {frame.name}: deriving its {options.describe()} model and generating its code (once)"
+            with stage(what):
+                _generate(frame, options, staging / options.folder_name(frame.name))
             record_manifest(staging / options.folder_name(frame.name))
             install_folder(staging, entry)
         finally:
