@@ -207,3 +207,17 @@ def test_every_position_law_flies_every_bundled_frame(frame: str) -> None:
         g = simulate(vehicle, with_law(circle, law))
         flown = np.array([[g.at(t, n) for n in ("x", "y", "z")] for t in np.arange(8.0, 16.0 + 1e-9, 0.01)])
         assert np.linalg.norm(flown - path.T, axis=1).max() < 0.6, (law, frame)
+
+
+REFERENCE = Path(__file__).parent / "data" / "paper_scenario_reference.npz"
+
+
+def test_the_paper_law_flies_the_committed_paper_scenario() -> None:
+    """The paper scenario on the paper law as committed (tests/data, written at commit 9abed21, before the
+    controller's common subexpressions were merged): the same to 1e-10° and 1e-12 m (issues 18 and 20)."""
+    saved = np.load(REFERENCE)
+    f = simulate(Vehicle.load(), load_scenario())
+    assert np.array_equal(f.t, saved["t"])
+    assert np.degrees(np.abs(f.euler - saved["euler"])).max() <= 1e-10
+    assert np.abs(f.x[:, :3] - saved["x"][:, :3]).max() <= 1e-12
+    assert np.abs(f.u - saved["u"]).max() <= 1e-12
