@@ -17,6 +17,7 @@ from quadsym.runtime.fit.columns import StandData
 MIN_POINTS = 5  # points with the rotors turning: fewer, and k_F is refused
 MIN_HOLD = 3  # samples: a shorter hold of the command is a transient, not a steady point
 MIN_COMMAND = 0.05  # below this u the winding current i = I/(N·u) is too uncertain to use
+REST = 0.02  # of the largest speed: a rotor slower than this is at rest (the noise of a stopped tachometer)
 STEP_MIN = 0.05  # of the largest speed: a smaller change of the command is not a step to time
 
 
@@ -78,6 +79,7 @@ class Points:
 
     thrust: np.ndarray
     speeds: np.ndarray
+    squares: np.ndarray  # Σ ω² over the rotors, averaged as it is (the mean of squares, not the square of means)
     torque: np.ndarray | None
     command: np.ndarray | None
     voltage: np.ndarray | None
@@ -86,7 +88,8 @@ class Points:
 
     @property
     def turning(self) -> np.ndarray:
-        return np.any(self.speeds > 0, axis=1)
+        largest = float(np.max(np.abs(self.speeds))) if self.speeds.size else 0.0
+        return np.any(np.abs(self.speeds) > REST * largest, axis=1) if largest > 0 else np.zeros(len(self.speeds), bool)
 
 
 def holds(command: np.ndarray) -> list[tuple[int, int]]:
@@ -101,6 +104,7 @@ def steady_points(data: StandData) -> Points:
     arrays = {
         "thrust": data.thrust,
         "speeds": data.speeds,
+        "squares": np.sum(data.speeds**2, axis=1),
         "torque": data.torque,
         "command": data.command,
         "voltage": data.voltage,
@@ -140,7 +144,7 @@ def fit_stand(data: StandData) -> StandFit:
             data.map.columns("thrust")[0],
             f"too few points: {int(turning.sum())} {where} with the rotors turning, at least {MIN_POINTS} needed",
         )
-    squares = np.sum(points.speeds[turning] ** 2, axis=1)  # Σ ω² over the rotors on the stand
+    squares = points.squares[turning]
     n = int(turning.sum())
     _propeller(result, points, turning, squares, n)
     _command_map(result, points)
@@ -201,8 +205,8 @@ def _command_map(result: StandFit, points: Points) -> None:
 
 
 def _time_constants(result: StandFit, data: StandData) -> None:
-    """A first-order response ω(t) = ω₁ + (ω₀ − ω₁)·exp(−(t − t₀)/τ) fitted to each step of the command, t₀ the
-    first sample at the new command; τ rising and falling from the steps up and down, 1σ from their scatter."""
+    """A first-order response ω(t) = ω₁ + A·exp(−(t − t₀)/τ) fitted to each step of the command, t₀ the first
+    sample at the new command; τ rising and falling from the steps up and down, 1σ from their scatter."""
     names = {"tau_up": "rising", "tau_down": "falling"}
     if data.time is None or data.command is None:
         missing = "time" if data.time is None else "command"
@@ -227,12 +231,12 @@ def _time_constants(result: StandFit, data: StandData) -> None:
         t = data.time[a1:b1] - data.time[a1]
         w = speed[a1:b1]
 
-        def residual(p: np.ndarray, t: np.ndarray = t, w: np.ndarray = w, w0: float = w0) -> np.ndarray:
-            return p[1] + (w0 - p[1]) * np.exp(-t / p[0]) - w
+        def residual(p: np.ndarray, t: np.ndarray = t, w: np.ndarray = w) -> np.ndarray:
+            return p[1] + p[2] * np.exp(-t / p[0]) - w  # the amplitude free: τ does not hang on when t₀ was
 
         span = float(t[-1]) or dt
-        guess = np.array([max(span / 10, dt), w1])
-        fit = solve(residual, guess, bounds=([dt * 1e-3, -np.inf], [10 * span, np.inf]))
+        guess = np.array([max(span / 10, dt), w1, w0 - w1])
+        fit = solve(residual, guess, bounds=([dt * 1e-3, -np.inf, -np.inf], [10 * span, np.inf, np.inf]))
         tau = float(fit.x[0])
         if not fit.success or tau > span / 3:
             continue  # the hold is too short to see it settle
@@ -248,55 +252,72 @@ def _time_constants(result: StandFit, data: StandData) -> None:
         note = f"{int(fast.sum())} of the steps faster than two samples: weakly resolved" if fast.any() else ""
         std = float(np.std(values, ddof=1) / math.sqrt(len(values)))
         rms = float(np.sqrt(np.mean(np.square(residuals[name]))))
-        model = "ω(t) = ω₁ + (ω₀ − ω₁)·exp(−(t − t₀)/τ) per step, τ their mean"
+        model = "ω(t) = ω₁ + A·exp(−(t − t₀)/τ) per step, τ their mean"
         result.parameters[name] = Estimate(
             float(values.mean()), "s", std, len(values) - 1, len(values), rms, "rad/s", model, note
         )
 
 
+def _ratio(a: np.ndarray, x: np.ndarray, rms: float, dof: int) -> tuple[float, float]:
+    """x[1]/x[0] and its 1σ by the delta method on the least-squares covariance of y ≈ a·x."""
+    s2 = rms**2 * len(a) / max(dof, 1)
+    cov = s2 * np.linalg.pinv(a.T @ a)
+    ratio = float(x[1] / x[0])
+    grad = np.array([-x[1] / x[0] ** 2, 1.0 / x[0]])
+    return ratio, float(np.sqrt(grad @ cov[:2, :2] @ grad))
+
+
 def _motor(result: StandFit, points: Points) -> None:
     """The steady motor equation of quadsym's ESC and BLDC model (docs/conventions.md): the ESC puts u·V on the
     winding, whose current i = (I − I_rest)/(N·u) by power balance, and u·V = R·i + k_e·ω; with torque measured,
-    the torque per rotor = k_t·i − M₀ (friction)."""
+    the torque per rotor = k_t·i − M₀ (friction). The electronics' current I_rest is fitted with them: taken from
+    the points at rest, its error would be shared by every point and bias R, k_e and k_t beyond their 1σ."""
+    names = ("motor.R", "motor.k_e", "motor.k_t")
     if points.voltage is None or points.current is None or points.command is None:
         missing = [q for q in ("voltage", "current", "command") if getattr(points, q) is None]
-        why = f"no {' or '.join(missing)} column in the data"
-        for name in ("motor.k_e", "motor.R", "motor.k_t"):
-            result.not_fitted[name] = why
+        for name in names:
+            result.not_fitted[name] = f"no {' or '.join(missing)} column in the data"
         return
     speed = points.speeds.mean(axis=1)
     rotors = result.data.rotors
-    rest = ~points.turning
-    rest_current = float(np.mean(points.current[rest])) if rest.any() else 0.0
-    if rest.any():
-        result.notes.append(f"current at rest {rest_current:.4g} A (the electronics): subtracted before the motor fit")
-    use = (points.command >= MIN_COMMAND) & (speed > 0)
+    use = (points.command >= MIN_COMMAND) & points.turning
     n = int(use.sum())
-    if n < MIN_POINTS:
-        for name in ("motor.k_e", "motor.R", "motor.k_t"):
-            result.not_fitted[name] = f"{n} steady points with u ≥ {MIN_COMMAND} and rotors turning (need {MIN_POINTS})"
+    if n < MIN_POINTS + 1:
+        for name in names:
+            result.not_fitted[name] = (
+                f"{n} steady points with u ≥ {MIN_COMMAND} and rotors turning (need {MIN_POINTS + 1})"
+            )
         return
-    u = points.command[use]
-    winding = (points.current[use] - rest_current) / (rotors * u)
-    x, se, rms, dof = least_squares(np.column_stack([winding, speed[use]]), u * points.voltage[use])
+    nu = rotors * points.command[use]
+    current = points.current[use]
+    a = np.column_stack([current / nu, -1.0 / nu, speed[use]])
+    x, se, rms, dof = least_squares(a, points.command[use] * points.voltage[use])
     model = "u·V = R·i + k_e·ω, i = (I − I_rest)/(N·u)"
-    r, k_e = float(x[0]), float(x[1])
+    r, k_e = float(x[0]), float(x[2])
+    rest = ~points.turning
+    measured = f"; {float(np.mean(points.current[rest])):.4g} A measured at rest" if rest.any() else ""
     if r <= 0 or k_e <= 0:
         why = (
             f"the fit gives R = {r:.3g} Ω, k_e = {k_e:.3g} V·s/rad: the data do not follow the ESC model"
             " u·V = R·i + k_e·ω (a command the firmware scales by the battery voltage, or a current not the motors')"
         )
-        for name in ("motor.R", "motor.k_e", "motor.k_t"):
+        for name in names:
             result.not_fitted[name] = why
         return
-    result.parameters["motor.R"] = Estimate(r, "Ω", float(se[0]), dof, n, rms, "V", model)
-    result.parameters["motor.k_e"] = Estimate(k_e, "V·s/rad", float(se[1]), dof, n, rms, "V", model)
+    i_rest, i_rest_std = _ratio(a, x, rms, dof)
+    note = f"I_rest = {i_rest:.4g} ± {i_rest_std:.2g} A fitted with them{measured}"
+    if rest.any() and abs(i_rest - float(np.mean(points.current[rest]))) > 3 * i_rest_std:
+        result.notes.append(
+            f"the motor fit's I_rest ({i_rest:.3g} ± {i_rest_std:.2g} A) disagrees with the current measured at rest"
+            f"{measured.removeprefix(';')}: the ESC model explains this motor loosely, take R and k_e with care"
+        )
+    result.parameters["motor.R"] = Estimate(r, "Ω", float(se[0]), dof, n, rms, "V", model, note)
+    result.parameters["motor.k_e"] = Estimate(k_e, "V·s/rad", float(se[2]), dof, n, rms, "V", model, note)
     if points.torque is None:
         result.not_fitted["motor.k_t"] = "no torque column in the data: written as k_e (an ideal motor in SI units)"
         return
-    per_rotor = np.abs(points.torque[use]) / rotors
-    x, se, rms, dof = least_squares(np.column_stack([winding, -np.ones_like(winding)]), per_rotor)
-    note = f"friction M₀ = {x[1]:.3g} ± {se[1]:.2g} N·m"
-    result.parameters["motor.k_t"] = Estimate(
-        float(x[0]), "N·m/A", float(se[0]), dof, n, rms, "N·m", "torque/N = k_t·i − M₀", note
-    )
+    a = np.column_stack([current / nu, -1.0 / nu, -np.ones(n)])
+    x, se, rms, dof = least_squares(a, np.abs(points.torque[use]) / rotors)
+    note = f"friction M₀ = {x[2]:.3g} ± {se[2]:.2g} N·m, I_rest = {x[1] / x[0]:.4g} A"
+    model = "torque/N = k_t·i − M₀, i = (I − I_rest)/(N·u)"
+    result.parameters["motor.k_t"] = Estimate(float(x[0]), "N·m/A", float(se[0]), dof, n, rms, "N·m", model, note)
