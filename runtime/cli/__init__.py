@@ -78,6 +78,12 @@ COMMANDS = {
         "run",
         "export the generated C for other tools: an FMI 2.0 FMU (co-simulation or model exchange)",
     ),
+    "replay3d": Command(
+        "quadsym.runtime.cli.replay",
+        "arguments",
+        "run",
+        "write a results CSV as one self-contained HTML page that plays the flight in 3D in a browser",
+    ),
 }
 
 
