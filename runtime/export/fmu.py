@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import platform
 import shutil
 import subprocess
@@ -30,7 +31,7 @@ from quadsym.runtime.export.units import Unit, parse_unit, per_second
 from quadsym.runtime.files import atomic_write, check_output
 from quadsym.runtime.spec.quantities import Group, Quantity
 from quadsym.runtime.spec.scenario import MAX_SUBSTEPS, RK_METHODS
-from quadsym.runtime.vehicle.library import compiler
+from quadsym.runtime.vehicle.library import cache_root, compiler, private_folder
 
 if TYPE_CHECKING:
     from quadsym.runtime.vehicle.controller import Controller
@@ -384,22 +385,41 @@ def _guid(model_folder: Path, law_folder: Path | None, kind: str, lay: Layout) -
     return "{" + str(uuid.UUID(bytes=digest.digest()[:16], version=5)) + "}"
 
 
+def _object_key(cc: str, source: Path, include: Path) -> str:
+    """What a generated source's object depends on: the compiler, the flags, the source, its header and kernels."""
+    digest = hashlib.sha256("\0".join([cc, *FLAGS, source.name]).encode())
+    for name in (source.name, f"{source.stem}.h", f"{source.stem}_kernels.c"):  # what a generated .c includes
+        if (include / name).is_file():
+            digest.update(name.encode() + b"\0" + (include / name).read_bytes())
+    return digest.hexdigest()[:24]
+
+
 def _compile(sources: list[Path], include: Path, library: Path) -> None:
-    """Each source into an object at once (the generated kernels take seconds each), then the shared library."""
-    cc, objects = compiler(), [library.parent / f"{s.stem}.o" for s in sources]
-    jobs = [
-        subprocess.Popen([cc, *FLAGS, f"-I{include}", "-c", "-o", str(o), str(s)], stderr=subprocess.PIPE, text=True)
-        for s, o in zip(sources, objects, strict=True)
-    ]
-    outcomes = [(job.communicate()[1], job.returncode) for job in jobs]
-    errors = [text for text, code in outcomes if code != 0]
+    """The generated C's objects from the cache where built before (the kernels take seconds each), the rest at
+    once, then the shared library."""
+    cc = compiler()
+    cache = private_folder(private_folder(cache_root() / "lib") / "fmu")
+    objects = [s.with_suffix(".o") if s.stem.endswith("_fmi2") else cache / f"{s.stem}-{_object_key(cc, s, include)}.o"
+               for s in sources]  # fmt: skip
+    jobs = []
+    for source, obj in zip(sources, objects, strict=True):
+        if not obj.exists():
+            partial = obj.with_name(f".{obj.name}.{os.getpid()}.part")
+            cmd = [cc, *FLAGS, f"-I{include}", "-c", "-o", str(partial), str(source)]
+            jobs.append((subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True), partial, obj))
+    errors = []
+    for job, partial, obj in jobs:
+        stderr = job.communicate()[1]
+        if job.returncode != 0:
+            errors.append(stderr)
+            partial.unlink(missing_ok=True)
+        else:
+            os.replace(partial, obj)
     if not errors:
-        result = subprocess.run(
-            [cc, "-shared", "-o", str(library), *map(str, objects), "-lm"], capture_output=True, text=True
-        )
+        cmd = [cc, "-shared", "-o", str(library), *map(str, objects), "-lm"]
+        result = subprocess.run(cmd, capture_output=True, text=True)
         errors = [result.stderr] if result.returncode != 0 else []
-    for o in objects:
-        o.unlink(missing_ok=True)
+    objects[0].unlink(missing_ok=True)
     if errors:
         raise CompileError(f"compiling the FMU {library.name} failed: {errors[0].strip()[:2000]}")
 
