@@ -84,7 +84,12 @@ def build_controller(law: Law, f: dict[str, ca.Function], groups: dict[str, Grou
     inputs = [sym["x"], sym["xc"], sym["ref"], sym["p"], sym["k"], dt]
     try:
         return ca.Function(
-            "controller", inputs, [ca.vec(u), ca.vec(xc_next)], ["x", "xc", "ref", "p", "k", "dt"], ["u", "xc_next"]
+            "controller",
+            inputs,
+            [ca.vec(u), ca.vec(xc_next)],
+            ["x", "xc", "ref", "p", "k", "dt"],
+            ["u", "xc_next"],
+            {"cse": True},  # one evaluation of what the model's functions share (the allocation's inverse: 3 calls)
         )
     except RuntimeError as exc:
         text = " ".join(str(exc).split())

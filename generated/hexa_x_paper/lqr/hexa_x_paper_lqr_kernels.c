@@ -24,7 +24,6 @@
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
-#define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_fmax CASADI_PREFIX(fmax)
 #define casadi_fmin CASADI_PREFIX(fmin)
 #define casadi_s0 CASADI_PREFIX(s0)
@@ -75,7 +74,7 @@ static const casadi_int casadi_s5[3] = {1, 1, 1};
 static const casadi_int casadi_s6[3] = {6, 1, 1};
 static const casadi_int casadi_s7[3] = {3, 1, 1};
 
-/* hexa_x_paper_lqr_kernel_controller:(i0[31],i1[4],i2[14],i3[41],i4[231],i5,i6)->(o0[6],o1[4]) */
+/* hexa_x_paper_lqr_kernel_controller:(x[31],xc[4],ref[14],p[41],k[231],dt)->(u[6],xc_next[4]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -97,65 +96,62 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a08);
   a01=(a01*a05);
   a08=arg[4]? arg[4][1] : 0;
-  a09=cos(a02);
-  a07=(a09*a07);
-  a10=sin(a02);
-  a04=(a10*a04);
+  a07=(a03*a07);
+  a04=(a06*a04);
   a07=(a07-a04);
   a08=(a08*a07);
   a01=(a01+a08);
   a08=arg[4]? arg[4][2] : 0;
   a04=arg[0]? arg[0][2] : 0;
-  a11=arg[2]? arg[2][2] : 0;
-  a04=(a04-a11);
+  a09=arg[2]? arg[2][2] : 0;
+  a04=(a04-a09);
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][3] : 0;
-  a11=arg[0]? arg[0][3] : 0;
-  a12=arg[2]? arg[2][3] : 0;
-  a11=(a11-a12);
-  a03=(a03*a11);
-  a12=arg[0]? arg[0][4] : 0;
-  a13=arg[2]? arg[2][4] : 0;
-  a12=(a12-a13);
-  a06=(a06*a12);
-  a03=(a03+a06);
-  a08=(a08*a03);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][4] : 0;
-  a09=(a09*a12);
-  a10=(a10*a11);
+  a09=arg[0]? arg[0][3] : 0;
+  a10=arg[2]? arg[2][3] : 0;
   a09=(a09-a10);
-  a08=(a08*a09);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][5] : 0;
-  a10=arg[0]? arg[0][5] : 0;
-  a11=arg[2]? arg[2][5] : 0;
-  a10=(a10-a11);
+  a10=(a03*a09);
+  a11=arg[0]? arg[0][4] : 0;
+  a12=arg[2]? arg[2][4] : 0;
+  a11=(a11-a12);
+  a12=(a06*a11);
+  a10=(a10+a12);
   a08=(a08*a10);
   a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a03=(a03*a11);
+  a06=(a06*a09);
+  a03=(a03-a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a06=arg[0]? arg[0][5] : 0;
+  a09=arg[2]? arg[2][5] : 0;
+  a06=(a06-a09);
+  a08=(a08*a06);
+  a01=(a01+a08);
   a08=arg[4]? arg[4][6] : 0;
-  a11=arg[6]? arg[6][0] : 0;
-  a12=(a02*a11);
-  a12=cos(a12);
-  a06=arg[0]? arg[0][6] : 0;
-  a13=(a12*a06);
-  a02=(a02*a11);
+  a09=2.;
+  a02=(a02/a09);
+  a09=cos(a02);
+  a11=arg[0]? arg[0][6] : 0;
+  a12=(a09*a11);
   a02=sin(a02);
-  a11=arg[0]? arg[0][9] : 0;
-  a14=(a02*a11);
-  a13=(a13+a14);
+  a13=arg[0]? arg[0][9] : 0;
+  a14=(a02*a13);
+  a12=(a12+a14);
   a14=0.;
-  a13=(a13<a14);
+  a12=(a12<a14);
   a15=-1.;
-  a15=(a13?a15:0);
-  a13=(!a13);
+  a15=(a12?a15:0);
+  a12=(!a12);
   a16=1.;
-  a13=(a13?a16:0);
-  a15=(a15+a13);
+  a12=(a12?a16:0);
+  a15=(a15+a12);
   a15=(2.*a15);
-  a13=arg[0]? arg[0][7] : 0;
-  a17=(a12*a13);
+  a12=arg[0]? arg[0][7] : 0;
+  a17=(a09*a12);
   a18=arg[0]? arg[0][8] : 0;
   a19=(a02*a18);
   a17=(a17+a19);
@@ -163,42 +159,42 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a17);
   a01=(a01+a08);
   a08=arg[4]? arg[4][7] : 0;
-  a18=(a12*a18);
-  a13=(a02*a13);
-  a18=(a18-a13);
+  a18=(a09*a18);
+  a12=(a02*a12);
+  a18=(a18-a12);
   a18=(a15*a18);
   a08=(a08*a18);
   a01=(a01+a08);
   a08=arg[4]? arg[4][8] : 0;
-  a12=(a12*a11);
-  a02=(a02*a06);
-  a12=(a12-a02);
-  a15=(a15*a12);
+  a09=(a09*a13);
+  a02=(a02*a11);
+  a09=(a09-a02);
+  a15=(a15*a09);
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][9] : 0;
-  a12=arg[0]? arg[0][10] : 0;
-  a08=(a08*a12);
+  a09=arg[0]? arg[0][10] : 0;
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][10] : 0;
   a02=arg[0]? arg[0][11] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][11] : 0;
-  a06=arg[0]? arg[0][12] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][12] : 0;
-  a11=arg[0]? arg[0][13] : 0;
-  a13=arg[4]? arg[4][210] : 0;
-  a11=(a11-a13);
+  a11=arg[0]? arg[0][12] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][13] : 0;
-  a13=arg[0]? arg[0][14] : 0;
-  a19=arg[4]? arg[4][211] : 0;
-  a13=(a13-a19);
+  a08=arg[4]? arg[4][12] : 0;
+  a13=arg[0]? arg[0][13] : 0;
+  a12=arg[4]? arg[4][210] : 0;
+  a13=(a13-a12);
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a12=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][211] : 0;
+  a12=(a12-a19);
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][14] : 0;
   a19=arg[0]? arg[0][15] : 0;
@@ -326,13 +322,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][37] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][38] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][39] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][40] : 0;
   a08=(a08*a17);
@@ -344,19 +340,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][43] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][44] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][45] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][46] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][47] : 0;
+  a08=arg[4]? arg[4][46] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][48] : 0;
   a08=(a08*a19);
@@ -432,13 +428,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][71] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][72] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][73] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][74] : 0;
   a08=(a08*a17);
@@ -450,19 +446,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][77] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][78] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][79] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][80] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][81] : 0;
+  a08=arg[4]? arg[4][80] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][82] : 0;
   a08=(a08*a19);
@@ -538,13 +534,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][105] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][106] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][107] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][108] : 0;
   a08=(a08*a17);
@@ -556,19 +552,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][111] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][112] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][113] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][114] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][115] : 0;
+  a08=arg[4]? arg[4][114] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][115] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][116] : 0;
   a08=(a08*a19);
@@ -644,13 +640,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][139] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][140] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][141] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][142] : 0;
   a08=(a08*a17);
@@ -662,19 +658,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][145] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][146] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][147] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][148] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][149] : 0;
+  a08=arg[4]? arg[4][148] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][149] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][150] : 0;
   a08=(a08*a19);
@@ -750,13 +746,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][173] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][174] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][175] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][176] : 0;
   a08=(a08*a17);
@@ -768,19 +764,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][179] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][180] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][181] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][182] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][183] : 0;
+  a08=arg[4]? arg[4][182] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][183] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][184] : 0;
   a08=(a08*a19);
@@ -888,16 +884,15 @@ int hexa_x_paper_lqr_kernel_controller(const casadi_real** arg, casadi_real** re
   return casadi_f0(arg, res, iw, w, mem);
 }
 
-int hexa_x_paper_lqr_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  arg[0] = i0;
-  arg[1] = i1;
-  arg[2] = i2;
-  arg[3] = i3;
-  arg[4] = i4;
-  arg[5] = i5;
-  arg[6] = i6;
-  res[0] = o0;
-  res[1] = o1;
+int hexa_x_paper_lqr_kernel_controller_unrolled(const casadi_real* x, const casadi_real* xc, const casadi_real* ref, const casadi_real* p, const casadi_real* k, const casadi_real* dt, casadi_real* u, casadi_real* xc_next, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = xc;
+  arg[2] = ref;
+  arg[3] = p;
+  arg[4] = k;
+  arg[5] = dt;
+  res[0] = u;
+  res[1] = xc_next;
   return casadi_f0(arg, res, iw, w, mem);
 }
 
@@ -914,7 +909,7 @@ void hexa_x_paper_lqr_kernel_controller_incref(void) {
 void hexa_x_paper_lqr_kernel_controller_decref(void) {
 }
 
-casadi_int hexa_x_paper_lqr_kernel_controller_n_in(void) { return 7;}
+casadi_int hexa_x_paper_lqr_kernel_controller_n_in(void) { return 6;}
 
 casadi_int hexa_x_paper_lqr_kernel_controller_n_out(void) { return 2;}
 
@@ -926,21 +921,20 @@ casadi_real hexa_x_paper_lqr_kernel_controller_default_in(casadi_int i) {
 
 const char* hexa_x_paper_lqr_kernel_controller_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "i0";
-    case 1: return "i1";
-    case 2: return "i2";
-    case 3: return "i3";
-    case 4: return "i4";
-    case 5: return "i5";
-    case 6: return "i6";
+    case 0: return "x";
+    case 1: return "xc";
+    case 2: return "ref";
+    case 3: return "p";
+    case 4: return "k";
+    case 5: return "dt";
     default: return 0;
   }
 }
 
 const char* hexa_x_paper_lqr_kernel_controller_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "o0";
-    case 1: return "o1";
+    case 0: return "u";
+    case 1: return "xc_next";
     default: return 0;
   }
 }
@@ -953,7 +947,6 @@ const casadi_int* hexa_x_paper_lqr_kernel_controller_sparsity_in(casadi_int i) {
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     case 5: return casadi_s5;
-    case 6: return casadi_s5;
     default: return 0;
   }
 }
@@ -967,7 +960,7 @@ const casadi_int* hexa_x_paper_lqr_kernel_controller_sparsity_out(casadi_int i) 
 }
 
 int hexa_x_paper_lqr_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7;
+  if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -975,103 +968,15 @@ int hexa_x_paper_lqr_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 int hexa_x_paper_lqr_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* hexa_x_paper_lqr_kernel_controller_reciprocals:(i0[41],i1[231])->(o0) */
-static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0;
-  a0=5.0000000000000000e-01;
-  if (res[0]!=0) res[0][0]=a0;
-  return 0;
-}
-
-int hexa_x_paper_lqr_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f1(arg, res, iw, w, mem);
-}
-
-int hexa_x_paper_lqr_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  arg[0] = i0;
-  arg[1] = i1;
-  res[0] = o0;
-  return casadi_f1(arg, res, iw, w, mem);
-}
-
-int hexa_x_paper_lqr_kernel_controller_reciprocals_checkout(void) {
-  return 0;
-}
-
-void hexa_x_paper_lqr_kernel_controller_reciprocals_release(int mem) {
-}
-
-void hexa_x_paper_lqr_kernel_controller_reciprocals_incref(void) {
-}
-
-void hexa_x_paper_lqr_kernel_controller_reciprocals_decref(void) {
-}
-
-casadi_int hexa_x_paper_lqr_kernel_controller_reciprocals_n_in(void) { return 2;}
-
-casadi_int hexa_x_paper_lqr_kernel_controller_reciprocals_n_out(void) { return 1;}
-
-casadi_real hexa_x_paper_lqr_kernel_controller_reciprocals_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-const char* hexa_x_paper_lqr_kernel_controller_reciprocals_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "i0";
-    case 1: return "i1";
-    default: return 0;
-  }
-}
-
-const char* hexa_x_paper_lqr_kernel_controller_reciprocals_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "o0";
-    default: return 0;
-  }
-}
-
-const casadi_int* hexa_x_paper_lqr_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s3;
-    case 1: return casadi_s4;
-    default: return 0;
-  }
-}
-
-const casadi_int* hexa_x_paper_lqr_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s5;
-    default: return 0;
-  }
-}
-
-int hexa_x_paper_lqr_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
-  if (sz_res) *sz_res = 1;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
-  return 0;
-}
-
-int hexa_x_paper_lqr_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
 /* hexa_x_paper_lqr_kernel_ground:(x[31])->(x_ground[31]) */
-static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -1152,13 +1057,13 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_lqr_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f2(arg, res, iw, w, mem);
+  return casadi_f1(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f2(arg, res, iw, w, mem);
+  return casadi_f1(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_ground_checkout(void) {
@@ -1229,7 +1134,7 @@ int hexa_x_paper_lqr_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* hexa_x_paper_lqr_kernel_dynamics_setup:(i0[41])->(o0[14]) */
-static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][40] : 0;
   a01=arg[0]? arg[0][0] : 0;
@@ -1298,13 +1203,13 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_lqr_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f2(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f2(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_dynamics_setup_checkout(void) {
@@ -1375,7 +1280,7 @@ int hexa_x_paper_lqr_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* hexa_x_paper_lqr_kernel_dynamics_fast:(i0[31],i1[6],i2[3],i3[41],i4[14])->(o0[31]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -1800,7 +1705,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_lqr_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f3(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -1810,7 +1715,7 @@ int hexa_x_paper_lqr_kernel_dynamics_fast_unrolled(const casadi_real* i0, const 
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f3(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_dynamics_fast_checkout(void) {
@@ -1889,7 +1794,7 @@ int hexa_x_paper_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* hexa_x_paper_lqr_kernel_controller_setup:(i0[41],i1[231])->(o0[4]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[1]? arg[1][229] : 0;
   a0=(-a0);
@@ -1906,14 +1811,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_lqr_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   arg[1] = i1;
   res[0] = o0;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_controller_setup_checkout(void) {
@@ -1986,7 +1891,7 @@ int hexa_x_paper_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casa
 }
 
 /* hexa_x_paper_lqr_kernel_controller_fast:(i0[31],i1[4],i2[14],i3[41],i4[231],i5,i6[4])->(o0[6],o1[4]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -2007,65 +1912,62 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a08);
   a01=(a01*a05);
   a08=arg[4]? arg[4][1] : 0;
-  a09=cos(a02);
-  a07=(a09*a07);
-  a10=sin(a02);
-  a04=(a10*a04);
+  a07=(a03*a07);
+  a04=(a06*a04);
   a07=(a07-a04);
   a08=(a08*a07);
   a01=(a01+a08);
   a08=arg[4]? arg[4][2] : 0;
   a04=arg[0]? arg[0][2] : 0;
-  a11=arg[2]? arg[2][2] : 0;
-  a04=(a04-a11);
+  a09=arg[2]? arg[2][2] : 0;
+  a04=(a04-a09);
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][3] : 0;
-  a11=arg[0]? arg[0][3] : 0;
-  a12=arg[2]? arg[2][3] : 0;
-  a11=(a11-a12);
-  a03=(a03*a11);
-  a12=arg[0]? arg[0][4] : 0;
-  a13=arg[2]? arg[2][4] : 0;
-  a12=(a12-a13);
-  a06=(a06*a12);
-  a03=(a03+a06);
-  a08=(a08*a03);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][4] : 0;
-  a09=(a09*a12);
-  a10=(a10*a11);
+  a09=arg[0]? arg[0][3] : 0;
+  a10=arg[2]? arg[2][3] : 0;
   a09=(a09-a10);
-  a08=(a08*a09);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][5] : 0;
-  a10=arg[0]? arg[0][5] : 0;
-  a11=arg[2]? arg[2][5] : 0;
-  a10=(a10-a11);
+  a10=(a03*a09);
+  a11=arg[0]? arg[0][4] : 0;
+  a12=arg[2]? arg[2][4] : 0;
+  a11=(a11-a12);
+  a12=(a06*a11);
+  a10=(a10+a12);
   a08=(a08*a10);
   a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a03=(a03*a11);
+  a06=(a06*a09);
+  a03=(a03-a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a06=arg[0]? arg[0][5] : 0;
+  a09=arg[2]? arg[2][5] : 0;
+  a06=(a06-a09);
+  a08=(a08*a06);
+  a01=(a01+a08);
   a08=arg[4]? arg[4][6] : 0;
-  a11=arg[6]? arg[6][3] : 0;
-  a12=(a02*a11);
-  a12=cos(a12);
-  a06=arg[0]? arg[0][6] : 0;
-  a13=(a12*a06);
-  a02=(a02*a11);
+  a09=arg[6]? arg[6][3] : 0;
+  a02=(a02*a09);
+  a09=cos(a02);
+  a11=arg[0]? arg[0][6] : 0;
+  a12=(a09*a11);
   a02=sin(a02);
-  a11=arg[0]? arg[0][9] : 0;
-  a14=(a02*a11);
-  a13=(a13+a14);
+  a13=arg[0]? arg[0][9] : 0;
+  a14=(a02*a13);
+  a12=(a12+a14);
   a14=0.;
-  a13=(a13<a14);
+  a12=(a12<a14);
   a15=-1.;
-  a15=(a13?a15:0);
-  a13=(!a13);
+  a15=(a12?a15:0);
+  a12=(!a12);
   a16=1.;
-  a13=(a13?a16:0);
-  a15=(a15+a13);
+  a12=(a12?a16:0);
+  a15=(a15+a12);
   a15=(2.*a15);
-  a13=arg[0]? arg[0][7] : 0;
-  a17=(a12*a13);
+  a12=arg[0]? arg[0][7] : 0;
+  a17=(a09*a12);
   a18=arg[0]? arg[0][8] : 0;
   a19=(a02*a18);
   a17=(a17+a19);
@@ -2073,42 +1975,42 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a17);
   a01=(a01+a08);
   a08=arg[4]? arg[4][7] : 0;
-  a18=(a12*a18);
-  a13=(a02*a13);
-  a18=(a18-a13);
+  a18=(a09*a18);
+  a12=(a02*a12);
+  a18=(a18-a12);
   a18=(a15*a18);
   a08=(a08*a18);
   a01=(a01+a08);
   a08=arg[4]? arg[4][8] : 0;
-  a12=(a12*a11);
-  a02=(a02*a06);
-  a12=(a12-a02);
-  a15=(a15*a12);
+  a09=(a09*a13);
+  a02=(a02*a11);
+  a09=(a09-a02);
+  a15=(a15*a09);
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][9] : 0;
-  a12=arg[0]? arg[0][10] : 0;
-  a08=(a08*a12);
+  a09=arg[0]? arg[0][10] : 0;
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][10] : 0;
   a02=arg[0]? arg[0][11] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][11] : 0;
-  a06=arg[0]? arg[0][12] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][12] : 0;
-  a11=arg[0]? arg[0][13] : 0;
-  a13=arg[4]? arg[4][210] : 0;
-  a11=(a11-a13);
+  a11=arg[0]? arg[0][12] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][13] : 0;
-  a13=arg[0]? arg[0][14] : 0;
-  a19=arg[4]? arg[4][211] : 0;
-  a13=(a13-a19);
+  a08=arg[4]? arg[4][12] : 0;
+  a13=arg[0]? arg[0][13] : 0;
+  a12=arg[4]? arg[4][210] : 0;
+  a13=(a13-a12);
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a12=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][211] : 0;
+  a12=(a12-a19);
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][14] : 0;
   a19=arg[0]? arg[0][15] : 0;
@@ -2236,13 +2138,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][37] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][38] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][39] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][40] : 0;
   a08=(a08*a17);
@@ -2254,19 +2156,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][43] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][44] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][45] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][46] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][47] : 0;
+  a08=arg[4]? arg[4][46] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][47] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][48] : 0;
   a08=(a08*a19);
@@ -2342,13 +2244,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][71] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][72] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][73] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][74] : 0;
   a08=(a08*a17);
@@ -2360,19 +2262,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][77] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][78] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][79] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][80] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][81] : 0;
+  a08=arg[4]? arg[4][80] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][81] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][82] : 0;
   a08=(a08*a19);
@@ -2448,13 +2350,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][105] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][106] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][107] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][108] : 0;
   a08=(a08*a17);
@@ -2466,19 +2368,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][111] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][112] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][113] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][114] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][115] : 0;
+  a08=arg[4]? arg[4][114] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][115] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][116] : 0;
   a08=(a08*a19);
@@ -2554,13 +2456,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][139] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][140] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][141] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][142] : 0;
   a08=(a08*a17);
@@ -2572,19 +2474,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][145] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][146] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][147] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][148] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][149] : 0;
+  a08=arg[4]? arg[4][148] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][149] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][150] : 0;
   a08=(a08*a19);
@@ -2660,13 +2562,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][173] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][174] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][175] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][176] : 0;
   a08=(a08*a17);
@@ -2678,19 +2580,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][179] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][180] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][181] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][182] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][183] : 0;
+  a08=arg[4]? arg[4][182] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][183] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][184] : 0;
   a08=(a08*a19);
@@ -2795,7 +2697,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_lqr_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -2808,7 +2710,7 @@ int hexa_x_paper_lqr_kernel_controller_fast_unrolled(const casadi_real* i0, cons
   arg[6] = i6;
   res[0] = o0;
   res[1] = o1;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_lqr_kernel_controller_fast_checkout(void) {

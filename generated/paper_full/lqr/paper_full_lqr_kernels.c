@@ -24,7 +24,6 @@
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
-#define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_fmax CASADI_PREFIX(fmax)
 #define casadi_fmin CASADI_PREFIX(fmin)
 #define casadi_s0 CASADI_PREFIX(s0)
@@ -75,7 +74,7 @@ static const casadi_int casadi_s5[3] = {1, 1, 1};
 static const casadi_int casadi_s6[3] = {29, 1, 1};
 static const casadi_int casadi_s7[3] = {3, 1, 1};
 
-/* paper_full_lqr_kernel_controller:(i0[25],i1[4],i2[14],i3[35],i4[131],i5,i6)->(o0[4],o1[4]) */
+/* paper_full_lqr_kernel_controller:(x[25],xc[4],ref[14],p[35],k[131],dt)->(u[4],xc_next[4]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -96,65 +95,62 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a08);
   a01=(a01*a05);
   a08=arg[4]? arg[4][1] : 0;
-  a09=cos(a02);
-  a07=(a09*a07);
-  a10=sin(a02);
-  a04=(a10*a04);
+  a07=(a03*a07);
+  a04=(a06*a04);
   a07=(a07-a04);
   a08=(a08*a07);
   a01=(a01+a08);
   a08=arg[4]? arg[4][2] : 0;
   a04=arg[0]? arg[0][2] : 0;
-  a11=arg[2]? arg[2][2] : 0;
-  a04=(a04-a11);
+  a09=arg[2]? arg[2][2] : 0;
+  a04=(a04-a09);
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][3] : 0;
-  a11=arg[0]? arg[0][3] : 0;
-  a12=arg[2]? arg[2][3] : 0;
-  a11=(a11-a12);
-  a03=(a03*a11);
-  a12=arg[0]? arg[0][4] : 0;
-  a13=arg[2]? arg[2][4] : 0;
-  a12=(a12-a13);
-  a06=(a06*a12);
-  a03=(a03+a06);
-  a08=(a08*a03);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][4] : 0;
-  a09=(a09*a12);
-  a10=(a10*a11);
+  a09=arg[0]? arg[0][3] : 0;
+  a10=arg[2]? arg[2][3] : 0;
   a09=(a09-a10);
-  a08=(a08*a09);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][5] : 0;
-  a10=arg[0]? arg[0][5] : 0;
-  a11=arg[2]? arg[2][5] : 0;
-  a10=(a10-a11);
+  a10=(a03*a09);
+  a11=arg[0]? arg[0][4] : 0;
+  a12=arg[2]? arg[2][4] : 0;
+  a11=(a11-a12);
+  a12=(a06*a11);
+  a10=(a10+a12);
   a08=(a08*a10);
   a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a03=(a03*a11);
+  a06=(a06*a09);
+  a03=(a03-a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a06=arg[0]? arg[0][5] : 0;
+  a09=arg[2]? arg[2][5] : 0;
+  a06=(a06-a09);
+  a08=(a08*a06);
+  a01=(a01+a08);
   a08=arg[4]? arg[4][6] : 0;
-  a11=arg[6]? arg[6][0] : 0;
-  a12=(a02*a11);
-  a12=cos(a12);
-  a06=arg[0]? arg[0][6] : 0;
-  a13=(a12*a06);
-  a02=(a02*a11);
+  a09=2.;
+  a02=(a02/a09);
+  a09=cos(a02);
+  a11=arg[0]? arg[0][6] : 0;
+  a12=(a09*a11);
   a02=sin(a02);
-  a11=arg[0]? arg[0][9] : 0;
-  a14=(a02*a11);
-  a13=(a13+a14);
+  a13=arg[0]? arg[0][9] : 0;
+  a14=(a02*a13);
+  a12=(a12+a14);
   a14=0.;
-  a13=(a13<a14);
+  a12=(a12<a14);
   a15=-1.;
-  a15=(a13?a15:0);
-  a13=(!a13);
+  a15=(a12?a15:0);
+  a12=(!a12);
   a16=1.;
-  a13=(a13?a16:0);
-  a15=(a15+a13);
+  a12=(a12?a16:0);
+  a15=(a15+a12);
   a15=(2.*a15);
-  a13=arg[0]? arg[0][7] : 0;
-  a17=(a12*a13);
+  a12=arg[0]? arg[0][7] : 0;
+  a17=(a09*a12);
   a18=arg[0]? arg[0][8] : 0;
   a19=(a02*a18);
   a17=(a17+a19);
@@ -162,42 +158,42 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a17);
   a01=(a01+a08);
   a08=arg[4]? arg[4][7] : 0;
-  a18=(a12*a18);
-  a13=(a02*a13);
-  a18=(a18-a13);
+  a18=(a09*a18);
+  a12=(a02*a12);
+  a18=(a18-a12);
   a18=(a15*a18);
   a08=(a08*a18);
   a01=(a01+a08);
   a08=arg[4]? arg[4][8] : 0;
-  a12=(a12*a11);
-  a02=(a02*a06);
-  a12=(a12-a02);
-  a15=(a15*a12);
+  a09=(a09*a13);
+  a02=(a02*a11);
+  a09=(a09-a02);
+  a15=(a15*a09);
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][9] : 0;
-  a12=arg[0]? arg[0][10] : 0;
-  a08=(a08*a12);
+  a09=arg[0]? arg[0][10] : 0;
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][10] : 0;
   a02=arg[0]? arg[0][11] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][11] : 0;
-  a06=arg[0]? arg[0][12] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][12] : 0;
-  a11=arg[0]? arg[0][13] : 0;
-  a13=arg[4]? arg[4][116] : 0;
-  a11=(a11-a13);
+  a11=arg[0]? arg[0][12] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][13] : 0;
-  a13=arg[0]? arg[0][14] : 0;
-  a19=arg[4]? arg[4][117] : 0;
-  a13=(a13-a19);
+  a08=arg[4]? arg[4][12] : 0;
+  a13=arg[0]? arg[0][13] : 0;
+  a12=arg[4]? arg[4][116] : 0;
+  a13=(a13-a12);
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a12=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][117] : 0;
+  a12=(a12-a19);
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][14] : 0;
   a19=arg[0]? arg[0][15] : 0;
@@ -289,13 +285,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][31] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][32] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][33] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][34] : 0;
   a08=(a08*a17);
@@ -307,19 +303,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][37] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][38] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][39] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][40] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][41] : 0;
+  a08=arg[4]? arg[4][40] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][42] : 0;
   a08=(a08*a19);
@@ -377,13 +373,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][59] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][60] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][61] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][62] : 0;
   a08=(a08*a17);
@@ -395,19 +391,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][65] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][66] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][67] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][68] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][69] : 0;
+  a08=arg[4]? arg[4][68] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][70] : 0;
   a08=(a08*a19);
@@ -465,13 +461,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][87] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][88] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][89] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][90] : 0;
   a08=(a08*a17);
@@ -483,19 +479,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][93] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][94] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][95] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][96] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][97] : 0;
+  a08=arg[4]? arg[4][96] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][98] : 0;
   a08=(a08*a19);
@@ -585,16 +581,15 @@ int paper_full_lqr_kernel_controller(const casadi_real** arg, casadi_real** res,
   return casadi_f0(arg, res, iw, w, mem);
 }
 
-int paper_full_lqr_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  arg[0] = i0;
-  arg[1] = i1;
-  arg[2] = i2;
-  arg[3] = i3;
-  arg[4] = i4;
-  arg[5] = i5;
-  arg[6] = i6;
-  res[0] = o0;
-  res[1] = o1;
+int paper_full_lqr_kernel_controller_unrolled(const casadi_real* x, const casadi_real* xc, const casadi_real* ref, const casadi_real* p, const casadi_real* k, const casadi_real* dt, casadi_real* u, casadi_real* xc_next, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = xc;
+  arg[2] = ref;
+  arg[3] = p;
+  arg[4] = k;
+  arg[5] = dt;
+  res[0] = u;
+  res[1] = xc_next;
   return casadi_f0(arg, res, iw, w, mem);
 }
 
@@ -611,7 +606,7 @@ void paper_full_lqr_kernel_controller_incref(void) {
 void paper_full_lqr_kernel_controller_decref(void) {
 }
 
-casadi_int paper_full_lqr_kernel_controller_n_in(void) { return 7;}
+casadi_int paper_full_lqr_kernel_controller_n_in(void) { return 6;}
 
 casadi_int paper_full_lqr_kernel_controller_n_out(void) { return 2;}
 
@@ -623,21 +618,20 @@ casadi_real paper_full_lqr_kernel_controller_default_in(casadi_int i) {
 
 const char* paper_full_lqr_kernel_controller_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "i0";
-    case 1: return "i1";
-    case 2: return "i2";
-    case 3: return "i3";
-    case 4: return "i4";
-    case 5: return "i5";
-    case 6: return "i6";
+    case 0: return "x";
+    case 1: return "xc";
+    case 2: return "ref";
+    case 3: return "p";
+    case 4: return "k";
+    case 5: return "dt";
     default: return 0;
   }
 }
 
 const char* paper_full_lqr_kernel_controller_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "o0";
-    case 1: return "o1";
+    case 0: return "u";
+    case 1: return "xc_next";
     default: return 0;
   }
 }
@@ -650,7 +644,6 @@ const casadi_int* paper_full_lqr_kernel_controller_sparsity_in(casadi_int i) {
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     case 5: return casadi_s5;
-    case 6: return casadi_s5;
     default: return 0;
   }
 }
@@ -664,7 +657,7 @@ const casadi_int* paper_full_lqr_kernel_controller_sparsity_out(casadi_int i) {
 }
 
 int paper_full_lqr_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7;
+  if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -672,103 +665,15 @@ int paper_full_lqr_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 int paper_full_lqr_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* paper_full_lqr_kernel_controller_reciprocals:(i0[35],i1[131])->(o0) */
-static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0;
-  a0=5.0000000000000000e-01;
-  if (res[0]!=0) res[0][0]=a0;
-  return 0;
-}
-
-int paper_full_lqr_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f1(arg, res, iw, w, mem);
-}
-
-int paper_full_lqr_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  arg[0] = i0;
-  arg[1] = i1;
-  res[0] = o0;
-  return casadi_f1(arg, res, iw, w, mem);
-}
-
-int paper_full_lqr_kernel_controller_reciprocals_checkout(void) {
-  return 0;
-}
-
-void paper_full_lqr_kernel_controller_reciprocals_release(int mem) {
-}
-
-void paper_full_lqr_kernel_controller_reciprocals_incref(void) {
-}
-
-void paper_full_lqr_kernel_controller_reciprocals_decref(void) {
-}
-
-casadi_int paper_full_lqr_kernel_controller_reciprocals_n_in(void) { return 2;}
-
-casadi_int paper_full_lqr_kernel_controller_reciprocals_n_out(void) { return 1;}
-
-casadi_real paper_full_lqr_kernel_controller_reciprocals_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-const char* paper_full_lqr_kernel_controller_reciprocals_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "i0";
-    case 1: return "i1";
-    default: return 0;
-  }
-}
-
-const char* paper_full_lqr_kernel_controller_reciprocals_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "o0";
-    default: return 0;
-  }
-}
-
-const casadi_int* paper_full_lqr_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s3;
-    case 1: return casadi_s4;
-    default: return 0;
-  }
-}
-
-const casadi_int* paper_full_lqr_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s5;
-    default: return 0;
-  }
-}
-
-int paper_full_lqr_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
-  if (sz_res) *sz_res = 1;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
-  return 0;
-}
-
-int paper_full_lqr_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
 /* paper_full_lqr_kernel_ground:(x[25])->(x_ground[25]) */
-static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -837,13 +742,13 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_lqr_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f2(arg, res, iw, w, mem);
+  return casadi_f1(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f2(arg, res, iw, w, mem);
+  return casadi_f1(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_ground_checkout(void) {
@@ -914,7 +819,7 @@ int paper_full_lqr_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* paper_full_lqr_kernel_dynamics_setup:(i0[35])->(o0[29]) */
-static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13;
   a00=arg[0]? arg[0][5] : 0;
@@ -1040,13 +945,13 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_lqr_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f2(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f2(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_dynamics_setup_checkout(void) {
@@ -1117,7 +1022,7 @@ int paper_full_lqr_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_i
 }
 
 /* paper_full_lqr_kernel_dynamics_fast:(i0[25],i1[4],i2[3],i3[35],i4[29])->(o0[25]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -1550,7 +1455,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_lqr_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f3(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -1560,7 +1465,7 @@ int paper_full_lqr_kernel_dynamics_fast_unrolled(const casadi_real* i0, const ca
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f3(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_dynamics_fast_checkout(void) {
@@ -1639,7 +1544,7 @@ int paper_full_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* paper_full_lqr_kernel_controller_setup:(i0[35],i1[131])->(o0[4]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[1]? arg[1][129] : 0;
   a0=(-a0);
@@ -1656,14 +1561,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_lqr_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   arg[1] = i1;
   res[0] = o0;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_controller_setup_checkout(void) {
@@ -1736,7 +1641,7 @@ int paper_full_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* paper_full_lqr_kernel_controller_fast:(i0[25],i1[4],i2[14],i3[35],i4[131],i5,i6[4])->(o0[4],o1[4]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32;
@@ -1756,65 +1661,62 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a08);
   a01=(a01*a05);
   a08=arg[4]? arg[4][1] : 0;
-  a09=cos(a02);
-  a07=(a09*a07);
-  a10=sin(a02);
-  a04=(a10*a04);
+  a07=(a03*a07);
+  a04=(a06*a04);
   a07=(a07-a04);
   a08=(a08*a07);
   a01=(a01+a08);
   a08=arg[4]? arg[4][2] : 0;
   a04=arg[0]? arg[0][2] : 0;
-  a11=arg[2]? arg[2][2] : 0;
-  a04=(a04-a11);
+  a09=arg[2]? arg[2][2] : 0;
+  a04=(a04-a09);
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][3] : 0;
-  a11=arg[0]? arg[0][3] : 0;
-  a12=arg[2]? arg[2][3] : 0;
-  a11=(a11-a12);
-  a03=(a03*a11);
-  a12=arg[0]? arg[0][4] : 0;
-  a13=arg[2]? arg[2][4] : 0;
-  a12=(a12-a13);
-  a06=(a06*a12);
-  a03=(a03+a06);
-  a08=(a08*a03);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][4] : 0;
-  a09=(a09*a12);
-  a10=(a10*a11);
+  a09=arg[0]? arg[0][3] : 0;
+  a10=arg[2]? arg[2][3] : 0;
   a09=(a09-a10);
-  a08=(a08*a09);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][5] : 0;
-  a10=arg[0]? arg[0][5] : 0;
-  a11=arg[2]? arg[2][5] : 0;
-  a10=(a10-a11);
+  a10=(a03*a09);
+  a11=arg[0]? arg[0][4] : 0;
+  a12=arg[2]? arg[2][4] : 0;
+  a11=(a11-a12);
+  a12=(a06*a11);
+  a10=(a10+a12);
   a08=(a08*a10);
   a01=(a01+a08);
+  a08=arg[4]? arg[4][4] : 0;
+  a03=(a03*a11);
+  a06=(a06*a09);
+  a03=(a03-a06);
+  a08=(a08*a03);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][5] : 0;
+  a06=arg[0]? arg[0][5] : 0;
+  a09=arg[2]? arg[2][5] : 0;
+  a06=(a06-a09);
+  a08=(a08*a06);
+  a01=(a01+a08);
   a08=arg[4]? arg[4][6] : 0;
-  a11=arg[6]? arg[6][3] : 0;
-  a12=(a02*a11);
-  a12=cos(a12);
-  a06=arg[0]? arg[0][6] : 0;
-  a13=(a12*a06);
-  a02=(a02*a11);
+  a09=arg[6]? arg[6][3] : 0;
+  a02=(a02*a09);
+  a09=cos(a02);
+  a11=arg[0]? arg[0][6] : 0;
+  a12=(a09*a11);
   a02=sin(a02);
-  a11=arg[0]? arg[0][9] : 0;
-  a14=(a02*a11);
-  a13=(a13+a14);
+  a13=arg[0]? arg[0][9] : 0;
+  a14=(a02*a13);
+  a12=(a12+a14);
   a14=0.;
-  a13=(a13<a14);
+  a12=(a12<a14);
   a15=-1.;
-  a15=(a13?a15:0);
-  a13=(!a13);
+  a15=(a12?a15:0);
+  a12=(!a12);
   a16=1.;
-  a13=(a13?a16:0);
-  a15=(a15+a13);
+  a12=(a12?a16:0);
+  a15=(a15+a12);
   a15=(2.*a15);
-  a13=arg[0]? arg[0][7] : 0;
-  a17=(a12*a13);
+  a12=arg[0]? arg[0][7] : 0;
+  a17=(a09*a12);
   a18=arg[0]? arg[0][8] : 0;
   a19=(a02*a18);
   a17=(a17+a19);
@@ -1822,42 +1724,42 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a17);
   a01=(a01+a08);
   a08=arg[4]? arg[4][7] : 0;
-  a18=(a12*a18);
-  a13=(a02*a13);
-  a18=(a18-a13);
+  a18=(a09*a18);
+  a12=(a02*a12);
+  a18=(a18-a12);
   a18=(a15*a18);
   a08=(a08*a18);
   a01=(a01+a08);
   a08=arg[4]? arg[4][8] : 0;
-  a12=(a12*a11);
-  a02=(a02*a06);
-  a12=(a12-a02);
-  a15=(a15*a12);
+  a09=(a09*a13);
+  a02=(a02*a11);
+  a09=(a09-a02);
+  a15=(a15*a09);
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][9] : 0;
-  a12=arg[0]? arg[0][10] : 0;
-  a08=(a08*a12);
+  a09=arg[0]? arg[0][10] : 0;
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][10] : 0;
   a02=arg[0]? arg[0][11] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][11] : 0;
-  a06=arg[0]? arg[0][12] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][12] : 0;
-  a11=arg[0]? arg[0][13] : 0;
-  a13=arg[4]? arg[4][116] : 0;
-  a11=(a11-a13);
+  a11=arg[0]? arg[0][12] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][13] : 0;
-  a13=arg[0]? arg[0][14] : 0;
-  a19=arg[4]? arg[4][117] : 0;
-  a13=(a13-a19);
+  a08=arg[4]? arg[4][12] : 0;
+  a13=arg[0]? arg[0][13] : 0;
+  a12=arg[4]? arg[4][116] : 0;
+  a13=(a13-a12);
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][13] : 0;
+  a12=arg[0]? arg[0][14] : 0;
+  a19=arg[4]? arg[4][117] : 0;
+  a12=(a12-a19);
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][14] : 0;
   a19=arg[0]? arg[0][15] : 0;
@@ -1949,13 +1851,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][31] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][32] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][33] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][34] : 0;
   a08=(a08*a17);
@@ -1967,19 +1869,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][37] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][38] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][39] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][40] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][41] : 0;
+  a08=arg[4]? arg[4][40] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][41] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][42] : 0;
   a08=(a08*a19);
@@ -2037,13 +1939,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][59] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][60] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][61] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][62] : 0;
   a08=(a08*a17);
@@ -2055,19 +1957,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][65] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][66] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][67] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][68] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][69] : 0;
+  a08=arg[4]? arg[4][68] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][69] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][70] : 0;
   a08=(a08*a19);
@@ -2125,13 +2027,13 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a04);
   a01=(a01+a08);
   a08=arg[4]? arg[4][87] : 0;
-  a08=(a08*a03);
+  a08=(a08*a10);
   a01=(a01+a08);
   a08=arg[4]? arg[4][88] : 0;
-  a08=(a08*a09);
+  a08=(a08*a03);
   a01=(a01+a08);
   a08=arg[4]? arg[4][89] : 0;
-  a08=(a08*a10);
+  a08=(a08*a06);
   a01=(a01+a08);
   a08=arg[4]? arg[4][90] : 0;
   a08=(a08*a17);
@@ -2143,19 +2045,19 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a15);
   a01=(a01+a08);
   a08=arg[4]? arg[4][93] : 0;
-  a08=(a08*a12);
+  a08=(a08*a09);
   a01=(a01+a08);
   a08=arg[4]? arg[4][94] : 0;
   a08=(a08*a02);
   a01=(a01+a08);
   a08=arg[4]? arg[4][95] : 0;
-  a08=(a08*a06);
-  a01=(a01+a08);
-  a08=arg[4]? arg[4][96] : 0;
   a08=(a08*a11);
   a01=(a01+a08);
-  a08=arg[4]? arg[4][97] : 0;
+  a08=arg[4]? arg[4][96] : 0;
   a08=(a08*a13);
+  a01=(a01+a08);
+  a08=arg[4]? arg[4][97] : 0;
+  a08=(a08*a12);
   a01=(a01+a08);
   a08=arg[4]? arg[4][98] : 0;
   a08=(a08*a19);
@@ -2242,7 +2144,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_lqr_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -2255,7 +2157,7 @@ int paper_full_lqr_kernel_controller_fast_unrolled(const casadi_real* i0, const 
   arg[6] = i6;
   res[0] = o0;
   res[1] = o1;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_full_lqr_kernel_controller_fast_checkout(void) {
