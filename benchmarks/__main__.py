@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from benchmarks import batch, calls, laws, scenario, single_flight, work_precision
+from benchmarks import batch, calls, laws, machine, scenario, single_flight, work_precision
 
 
 def main(argv: list[str]) -> int:
@@ -17,6 +17,8 @@ def main(argv: list[str]) -> int:
         "batch": batch.report,
         "work_precision": work_precision.report,
     }
+    for line in machine.describe():
+        print(line, flush=True)
     for name, report in sections.items():
         if which in (name, "all"):
             for line in report():
