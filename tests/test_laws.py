@@ -221,3 +221,14 @@ def test_the_paper_law_flies_the_committed_paper_scenario() -> None:
     assert np.degrees(np.abs(f.euler - saved["euler"])).max() <= 1e-10
     assert np.abs(f.x[:, :3] - saved["x"][:, :3]).max() <= 1e-12
     assert np.abs(f.u - saved["u"]).max() <= 1e-12
+
+
+def test_the_paper_controller_evaluates_three_transcendentals_a_period() -> None:
+    """φ, θ, ψ from the quaternion (atan2, asin, atan2); the tilt is R₃₃ and the yaw error's wrap a floor (issue 20:
+    eight before)."""
+    import casadi as ca
+
+    f = ca.Function.load(str(Vehicle.load().controller("paper").library.folder / "controller.casadi"))
+    ops = [f.instruction_id(i) for i in range(f.n_instructions())]
+    transcendental = {ca.OP_SIN, ca.OP_COS, ca.OP_TAN, ca.OP_ATAN2, ca.OP_ASIN, ca.OP_ACOS, ca.OP_EXP, ca.OP_LOG}
+    assert sorted(op for op in ops if op in transcendental) == sorted([ca.OP_ATAN2, ca.OP_ATAN2, ca.OP_ASIN])

@@ -45,6 +45,11 @@ class ModelView:
         e = self.functions["attitude"](self.x_vector)
         return e[0], e[1], e[2]
 
+    def tilt(self) -> ca.SX:
+        """cos φ·cos θ of the Z-Y-X angles, as R₃₃ of the unit quaternion (as attitude() takes it): 1 − 2(x² + y²)."""
+        x, y = self.x["qx"], self.x["qy"]
+        return 1 - 2 * (x * x + y * y)
+
     def rotation(self) -> ca.SX:
         """R body → world, 3 × 3, from the state's quaternion."""
         import casadi as ca
@@ -158,10 +163,10 @@ def named(vector: ca.SX, group: Group) -> dict[str, ca.SX]:
 
 
 def wrap(angle: ca.SX) -> ca.SX:
-    """The angle in (−π, π]."""
+    """The angle in [−π, π): angle − 2π·⌊(angle + π)/2π⌋, with no sine, cosine or atan2 to evaluate."""
     import casadi as ca
 
-    return ca.atan2(ca.sin(angle), ca.cos(angle))
+    return angle - 2 * math.pi * ca.floor((angle + math.pi) / (2 * math.pi))
 
 
 def clip(value: Any, low: Any, high: Any) -> Any:

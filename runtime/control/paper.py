@@ -143,7 +143,7 @@ def build(view: ModelView) -> tuple[ca.SX, ca.SX]:
     error = r["altitude_cmd"] - s["z"]
     integral = view.xc["altitude_integral"]
     thrust = view.mass * view.gravity + g["kp_h"] * error - g["kd_h"] * s["vz"] + g["ki_h"] * integral
-    tilt = ca.fmax(ca.cos(phi) * ca.cos(theta), 0.5)
+    tilt = ca.fmax(view.tilt(), 0.5)  # cos φ·cos θ
     thrust = ca.if_else(g["tilt_compensation"] > 0.5, thrust / tilt, thrust)
     top = view.n_rotors * g["thrust_max"]
     collective = clip(thrust, 0, top)
