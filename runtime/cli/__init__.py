@@ -84,6 +84,12 @@ COMMANDS = {
         "run",
         "write a results CSV as one self-contained HTML page that plays the flight in 3D in a browser",
     ),
+    "sitl": Command(
+        "quadsym.runtime.cli.sitl",
+        "arguments",
+        "run",
+        "let an autopilot fly the model over its simulator protocol: ArduPilot's JSON physics backend (UDP 9002)",
+    ),
 }
 
 

@@ -1,0 +1,302 @@
+"""ArduPilot's JSON physics backend (SITL `--model JSON`), written from the protocol its README describes
+(libraries/SITL/examples/JSON/readme.md in ArduPilot's repository): ArduPilot sends a binary servo packet per
+frame over UDP, the physics answers each with one JSON line of the vehicle's state, in lockstep.
+
+Servo packet, little-endian: uint16 magic (18458 for 16 channels, 29569 for 32), uint16 frame_rate (Hz, the step
+to take), uint32 frame_count (one more each frame; lower after ArduPilot restarted), uint16 pwm[16 or 32] (µs).
+State line: timestamp (s), imu.gyro (rad/s, body FRD), imu.accel_body (specific force, m/s², body FRD), position
+and velocity (m, m/s, NED), quaternion (body FRD → NED, scalar first). quadsym's own axes are ENU and FLU
+(docs/conventions.md); the conversions are below and in docs/sitl.md."""
+
+from __future__ import annotations
+
+import ctypes
+import errno
+import math
+import socket
+import struct
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from quadsym.runtime.bridge.motors import MotorOrder
+from quadsym.runtime.errors import InputError, SimulationError
+from quadsym.runtime.flight.plan import stable_substeps
+from quadsym.runtime.flight.results import Flight, battery_outputs, euler_angles
+from quadsym.runtime.vehicle.vehicle import Vehicle
+
+MAGIC_16, MAGIC_32 = 18458, 29569
+HEADER = struct.Struct("<HHI")
+CHANNELS = {MAGIC_16: 16, MAGIC_32: 32}
+PWM_LOW, PWM_HIGH = 1000.0, 2000.0  # µs: ESC command 0 and 1
+RK4 = 0  # the compiled loops' method index for classical RK4
+SLICES = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"), "w": ("wx", "wy", "wz")}
+
+# ENU → NED swaps x and y and negates z; FLU → FRD negates y and z. As quaternions (w, x, y, z): a half turn
+# about (1, 1, 0)/√2 and a half turn about x.
+Q_NED_ENU = (0.0, math.sqrt(0.5), math.sqrt(0.5), 0.0)
+Q_FLU_FRD = (0.0, 1.0, 0.0, 0.0)
+
+
+def quaternion_product(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float, float]:
+    """Hamilton product a ⊗ b, scalar first."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    )
+
+
+def enu_to_ned(v: Sequence[float]) -> list[float]:
+    return [v[1], v[0], -v[2]]
+
+
+def flu_to_frd(v: Sequence[float]) -> list[float]:
+    return [v[0], -v[1], -v[2]]
+
+
+def attitude_ned(q_enu_flu: Sequence[float]) -> list[float]:
+    """quadsym's body FLU → world ENU quaternion as ArduPilot's body FRD → NED one, scalar first, w ≥ 0."""
+    q = quaternion_product(quaternion_product(Q_NED_ENU, [float(v) for v in q_enu_flu]), Q_FLU_FRD)
+    norm = math.sqrt(sum(v * v for v in q)) * (1.0 if q[0] >= 0 else -1.0)
+    return [v / norm for v in q]
+
+
+def _json(value: object) -> str:
+    """Compact JSON of nested dicts, lists and floats (the state line: faster than json.dumps, same text)."""
+    if isinstance(value, dict):
+        return "{" + ",".join(f'"{k}":{_json(v)}' for k, v in value.items()) + "}"
+    if isinstance(value, list):
+        return "[" + ",".join(_json(v) for v in value) + "]"
+    number = float(value)  # type: ignore[arg-type]
+    if not math.isfinite(number):
+        raise SimulationError(f"a state value is not finite ({number})")
+    return repr(number)
+
+
+@dataclass(frozen=True)
+class ServoPacket:
+    magic: int
+    frame_rate: int
+    frame_count: int
+    pwm: tuple[int, ...]
+
+
+def servo_packet(frame_rate: int, frame_count: int, pwm: list[int] | tuple[int, ...], channels: int = 16) -> bytes:
+    """A packet as ArduPilot sends it (for tests and for a controller playing the autopilot)."""
+    magic = MAGIC_16 if channels == 16 else MAGIC_32
+    values = list(pwm) + [0] * (channels - len(pwm))
+    return HEADER.pack(magic, frame_rate, frame_count) + struct.pack(f"<{channels}H", *values)
+
+
+def parse_servo(data: bytes) -> ServoPacket | None:
+    """The packet, or None for anything else: a wrong magic number, or a size that does not fit the magic's."""
+    if len(data) < HEADER.size:
+        return None
+    magic, rate, count = HEADER.unpack_from(data)
+    channels = CHANNELS.get(magic)
+    if channels is None or len(data) != HEADER.size + 2 * channels:
+        return None
+    return ServoPacket(magic, rate, count, struct.unpack_from(f"<{channels}H", data, HEADER.size))
+
+
+@dataclass
+class Recording:
+    """The states at the sample times and the commands held from them (as in every results CSV), for the CSV."""
+
+    sample: float
+    t: list[float] = field(default_factory=list)
+    xs: list[np.ndarray] = field(default_factory=list)
+    us: list[np.ndarray] = field(default_factory=list)
+
+    def add(self, t: float, x: np.ndarray, u: np.ndarray) -> None:
+        if not self.t or t >= self.t[-1] + self.sample * (1 - 1e-9):
+            self.t.append(t)
+            self.xs.append(x.copy())
+            self.us.append(u.copy())
+
+
+class JsonPhysics:
+    """The protocol's state machine without the socket: handle(packet bytes) → the reply line, or None."""
+
+    def __init__(self, vehicle: Vehicle, order: MotorOrder, x0: np.ndarray | None = None, sample: float = 0.01) -> None:
+        self.vehicle = vehicle
+        self.order = order
+        self.x0 = vehicle.at_rest() if x0 is None else np.array(x0, dtype=float)
+        self.sample = sample
+        self.g = vehicle.parameter("g")
+        self._advance = vehicle.library["advance"]  # checked once here, then called raw each frame (hot path)
+        self._ground = vehicle.library.hot("ground")
+        self._substeps: dict[int, int] = {}
+        names = vehicle.states
+        self.ix = {k: [names.index(n) for n in v] for k, v in SLICES.items()}
+        self.omega = [names.index(n) for n in names.names if n.startswith("omega_")]
+        self.frames = self.repeated = self.ignored = self.resets = self.lost = 0
+        self.reset()
+
+    def reset(self) -> None:
+        """A new flight from x0 (ArduPilot restarted: its frame count went down)."""
+        nx, nu = self.vehicle.manifest.size("x"), self.vehicle.manifest.size("u")
+        self.x = self.x0.copy()
+        self.u = np.zeros(nu)
+        self.d = np.zeros(self.vehicle.manifest.size("d"))
+        self.p = np.ascontiguousarray(self.vehicle.p, dtype=float)
+        self._advance(self.x.copy(), self.u, self.d, self.p, 1e-3, 1, RK4)  # the arguments' checks, once
+        self._pointers = [a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) for a in (self.x, self.u, self.d, self.p)]
+        self.t = 0.0
+        self.accel = np.array([0.0, 0.0, self.g])  # world ENU specific force at rest on the ground
+        self.last_count: int | None = None
+        self.last_reply: bytes | None = None
+        self.recording = Recording(self.sample)
+        assert len(self.x) == nx
+
+    def commands(self, pwm: tuple[int, ...]) -> np.ndarray:
+        """Each rotor's ESC command from its motor's PWM: 1000–2000 µs → 0–1, clipped (0 µs: no output → 0)."""
+        u = np.zeros(len(self.order.rotors))
+        for motor, rotor in enumerate(self.order.rotors):
+            u[rotor] = min(max((pwm[motor] - PWM_LOW) / (PWM_HIGH - PWM_LOW), 0.0), 1.0)
+        return u
+
+    def substeps(self, rate: int) -> int:
+        """RK4 steps per frame: the fewest that keep the vehicle's fastest modes stable (the motors' L/R)."""
+        if rate not in self._substeps:
+            self._substeps[rate] = max(1, stable_substeps(self.vehicle.poles(), "rk4", 1.0 / rate))
+        return self._substeps[rate]
+
+    def step(self, dt: float, substeps: int) -> None:
+        v_before = self.x[self.ix["v"]]
+        status = self._advance._fn(*self._pointers, dt, substeps, RK4)
+        ground_in, ground_out = self._ground.inputs[0], self._ground.outputs[0]
+        ground_in[:] = self.x
+        self._ground.call()
+        self.x[:] = ground_out
+        if status or not np.isfinite(self.x).all():
+            raise SimulationError(f"the state is not finite at t = {self.t + dt:.4f} s (frame {self.last_count})")
+        self.t += dt
+        # the IMU's specific force: the mean acceleration over the frame less gravity (at rest on the ground: +g up)
+        self.accel = (self.x[self.ix["v"]] - v_before) / dt + np.array([0.0, 0.0, self.g])
+
+    def state(self) -> dict[str, object]:
+        x, ix = self.x.tolist(), self.ix
+        q = [x[i] for i in ix["q"]]
+        r = _rotation(q)  # body FLU → world ENU; its transpose takes world to body
+        a = self.accel.tolist()
+        body = [r[0][k] * a[0] + r[1][k] * a[1] + r[2][k] * a[2] for k in range(3)]
+        out: dict[str, object] = {
+            "timestamp": self.t,
+            "imu": {"gyro": flu_to_frd([x[i] for i in ix["w"]]), "accel_body": flu_to_frd(body)},
+            "position": enu_to_ned([x[i] for i in ix["p"]]),
+            "velocity": enu_to_ned([x[i] for i in ix["v"]]),
+            "quaternion": attitude_ned(q),
+        }
+        if self.omega:
+            speeds = [x[i] for i in self.omega]
+            out["motor"] = {"rpm": [speeds[r] * 30 / math.pi for r in self.order.rotors[:12]]}
+        return out
+
+    def handle(self, data: bytes) -> bytes | None:
+        packet = parse_servo(data)
+        if packet is None or packet.frame_rate == 0:
+            self.ignored += 1
+            return None
+        if self.last_count is not None:
+            if packet.frame_count == self.last_count and self.last_reply is not None:
+                self.repeated += 1  # the same frame again (ArduPilot resends when it had no answer): same answer
+                return self.last_reply
+            if packet.frame_count < self.last_count:
+                self.resets += 1
+                self.reset()
+            elif packet.frame_count > self.last_count + 1:
+                self.lost += packet.frame_count - self.last_count - 1
+        self.last_count = packet.frame_count
+        self.u[:] = self.commands(packet.pwm)
+        self.recording.add(self.t, self.x, self.u)  # the state at the frame's start and the command held over it
+        self.step(1.0 / packet.frame_rate, self.substeps(packet.frame_rate))
+        self.frames += 1
+        self.last_reply = ("\n" + _json(self.state()) + "\n").encode()
+        return self.last_reply
+
+    def flight(self, meta: dict[str, str]) -> Flight:
+        """The recorded flight as results (the ESC commands from ArduPilot's PWM as the inputs)."""
+        v = self.vehicle
+        xs, us = np.array(self.recording.xs), np.array(self.recording.us)
+        groups = {s: v.group(s) for s in ("x", "u", "euler", "d", "pack") if s in v.manifest.groups}
+        return Flight(
+            np.array(self.recording.t),
+            xs,
+            us,
+            groups,
+            euler_angles(v, np.ascontiguousarray(xs)),
+            None,
+            np.zeros((len(xs), v.manifest.size("d"))),
+            v.label,
+            meta,
+            battery_outputs(v, xs, us),
+        )
+
+
+def _rotation(q: Sequence[float]) -> list[list[float]]:
+    """The rotation matrix of a quaternion (scalar first), normalised first."""
+    n = math.sqrt(sum(v * v for v in q))
+    w, x, y, z = (v / n for v in q)
+    return [
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ]
+
+
+@dataclass
+class Served:
+    reason: str  # why serving stopped: "t_final", "silent", "no autopilot", "interrupted"
+    wall: float  # s, from the first packet to the last
+    frames: int
+
+
+class Server:
+    """The UDP side: bound at construction (a port in use is an InputError), then serve() until told to stop."""
+
+    def __init__(self, physics: JsonPhysics, host: str = "127.0.0.1", port: int = 9002) -> None:
+        self.physics = physics
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            self.sock.bind((host, port))
+        except OSError as exc:
+            self.sock.close()
+            why = "is in use by another program" if exc.errno == errno.EADDRINUSE else f"cannot be bound ({exc})"
+            raise InputError(f"argument --port {port}", "--port", f"UDP {host}:{port} {why}") from None
+        self.port = int(self.sock.getsockname()[1])
+
+    def close(self) -> None:
+        self.sock.close()
+
+    def serve(self, t_final: float | None = None, wait: float = 60.0, silence: float = 5.0) -> Served:
+        """Answer packets until the physics reaches t_final, or ArduPilot has been silent for `silence` seconds
+        after its first packet, or sent nothing for `wait` seconds at the start."""
+        physics, sock = self.physics, self.sock
+        start = last = None
+        reason = "interrupted"
+        try:
+            while t_final is None or physics.t < t_final - 1e-12:
+                sock.settimeout(wait if last is None else silence)
+                try:
+                    data, address = sock.recvfrom(4096)
+                except TimeoutError:
+                    reason = "no autopilot" if last is None else "silent"
+                    break
+                reply = physics.handle(data)
+                if reply is not None:
+                    sock.sendto(reply, address)
+                    last = time.perf_counter()
+                    start = start or last
+            else:
+                reason = "t_final"
+        except KeyboardInterrupt:
+            reason = "interrupted"
+        wall = (last - start) if start is not None and last is not None else 0.0
+        return Served(reason, wall, physics.frames)

@@ -1,0 +1,96 @@
+"""`quadsym sitl ardupilot`: ArduPilot flies quadsym's compiled model through its JSON physics backend."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+from quadsym.runtime.errors import InputError
+from quadsym.runtime.files import check_output, check_outputs
+from quadsym.runtime.spec.options import Variant
+
+AUTOPILOTS = ("ardupilot",)  # betaflight: not yet (issue 23)
+DEFAULT_FRAME = "quad_x450"  # an Iris-sized X quad: ArduCopter's default gains fly it
+
+
+def arguments(cmd: argparse.ArgumentParser) -> None:
+    cmd.add_argument("autopilot", help="the autopilot whose simulator protocol to serve: ardupilot")
+    cmd.add_argument("--frame", help=f"frame TOML file or bundled name (default {DEFAULT_FRAME})")
+    cmd.add_argument("--model", choices=[v.value for v in Variant], default="full", help="model variant, default full")
+    cmd.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1; 0.0.0.0: any)")
+    cmd.add_argument("--port", type=int, default=9002, help="UDP port ArduPilot sends its servo packets to (9002)")
+    cmd.add_argument(
+        "--motor-order", help="the frame's rotor that ArduPilot's motor 1, 2, … drives, e.g. 3,1,2,4 (default: matched)"
+    )
+    cmd.add_argument("--t-final", type=float, help="stop after this many seconds of simulated time (default: never)")
+    cmd.add_argument("--wait", type=float, default=60.0, help="seconds to wait for ArduPilot's first packet (60)")
+    cmd.add_argument("--silence", type=float, default=5.0, help="stop when ArduPilot is silent this long (5 s)")
+    cmd.add_argument("--sample", type=float, default=0.01, help="seconds of simulated time between result rows")
+    cmd.add_argument("--out", help="results CSV (default: results/<frame>_ardupilot_<model>.csv)")
+    cmd.add_argument("--plot", help="Fig. 5-style PNG (default: beside the CSV)")
+
+
+def _positive(value: float | None, flag: str) -> None:
+    if value is not None and (not math.isfinite(value) or value <= 0):
+        raise InputError(f"argument {flag}", flag, f"must be a positive number of seconds (got {value})")
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.autopilot not in AUTOPILOTS:
+        raise InputError(
+            f"argument AUTOPILOT {args.autopilot}", "autopilot", f"unknown; known: {', '.join(AUTOPILOTS)}"
+        )
+    for flag in ("t_final", "wait", "silence", "sample"):
+        _positive(getattr(args, flag), "--" + flag.replace("_", "-"))
+    if not 0 <= args.port <= 65535:
+        raise InputError(f"argument --port {args.port}", "--port", "must be a UDP port, 0 to 65535")
+    from quadsym.runtime.bridge.motors import motor_order
+    from quadsym.runtime.spec.frame import load_frame
+
+    frame = load_frame(args.frame or DEFAULT_FRAME)
+    order = motor_order(frame, args.motor_order)
+    out = check_output(args.out or Path("results") / f"{frame.name}_ardupilot_{args.model}.csv", "--out", (".csv",))
+    plot = check_output(args.plot or out.with_suffix(".png"), "--plot", (".png", ".pdf", ".svg"))
+    sidecar = check_output(out.with_suffix(".json"), "--out", (".json",))
+    check_outputs({"--out": out, "--out (columns)": sidecar, "--plot": plot}, {"the frame": frame.source})
+
+    from quadsym.runtime.bridge.ardupilot import JsonPhysics, Server
+    from quadsym.runtime.plots import flight as plots
+    from quadsym.runtime.vehicle.vehicle import Vehicle
+
+    vehicle = Vehicle.load(frame, Variant(args.model))
+    physics = JsonPhysics(vehicle, order, sample=args.sample)
+    server = Server(physics, args.host, args.port)
+    print(f"motors: {order.describe()}")
+    print(
+        f"listening on UDP {args.host}:{server.port}: start ArduPilot with"
+        f" sim_vehicle.py -v ArduCopter -f JSON --model JSON:{'127.0.0.1' if args.host == '0.0.0.0' else args.host}"
+    )
+    try:
+        served = server.serve(args.t_final, args.wait, args.silence)
+    finally:
+        server.close()
+    if physics.frames == 0:
+        raise InputError(
+            f"argument --wait {args.wait:g}", "--wait", f"no servo packet from ArduPilot on UDP port {server.port}"
+        )
+    flight = physics.flight({"frame": frame.name, "scenario": "ardupilot", "method": "rk4"})
+    flight.to_csv(out)
+    try:
+        plots.figure5(flight, plot, f"frame {frame.name}: ArduPilot SITL (JSON), {args.model} model")
+    except Exception as exc:  # the flight is written: a plot that fails costs only the plot
+        print(f"note: the plot was not drawn ({type(exc).__name__}: {exc})")
+    rate = served.frames / served.wall if served.wall > 0 else float("nan")
+    print(
+        f"{served.frames} frames, {physics.t:.2f} s simulated in {served.wall:.2f} s ({rate:.0f} frames/s;"
+        f" {physics.repeated} repeated, {physics.lost} lost, {physics.ignored} ignored, {physics.resets} resets)"
+    )
+    print(f"results: {out} (columns and units: {sidecar})\nplot:    {plot}")
+    if served.reason == "silent":
+        raise InputError(
+            f"UDP port {server.port}",
+            "",
+            f"ArduPilot stopped answering for {args.silence:g} s; the flight so far is in {out}",
+        )
+    return 0
