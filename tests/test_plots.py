@@ -1,0 +1,175 @@
+"""The figures a user reads (issue 19, "What the new user missed", plots): each test reads the matplotlib Figure a
+plotting function builds (its axes, lines, labels, limits, legends and patches), not an image."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+from matplotlib.colors import to_hex
+from matplotlib.patches import Rectangle
+from matplotlib.transforms import Bbox
+
+from quadsym.runtime.flight.results import Flight
+from quadsym.runtime.flight.simulate import simulate
+from quadsym.runtime.plots import flight as plots
+from quadsym.runtime.plots import plt
+from quadsym.runtime.spec.frame import Frame, load_frame
+from quadsym.runtime.spec.options import Variant
+from quadsym.runtime.spec.scenario import Scenario, load_scenario
+from quadsym.runtime.vehicle.vehicle import Vehicle
+
+
+@pytest.fixture(scope="module")
+def gust() -> tuple[Frame, Scenario, Flight]:
+    """The gust scenario's first 9.5 s on the Hummingbird (wind, its gust at 7–9 s, a battery; it drifts some 35 m
+    east while it climbs to 5 m)."""
+    frame, scenario = load_frame("hummingbird"), load_scenario("gust")
+    return frame, scenario, simulate(Vehicle.load(frame, Variant("full")), scenario, 9.5)
+
+
+@pytest.fixture
+def figures() -> Iterator[list[plt.Figure]]:
+    """Figures a test built, closed after it."""
+    made: list[plt.Figure] = []
+    yield made
+    for fig in made:
+        plt.close(fig)
+
+
+def _drawn(fig: plt.Figure) -> object:
+    fig.canvas.draw()
+    return fig.canvas.get_renderer()
+
+
+def _by_ylabel(fig: plt.Figure, start: str) -> plt.Axes:
+    return next(ax for ax in fig.axes if ax.get_ylabel().startswith(start))
+
+
+def _overlap(a: Bbox, b: Bbox) -> bool:
+    return a.x0 < b.x1 - 0.5 and b.x0 < a.x1 - 0.5 and a.y0 < b.y1 - 0.5 and b.y0 < a.y1 - 0.5
+
+
+# ---- the flight plot ---------------------------------------------------------------------------------------------
+
+
+def test_every_rotor_line_is_distinguishable_where_the_speeds_coincide(figures: list[plt.Figure]) -> None:
+    """Twelve rotors at one speed (as ω1 and ω3 of a symmetric quad): each line its own colour and dash pair and its
+    own marker, the markers placed at different samples, and a legend naming every rotor outside the data."""
+    fig, ax = plt.subplots()
+    figures.append(fig)
+    t = np.linspace(0.0, 10.0, 1001)
+    plots.rotor_lines(ax, t, np.tile(np.sin(t)[:, None], (1, 12)), "ω")
+    lines = ax.get_lines()
+    assert len(lines) == 12
+    assert len({(to_hex(line.get_color()), line.get_linestyle()) for line in lines}) == 12
+    assert all(line.get_marker() not in ("None", "", " ", None) for line in lines)
+    starts = {line.get_markevery()[0] for line in lines}
+    assert len(starts) == 12  # identical lines show every rotor's markers, at different times
+    assert [text.get_text() for text in ax.get_legend().get_texts()] == [f"ω{k}" for k in range(1, 13)]
+    renderer = _drawn(fig)
+    assert not _overlap(ax.get_legend().get_window_extent(renderer), ax.get_window_extent(renderer))
+
+
+def test_the_gust_figure_keeps_its_title_and_legends_apart_and_off_the_data(
+    gust: tuple[Frame, Scenario, Flight], figures: list[plt.Figure]
+) -> None:
+    frame, scenario, flight = gust
+    fig = plots.flight_figure(flight, "frame hummingbird: gust", scenario, frame)
+    figures.append(fig)
+    renderer = _drawn(fig)
+    title = fig.get_suptitle() and fig._suptitle.get_window_extent(renderer)
+    assert title
+    legends = [ax for ax in fig.axes if ax.get_legend() is not None]
+    assert len(legends) == len(fig.axes)
+    for ax in fig.axes:
+        box = ax.get_legend().get_window_extent(renderer)
+        assert not _overlap(box, title), ax.get_ylabel()
+        assert not any(_overlap(box, other.get_window_extent(renderer)) for other in fig.axes), ax.get_ylabel()
+        assert not _overlap(title, ax.get_window_extent(renderer))
+
+
+def test_each_gust_window_is_shaded(gust: tuple[Frame, Scenario, Flight], figures: list[plt.Figure]) -> None:
+    frame, scenario, flight = gust
+    fig = plots.flight_figure(flight, "", scenario, frame)
+    figures.append(fig)
+    (window,) = [(g.start, g.start + g.duration) for g in scenario.gusts]
+    for ax in fig.axes:
+        spans = [(p.get_x(), p.get_x() + p.get_width()) for p in ax.patches if isinstance(p, Rectangle)]
+        assert any(np.allclose(span, window) for span in spans), ax.get_ylabel()
+    wind = _by_ylabel(fig, "wind")
+    assert "gust 1, 7–9 s" in [text.get_text() for text in wind.get_legend().get_texts()]
+    plain = plots.flight_figure(flight)  # no scenario given: nothing shaded, as before
+    figures.append(plain)
+    assert not any(isinstance(p, Rectangle) for ax in plain.axes for p in ax.patches)
+
+
+def test_the_battery_panel_draws_the_cutoff_and_a_charge_trace(
+    gust: tuple[Frame, Scenario, Flight], figures: list[plt.Figure]
+) -> None:
+    frame, scenario, flight = gust
+    fig = plots.flight_figure(flight, "", scenario, frame)
+    figures.append(fig)
+    battery = _by_ylabel(fig, "battery, V")
+    cutoff = [line for line in battery.get_lines() if "cutoff" in str(line.get_label())]
+    assert len(cutoff) == 1
+    assert np.allclose(cutoff[0].get_ydata(), frame.battery.cells * frame.battery.cutoff)  # 3 × 3.3 V
+    assert "9.9 V" in cutoff[0].get_label()
+    charge = _by_ylabel(fig, "charge, %")
+    (soc,) = charge.get_lines()
+    assert np.allclose(soc.get_ydata(), 100.0 * flight["soc"])
+    assert charge.get_xaxis() is not None and charge.get_xlabel() == "t, s"  # the last panel
+
+
+def test_figure5_still_saves_the_figure(gust: tuple[Frame, Scenario, Flight], tmp_path: Path) -> None:
+    frame, scenario, flight = gust
+    assert plots.figure5(flight, tmp_path / "f.png", "t", scenario, frame).stat().st_size > 10_000
+    assert plots.figure5(flight, tmp_path / "g.png").stat().st_size > 10_000  # the callers' old signature
+    assert plots.path3d(flight, tmp_path / "p.png").stat().st_size > 10_000
+
+
+# ---- the path ------------------------------------------------------------------------------------------------------
+
+
+def test_the_path_scales_each_axis_to_its_data_with_ground_track_and_altitude(
+    gust: tuple[Frame, Scenario, Flight], figures: list[plt.Figure]
+) -> None:
+    """A 5 m climb in a 35 m drift: the 3D z axis spans the climb (before: the drift's span, equal axes), and the
+    figure has the ground track (x–y, one scale) and the altitude against time."""
+    _, _, flight = gust
+    fig = plots.path_figure(flight, "gust")
+    figures.append(fig)
+    (space,) = [ax for ax in fig.axes if ax.name == "3d"]
+    for limits, values in zip(
+        (space.get_xlim(), space.get_ylim(), space.get_zlim()), (flight["x"], flight["y"], flight["z"]), strict=True
+    ):
+        span = float(np.ptp(values))
+        assert limits[0] <= values.min() and limits[1] >= values.max()
+        assert limits[1] - limits[0] <= 1.2 * span + 1e-9
+    assert np.ptp(flight["x"]) > 30 and space.get_zlim()[1] - space.get_zlim()[0] < 7
+    track = next(ax for ax in fig.axes if ax.get_title() == "ground track")
+    assert (track.get_xlabel(), track.get_ylabel()) == ("x east, m", "y north, m")
+    line = track.get_lines()[0]
+    assert np.array_equal(line.get_xdata(), flight["x"]) and np.array_equal(line.get_ydata(), flight["y"])
+    assert track.get_aspect() == 1.0
+    height = next(ax for ax in fig.axes if ax.get_title() == "altitude")
+    assert height.get_xlabel() == "t, s"
+    assert np.array_equal(height.get_lines()[0].get_ydata(), flight["z"])
+
+
+def test_a_hover_path_is_not_magnified_into_noise(figures: list[plt.Figure]) -> None:
+    """A vehicle that stays within a millimetre: each axis still spans at least 1 m."""
+    vehicle = Vehicle.load()
+    n = 50
+    x = np.zeros((n, len(vehicle.group("x").names)))
+    x[:, vehicle.group("x").index("qw")] = 1.0
+    x[:, vehicle.group("x").index("z")] = 1.0 + 1e-4 * np.sin(np.arange(n))
+    groups = {s: vehicle.group(s) for s in ("x", "u", "euler")}
+    flight = Flight(np.linspace(0.0, 1.0, n), x, np.zeros((n, 4)), groups, np.zeros((n, 3)))
+    fig = plots.path_figure(flight)
+    figures.append(fig)
+    (space,) = [ax for ax in fig.axes if ax.name == "3d"]
+    for low, high in (space.get_xlim(), space.get_ylim(), space.get_zlim()):
+        assert high - low >= 1.0 - 1e-9
