@@ -40,7 +40,8 @@ def references(group: Group, scenario: Scenario, n_periods: int) -> np.ndarray:
         keys = {COMMAND.get(name, ""), "altitude" if name == "z_cmd" else ""} - {""}
         for command in scenario.commands:
             for key in keys & command.values.keys():
-                refs[times >= command.t - 1e-12, k] = command.values[key]
+                start = int(np.searchsorted(times, command.t - 1e-12))  # the first period with times >= t (sorted)
+                refs[start:, k] = command.values[key]
     tr = scenario.trajectory
     if tr is not None:
         on = active(tr, times)

@@ -154,7 +154,8 @@ def turbulence_scales(turbulence: Turbulence, scenario: Scenario) -> DrydenScale
 def wind_series(scenario: Scenario, period: float, n_periods: int) -> np.ndarray:
     """The wind (world, m/s) held over each of n_periods controller periods, from each period's start."""
     t = np.arange(n_periods) * period
-    wind = np.tile(np.array(scenario.wind, dtype=float), (n_periods, 1))
+    wind = np.empty((n_periods, 3))
+    wind[:] = scenario.wind
     for g in scenario.gusts:
         wind += gust(g, t)
     if scenario.turbulence is not None:
