@@ -13,7 +13,8 @@ import casadi as ca
 
 from quadsym.derive.codegen.backends import Backend, Files
 from quadsym.derive.codegen.backends.c import lanes
-from quadsym.derive.codegen.backends.c.config import LANES, CConfig
+from quadsym.derive.codegen.backends.c.config import LANES, CConfig, float_literal
+from quadsym.derive.codegen.backends.c.constants import lift_constants
 from quadsym.derive.codegen.backends.c.reciprocals import reciprocal_divisions
 from quadsym.derive.codegen.context import CASADI_ONLY, EmitContext
 from quadsym.derive.codegen.templates import environment
@@ -33,6 +34,26 @@ class Kernel:
     reciprocals: Kernel | None = None  # computes what the kernel takes last: 1/x of parameters that divide often
     n_reciprocals: int = 0
     reciprocal_args: tuple[str, ...] = ()  # the reciprocals kernel's inputs
+    constants: str = ""  # single precision: the table of its constants, its input after the others
+    values: tuple[float, ...] = ()  # that table
+
+    @property
+    def constants_arg(self) -> str:
+        """The table where the call passes it before the outputs: "" in double precision."""
+        return f"{self.constants}, " if self.constants else ""
+
+    @property
+    def and_constants(self) -> str:
+        return f", {self.constants}" if self.constants else ""
+
+
+@dataclass(frozen=True)
+class Table:
+    """A kernel's constants as the template writes them: a static array of the real type."""
+
+    name: str
+    values: tuple[float, ...]
+    lines: tuple[str, ...]  # the literals, eight a line
 
 
 @dataclass(frozen=True)
@@ -53,9 +74,15 @@ class Split:
 SPLIT = {"dynamics": ("p",), "controller": ("p", "k")}  # function: its parameter inputs
 
 
-def _kernel(gen: ca.CodeGenerator, spec: FunctionSpec | None, f: ca.Function) -> Kernel:
+def _kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec | None, f: ca.Function) -> Kernel:
+    """f as CasADi writes it; in single precision with its constants lifted into a table (constants.py)."""
+    table, values = "", ()
+    if config.single:
+        lifted = lift_constants(f)
+        f, table, values = lifted.function, f"{f.name()}_constants", lifted.values
     gen.add(f)
-    return Kernel(spec, f.name(), f.sz_arg(), f.sz_res(), f.sz_iw(), f.sz_w())  # type: ignore[arg-type]
+    sizes = (f.sz_arg(), f.sz_res(), f.sz_iw(), f.sz_w())
+    return Kernel(spec, f.name(), *sizes, constants=table, values=values)  # type: ignore[arg-type]
 
 
 def _split(gen: ca.CodeGenerator, config: CConfig, name: str, f: ca.Function) -> Split:
@@ -80,18 +107,19 @@ def _split(gen: ca.CodeGenerator, config: CConfig, name: str, f: ca.Function) ->
     return Split(
         name,
         tuple(SPLIT[name]),
-        tuple(("const double *", n) for n in names),
+        tuple((f"const {config.real} *", n) for n in names),
         tuple(f.name_out()),
         c.nnz(),
-        _kernel(gen, None, setup),
-        _kernel(gen, None, fast),
+        _kernel(gen, config, None, setup),
+        _kernel(gen, config, None, fast),
         fast,
     )
 
 
 def _plain_kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec, name: str, f: ca.Function) -> Kernel:
     inputs = f.sx_in()
-    return _kernel(gen, spec, ca.Function(config.kernel(name), inputs, f.call(inputs), f.name_in(), f.name_out()))
+    plain = ca.Function(config.kernel(name), inputs, f.call(inputs), f.name_in(), f.name_out())
+    return _kernel(gen, config, spec, plain)
 
 
 def _api_kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec, name: str, f: ca.Function) -> Kernel:
@@ -107,8 +135,8 @@ def _api_kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec, name
         config.kernel(f"{name}_reciprocals"), params, [ca.vertcat(*[1 / d for d in rebuilt.denominators])]
     )
     kernel = ca.Function(config.kernel(name), [*inputs, rebuilt.r], rebuilt.outputs)
-    main = _kernel(gen, spec, kernel)
-    reciprocals = _kernel(gen, None, setup)
+    main = _kernel(gen, config, spec, kernel)
+    reciprocals = _kernel(gen, config, None, setup)
     return dataclasses.replace(
         main, reciprocals=reciprocals, n_reciprocals=rebuilt.r.nnz(), reciprocal_args=tuple(SPLIT[name])
     )
@@ -134,13 +162,31 @@ def batch_lanes(ctx: EmitContext, config: CConfig, splits: list[Split]) -> dict[
     macro = f"{config.macro}_LANES"
     return {
         "size": LANES,
-        "math": lanes.used_math(list(functions.values())),
-        "functions": [lanes.lanes_function(f, f"{ctx.prefix}_{name}_lanes", macro) for name, f in functions.items()],
+        "math": lanes.used_math(list(functions.values()), config.real),
+        "binary_math": [name + config.suffix for name in lanes.BINARY_MATH],
+        "functions": [
+            lanes.lanes_function(f, f"{ctx.prefix}_{name}_lanes", macro, config.real) for name, f in functions.items()
+        ],
     }
 
 
-def render(ctx: EmitContext, _: Files) -> Files:
-    config = CConfig(ctx.prefix)
+def tables(kernels: list[Kernel], splits: list[Split]) -> list[Table]:
+    """Every kernel's table of constants (none in double precision), in the order the kernels were written."""
+    every = [k for kernel in kernels for k in (kernel.reciprocals, kernel) if k is not None]
+    every += [k for s in splits for k in (s.setup, s.fast)]
+    out = []
+    for k in every:
+        if not k.constants:
+            continue
+        literals = [f"{literal}," for literal in map(float_literal, k.values)]
+        lines = tuple(" ".join(literals[i : i + 8]) for i in range(0, len(literals), 8))
+        out.append(Table(k.constants, k.values, lines))
+    return out
+
+
+def render(ctx: EmitContext, _: Files, real: str = "double") -> Files:
+    """The C of a model or a law: in double precision (what generated/ holds), or in single with real="float"."""
+    config = CConfig(ctx.prefix, real)
     code, kernel_list, splits = kernels(ctx, config)
     env = environment(TEMPLATES)
     values = {
@@ -159,6 +205,12 @@ def render(ctx: EmitContext, _: Files) -> Files:
         "api": ctx.api,
         "kernels": kernel_list,
         "split": splits,
+        "real": config.real,
+        "sfx": config.suffix,
+        "math_header": config.math_header,
+        "literal": config.literal,
+        "signature": config.signature,
+        "tables": tables(kernel_list, splits),
     }
     if ctx.law:
         values["lanes"] = batch_lanes(ctx, config, splits)

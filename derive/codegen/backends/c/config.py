@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+
+import numpy as np
+
+from quadsym.runtime.spec.manifest import C_TYPES, FunctionSpec
 
 STRICT_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic")  # what the code is checked with
 BUILD_FLAGS = ("-std=c99", "-O3", "-fPIC", "-fno-math-errno", "-fno-semantic-interposition")  # portable
@@ -20,11 +25,54 @@ BATCH_FLAGS = (
 )
 BATCH_LIBS = ("-lmvec",)
 LANES = 8  # vehicles in lock step: a 512-bit vector of doubles
+REALS = ("double", "float")  # the C's real type: the desktop's double, or single precision for microcontrollers
+SUFFIX = {"double": "", "float": "f"}  # of a literal, and of a <math.h> function (sinf, sqrtf, ...)
+# single precision's extra warnings: -Wdouble-promotion catches any arithmetic left in double
+FLOAT_FLAGS = ("-Wdouble-promotion", "-Wfloat-conversion")
+
+
+def double_literal(value: float) -> str:
+    return repr(float(value))
+
+
+def float_literal(value: float) -> str:
+    """A C float literal of value rounded to single precision: the shortest digits that read back as that float."""
+    if math.isnan(value):
+        return "NAN"
+    with np.errstate(over="ignore"):
+        single = np.float32(value)
+    if math.isinf(single):
+        return "INFINITY" if single > 0 else "-INFINITY"
+    text = str(single)  # numpy: the shortest digits that read back as this float
+    return f"{text if any(c in text for c in '.e') else text + '.0'}f"
 
 
 @dataclass(frozen=True)
 class CConfig:
     prefix: str  # C identifier prefix, e.g. "paper_full"
+    real: str = "double"  # the C's real type, one of REALS
+
+    @property
+    def single(self) -> bool:
+        return self.real == "float"
+
+    @property
+    def suffix(self) -> str:
+        return SUFFIX[self.real]
+
+    @property
+    def math_header(self) -> str:
+        """<tgmath.h> in single precision: C99's type-generic macros make CasADi's sin(x) of a float x sinf(x)."""
+        return "tgmath.h" if self.single else "math.h"
+
+    def literal(self, value: float) -> str:
+        return float_literal(value) if self.single else double_literal(value)
+
+    def signature(self, spec: FunctionSpec) -> str:
+        """The C declaration of an API function, its arrays and real scalars of the real type."""
+        types = {kind: t.replace("double", self.real) for kind, t in C_TYPES.items()}
+        params = ", ".join(f"{types[a.kind]}{'' if types[a.kind].endswith('*') else ' '}{a.name}" for a in spec.args)
+        return f"{spec.returns} {spec.c_name(self.prefix)}({params})"
 
     @property
     def macro(self) -> str:
@@ -55,5 +103,5 @@ class CConfig:
             "with_export": False,
             "unroll_args": True,
             "prefix": f"{self.prefix}_casadi",
-            "casadi_real": "double",
+            "casadi_real": self.real,
         }

@@ -13,26 +13,28 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-UNARY = {
+from quadsym.derive.codegen.backends.c.config import SUFFIX, float_literal
+
+UNARY = {  # {s}: the real type's literal suffix, {m}: its math functions' suffix ("f" in single precision)
     ca.OP_NEG: "(-{0})",
     ca.OP_SQ: "({0} * {0})",
-    ca.OP_TWICE: "(2.0 * {0})",
-    ca.OP_INV: "(1.0 / {0})",
-    ca.OP_SQRT: "sqrt({0})",
-    ca.OP_EXP: "exp({0})",
-    ca.OP_LOG: "log({0})",
-    ca.OP_SIN: "sin({0})",
-    ca.OP_COS: "cos({0})",
-    ca.OP_TAN: "tan({0})",
-    ca.OP_ASIN: "asin({0})",
-    ca.OP_ACOS: "acos({0})",
-    ca.OP_ATAN: "atan({0})",
-    ca.OP_TANH: "tanh({0})",
-    ca.OP_FABS: "fabs({0})",
-    ca.OP_FLOOR: "floor({0})",
-    ca.OP_CEIL: "ceil({0})",
-    ca.OP_NOT: "({0} == 0.0 ? 1.0 : 0.0)",
-    ca.OP_SIGN: "({0} > 0.0 ? 1.0 : ({0} < 0.0 ? -1.0 : {0}))",  # sign(0) = 0, sign(NaN) = NaN
+    ca.OP_TWICE: "(2.0{s} * {0})",
+    ca.OP_INV: "(1.0{s} / {0})",
+    ca.OP_SQRT: "sqrt{m}({0})",
+    ca.OP_EXP: "exp{m}({0})",
+    ca.OP_LOG: "log{m}({0})",
+    ca.OP_SIN: "sin{m}({0})",
+    ca.OP_COS: "cos{m}({0})",
+    ca.OP_TAN: "tan{m}({0})",
+    ca.OP_ASIN: "asin{m}({0})",
+    ca.OP_ACOS: "acos{m}({0})",
+    ca.OP_ATAN: "atan{m}({0})",
+    ca.OP_TANH: "tanh{m}({0})",
+    ca.OP_FABS: "fabs{m}({0})",
+    ca.OP_FLOOR: "floor{m}({0})",
+    ca.OP_CEIL: "ceil{m}({0})",
+    ca.OP_NOT: "({0} == 0.0{s} ? 1.0{s} : 0.0{s})",
+    ca.OP_SIGN: "({0} > 0.0{s} ? 1.0{s} : ({0} < 0.0{s} ? -1.0{s} : {0}))",  # sign(0) = 0, sign(NaN) = NaN
     ca.OP_ASSIGN: "{0}",
 }
 BINARY = {
@@ -40,35 +42,39 @@ BINARY = {
     ca.OP_SUB: "({0} - {1})",
     ca.OP_MUL: "({0} * {1})",
     ca.OP_DIV: "({0} / {1})",
-    ca.OP_POW: "pow({0}, {1})",
-    ca.OP_CONSTPOW: "pow({0}, {1})",
-    ca.OP_ATAN2: "atan2({0}, {1})",
-    # truth values as selections of doubles, not ints: one vector width for the whole loop
-    ca.OP_LT: "({0} < {1} ? 1.0 : 0.0)",
-    ca.OP_LE: "({0} <= {1} ? 1.0 : 0.0)",
-    ca.OP_EQ: "({0} == {1} ? 1.0 : 0.0)",
-    ca.OP_NE: "({0} != {1} ? 1.0 : 0.0)",
-    ca.OP_AND: "({0} != 0.0 && {1} != 0.0 ? 1.0 : 0.0)",
-    ca.OP_OR: "({0} != 0.0 || {1} != 0.0 ? 1.0 : 0.0)",
+    ca.OP_POW: "pow{m}({0}, {1})",
+    ca.OP_CONSTPOW: "pow{m}({0}, {1})",
+    ca.OP_ATAN2: "atan2{m}({0}, {1})",
+    # truth values as selections of reals, not ints: one vector width for the whole loop
+    ca.OP_LT: "({0} < {1} ? 1.0{s} : 0.0{s})",
+    ca.OP_LE: "({0} <= {1} ? 1.0{s} : 0.0{s})",
+    ca.OP_EQ: "({0} == {1} ? 1.0{s} : 0.0{s})",
+    ca.OP_NE: "({0} != {1} ? 1.0{s} : 0.0{s})",
+    ca.OP_AND: "({0} != 0.0{s} && {1} != 0.0{s} ? 1.0{s} : 0.0{s})",
+    ca.OP_OR: "({0} != 0.0{s} || {1} != 0.0{s} ? 1.0{s} : 0.0{s})",
     # as selections, which vectorise; they differ from fmin, fmax and CasADi's if_else_zero only where an
     # argument is NaN, and a NaN anywhere stops the run as non-finite all the same
     ca.OP_FMIN: "({0} <= {1} ? {0} : {1})",
     ca.OP_FMAX: "({0} >= {1} ? {0} : {1})",
-    ca.OP_IF_ELSE_ZERO: "({0} != 0.0 ? {1} : 0.0)",
-    ca.OP_COPYSIGN: "copysign({0}, {1})",
-    ca.OP_FMOD: "fmod({0}, {1})",
+    ca.OP_IF_ELSE_ZERO: "({0} != 0.0{s} ? {1} : 0.0{s})",
+    ca.OP_COPYSIGN: "copysign{m}({0}, {1})",
+    ca.OP_FMOD: "fmod{m}({0}, {1})",
 }
 MATH = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log", "pow", "tanh")  # from libmvec
+BINARY_MATH = ("atan2", "pow")
 
 
-def _constant(value: float) -> str:
+def _constant(value: float, real: str) -> str:
+    if real == "float":
+        return float_literal(value)
     text = repr(float(value))
     return text if any(c in text for c in ".en") else text + ".0"
 
 
-def body(f: ca.Function, lanes: str) -> list[str]:
+def body(f: ca.Function, lanes: str, real: str = "double") -> list[str]:
     """The statements of f for lane v: inputs in0.. and outputs out0.. as SoA arrays of `lanes` lanes."""
     lines = []
+    suffix = {"s": SUFFIX[real], "m": SUFFIX[real]}
     for k in range(f.n_instructions()):
         op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
         if op == ca.OP_INPUT:
@@ -76,20 +82,21 @@ def body(f: ca.Function, lanes: str) -> list[str]:
         elif op == ca.OP_OUTPUT:
             lines.append(f"out{outs[0]}[{outs[1]} * {lanes} + v] = w{ins[0]};")
         elif op == ca.OP_CONST:
-            lines.append(f"w{outs[0]} = {_constant(f.instruction_constant(k))};")
+            lines.append(f"w{outs[0]} = {_constant(f.instruction_constant(k), real)};")
         elif op in UNARY:
-            lines.append(f"w{outs[0]} = {UNARY[op].format(f'w{ins[0]}')};")
+            lines.append(f"w{outs[0]} = {UNARY[op].format(f'w{ins[0]}', **suffix)};")
         elif op in BINARY:
-            lines.append(f"w{outs[0]} = {BINARY[op].format(f'w{ins[0]}', f'w{ins[1]}')};")
+            lines.append(f"w{outs[0]} = {BINARY[op].format(f'w{ins[0]}', f'w{ins[1]}', **suffix)};")
         else:
             raise ValueError(f"{f.name()}: no lane printing for CasADi operation {op}")
     return lines
 
 
-def used_math(functions: Sequence[ca.Function]) -> list[str]:
+def used_math(functions: Sequence[ca.Function], real: str = "double") -> list[str]:
     """The libm functions the lanes call: each is declared SIMD-callable for libmvec."""
-    text = " ".join(" ".join(body(f, "L")) for f in functions)
-    return [name for name in MATH if re.search(rf"\b{name}\(", text)]
+    text = " ".join(" ".join(body(f, "L", real)) for f in functions)
+    names = [name + SUFFIX[real] for name in MATH]
+    return [name for name in names if re.search(rf"\b{name}\(", text)]
 
 
 @dataclass(frozen=True)
@@ -103,7 +110,7 @@ class LanesFunction:
     statements: tuple[str, ...]
 
 
-def lanes_function(f: ca.Function, name: str, lanes: str) -> LanesFunction:
-    lines = body(f, lanes)
+def lanes_function(f: ca.Function, name: str, lanes: str, real: str = "double") -> LanesFunction:
+    lines = body(f, lanes, real)
     used = sorted({int(w) for line in lines for w in re.findall(r"\bw(\d+)\b", line)})
     return LanesFunction(name, f.n_in(), f.n_out(), tuple(f"w{i}" for i in used), tuple(lines))
