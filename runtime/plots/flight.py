@@ -115,7 +115,7 @@ def flight_figure(
             ax.plot(t, 100.0 * flight["soc"], color="C2", label="state of charge")
             ax.set_ylabel("charge, %", fontsize=9)
     for ax in axes:
-        shade_gusts(ax, scenario, label=ax is axes[5] and "wind" in extra)
+        shade_gusts(ax, scenario, label=bool(extra) and extra[0] == "wind" and ax is axes[5])  # named once
         if ax is not axes[0]:
             outside_legend(ax)
         ax.grid(alpha=0.3)
