@@ -357,3 +357,11 @@ def test_a_first_flight_says_what_it_builds(tmp_path: Path, monkeypatch: pytest.
     assert result.returncode == 0, result.stderr
     assert "law hold_build: generating its loops" in result.stderr and "compiling" in result.stderr
     assert "done in" in result.stderr
+
+
+def test_simulate_writes_the_3d_replay_beside_the_results(tmp_path: Path) -> None:
+    page = tmp_path / "flight.html"
+    argv = ["simulate", "--t-final", "0.5", "--out", str(tmp_path / "r.csv"), "--replay", str(page)]
+    assert main(argv) == 0
+    text = page.read_text()
+    assert "<html" in text.lower() and "three" in text.lower() and 'src="http' not in text

@@ -52,6 +52,7 @@ def arguments(sim: argparse.ArgumentParser) -> None:
         help="results CSV (default: results/<frame>_<scenario>_<model>.csv, the inputs file's name for a scenario)",
     )
     sim.add_argument("--plot", help="Fig. 5-style PNG (default: beside the CSV)")
+    sim.add_argument("--replay", help="also write the flight's 3D replay, one self-contained HTML file")
 
 
 def _positive(value: float | None, flag: str) -> None:
@@ -82,7 +83,9 @@ def run(args: argparse.Namespace) -> int:
     path_png = check_output(plot.with_name(plot.stem + "_path.png"), "--plot", (".png",))
     sidecar = check_output(out.with_suffix(".json"), "--out", (".json",))
     read = {"the inputs file": args.inputs, "the scenario": scenario.source, "the frame": frame.source}
-    check_outputs({"--out": out, "--out (columns)": sidecar, "--plot": plot, "--plot (path)": path_png}, read)
+    page = check_output(args.replay, "--replay", (".html",)) if args.replay else None
+    outputs = {"--out": out, "--out (columns)": sidecar, "--plot": plot, "--plot (path)": path_png}
+    check_outputs(outputs | ({"--replay": page} if page else {}), read)
     if inputs is not None:
         _open_loop_drops_nothing(scenario, args.inputs)
 
@@ -128,8 +131,12 @@ def run(args: argparse.Namespace) -> int:
             (plot, lambda: plots.figure5(flight, plot, title)),
             (path_png, lambda: plots.path3d(flight, path_png, title)),
             (out, lambda: flight.to_csv(out)),
-        ]  # fmt: skip
+        ]
     )
+    if page is not None:
+        from quadsym.runtime.replay.html import write_replay
+
+        write_replay(out, page, frame)
     t_end = flight.t[-1]
     print(
         f"frame {frame.name}: simulated {t_end:g} s of {label} ({args.model} model, {method}) in"
@@ -137,6 +144,8 @@ def run(args: argparse.Namespace) -> int:
         " compiling the model and law)"
     )
     print(f"results: {out} (columns and units: {sidecar})\nplot:    {plot}\npath:    {path_png}")
+    if page is not None:
+        print(f"replay:  {page}")
     return 0
 
 
