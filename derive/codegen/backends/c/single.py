@@ -20,14 +20,20 @@ from quadsym.runtime.spec.options import ModelOptions
 from quadsym.runtime.spec.scenario import Scenario
 
 
-def render_real(frame: Frame, options: ModelOptions, real: str, scenario: Scenario | None = None) -> Files:
-    """One model's C and, in a subfolder each, every bundled law's, in the real type `real`."""
+def render_real(
+    frame: Frame,
+    options: ModelOptions,
+    real: str,
+    scenario: Scenario | None = None,
+    laws: Iterable[str] = BUNDLED,
+) -> Files:
+    """One model's C and, in a subfolder each, the laws' (every bundled one by default), in the real type `real`."""
     ctx = build_context(derive_model(frame, options))
     model_files: Files = {}
     for backend in BACKENDS:  # the double model's files: a law is built from its manifest and .casadi files
         model_files.update(backend.render(ctx, dict(model_files)))
     files = render_c(ctx, {}, real)
-    for name in BUNDLED:
+    for name in laws:
         law = law_context(bundled(name), model_files, law_settings(name, scenario), DEFAULT_PERIOD)
         files |= {f"{name}/{file}": data for file, data in render_c(law, {}, real).items()}
     return files
