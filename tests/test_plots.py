@@ -7,18 +7,22 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
 import pytest
 from matplotlib.colors import to_hex
 from matplotlib.patches import Rectangle
 from matplotlib.transforms import Bbox
+from test_study import SHORT_SCENARIO
 
 from quadsym.runtime.flight.results import Flight
 from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.plots import flight as plots
 from quadsym.runtime.plots import plt
+from quadsym.runtime.plots import study as study_plots
 from quadsym.runtime.spec.frame import Frame, load_frame
 from quadsym.runtime.spec.options import Variant
 from quadsym.runtime.spec.scenario import Scenario, load_scenario
+from quadsym.runtime.spec.study import load_study
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 
@@ -173,3 +177,91 @@ def test_a_hover_path_is_not_magnified_into_noise(figures: list[plt.Figure]) -> 
     (space,) = [ax for ax in fig.axes if ax.name == "3d"]
     for low, high in (space.get_xlim(), space.get_ylim(), space.get_zlim()):
         assert high - low >= 1.0 - 1e-9
+
+
+# ---- the study report ----------------------------------------------------------------------------------------------
+
+STUDY_WITH_WIND = """
+frame = "paper"
+scenario = "short.toml"
+runs = 40
+seed = 3
+[[vary]]
+key = "body.mass"
+dist = "normal"
+std = 0.1
+[[vary]]
+key = "wind.mean"
+dist = "uniform"
+low = [-1.0, -1.0, 0.0]
+high = [1.0, 1.0, 0.5]
+[metrics]
+windows = [[7.0, 12.0]]
+"""
+
+
+def _report(tmp_path: Path, figures: list[plt.Figure]) -> tuple[plt.Figure, pa.Table]:
+    """The report of a study of body.mass and the mean wind (a vector), from made-up runs: the yaw max. error grows
+    with the mass."""
+    (tmp_path / "short.toml").write_text(SHORT_SCENARIO + "[wind]\nmean = [0.5, 0.0, 0.0]\n")
+    (tmp_path / "study.toml").write_text(STUDY_WITH_WIND)
+    study = load_study(tmp_path / "study.toml")
+    rng = np.random.default_rng(0)
+    mass = study.frame.body.mass + 0.1 * rng.standard_normal(40)
+    runs = pa.table(
+        {
+            "run": np.arange(40),
+            "body_mass": mass,
+            "wind_mean_0": rng.uniform(-1, 1, 40),
+            "wind_mean_1": rng.uniform(-1, 1, 40),
+            "wind_mean_2": rng.uniform(0, 0.5, 40),
+            "yaw_max_error_7_12": 2.0 * mass,
+            "altitude_rms_error_7_12": rng.uniform(0.01, 0.02, 40),
+            "omega_max": rng.uniform(700, 720, 40),
+        }
+    )
+    times = np.linspace(0.0, 12.0, 121)
+    channels = ["yaw_deg", "roll_deg", "pitch_deg", "z", "omega_1", "omega_2", "omega_3", "omega_4"]
+    bands = np.zeros((7, len(times), len(channels)))
+    fig = study_plots.figure(study, runs, times, bands, np.zeros((len(times), len(channels))), channels)
+    figures.append(fig)
+    return fig, runs
+
+
+def test_study_histograms_are_titled_by_what_they_measure_with_units(tmp_path: Path, figures: list[plt.Figure]) -> None:
+    fig, _ = _report(tmp_path, figures)
+    fig.savefig(tmp_path / "report.png")
+    histograms = {ax.get_title(): ax for ax in fig.axes if ax.get_ylabel() == "runs"}
+    assert set(histograms) == {"yaw ψ max. error, 7–12 s", "altitude RMS error, 7–12 s", "largest rotor speed"}
+    assert [histograms[name].get_xlabel() for name in sorted(histograms)] == ["m", "rad/s", "°"]
+    assert not any("_" in title for title in histograms)  # no raw column names
+
+
+def test_the_report_plots_the_headline_metric_against_each_varied_input(
+    tmp_path: Path, figures: list[plt.Figure]
+) -> None:
+    """body.mass and the three components of wind.mean: four scatters of the yaw max. error, each with the input's
+    name and unit, one point per run and the nominal value marked."""
+    fig, runs = _report(tmp_path, figures)
+    headline = "yaw ψ max. error, 7–12 s, °"
+    scatters = {ax.get_xlabel(): ax for ax in fig.axes if ax.get_ylabel() == headline}
+    assert set(scatters) == {"body.mass, kg", "wind.mean x, m/s", "wind.mean y, m/s", "wind.mean z, m/s"}
+    mass = scatters["body.mass, kg"]
+    points = mass.collections[0].get_offsets()
+    assert np.array_equal(points[:, 0], runs["body_mass"].to_numpy())
+    assert np.array_equal(points[:, 1], runs["yaw_max_error_7_12"].to_numpy())
+    nominal = [line.get_xdata()[0] for line in mass.get_lines() if line.get_label() == "nominal"]
+    assert nominal == [pytest.approx(load_frame("paper").body.mass)]
+
+
+def test_metric_and_key_names_follow_docs_studies() -> None:
+    assert study_plots.metric_label("pitch_deviation_11_15") == ("pitch −θ deviation at the window's end, 11–15 s", "°")
+    assert study_plots.metric_label("altitude_min_2.5_4") == ("lowest altitude, 2.5–4 s", "m")
+    assert study_plots.metric_label("v_batt_min") == ("lowest battery voltage", "V")
+    assert study_plots.metric_label("something_new") == ("something_new", "")
+    assert [study_plots.key_unit(k) for k in ("rotor[2].mass", "propeller.k_F", "gust[0].peak", "motor.R")] == [
+        "kg",
+        "N·s²/rad²",
+        "m/s",
+        "Ω",
+    ]
