@@ -19,7 +19,9 @@ from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.plots import flight as plots
 from quadsym.runtime.plots import plt
 from quadsym.runtime.plots import study as study_plots
+from quadsym.runtime.plots import verify as verify_plots
 from quadsym.runtime.spec.frame import Frame, load_frame
+from quadsym.runtime.spec.mass import mass_properties, origin
 from quadsym.runtime.spec.options import Variant
 from quadsym.runtime.spec.scenario import Scenario, load_scenario
 from quadsym.runtime.spec.study import load_study
@@ -265,3 +267,59 @@ def test_metric_and_key_names_follow_docs_studies() -> None:
         "m/s",
         "Ω",
     ]
+
+
+# ---- verify's figures ----------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def paper_flight() -> Flight:
+    """The paper scenario's first 12 s (its yaw, roll and pitch steps at 5, 10 and 11 s)."""
+    return simulate(Vehicle.load(), load_scenario(), 12.0)
+
+
+def test_figure8_has_one_legend_outside_the_data(paper_flight: Flight, figures: list[plt.Figure]) -> None:
+    """Before: a legend in each of the three panels, over the difference curves."""
+    fig = verify_plots.figure8_figure(paper_flight, paper_flight, (11.0, 12.0), "t")
+    figures.append(fig)
+    assert not [ax for ax in fig.axes if ax.get_legend() is not None]
+    (legend,) = fig.legends
+    assert [text.get_text() for text in legend.get_texts()] == [
+        "analytical (full)",
+        "MuJoCo (physical model)",
+        "command",
+        "Table 2 window [11, 12] s",
+        "difference (right axis)",
+    ]
+    renderer = _drawn(fig)
+    box = legend.get_window_extent(renderer)
+    assert not any(_overlap(box, ax.get_window_extent(renderer)) for ax in fig.axes)
+    assert not _overlap(box, fig._suptitle.get_window_extent(renderer))
+
+
+def test_snapshots_draw_an_arm_to_each_hub_and_the_payloads(paper_flight: Flight, figures: list[plt.Figure]) -> None:
+    """quad_x450_camera (a payload and a camera box part off the centre), turned by the flight's attitude: each
+    arm ends at its rotor's hub and each payload is a point where it is, in world axes."""
+    frame = load_frame("quad_x450_camera")
+    times = (5.0, 11.0, 12.0)
+    fig = verify_plots.snapshots_figure(frame, paper_flight, times)
+    figures.append(fig)
+    shift = -origin(frame, mass_properties(frame))
+    quaternion = paper_flight.groups["x"].indices(("qw", "qx", "qy", "qz"))
+    spaces = [ax for ax in fig.axes if ax.name == "3d"]
+    assert len(spaces) == len(times) and frame.payloads
+    for ax, t in zip(spaces, times, strict=True):
+        rotation = verify_plots._rotation(paper_flight.x[int(np.argmin(np.abs(paper_flight.t - t))), quaternion])
+        lines = {line.get_label(): np.array(line.get_data_3d()) for line in ax.get_lines()}
+        for k, rotor in enumerate(frame.rotors):
+            arm = lines[f"arm {k + 1}"]  # 3 × 2: from the body's axis to the hub
+            assert np.allclose(arm[:, 1], (np.array(rotor.position) + shift) @ rotation.T)
+            assert np.linalg.norm(arm[:, 1] - arm[:, 0]) > 0.1
+        for payload in frame.payloads:
+            assert np.allclose(
+                lines[f"payload {payload.name}"][:, 0], (np.array(payload.position) + shift) @ rotation.T
+            )
+        for part in frame.parts:
+            assert f"part {part.name}" in lines
+    labels = [text.get_text() for text in fig.legends[0].get_texts()]
+    assert "arm" in labels and "payload" in labels

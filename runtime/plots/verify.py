@@ -18,17 +18,20 @@ from quadsym.runtime.spec.mass import mass_properties, origin
 from quadsym.runtime.verify import ANGLES, paper_angles, paper_commands
 
 CLOCKWISE, COUNTER_CLOCKWISE = (0.85, 0.25, 0.2), (0.2, 0.45, 0.85)
+ARM, PAYLOAD, PART = "0.2", "darkorange", "purple"
 LABELS = {"yaw": "yaw ψ, °", "roll": "roll φ, °\n(right side down +)", "pitch": "pitch, °\n(nose up +, = −θ)"}
 
 
-def figure8(
-    analytical: Flight, engine: Flight, path: str | Path, window: tuple[float, float] | None = None, title: str = ""
-) -> Path:
+def figure8_figure(
+    analytical: Flight, engine: Flight, window: tuple[float, float] | None = None, title: str = ""
+) -> plt.Figure:
     """Per angle: the analytical model (solid), MuJoCo (dashed), the command, and their difference (dash-dot, on
-    the right-hand axis, which has its own scale: the two models agree to round-off)."""
-    fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
+    the right-hand axis, which has its own scale: the two models agree to round-off). One legend for all the
+    panels, below them, where it covers no curve."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True, layout="constrained")
     a, b = paper_angles(analytical), paper_angles(engine)
     commands = paper_commands(analytical) if analytical.refs is not None else None
+    twins = []
     for k, (ax, name) in enumerate(zip(axes, ANGLES, strict=True)):
         ax.plot(analytical.t, a[:, k], "-", color="C0", label=f"analytical ({analytical.model})")
         ax.plot(engine.t, b[:, k], "--", color="C1", label="MuJoCo (physical model)")
@@ -39,17 +42,24 @@ def figure8(
         ax.set_ylabel(LABELS[name])
         ax.grid(alpha=0.3)
         twin = ax.twinx()
+        twins.append(twin)
         twin.plot(analytical.t, a[:, k] - b[:, k], "-.", color="C3", lw=0.9, label="difference (right axis)")
         twin.set_ylabel("analytical − MuJoCo, °", color="C3")
         twin.tick_params(axis="y", colors="C3")
         twin.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
-        lines = ax.get_legend_handles_labels()
-        more = twin.get_legend_handles_labels()
-        ax.legend(lines[0] + more[0], lines[1] + more[1], fontsize=8, loc="best")
+    lines, labels = axes[0].get_legend_handles_labels()
+    more, more_labels = twins[0].get_legend_handles_labels()  # the difference, on the right-hand axis
+    fig.legend(lines + more, labels + more_labels, loc="outside lower center", ncol=3, fontsize=8)
     axes[-1].set_xlabel("t, s")
     fig.suptitle(title or "Fig. 8: analytical model against the physical model (MuJoCo)")
-    fig.tight_layout()
-    return save(fig, path)
+    return fig
+
+
+def figure8(
+    analytical: Flight, engine: Flight, path: str | Path, window: tuple[float, float] | None = None, title: str = ""
+) -> Path:
+    """figure8_figure, saved to `path`."""
+    return save(figure8_figure(analytical, engine, window, title), path)
 
 
 def _rotation(quaternion: np.ndarray) -> np.ndarray:
@@ -59,8 +69,9 @@ def _rotation(quaternion: np.ndarray) -> np.ndarray:
 
 
 def _draw_vehicle(ax: plt.Axes, frame: Frame, rotation: np.ndarray) -> float:
-    """The body as a box, the arms, the rotor discs (red clockwise, blue counter-clockwise) and the nose (body x),
-    about the model origin; returns the drawing's reach."""
+    """The body as a box, an arm to each rotor hub, the rotor discs (red clockwise, blue counter-clockwise), the
+    payloads (orange dots) and parts (purple squares) at their positions, and the nose (body x), about the model
+    origin; returns the drawing's reach."""
     shift = -origin(frame, mass_properties(frame))
     half = np.array(frame.body.size) / 2
     signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
@@ -72,21 +83,26 @@ def _draw_vehicle(ax: plt.Axes, frame: Frame, rotation: np.ndarray) -> float:
     radius = frame.value("propeller.radius")
     angle = np.linspace(0, 2 * np.pi, 40)
     reach = float(np.abs(corners).max())
-    for rotor in frame.rotors:
+    for k, rotor in enumerate(frame.rotors):
         hub = np.array(rotor.position) + shift
-        root = np.array([shift[0], shift[1], hub[2]])
-        ax.plot(*np.array([root, hub]) @ rotation.T, color="0.2", lw=3)
+        root = np.array([shift[0], shift[1], hub[2]])  # from the body's axis, at the hub's height
+        ax.plot(*(np.array([root, hub]) @ rotation.T).T, color=ARM, lw=3, label=f"arm {k + 1}")
         ring = hub + radius * np.column_stack([np.cos(angle), np.sin(angle), np.zeros_like(angle)])
         colour = CLOCKWISE if rotor.spin < 0 else COUNTER_CLOCKWISE
         ax.add_collection3d(Poly3DCollection([ring @ rotation.T], facecolor=colour, alpha=0.35, edgecolor=colour))
         reach = max(reach, float(np.linalg.norm(hub)) + radius)
+    for points, colour, marker, kind in ((frame.payloads, PAYLOAD, "o", "payload"), (frame.parts, PART, "s", "part")):
+        for point in points:
+            at = (np.array(point.position) + shift) @ rotation.T
+            ax.plot(*at[:, None], marker, color=colour, ms=7, mec="k", mew=0.5, label=f"{kind} {point.name}")
+            reach = max(reach, float(np.linalg.norm(at)))
     nose = rotation[:, 0] * reach
     ax.quiver(0, 0, 0, *nose, color="k", arrow_length_ratio=0.15, lw=1.2)
     ax.text(*(nose * 1.1), "x_b", fontsize=7)
     return reach
 
 
-def snapshots(frame: Frame, flight: Flight, times: tuple[float, ...], path: str | Path, title: str = "") -> Path:
+def snapshots_figure(frame: Frame, flight: Flight, times: tuple[float, ...], title: str = "") -> plt.Figure:
     """Fig. 7: the vehicle's attitude (position left out) at each time, world axes ENU."""
     times = tuple(t for t in times if flight.t[0] - 1e-9 <= t <= flight.t[-1] + 1e-9) or (float(flight.t[-1]),)
     fig = plt.figure(figsize=(4 * len(times), 4.8))
@@ -114,8 +130,18 @@ def snapshots(frame: Frame, flight: Flight, times: tuple[float, ...], path: str 
         Patch(color=CLOCKWISE, alpha=0.5, label="rotor spinning clockwise (seen from above)"),
         Patch(color=COUNTER_CLOCKWISE, alpha=0.5, label="rotor spinning counter-clockwise"),
         Line2D([0], [0], color="k", lw=1.2, label="nose (body x)"),
+        Line2D([0], [0], color=ARM, lw=3, label="arm"),
     ]
-    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=8)
+    if frame.payloads:
+        handles.append(Line2D([0], [0], ls="", marker="o", color=PAYLOAD, mec="k", mew=0.5, label="payload"))
+    if frame.parts:
+        handles.append(Line2D([0], [0], ls="", marker="s", color=PART, mec="k", mew=0.5, label="part (centre)"))
+    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 4), fontsize=8)
     fig.suptitle(title or "Fig. 7: attitude of the physical model (MuJoCo) at key times")
-    fig.tight_layout(rect=(0, 0.06, 1, 0.93))
-    return save(fig, path)
+    fig.tight_layout(rect=(0, 0.08, 1, 0.93))
+    return fig
+
+
+def snapshots(frame: Frame, flight: Flight, times: tuple[float, ...], path: str | Path, title: str = "") -> Path:
+    """snapshots_figure, saved to `path`."""
+    return save(snapshots_figure(frame, flight, times, title), path)
