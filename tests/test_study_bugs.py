@@ -68,11 +68,11 @@ def test_report_of_a_metric_constant_to_round_off_draws_one_bar(tmp_path: Path) 
     bands = np.zeros((7, len(times), len(channels)))
     fig = report.figure(study, runs, times, bands, np.zeros((len(times), len(channels))), channels)
     try:
-        omega_ax = next(ax for ax in fig.axes if ax.get_title() == "omega_max")
+        omega_ax = next(ax for ax in fig.axes if ax.get_title() == "largest rotor speed")
         heights = [bar.get_height() for bar in omega_ax.patches]
         assert heights == [6.0]  # one bar of all six runs
         assert any("all 6 runs: 707.991" in t.get_text() for t in omega_ax.texts)
-        roll_ax = next(ax for ax in fig.axes if ax.get_title() == "roll_max_error_2_4")
+        roll_ax = next(ax for ax in fig.axes if ax.get_title() == "roll φ max. error, 2–4 s")
         assert sum(bar.get_height() for bar in roll_ax.patches) == 6.0 and len(roll_ax.patches) == 5
     finally:
         plt.close(fig)

@@ -128,7 +128,10 @@ def run(args: argparse.Namespace) -> int:
     title = f"frame {frame.name}: {label}, {args.model} model, {method}"
     _write_all(
         [
-            (plot, lambda: plots.figure5(flight, plot, title)),
+            (
+                plot,
+                lambda: plots.figure5(flight, plot, title, scenario=scenario if inputs is None else None, frame=frame),
+            ),
             (path_png, lambda: plots.path3d(flight, path_png, title)),
             (out, lambda: flight.to_csv(out)),
         ]

@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
     flight = physics.flight({"frame": frame.name, "scenario": "ardupilot", "method": "rk4"})
     flight.to_csv(out)
     try:
-        plots.figure5(flight, plot, f"frame {frame.name}: ArduPilot SITL (JSON), {args.model} model")
+        plots.figure5(flight, plot, f"frame {frame.name}: ArduPilot SITL (JSON), {args.model} model", frame=frame)
     except Exception as exc:  # the flight is written: a plot that fails costs only the plot
         print(f"note: the plot was not drawn ({type(exc).__name__}: {exc})")
     rate = served.frames / served.wall if served.wall > 0 else float("nan")
