@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
-from quadsym.derive.mechanics import actuators, battery, effects, mixer
+from quadsym.derive.mechanics import actuators, battery, effects, first_order, mixer
 from quadsym.derive.mechanics.air import Air, ground_factor, vehicle_loads
 from quadsym.derive.mechanics.equations_of_motion import BodyRateForm, body_rate_form, solve_accelerations
 from quadsym.derive.mechanics.inertia import SymbolicMass, mass_properties
@@ -147,6 +147,8 @@ def rotors_of(frame: Frame, x: SymbolGroup, u: SymbolGroup, p: SymbolGroup, cent
     def axis(i: int) -> sp.Matrix:
         return p.vector(f"ax_{i}", f"ay_{i}", f"az_{i}") if frame.tilted else sp.Matrix(E_Z)
 
+    bldc = frame.layout.bldc
+
     return tuple(
         Rotor(
             index=i,
@@ -154,8 +156,8 @@ def rotors_of(frame: Frame, x: SymbolGroup, u: SymbolGroup, p: SymbolGroup, cent
             position=p.vector(f"rx_{i}", f"ry_{i}", f"rz_{i}") - centre,
             axis=axis(i),
             rate=x[f"omega_{i}"],
-            current=x[f"i_{i}"],
-            voltage=x[f"U_{i}"],
+            current=x[f"i_{i}"] if bldc else None,
+            voltage=x[f"U_{i}"] if bldc else None,
             command=u[f"u_{i}"],
         )
         for i, r in enumerate(frame.rotors, 1)
@@ -190,6 +192,31 @@ def electrical_rows(p: SymbolGroup, x: SymbolGroup, rotors: tuple[Rotor, ...], l
     return sp.Matrix([*escs, *own])
 
 
+def rotor_rows(
+    p: SymbolGroup, x: SymbolGroup, rotors: tuple[Rotor, ...], layout: Layout, accel: sp.Matrix
+) -> sp.Matrix:
+    """Every row after the body's: the rotor speeds, motor currents and ESC voltages (and the battery's) of the BLDC
+    model, or a first-order rotor's speed lag alone."""
+    if layout.first_order:
+        return sp.Matrix([first_order.rate_row(p, r.rate, r.command) for r in rotors])
+    return sp.Matrix.vstack(
+        accel[6:, 0],
+        sp.Matrix([actuators.current_rate(p, r.voltage, r.current, r.rate) for r in rotors]),
+        electrical_rows(p, x, rotors, layout),
+    )
+
+
+def thrust_factors(
+    p: SymbolGroup, rotors: tuple[Rotor, ...], air: Air, layout: Layout, ground: list[sp.Symbol]
+) -> list[sp.Expr]:
+    """Each rotor's thrust factor: its ground effect's symbol, times a first-order rotor's axial-speed scaling."""
+    factors: list[sp.Expr] = list(ground)
+    if layout.thrust_scaling:
+        scale = [first_order.thrust_scale(p, r.axis, air.velocity_at(r.position)) for r in rotors]
+        factors = [f * s for f, s in zip(factors or [sp.Integer(1)] * len(rotors), scale, strict=True)]
+    return factors
+
+
 def _numeric(matrix: sp.Matrix, numbers: dict[sp.Symbol, sp.Float]) -> np.ndarray:
     """A matrix of the model at the frame's numbers (xreplace: exact symbol replacement, much faster than subs)."""
     return np.array(matrix.xreplace(numbers).evalf(), dtype=float)
@@ -211,9 +238,12 @@ def derive_model(frame: Frame | None = None, options: ModelOptions | Variant | N
     inertia, central = equations_inertia(p, centre)
     air = Air(rotation, x["z"], v, omega, d.matrix, centre)
     ground = ground_factors(p, rotors, air) if frame.layout.ground_effect else {}
-    loads = vehicle_loads(p, rotors, air, frame.layout.aerodynamics, list(ground))
+    factors = thrust_factors(p, rotors, air, frame.layout, list(ground))
+    loads = vehicle_loads(p, rotors, air, frame.layout.aerodynamics, factors)
     form = body_rate_form(p, inertia, rotors, rotation, v_centre, omega, options.variant, loads)
     form = effects.apply(form, options)
+    if frame.layout.first_order:
+        form = first_order.prescribed(form)
     accel = solve_accelerations(form).xreplace(central).xreplace(ground)
     v_dot, omega_dot = body_rows(accel, rotation, omega, centre)
     f = sp.Matrix.vstack(
@@ -221,9 +251,7 @@ def derive_model(frame: Frame | None = None, options: ModelOptions | Variant | N
         v_dot,
         quaternion_rate(quat, omega),
         omega_dot,
-        accel[6:, 0],
-        sp.Matrix([actuators.current_rate(p, r.voltage, r.current, r.rate) for r in rotors]),
-        electrical_rows(p, x, rotors, frame.layout),
+        rotor_rows(p, x, rotors, frame.layout, accel),
     )
     defaults = parameter_values(frame, g["p"])
     model = SymbolicModel(

@@ -105,7 +105,8 @@ def build_functions(model: SymbolicModel, groups: dict[str, Group]) -> dict[str,
     out.update(_actuation_functions(model, s))
     if model.layout.battery:
         out["battery"] = _battery_function(model, s)
-    out["actuators"] = _rotor_functions(model, s)
+    if model.layout.bldc:  # MuJoCo's rotor kernel: the BLDC model's only (runtime/flight/mujoco.py)
+        out["actuators"] = _rotor_functions(model, s)
     return out
 
 
@@ -180,7 +181,9 @@ def _hover_trim(model: SymbolicModel, s: ModelSymbols, a: ca.SX, altitude: ca.SX
     actuator = trim.steady_actuator(model)
     on_rates = s.printer(dict(zip([r.rate for r in rotors], rates, strict=True)))
     steady = {k: on_rates.expr(v) for k, v in actuator.items()}
-    currents, voltages = [steady[r.current] for r in rotors], [steady[r.voltage] for r in rotors]
+    bldc = model.layout.bldc
+    currents = [steady[r.current] for r in rotors if bldc]
+    voltages = [steady[r.voltage] for r in rotors if bldc]
     commands, others = [steady[r.command] for r in rotors], {}
     if model.layout.battery:
         symbolic, pack = trim.battery_trim(model)

@@ -32,7 +32,8 @@ MODEL_GROUPS = ("x", "u", "d", "p", "euler", "wrench", "pack")
 
 def layout_of(manifest: Manifest) -> Layout:
     s = manifest.structure
-    return Layout(s["n_rotors"], s["tilted"], s["aerodynamics"], s["ground_effect"], s["ocv_points"])
+    rotor = (s.get("rotor_model", "bldc"), bool(s.get("thrust_scaling", False)))  # absent for a BLDC frame
+    return Layout(s["n_rotors"], s["tilted"], s["aerodynamics"], s["ground_effect"], s["ocv_points"], *rotor)
 
 
 def model_functions(files: Files) -> dict[str, ca.Function]:

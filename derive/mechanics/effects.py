@@ -26,9 +26,12 @@ def steady_rate(model: SymbolicModel, rotor: int) -> sp.Expr:
     """Ω(u): the rotor speed where rotor, motor and ESC rest for a held command u, from the model's own steady
     state (trim.steady_actuator) with the dry friction at its full value M_dry (its smoothing width → 0, which
     changes Ω by far less than 10⁻⁶ rad/s above 1 rad/s); the positive root of the quadratic, 0 below it."""
+    from quadsym.derive.mechanics.first_order import steady_rate as first_order_rate
     from quadsym.derive.mechanics.trim import steady_actuator
 
     r = model.rotors[rotor]
+    if model.layout.first_order:
+        return first_order_rate(model.p, r.command)
     rate = sp.Symbol("W", positive=True)
     u_of_rate = steady_actuator(model)[r.command].subs(r.rate, rate).subs(model.p["dry_width"], 0)
     a, b, c = sp.Poly(sp.expand(u_of_rate - r.command), rate).all_coeffs()

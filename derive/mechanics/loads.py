@@ -24,9 +24,13 @@ class Rotor:
     position: sp.Matrix  # hub about the model origin, body axes
     axis: sp.Matrix  # unit vector, body axes, along which it thrusts
     rate: sp.Symbol  # Ω_i ≥ 0
-    current: sp.Symbol
-    voltage: sp.Symbol
+    current: sp.Symbol | None  # None for a first-order rotor (derive/mechanics/first_order.py): no motor states
+    voltage: sp.Symbol | None
     command: sp.Symbol
+
+    @property
+    def first_order(self) -> bool:
+        return self.current is None
 
 
 @dataclass(frozen=True)
@@ -67,12 +71,17 @@ def bearing_friction(p: Parameters, rate: sp.Expr) -> sp.Expr:
     return p["M_dry"] * smooth_sign(rate, p["dry_width"]) + p["eta"] * rate
 
 
+def _square(rotor: Rotor) -> sp.Expr:
+    """Ω² (eq. 15), or Ω·|Ω| for a first-order rotor (Gazebo's, whose speed may pass through 0)."""
+    return rotor.rate * sp.Abs(rotor.rate) if rotor.first_order else rotor.rate**2
+
+
 def thrust_magnitude(p: Parameters, rotor: Rotor) -> sp.Expr:
-    return p["k_F"] * rotor.rate**2  # eq. 15
+    return p["k_F"] * _square(rotor)  # eq. 15
 
 
 def drag_magnitude(p: Parameters, rotor: Rotor) -> sp.Expr:
-    return p["k_m"] * rotor.rate**2  # eq. 31
+    return p["k_m"] * _square(rotor)  # eq. 31
 
 
 def hub_force(p: Parameters, rotor: Rotor, drag: sp.Matrix | None = None, ground: sp.Expr = sp.S.One) -> sp.Matrix:
@@ -95,4 +104,5 @@ def shaft(p: Parameters, rotor: Rotor) -> ShaftTorque:
 
 
 def rotor_loads(p: Parameters, rotor: Rotor, drag: sp.Matrix | None = None, ground: sp.Expr = sp.S.One) -> list[Load]:
-    return [thrust(p, rotor, drag, ground), propeller_drag(p, rotor), shaft(p, rotor)]
+    own = [thrust(p, rotor, drag, ground), propeller_drag(p, rotor)]
+    return own if rotor.first_order else [*own, shaft(p, rotor)]  # a first-order rotor's speed is given

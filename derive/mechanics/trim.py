@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
-from quadsym.derive.mechanics import actuators, battery
+from quadsym.derive.mechanics import actuators, battery, first_order
 from quadsym.derive.mechanics.mixer import ground_at, hover_wrench, mixer
 from quadsym.runtime.spec.quantities import Group
 
@@ -20,6 +20,8 @@ def steady_actuator(model: SymbolicModel) -> dict[sp.Symbol, sp.Expr]:
     """i_i, U_i, u_i in terms of Ω_i where Ω̇_i = i̇_i = U̇_i = 0 (eqs. 33-34) and the body is at rest; u_i for
     the ESC's nominal k_esc·u (what the controller's eq. 38 assumes; battery_trim gives u on a battery)."""
     rotors = model.rotors
+    if model.layout.first_order:  # the speed rests where ω_ref(u) = Ω
+        return {r.command: first_order.steady_command(model.p, r.rate) for r in rotors}
     # The rotor rows of M·ν̇ = Q − c at ν̇ = 0: in `full` f's rotor rows also hold the body's ω̇.
     form = model.body_rate
     rotor_rows = list(form.residual(sp.zeros(len(form.velocities), 1))[6:, 0])
@@ -64,10 +66,13 @@ def hover_state(
     others: dict[str, Any] | None = None,
 ) -> list[Any]:
     """The hover state vector above the origin, level, for any algebra's numbers: every state 0 but the
-    quaternion's scalar part, the rotors' and `others` (the battery's, the altitude z) by name."""
+    quaternion's scalar part, the rotors' and `others` (the battery's, the altitude z) by name; no currents and
+    voltages for a first-order rotor."""
     values: list[Any] = [0] * len(states)
     values[states.index("qw")] = 1
     for family, numbers in (("omega", rates), ("i", currents), ("U", voltages)):
+        if family != "omega" and not len(numbers):
+            continue
         for k, value in zip(states.family(family), numbers, strict=True):
             values[k] = value
     for name, value in (others or {}).items():
@@ -106,7 +111,8 @@ def hover_trim(model: SymbolicModel, values: dict[str, float] | None = None, alt
     rates = {r.rate: sp.sqrt(w) for r, w in zip(model.rotors, squares, strict=True)}
     actuator = steady_actuator(model)
     rotors = model.rotors
-    steady = {s: actuator[s].subs(rates).subs(numbers) for r in rotors for s in (r.current, r.voltage)}
+    bldc = model.layout.bldc
+    steady = {s: actuator[s].subs(rates).subs(numbers) for r in rotors for s in (r.current, r.voltage) if bldc}
 
     def number(e: sp.Expr) -> float:
         return float(e.subs(steady).subs(rates).subs(numbers))
@@ -117,8 +123,8 @@ def hover_trim(model: SymbolicModel, values: dict[str, float] | None = None, alt
         commands, others = battery_trim(model)
     return Trim(
         [float(r) for r in rates.values()],
-        [number(steady[r.current]) for r in rotors],
-        [number(steady[r.voltage]) for r in rotors],
+        [number(steady[r.current]) for r in rotors if bldc],
+        [number(steady[r.voltage]) for r in rotors if bldc],
         [number(c) for c in commands],
         {k: number(v) for k, v in others.items()},
     )

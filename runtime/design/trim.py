@@ -92,7 +92,9 @@ class Trim:
         return float(self.x[self.states.index(name)])
 
     def _family(self, family: str) -> np.ndarray:
-        return self.x[self.states.family(family)]
+        """A per-rotor family's values; empty where the model has none (a first-order rotor's currents)."""
+        present = any(q.family == family for q in self.states.quantities)
+        return self.x[self.states.family(family)] if present else np.empty(0)
 
     @property
     def rotor_speeds(self) -> np.ndarray:
@@ -170,7 +172,11 @@ class Trim:
         if self.turn_rate:
             lines.append("body rates: " + ", ".join(f"{w:.6g}" for w in self.body_rates) + " rad/s (wx, wy, wz)")
         lines.append(f"{'rotor':>5}  {'speed rad/s':>12}  {'current A':>10}  {'voltage V':>10}  {'command':>8}")
-        for k, (w, i, v, c) in enumerate(zip(self.rotor_speeds, self.currents, self.voltages, self.u), start=1):
+        n = len(self.rotor_speeds)
+        missing = [math.nan] * n  # a first-order rotor has no current and voltage: shown as nan
+        currents = self.currents if len(self.currents) else missing
+        voltages = self.voltages if len(self.voltages) else missing
+        for k, (w, i, v, c) in enumerate(zip(self.rotor_speeds, currents, voltages, self.u), start=1):
             lines.append(f"{k:>5}  {w:>12.3f}  {i:>10.4f}  {v:>10.4f}  {c:>8.5f}")
         if self.pack is not None:
             lines.append(f"battery: {self.pack[0]:.4f} V, {self.pack[1]:.4f} A")

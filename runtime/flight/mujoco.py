@@ -27,7 +27,7 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
-from quadsym.runtime.errors import SimulationError
+from quadsym.runtime.errors import InputError, SimulationError
 from quadsym.runtime.spec.mass import MassSplit, axis_quaternion, mass_split
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
@@ -52,6 +52,12 @@ class MujocoPlant:
             raise ValueError(f"unknown coupling {coupling!r} (stage, step)")
         self.vehicle, self.period, self.substeps, self.coupling = vehicle, period, substeps, coupling
         m = vehicle.manifest
+        if m.structure.get("rotor_model", "bldc") != "bldc":
+            raise InputError(
+                vehicle.frame.source if vehicle.frame is not None else str(vehicle.library.folder),
+                "rotor_model.kind",
+                "MuJoCo flies the BLDC motor and ESC model only: a first-order rotor is not supported there",
+            )
         self.model = mujoco.MjModel.from_xml_path(str(vehicle.library.folder / m.mjcf))
         self.model.opt.timestep = period / substeps
         self.data = mujoco.MjData(self.model)

@@ -67,6 +67,18 @@ class Aerodynamics:
 
 
 @dataclass(frozen=True)
+class FirstOrderRotor:
+    """[rotor_model] kind = "first_order": the speed lags ω_ref = command_scale·u + command_offset (PX4's Gazebo
+    motor model), with no motor or ESC states."""
+
+    command_scale: float  # rad/s per unit command
+    command_offset: float  # rad/s at u = 0
+    tau_up: float  # s, speeding up
+    tau_down: float  # s, slowing down
+    thrust_zero_speed: float | None = None  # m/s: thrust × clamp(1 − |v∥|/this, 0, 1); None: not scaled
+
+
+@dataclass(frozen=True)
 class Battery:
     """A Thevenin pack: cells in series, one RC pair, an open-circuit voltage table per cell."""
 
@@ -96,6 +108,7 @@ class Frame:
     aerodynamics: Aerodynamics | None = None  # rotor and body drag ([aerodynamics])
     ground_effect: bool = False  # [ground_effect] enabled
     battery: Battery | None = None  # [battery]; without it the ESCs give k_esc·u
+    first_order: FirstOrderRotor | None = None  # [rotor_model] kind = "first_order"; None: the BLDC motor and ESC
 
     @property
     def spins(self) -> tuple[int, ...]:
@@ -113,6 +126,8 @@ class Frame:
             self.aerodynamics is not None,
             self.ground_effect,
             len(self.battery.ocv) if self.battery else 0,
+            "first_order" if self.first_order else "bldc",
+            bool(self.first_order and self.first_order.thrust_zero_speed is not None),
         )
 
     def value(self, key: str) -> float:
@@ -125,7 +140,12 @@ def _scalar_sections() -> dict[str, list[Entry]]:
     for entry in PARAMETERS.entries + FRAME.entries:
         key = entry.source or entry.name
         section, _, name = key.partition(".")
-        if entry.per_rotor or entry.when or not name or section in ("rotor", "payload", "part", "inertia"):
+        if (
+            entry.per_rotor
+            or entry.when not in ("", "bldc")
+            or not name
+            or section in ("rotor", "payload", "part", "inertia")
+        ):
             continue
         sections.setdefault(section, []).append(Entry(name, entry.unit, entry.meaning, entry.bounds))
     return sections
@@ -133,7 +153,9 @@ def _scalar_sections() -> dict[str, list[Entry]]:
 
 SECTIONS = _scalar_sections()
 _FRAME_KEY = {e.name: e for e in FRAME.entries}
-OPTIONAL_SECTIONS = ("aerodynamics", "ground_effect", "battery")
+OPTIONAL_SECTIONS = ("aerodynamics", "ground_effect", "battery", "rotor_model")
+ROTOR_MODELS = ("bldc", "first_order")
+BLDC_SECTIONS = ("motor", "esc")  # what a first-order rotor has no use for
 TOP_KEYS = ("name", "rotor", "payload", "part", "inertia", *SECTIONS, *OPTIONAL_SECTIONS)
 _PARAMETER_KEY = {e.source: e for e in PARAMETERS.entries if e.when}
 
@@ -153,8 +175,13 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
     reader = Reader(source)
     reader.no_unknown(data, TOP_KEYS)
     name = reader.name(data, "name", Path(source).stem)
+    first_order = _rotor_model(reader, data)
     values: dict[str, float] = {}
     for section, entries in SECTIONS.items():
+        if first_order is not None and section in BLDC_SECTIONS:
+            if section in data:
+                raise reader.fail(section, 'a first-order rotor ([rotor_model] kind = "first_order") has no such table')
+            continue
         table = reader.table(data, section, [e.name for e in entries])
         for e in entries:
             values[join(section, e.name)] = reader.number(table, e.name, section, e.bounds)
@@ -168,7 +195,13 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
     ground = reader.table(data, "ground_effect", ("enabled",), required=False)
     ground_effect = reader.boolean(ground, "enabled", "ground_effect") if "ground_effect" in data else False
     battery = _battery(reader, data)
+    if battery is not None and first_order is not None:
+        raise reader.fail("battery", 'a first-order rotor draws no modelled current: a battery needs kind = "bldc"')
     values |= _section_values(aerodynamics, battery)
+    if first_order is not None:
+        values |= {f"rotor_model.{k}": getattr(first_order, k) for k in FIRST_ORDER_KEYS[1:5]}
+        if first_order.thrust_zero_speed is not None:
+            values["rotor_model.thrust_zero_speed"] = first_order.thrust_zero_speed
     frame = Frame(
         name,
         source,
@@ -183,6 +216,7 @@ def parse_frame(data: dict[str, Any], source: str, sha256: str = "") -> Frame:
         aerodynamics,
         ground_effect,
         battery,
+        first_order,
     )
     if override is not None:
         from quadsym.runtime.spec.mass import check_measured_inertia  # mass.py reads frames: imported here
@@ -223,6 +257,24 @@ def _aerodynamics(reader: Reader, data: dict[str, Any]) -> Aerodynamics | None:
         raise reader.fail("aerodynamics.c_d", f"must not be negative (got {list(c_d)})")
     k_d, k_z = _number(reader, table, "aerodynamics.k_d"), _number(reader, table, "aerodynamics.k_z")
     return Aerodynamics(k_d, k_z, (c_d[0], c_d[1], c_d[2]))
+
+
+FIRST_ORDER_KEYS = ("kind", "command_scale", "command_offset", "tau_up", "tau_down", "thrust_zero_speed")
+
+
+def _rotor_model(reader: Reader, data: dict[str, Any]) -> FirstOrderRotor | None:
+    """[rotor_model]: absent or kind = "bldc" is the BLDC motor and ESC ([motor], [esc]); "first_order" takes its
+    four numbers and, optionally, the axial speed at which its thrust vanishes."""
+    table = reader.table(data, "rotor_model", FIRST_ORDER_KEYS, required=False)
+    kind = reader.choice(table, "kind", "rotor_model", ROTOR_MODELS, "bldc")
+    if kind == "bldc":
+        extra = sorted(set(table) - {"kind"})
+        if extra:
+            raise reader.fail(f"rotor_model.{extra[0]}", 'only a kind = "first_order" rotor takes this key')
+        return None
+    numbers = {k: _number(reader, table, f"rotor_model.{k}") for k in FIRST_ORDER_KEYS[1:5]}
+    zero = _number(reader, table, "rotor_model.thrust_zero_speed") if "thrust_zero_speed" in table else None
+    return FirstOrderRotor(**numbers, thrust_zero_speed=zero)
 
 
 BATTERY_KEYS = ("cells", "capacity_ah", "r0", "r1", "c1", "ocv", "soc0", "aux_current", "cutoff")

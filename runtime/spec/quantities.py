@@ -103,10 +103,20 @@ class Layout:
     aerodynamics: bool = False  # rotor drag (k_d, k_z) and body drag (c_d): [aerodynamics]
     ground_effect: bool = False  # [ground_effect] enabled
     ocv_points: int = 0  # the battery's charge table; 0: no battery (the ESCs give k_esc·u)
+    rotor_model: str = "bldc"  # [rotor_model] kind: "bldc" (motor and ESC states) or "first_order" (speed lag)
+    thrust_scaling: bool = False  # a first-order rotor's thrust falls with the axial air speed
 
     @property
     def battery(self) -> bool:
         return self.ocv_points > 0
+
+    @property
+    def bldc(self) -> bool:
+        return self.rotor_model == "bldc"
+
+    @property
+    def first_order(self) -> bool:
+        return self.rotor_model == "first_order"
 
     def has(self, feature: str) -> bool:
         return not feature or bool(getattr(self, feature))
@@ -118,6 +128,8 @@ class Layout:
             "aerodynamics": self.aerodynamics,
             "ground_effect": self.ground_effect,
             "ocv_points": self.ocv_points,
+            # only where not the default, so that a BLDC frame's manifest stays what it was
+            **({"rotor_model": self.rotor_model, "thrust_scaling": self.thrust_scaling} if not self.bldc else {}),
         }
 
 
@@ -258,8 +270,8 @@ STATES = Table(
         Entry("wy", "rad/s", "angular velocity, body y (left)"),
         Entry("wz", "rad/s", "angular velocity, body z (up)"),
         Entry("omega_{i}", "rad/s", "rotor {i} speed relative to the body", NONNEGATIVE),
-        Entry("i_{i}", "A", "motor {i} current"),
-        Entry("U_{i}", "V", "ESC {i} output voltage"),
+        Entry("i_{i}", "A", "motor {i} current", when="bldc"),
+        Entry("U_{i}", "V", "ESC {i} output voltage", when="bldc"),
         Entry("soc", "1", "battery state of charge", UNIT_INTERVAL, when="battery"),
         Entry("v1", "V", "battery RC voltage (the Thevenin model's polarisation)", when="battery"),
     ),
@@ -310,15 +322,69 @@ PARAMETERS = Table(
         Entry("k_F", "N·s²/rad²", "thrust coefficient, F = k_F·Ω² (eq. 15)", POSITIVE, "propeller.k_F"),
         Entry("k_m", "N·m·s²/rad²", "drag torque coefficient, M = k_m·Ω² (eq. 31)", POSITIVE, "propeller.k_m"),
         Entry("I_rot", "kg·m²", "rotor and propeller axial inertia", POSITIVE, "propeller.I_rot"),
-        Entry("R", "Ω", "winding resistance", POSITIVE, "motor.R"),
-        Entry("L", "H", "winding inductance", POSITIVE, "motor.L"),
-        Entry("k_e", "V·s/rad", "back-EMF constant", POSITIVE, "motor.k_e"),
-        Entry("k_t", "N·m/A", "torque constant", POSITIVE, "motor.k_t"),
-        Entry("eta", "N·m·s/rad", "viscous bearing friction", NONNEGATIVE, "motor.eta"),
-        Entry("M_dry", "N·m", "dry bearing friction, applied as M_dry·sign(Ω) (erratum 4)", NONNEGATIVE, "motor.M_dry"),
-        Entry("dry_width", "rad/s", "width of the smoothed sign Ω/√(Ω² + width²)", POSITIVE, "motor.dry_width"),
-        Entry("k_esc", "V", "ESC voltage at command u = 1", POSITIVE, "esc.k_esc"),
-        Entry("tau_esc", "s", "ESC time constant (eq. 34)", POSITIVE, "esc.tau_esc"),
+        Entry("R", "Ω", "winding resistance", POSITIVE, "motor.R", when="bldc"),
+        Entry("L", "H", "winding inductance", POSITIVE, "motor.L", when="bldc"),
+        Entry("k_e", "V·s/rad", "back-EMF constant", POSITIVE, "motor.k_e", when="bldc"),
+        Entry("k_t", "N·m/A", "torque constant", POSITIVE, "motor.k_t", when="bldc"),
+        Entry("eta", "N·m·s/rad", "viscous bearing friction", NONNEGATIVE, "motor.eta", when="bldc"),
+        Entry(
+            "M_dry",
+            "N·m",
+            "dry bearing friction, applied as M_dry·sign(Ω) (erratum 4)",
+            NONNEGATIVE,
+            "motor.M_dry",
+            when="bldc",
+        ),
+        Entry(
+            "dry_width",
+            "rad/s",
+            "width of the smoothed sign Ω/√(Ω² + width²)",
+            POSITIVE,
+            "motor.dry_width",
+            when="bldc",
+        ),
+        Entry("k_esc", "V", "ESC voltage at command u = 1", POSITIVE, "esc.k_esc", when="bldc"),
+        Entry("tau_esc", "s", "ESC time constant (eq. 34)", POSITIVE, "esc.tau_esc", when="bldc"),
+        Entry(
+            "command_scale",
+            "rad/s",
+            "first-order rotor: ω_ref = command_scale·u + command_offset",
+            POSITIVE,
+            "rotor_model.command_scale",
+            when="first_order",
+        ),
+        Entry(
+            "command_offset",
+            "rad/s",
+            "first-order rotor: ω_ref at u = 0",
+            NONNEGATIVE,
+            "rotor_model.command_offset",
+            when="first_order",
+        ),
+        Entry(
+            "tau_up",
+            "s",
+            "first-order rotor: time constant while speeding up",
+            POSITIVE,
+            "rotor_model.tau_up",
+            when="first_order",
+        ),
+        Entry(
+            "tau_down",
+            "s",
+            "first-order rotor: time constant while slowing down",
+            POSITIVE,
+            "rotor_model.tau_down",
+            when="first_order",
+        ),
+        Entry(
+            "v_thrust_zero",
+            "m/s",
+            "first-order rotor: thrust × clamp(1 − |v∥|/v_thrust_zero, 0, 1), v∥ the air speed along the axis",
+            POSITIVE,
+            "rotor_model.thrust_zero_speed",
+            when="thrust_scaling",
+        ),
         Entry("g", "m/s²", "gravity", POSITIVE, "environment.g"),
         Entry(
             "k_d",
