@@ -1,0 +1,3178 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) iris_gazebo_full_paper_casadi_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_s8 CASADI_PREFIX(s8)
+#define casadi_sq CASADI_PREFIX(sq)
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+/* Configuration this file was compiled with */
+void iris_gazebo_full_paper_casadi_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+int iris_gazebo_full_paper_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+int iris_gazebo_full_paper_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {17, 1, 1};
+static const casadi_int casadi_s1[3] = {1, 1, 1};
+static const casadi_int casadi_s2[3] = {4, 1, 1};
+static const casadi_int casadi_s3[3] = {36, 1, 1};
+static const casadi_int casadi_s4[3] = {16, 1, 1};
+static const casadi_int casadi_s5[3] = {18, 1, 1};
+static const casadi_int casadi_s6[3] = {32, 1, 1};
+static const casadi_int casadi_s7[3] = {3, 1, 1};
+static const casadi_int casadi_s8[3] = {80, 1, 1};
+
+/* iris_gazebo_full_paper_kernel_controller:(i0[17],i1,i2[4],i3[36],i4[16],i5,i6[18])->(o0[4],o1) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54;
+  a00=5.0000000000000000e-01;
+  a01=arg[4]? arg[4][15] : 0;
+  a01=(a00<a01);
+  a02=arg[3]? arg[3][0] : 0;
+  a03=arg[3]? arg[3][30] : 0;
+  a02=(a02*a03);
+  a03=arg[4]? arg[4][0] : 0;
+  a04=arg[2]? arg[2][0] : 0;
+  a05=arg[0]? arg[0][2] : 0;
+  a04=(a04-a05);
+  a03=(a03*a04);
+  a02=(a02+a03);
+  a03=arg[4]? arg[4][2] : 0;
+  a05=arg[0]? arg[0][5] : 0;
+  a03=(a03*a05);
+  a02=(a02-a03);
+  a03=arg[4]? arg[4][1] : 0;
+  a05=arg[1]? arg[1][0] : 0;
+  a03=(a03*a05);
+  a02=(a02+a03);
+  a03=1.;
+  a06=arg[0]? arg[0][7] : 0;
+  a07=casadi_sq(a06);
+  a08=arg[0]? arg[0][8] : 0;
+  a09=casadi_sq(a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a07=(a03-a07);
+  a00=casadi_fmax(a07,a00);
+  a00=(a02/a00);
+  a00=(a01?a00:0);
+  a01=(!a01);
+  a01=(a01?a02:0);
+  a00=(a00+a01);
+  a01=0.;
+  a02=casadi_fmax(a00,a01);
+  a10=4.;
+  a11=arg[4]? arg[4][14] : 0;
+  a10=(a10*a11);
+  a02=casadi_fmin(a02,a10);
+  a12=arg[3]? arg[3][11] : 0;
+  a13=arg[3]? arg[3][20] : 0;
+  a12=(a12-a13);
+  a14=casadi_sq(a12);
+  a14=(a03+a14);
+  a15=arg[3]? arg[3][19] : 0;
+  a16=arg[3]? arg[3][7] : 0;
+  a16=(a15-a16);
+  a17=casadi_sq(a16);
+  a14=(a14+a17);
+  a17=arg[3]? arg[3][23] : 0;
+  a18=arg[3]? arg[3][22] : 0;
+  a17=(a17/a18);
+  a18=casadi_sq(a17);
+  a14=(a14+a18);
+  a14=sqrt(a14);
+  a14=(1./a14);
+  a18=arg[3]? arg[3][14] : 0;
+  a18=(a18-a13);
+  a19=arg[6]? arg[6][0] : 0;
+  a12=(a12*a19);
+  a20=(a18*a12);
+  a20=(a14+a20);
+  a21=arg[3]? arg[3][10] : 0;
+  a21=(a15-a21);
+  a16=(a16*a19);
+  a22=(a21*a16);
+  a20=(a20+a22);
+  a22=(a17*a19);
+  a23=(a17*a22);
+  a20=(a20-a23);
+  a24=(a20*a19);
+  a24=(a03-a24);
+  a25=arg[3]? arg[3][12] : 0;
+  a25=(a25-a13);
+  a26=(a25*a12);
+  a26=(a14+a26);
+  a27=arg[3]? arg[3][8] : 0;
+  a27=(a15-a27);
+  a28=(a27*a16);
+  a26=(a26+a28);
+  a26=(a26+a23);
+  a28=(a26*a19);
+  a28=(a03-a28);
+  a29=arg[6]? arg[6][1] : 0;
+  a28=(a28*a29);
+  a30=(a24*a28);
+  a31=(a20*a12);
+  a18=(a18-a31);
+  a31=(a26*a12);
+  a25=(a25-a31);
+  a25=(a25*a29);
+  a31=(a18*a25);
+  a30=(a30+a31);
+  a31=(a20*a16);
+  a21=(a21-a31);
+  a31=(a26*a16);
+  a27=(a27-a31);
+  a27=(a27*a29);
+  a31=(a21*a27);
+  a30=(a30+a31);
+  a31=(a20*a22);
+  a31=(a17+a31);
+  a32=(a26*a22);
+  a32=(a32-a17);
+  a32=(a32*a29);
+  a33=(a31*a32);
+  a30=(a30+a33);
+  a33=(a30*a28);
+  a24=(a24-a33);
+  a33=arg[3]? arg[3][13] : 0;
+  a33=(a33-a13);
+  a13=(a33*a12);
+  a13=(a14+a13);
+  a34=arg[3]? arg[3][9] : 0;
+  a15=(a15-a34);
+  a34=(a15*a16);
+  a13=(a13+a34);
+  a13=(a13-a23);
+  a23=(a13*a19);
+  a23=(a03-a23);
+  a34=(a23*a28);
+  a35=(a13*a12);
+  a33=(a33-a35);
+  a35=(a33*a25);
+  a34=(a34+a35);
+  a35=(a13*a16);
+  a15=(a15-a35);
+  a35=(a15*a27);
+  a34=(a34+a35);
+  a35=(a13*a22);
+  a17=(a17+a35);
+  a35=(a17*a32);
+  a34=(a34+a35);
+  a35=(a34*a28);
+  a23=(a23-a35);
+  a35=arg[6]? arg[6][2] : 0;
+  a23=(a23*a35);
+  a36=(a24*a23);
+  a37=(a30*a25);
+  a18=(a18-a37);
+  a37=(a34*a25);
+  a33=(a33-a37);
+  a33=(a33*a35);
+  a37=(a18*a33);
+  a36=(a36+a37);
+  a37=(a30*a27);
+  a21=(a21-a37);
+  a37=(a34*a27);
+  a15=(a15-a37);
+  a15=(a15*a35);
+  a37=(a21*a15);
+  a36=(a36+a37);
+  a37=(a30*a32);
+  a31=(a31-a37);
+  a37=(a34*a32);
+  a17=(a17-a37);
+  a17=(a17*a35);
+  a37=(a31*a17);
+  a36=(a36+a37);
+  a37=(a36*a23);
+  a24=(a24-a37);
+  a37=arg[6]? arg[6][3] : 0;
+  a24=(a24*a37);
+  a24=(a24*a37);
+  a38=(a20*a24);
+  a14=(a14-a38);
+  a38=(a36*a24);
+  a23=(a23-a38);
+  a23=(a23*a35);
+  a38=(a13*a23);
+  a14=(a14-a38);
+  a38=(a30*a24);
+  a28=(a28-a38);
+  a38=(a34*a23);
+  a28=(a28-a38);
+  a28=(a28*a29);
+  a38=(a26*a28);
+  a14=(a14-a38);
+  a14=(a14*a19);
+  a38=(a02*a14);
+  a39=9.9999999999999998e-13;
+  a40=arg[4]? arg[4][6] : 0;
+  a41=arg[4]? arg[4][5] : 0;
+  a42=arg[2]? arg[2][1] : 0;
+  a43=arg[0]? arg[0][9] : 0;
+  a44=(a08*a43);
+  a45=arg[0]? arg[0][6] : 0;
+  a46=(a45*a06);
+  a44=(a44+a46);
+  a44=(2.*a44);
+  a44=atan2(a44,a07);
+  a42=(a42-a44);
+  a41=(a41*a42);
+  a42=arg[4]? arg[4][11] : 0;
+  a44=(-a42);
+  a41=casadi_fmax(a41,a44);
+  a41=casadi_fmin(a41,a42);
+  a07=arg[0]? arg[0][10] : 0;
+  a41=(a41-a07);
+  a40=(a40*a41);
+  a12=(a12*a40);
+  a41=arg[4]? arg[4][8] : 0;
+  a07=arg[4]? arg[4][7] : 0;
+  a46=arg[2]? arg[2][2] : 0;
+  a47=(a45*a08);
+  a48=(a06*a43);
+  a47=(a47-a48);
+  a47=(2.*a47);
+  a48=-1.;
+  a47=casadi_fmax(a47,a48);
+  a47=casadi_fmin(a47,a03);
+  a47=asin(a47);
+  a46=(a46-a47);
+  a07=(a07*a46);
+  a07=casadi_fmax(a07,a44);
+  a07=casadi_fmin(a07,a42);
+  a42=arg[0]? arg[0][11] : 0;
+  a07=(a07-a42);
+  a41=(a41*a07);
+  a16=(a16*a41);
+  a12=(a12+a16);
+  a16=(a36*a33);
+  a18=(a18-a16);
+  a18=(a18*a37);
+  a18=(a18*a40);
+  a16=(a36*a15);
+  a21=(a21-a16);
+  a21=(a21*a37);
+  a21=(a21*a41);
+  a18=(a18+a21);
+  a18=(a18*a37);
+  a21=(a20*a18);
+  a12=(a12-a21);
+  a33=(a33*a40);
+  a15=(a15*a41);
+  a33=(a33+a15);
+  a15=(a36*a18);
+  a33=(a33-a15);
+  a33=(a33*a35);
+  a15=(a13*a33);
+  a12=(a12-a15);
+  a25=(a25*a40);
+  a27=(a27*a41);
+  a25=(a25+a27);
+  a27=(a30*a18);
+  a25=(a25-a27);
+  a27=(a34*a33);
+  a25=(a25-a27);
+  a25=(a25*a29);
+  a27=(a26*a25);
+  a12=(a12-a27);
+  a12=(a12*a19);
+  a27=arg[6]? arg[6][4] : 0;
+  a41=(a12*a27);
+  a40=arg[6]? arg[6][5] : 0;
+  a15=(a25*a40);
+  a21=casadi_fmin(a41,a15);
+  a16=arg[6]? arg[6][6] : 0;
+  a07=(a33*a16);
+  a21=casadi_fmin(a21,a07);
+  a42=arg[6]? arg[6][7] : 0;
+  a44=(a18*a42);
+  a21=casadi_fmin(a21,a44);
+  a41=(a41-a21);
+  a46=(a39<a41);
+  a27=(a11*a27);
+  a27=(a27/a41);
+  a27=(a46?a27:0);
+  a46=(!a46);
+  a46=(a46?a03:0);
+  a27=(a27+a46);
+  a27=casadi_fmin(a03,a27);
+  a15=(a15-a21);
+  a46=(a39<a15);
+  a40=(a11*a40);
+  a40=(a40/a15);
+  a40=(a46?a40:0);
+  a46=(!a46);
+  a46=(a46?a03:0);
+  a40=(a40+a46);
+  a27=casadi_fmin(a27,a40);
+  a07=(a07-a21);
+  a40=(a39<a07);
+  a16=(a11*a16);
+  a16=(a16/a07);
+  a16=(a40?a16:0);
+  a40=(!a40);
+  a40=(a40?a03:0);
+  a16=(a16+a40);
+  a27=casadi_fmin(a27,a16);
+  a44=(a44-a21);
+  a21=(a39<a44);
+  a42=(a11*a42);
+  a42=(a42/a44);
+  a42=(a21?a42:0);
+  a21=(!a21);
+  a21=(a21?a03:0);
+  a42=(a42+a21);
+  a27=casadi_fmin(a27,a42);
+  a12=(a27*a12);
+  a38=(a38+a12);
+  a12=casadi_fabs(a24);
+  a12=(a39<a12);
+  a42=casadi_fabs(a23);
+  a42=(a39<a42);
+  a21=casadi_fabs(a28);
+  a21=(a39<a21);
+  a44=casadi_fabs(a14);
+  a44=(a39<a44);
+  a16=-1.0000000000000000e+30;
+  a40=arg[6]? arg[6][8] : 0;
+  a07=(a38*a40);
+  a07=(-a07);
+  a07=(a44?a07:0);
+  a46=(a11-a38);
+  a46=(a46*a40);
+  a46=(a44?a46:0);
+  a40=casadi_fmin(a07,a46);
+  a40=casadi_fmax(a16,a40);
+  a40=(a44?a40:0);
+  a15=(!a44);
+  a41=(a15?a16:0);
+  a40=(a40+a41);
+  a41=(a02*a28);
+  a25=(a27*a25);
+  a41=(a41+a25);
+  a25=arg[6]? arg[6][9] : 0;
+  a47=(a41*a25);
+  a47=(-a47);
+  a47=(a21?a47:0);
+  a48=(a11-a41);
+  a48=(a48*a25);
+  a48=(a21?a48:0);
+  a25=casadi_fmin(a47,a48);
+  a25=casadi_fmax(a40,a25);
+  a25=(a21?a25:0);
+  a49=(!a21);
+  a40=(a49?a40:0);
+  a25=(a25+a40);
+  a40=(a02*a23);
+  a33=(a27*a33);
+  a40=(a40+a33);
+  a33=arg[6]? arg[6][10] : 0;
+  a50=(a40*a33);
+  a50=(-a50);
+  a50=(a42?a50:0);
+  a51=(a11-a40);
+  a51=(a51*a33);
+  a51=(a42?a51:0);
+  a33=casadi_fmin(a50,a51);
+  a33=casadi_fmax(a25,a33);
+  a33=(a42?a33:0);
+  a52=(!a42);
+  a25=(a52?a25:0);
+  a33=(a33+a25);
+  a25=(a02*a24);
+  a27=(a27*a18);
+  a25=(a25+a27);
+  a27=arg[6]? arg[6][11] : 0;
+  a18=(a25*a27);
+  a18=(-a18);
+  a18=(a12?a18:0);
+  a53=(a11-a25);
+  a53=(a53*a27);
+  a53=(a12?a53:0);
+  a27=casadi_fmin(a18,a53);
+  a27=casadi_fmax(a33,a27);
+  a27=(a12?a27:0);
+  a54=(!a12);
+  a33=(a54?a33:0);
+  a27=(a27+a33);
+  a27=casadi_fmax(a01,a27);
+  a33=1.0000000000000000e+30;
+  a07=casadi_fmax(a07,a46);
+  a07=casadi_fmin(a33,a07);
+  a44=(a44?a07:0);
+  a15=(a15?a33:0);
+  a44=(a44+a15);
+  a47=casadi_fmax(a47,a48);
+  a47=casadi_fmin(a44,a47);
+  a21=(a21?a47:0);
+  a49=(a49?a44:0);
+  a21=(a21+a49);
+  a50=casadi_fmax(a50,a51);
+  a50=casadi_fmin(a21,a50);
+  a42=(a42?a50:0);
+  a52=(a52?a21:0);
+  a42=(a42+a52);
+  a18=casadi_fmax(a18,a53);
+  a18=casadi_fmin(a42,a18);
+  a12=(a12?a18:0);
+  a54=(a54?a42:0);
+  a12=(a12+a54);
+  a27=casadi_fmin(a27,a12);
+  a14=(a27*a14);
+  a38=(a38+a14);
+  a14=arg[4]? arg[4][10] : 0;
+  a12=arg[4]? arg[4][9] : 0;
+  a54=arg[2]? arg[2][3] : 0;
+  a06=(a06*a08);
+  a45=(a45*a43);
+  a06=(a06+a45);
+  a06=(2.*a06);
+  a43=casadi_sq(a43);
+  a09=(a09+a43);
+  a09=(2.*a09);
+  a09=(a03-a09);
+  a06=atan2(a06,a09);
+  a54=(a54-a06);
+  a06=6.2831853071795862e+00;
+  a09=3.1415926535897931e+00;
+  a09=(a54+a09);
+  a09=(a09/a06);
+  a09=floor(a09);
+  a06=(a06*a09);
+  a54=(a54-a06);
+  a12=(a12*a54);
+  a54=arg[4]? arg[4][12] : 0;
+  a06=(-a54);
+  a12=casadi_fmax(a12,a06);
+  a12=casadi_fmin(a12,a54);
+  a54=arg[0]? arg[0][12] : 0;
+  a12=(a12-a54);
+  a14=(a14*a12);
+  a12=arg[4]? arg[4][13] : 0;
+  a54=(-a12);
+  a14=casadi_fmax(a14,a54);
+  a14=casadi_fmin(a14,a12);
+  a12=(a36*a17);
+  a31=(a31-a12);
+  a31=(a31*a37);
+  a31=(a31*a37);
+  a37=casadi_fabs(a31);
+  a37=(a39<a37);
+  a36=(a36*a31);
+  a17=(a17-a36);
+  a17=(a17*a35);
+  a35=casadi_fabs(a17);
+  a35=(a39<a35);
+  a30=(a30*a31);
+  a32=(a32-a30);
+  a34=(a34*a17);
+  a32=(a32-a34);
+  a32=(a32*a29);
+  a29=casadi_fabs(a32);
+  a29=(a39<a29);
+  a20=(a20*a31);
+  a22=(a22+a20);
+  a13=(a13*a17);
+  a22=(a22+a13);
+  a26=(a26*a32);
+  a22=(a22+a26);
+  a22=(a22*a19);
+  a19=casadi_fabs(a22);
+  a39=(a39<a19);
+  a19=arg[6]? arg[6][12] : 0;
+  a26=(a38*a19);
+  a26=(a39?a26:0);
+  a13=(a11-a38);
+  a13=(a13*a19);
+  a13=(-a13);
+  a13=(a39?a13:0);
+  a19=casadi_fmin(a26,a13);
+  a19=casadi_fmax(a16,a19);
+  a19=(a39?a19:0);
+  a20=(!a39);
+  a16=(a20?a16:0);
+  a19=(a19+a16);
+  a28=(a27*a28);
+  a41=(a41+a28);
+  a28=arg[6]? arg[6][13] : 0;
+  a16=(a41*a28);
+  a16=(-a16);
+  a16=(a29?a16:0);
+  a34=(a11-a41);
+  a34=(a34*a28);
+  a34=(a29?a34:0);
+  a28=casadi_fmin(a16,a34);
+  a28=casadi_fmax(a19,a28);
+  a28=(a29?a28:0);
+  a30=(!a29);
+  a19=(a30?a19:0);
+  a28=(a28+a19);
+  a23=(a27*a23);
+  a40=(a40+a23);
+  a23=arg[6]? arg[6][14] : 0;
+  a19=(a40*a23);
+  a19=(-a19);
+  a19=(a35?a19:0);
+  a36=(a11-a40);
+  a36=(a36*a23);
+  a36=(a35?a36:0);
+  a23=casadi_fmin(a19,a36);
+  a23=casadi_fmax(a28,a23);
+  a23=(a35?a23:0);
+  a12=(!a35);
+  a28=(a12?a28:0);
+  a23=(a23+a28);
+  a27=(a27*a24);
+  a25=(a25+a27);
+  a27=arg[6]? arg[6][15] : 0;
+  a24=(a25*a27);
+  a24=(-a24);
+  a24=(a37?a24:0);
+  a28=(a11-a25);
+  a28=(a28*a27);
+  a28=(a37?a28:0);
+  a27=casadi_fmin(a24,a28);
+  a27=casadi_fmax(a23,a27);
+  a27=(a37?a27:0);
+  a54=(!a37);
+  a23=(a54?a23:0);
+  a27=(a27+a23);
+  a27=casadi_fmin(a27,a01);
+  a14=casadi_fmax(a14,a27);
+  a26=casadi_fmax(a26,a13);
+  a26=casadi_fmin(a33,a26);
+  a39=(a39?a26:0);
+  a20=(a20?a33:0);
+  a39=(a39+a20);
+  a16=casadi_fmax(a16,a34);
+  a16=casadi_fmin(a39,a16);
+  a29=(a29?a16:0);
+  a30=(a30?a39:0);
+  a29=(a29+a30);
+  a19=casadi_fmax(a19,a36);
+  a19=casadi_fmin(a29,a19);
+  a35=(a35?a19:0);
+  a12=(a12?a29:0);
+  a35=(a35+a12);
+  a24=casadi_fmax(a24,a28);
+  a24=casadi_fmin(a35,a24);
+  a37=(a37?a24:0);
+  a54=(a54?a35:0);
+  a37=(a37+a54);
+  a37=casadi_fmax(a37,a01);
+  a14=casadi_fmin(a14,a37);
+  a22=(a14*a22);
+  a38=(a38-a22);
+  a38=casadi_fmax(a38,a01);
+  a38=casadi_fmin(a38,a11);
+  a38=casadi_fmax(a38,a01);
+  a38=sqrt(a38);
+  a22=arg[6]? arg[6][16] : 0;
+  a38=(a38*a22);
+  a37=arg[3]? arg[3][26] : 0;
+  a38=(a38-a37);
+  a54=arg[6]? arg[6][17] : 0;
+  a38=(a38*a54);
+  a38=casadi_fmax(a38,a01);
+  a38=casadi_fmin(a38,a03);
+  if (res[0]!=0) res[0][0]=a38;
+  a32=(a14*a32);
+  a41=(a41+a32);
+  a41=casadi_fmax(a41,a01);
+  a41=casadi_fmin(a41,a11);
+  a41=casadi_fmax(a41,a01);
+  a41=sqrt(a41);
+  a41=(a41*a22);
+  a41=(a41-a37);
+  a41=(a41*a54);
+  a41=casadi_fmax(a41,a01);
+  a41=casadi_fmin(a41,a03);
+  if (res[0]!=0) res[0][1]=a41;
+  a17=(a14*a17);
+  a40=(a40+a17);
+  a40=casadi_fmax(a40,a01);
+  a40=casadi_fmin(a40,a11);
+  a40=casadi_fmax(a40,a01);
+  a40=sqrt(a40);
+  a40=(a40*a22);
+  a40=(a40-a37);
+  a40=(a40*a54);
+  a40=casadi_fmax(a40,a01);
+  a40=casadi_fmin(a40,a03);
+  if (res[0]!=0) res[0][2]=a40;
+  a14=(a14*a31);
+  a25=(a25+a14);
+  a25=casadi_fmax(a25,a01);
+  a25=casadi_fmin(a25,a11);
+  a25=casadi_fmax(a25,a01);
+  a25=sqrt(a25);
+  a25=(a25*a22);
+  a25=(a25-a37);
+  a25=(a25*a54);
+  a25=casadi_fmax(a25,a01);
+  a25=casadi_fmin(a25,a03);
+  if (res[0]!=0) res[0][3]=a25;
+  a10=(a10<=a00);
+  a25=(a00<=a01);
+  a10=(a10||a25);
+  a00=(a00-a02);
+  a00=(a04*a00);
+  a01=(a01<a00);
+  a10=(a10&&a01);
+  a01=arg[4]? arg[4][4] : 0;
+  a00=casadi_fabs(a04);
+  a01=(a01<=a00);
+  a10=(a10||a01);
+  a10=(!a10);
+  a01=arg[5]? arg[5][0] : 0;
+  a04=(a04*a01);
+  a10=(a10?a04:0);
+  a05=(a05+a10);
+  a10=arg[4]? arg[4][3] : 0;
+  a04=(-a10);
+  a05=casadi_fmax(a05,a04);
+  a05=casadi_fmin(a05,a10);
+  if (res[1]!=0) res[1][0]=a05;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_full_paper_kernel_controller_release(int mem) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_incref(void) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_decref(void) {
+}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_n_in(void) { return 7;}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_n_out(void) { return 2;}
+
+casadi_real iris_gazebo_full_paper_kernel_controller_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s1;
+    case 6: return casadi_s5;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_full_paper_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_full_paper_kernel_controller_reciprocals:(i0[36],i1[16])->(o0[18]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25;
+  a00=1.;
+  a01=arg[0]? arg[0][11] : 0;
+  a02=arg[0]? arg[0][20] : 0;
+  a01=(a01-a02);
+  a03=casadi_sq(a01);
+  a03=(a00+a03);
+  a04=arg[0]? arg[0][19] : 0;
+  a05=arg[0]? arg[0][7] : 0;
+  a05=(a04-a05);
+  a06=casadi_sq(a05);
+  a03=(a03+a06);
+  a06=arg[0]? arg[0][23] : 0;
+  a07=arg[0]? arg[0][22] : 0;
+  a06=(a06/a07);
+  a08=casadi_sq(a06);
+  a03=(a03+a08);
+  a03=sqrt(a03);
+  a08=(1./a03);
+  if (res[0]!=0) res[0][0]=a08;
+  a08=(1./a03);
+  a09=arg[0]? arg[0][12] : 0;
+  a09=(a09-a02);
+  a01=(a01/a03);
+  a10=(a09*a01);
+  a10=(a08+a10);
+  a11=arg[0]? arg[0][8] : 0;
+  a11=(a04-a11);
+  a05=(a05/a03);
+  a12=(a11*a05);
+  a10=(a10+a12);
+  a12=(a06/a03);
+  a13=(a06*a12);
+  a10=(a10+a13);
+  a14=(a10/a03);
+  a14=(a00-a14);
+  a15=casadi_sq(a14);
+  a16=(a10*a01);
+  a09=(a09-a16);
+  a16=casadi_sq(a09);
+  a15=(a15+a16);
+  a16=(a10*a05);
+  a11=(a11-a16);
+  a16=casadi_sq(a11);
+  a15=(a15+a16);
+  a16=(a10*a12);
+  a16=(a16-a06);
+  a17=casadi_sq(a16);
+  a15=(a15+a17);
+  a15=sqrt(a15);
+  a17=(1./a15);
+  if (res[0]!=0) res[0][1]=a17;
+  a17=arg[0]? arg[0][13] : 0;
+  a17=(a17-a02);
+  a18=(a17*a01);
+  a18=(a08+a18);
+  a19=arg[0]? arg[0][9] : 0;
+  a19=(a04-a19);
+  a20=(a19*a05);
+  a18=(a18+a20);
+  a18=(a18-a13);
+  a20=(a18/a03);
+  a20=(a00-a20);
+  a14=(a14/a15);
+  a21=(a20*a14);
+  a22=(a18*a01);
+  a17=(a17-a22);
+  a09=(a09/a15);
+  a22=(a17*a09);
+  a21=(a21+a22);
+  a22=(a18*a05);
+  a19=(a19-a22);
+  a11=(a11/a15);
+  a22=(a19*a11);
+  a21=(a21+a22);
+  a22=(a18*a12);
+  a22=(a06+a22);
+  a16=(a16/a15);
+  a23=(a22*a16);
+  a21=(a21+a23);
+  a23=(a21*a14);
+  a20=(a20-a23);
+  a23=casadi_sq(a20);
+  a24=(a21*a09);
+  a17=(a17-a24);
+  a24=casadi_sq(a17);
+  a23=(a23+a24);
+  a24=(a21*a11);
+  a19=(a19-a24);
+  a24=casadi_sq(a19);
+  a23=(a23+a24);
+  a24=(a21*a16);
+  a22=(a22-a24);
+  a24=casadi_sq(a22);
+  a23=(a23+a24);
+  a23=sqrt(a23);
+  a24=(1./a23);
+  if (res[0]!=0) res[0][2]=a24;
+  a24=arg[0]? arg[0][14] : 0;
+  a24=(a24-a02);
+  a02=(a24*a01);
+  a02=(a08+a02);
+  a25=arg[0]? arg[0][10] : 0;
+  a04=(a04-a25);
+  a25=(a04*a05);
+  a02=(a02+a25);
+  a02=(a02-a13);
+  a13=(a02/a03);
+  a00=(a00-a13);
+  a13=(a00*a14);
+  a01=(a02*a01);
+  a24=(a24-a01);
+  a01=(a24*a09);
+  a13=(a13+a01);
+  a05=(a02*a05);
+  a04=(a04-a05);
+  a05=(a04*a11);
+  a13=(a13+a05);
+  a05=(a02*a12);
+  a06=(a06+a05);
+  a05=(a06*a16);
+  a13=(a13+a05);
+  a05=(a13*a14);
+  a00=(a00-a05);
+  a20=(a20/a23);
+  a05=(a00*a20);
+  a09=(a13*a09);
+  a24=(a24-a09);
+  a17=(a17/a23);
+  a09=(a24*a17);
+  a05=(a05+a09);
+  a11=(a13*a11);
+  a04=(a04-a11);
+  a19=(a19/a23);
+  a11=(a04*a19);
+  a05=(a05+a11);
+  a11=(a13*a16);
+  a06=(a06-a11);
+  a22=(a22/a23);
+  a11=(a06*a22);
+  a05=(a05+a11);
+  a11=(a05*a20);
+  a00=(a00-a11);
+  a11=casadi_sq(a00);
+  a17=(a05*a17);
+  a24=(a24-a17);
+  a24=casadi_sq(a24);
+  a11=(a11+a24);
+  a19=(a05*a19);
+  a04=(a04-a19);
+  a04=casadi_sq(a04);
+  a11=(a11+a04);
+  a04=(a05*a22);
+  a06=(a06-a04);
+  a04=casadi_sq(a06);
+  a11=(a11+a04);
+  a11=sqrt(a11);
+  a04=(1./a11);
+  if (res[0]!=0) res[0][3]=a04;
+  a00=(a00/a11);
+  a00=(a00/a11);
+  a04=(a02*a00);
+  a08=(a08-a04);
+  a04=(a05*a00);
+  a20=(a20-a04);
+  a20=(a20/a23);
+  a04=(a18*a20);
+  a08=(a08-a04);
+  a04=(a13*a00);
+  a14=(a14-a04);
+  a04=(a21*a20);
+  a14=(a14-a04);
+  a14=(a14/a15);
+  a04=(a10*a14);
+  a08=(a08-a04);
+  a08=(a08/a03);
+  a04=9.9999999999999998e-13;
+  a19=casadi_fmax(a08,a04);
+  a19=(1./a19);
+  if (res[0]!=0) res[0][4]=a19;
+  a19=casadi_fmax(a14,a04);
+  a19=(1./a19);
+  if (res[0]!=0) res[0][5]=a19;
+  a19=casadi_fmax(a20,a04);
+  a19=(1./a19);
+  if (res[0]!=0) res[0][6]=a19;
+  a04=casadi_fmax(a00,a04);
+  a04=(1./a04);
+  if (res[0]!=0) res[0][7]=a04;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][8]=a08;
+  a14=(1./a14);
+  if (res[0]!=0) res[0][9]=a14;
+  a20=(1./a20);
+  if (res[0]!=0) res[0][10]=a20;
+  a00=(1./a00);
+  if (res[0]!=0) res[0][11]=a00;
+  a06=(a06/a11);
+  a06=(a06/a11);
+  a02=(a02*a06);
+  a12=(a12+a02);
+  a05=(a05*a06);
+  a22=(a22-a05);
+  a22=(a22/a23);
+  a18=(a18*a22);
+  a12=(a12+a18);
+  a13=(a13*a06);
+  a16=(a16-a13);
+  a21=(a21*a22);
+  a16=(a16-a21);
+  a16=(a16/a15);
+  a10=(a10*a16);
+  a12=(a12+a10);
+  a12=(a12/a03);
+  a12=(1./a12);
+  if (res[0]!=0) res[0][12]=a12;
+  a16=(1./a16);
+  if (res[0]!=0) res[0][13]=a16;
+  a22=(1./a22);
+  if (res[0]!=0) res[0][14]=a22;
+  a06=(1./a06);
+  if (res[0]!=0) res[0][15]=a06;
+  a07=sqrt(a07);
+  a07=(1./a07);
+  if (res[0]!=0) res[0][16]=a07;
+  a07=arg[0]? arg[0][25] : 0;
+  a07=(1./a07);
+  if (res[0]!=0) res[0][17]=a07;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_reciprocals_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_full_paper_kernel_controller_reciprocals_release(int mem) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_reciprocals_incref(void) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_reciprocals_decref(void) {
+}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_reciprocals_n_in(void) { return 2;}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_reciprocals_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_full_paper_kernel_controller_reciprocals_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_reciprocals_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_reciprocals_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_full_paper_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_full_paper_kernel_ground:(x[17])->(x_ground[17]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  a1=0.;
+  a2=(a0<a1);
+  a3=(!a2);
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][2]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][3] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][4] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][5] : 0;
+  a1=casadi_fmax(a3,a1);
+  a1=(a2?a1:0);
+  a2=(!a2);
+  a2=(a2?a3:0);
+  a1=(a1+a2);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a1;
+  a1=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a1;
+  a1=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a1;
+  a1=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a1;
+  a1=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a1;
+  a1=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a1;
+  a1=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a1;
+  a1=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a1;
+  a1=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a1;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  res[0] = x_ground;
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_ground_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_full_paper_kernel_ground_release(int mem) {
+}
+
+void iris_gazebo_full_paper_kernel_ground_incref(void) {
+}
+
+void iris_gazebo_full_paper_kernel_ground_decref(void) {
+}
+
+casadi_int iris_gazebo_full_paper_kernel_ground_n_in(void) { return 1;}
+
+casadi_int iris_gazebo_full_paper_kernel_ground_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_full_paper_kernel_ground_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_ground_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_ground_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x_ground";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_ground_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_ground_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_full_paper_kernel_ground_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_full_paper_kernel_dynamics_setup:(i0[36])->(o0[32]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15;
+  a00=arg[0]? arg[0][21] : 0;
+  a01=arg[0]? arg[0][15] : 0;
+  a01=(a00-a01);
+  if (res[0]!=0) res[0][0]=a01;
+  a01=arg[0]? arg[0][19] : 0;
+  a02=arg[0]? arg[0][7] : 0;
+  a02=(a01-a02);
+  if (res[0]!=0) res[0][1]=a02;
+  a02=arg[0]? arg[0][16] : 0;
+  a02=(a00-a02);
+  if (res[0]!=0) res[0][2]=a02;
+  a02=arg[0]? arg[0][8] : 0;
+  a02=(a01-a02);
+  if (res[0]!=0) res[0][3]=a02;
+  a02=arg[0]? arg[0][17] : 0;
+  a02=(a00-a02);
+  if (res[0]!=0) res[0][4]=a02;
+  a02=arg[0]? arg[0][9] : 0;
+  a02=(a01-a02);
+  if (res[0]!=0) res[0][5]=a02;
+  a02=arg[0]? arg[0][18] : 0;
+  a02=(a00-a02);
+  if (res[0]!=0) res[0][6]=a02;
+  a02=arg[0]? arg[0][10] : 0;
+  a02=(a01-a02);
+  if (res[0]!=0) res[0][7]=a02;
+  a02=arg[0]? arg[0][3] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=casadi_sq(a01);
+  a05=arg[0]? arg[0][20] : 0;
+  a06=casadi_sq(a05);
+  a07=(a04+a06);
+  a07=(a03*a07);
+  a02=(a02-a07);
+  if (res[0]!=0) res[0][8]=a02;
+  a07=arg[0]? arg[0][5] : 0;
+  a01=(a01*a03);
+  a08=(a01*a00);
+  a07=(a07+a08);
+  if (res[0]!=0) res[0][9]=a07;
+  a08=arg[0]? arg[0][6] : 0;
+  a09=(a05*a00);
+  a09=(a09*a03);
+  a08=(a08+a09);
+  if (res[0]!=0) res[0][10]=a08;
+  a09=4.;
+  a10=arg[0]? arg[0][24] : 0;
+  a11=(a09*a10);
+  if (res[0]!=0) res[0][11]=a11;
+  a12=arg[0]? arg[0][1] : 0;
+  a00=casadi_sq(a00);
+  a06=(a06+a00);
+  a06=(a03*a06);
+  a12=(a12-a06);
+  if (res[0]!=0) res[0][12]=a12;
+  a06=arg[0]? arg[0][4] : 0;
+  a01=(a01*a05);
+  a06=(a06+a01);
+  if (res[0]!=0) res[0][13]=a06;
+  a01=(a07*a06);
+  a13=(a08*a12);
+  a01=(a01-a13);
+  if (res[0]!=0) res[0][14]=a01;
+  a01=arg[0]? arg[0][2] : 0;
+  a04=(a04+a00);
+  a04=(a03*a04);
+  a01=(a01-a04);
+  if (res[0]!=0) res[0][15]=a01;
+  a04=arg[0]? arg[0][11] : 0;
+  a04=(a05-a04);
+  if (res[0]!=0) res[0][16]=a04;
+  a04=arg[0]? arg[0][12] : 0;
+  a04=(a05-a04);
+  if (res[0]!=0) res[0][17]=a04;
+  a04=arg[0]? arg[0][13] : 0;
+  a04=(a05-a04);
+  if (res[0]!=0) res[0][18]=a04;
+  a04=arg[0]? arg[0][14] : 0;
+  a05=(a05-a04);
+  if (res[0]!=0) res[0][19]=a05;
+  a05=(a08*a06);
+  a04=(a07*a01);
+  a05=(a05-a04);
+  if (res[0]!=0) res[0][20]=a05;
+  a05=(a01*a12);
+  a04=casadi_sq(a06);
+  a05=(a05-a04);
+  if (res[0]!=0) res[0][21]=a05;
+  a05=(a02*a01);
+  a05=(a05*a12);
+  a00=(a02*a04);
+  a13=casadi_sq(a07);
+  a14=(a13*a01);
+  a00=(a00+a14);
+  a14=casadi_sq(a08);
+  a15=(a14*a12);
+  a00=(a00+a15);
+  a04=(a11*a04);
+  a00=(a00+a04);
+  a05=(a05-a00);
+  a00=(2.*a07);
+  a00=(a00*a08);
+  a00=(a00*a06);
+  a05=(a05+a00);
+  a09=(a09*a01);
+  a09=(a09*a12);
+  a09=(a09*a10);
+  a05=(a05+a09);
+  if (res[0]!=0) res[0][22]=a05;
+  a07=(a07*a08);
+  a08=(a02*a06);
+  a07=(a07-a08);
+  a06=(a11*a06);
+  a07=(a07-a06);
+  if (res[0]!=0) res[0][23]=a07;
+  a07=(a02*a01);
+  a07=(a07-a14);
+  a01=(a01*a11);
+  a07=(a07+a01);
+  if (res[0]!=0) res[0][24]=a07;
+  a02=(a02*a12);
+  a02=(a02-a13);
+  a12=(a12*a11);
+  a02=(a02+a12);
+  if (res[0]!=0) res[0][25]=a02;
+  a02=arg[0]? arg[0][30] : 0;
+  a02=(a02*a03);
+  if (res[0]!=0) res[0][26]=a02;
+  a02=arg[0]? arg[0][29] : 0;
+  a02=(1./a02);
+  if (res[0]!=0) res[0][27]=a02;
+  a03=(1./a03);
+  if (res[0]!=0) res[0][28]=a03;
+  a05=(1./a05);
+  if (res[0]!=0) res[0][29]=a05;
+  a05=arg[0]? arg[0][28] : 0;
+  a05=(1./a05);
+  if (res[0]!=0) res[0][30]=a05;
+  a05=arg[0]? arg[0][27] : 0;
+  a05=(1./a05);
+  if (res[0]!=0) res[0][31]=a05;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  res[0] = o0;
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_setup_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_full_paper_kernel_dynamics_setup_release(int mem) {
+}
+
+void iris_gazebo_full_paper_kernel_dynamics_setup_incref(void) {
+}
+
+void iris_gazebo_full_paper_kernel_dynamics_setup_decref(void) {
+}
+
+casadi_int iris_gazebo_full_paper_kernel_dynamics_setup_n_in(void) { return 1;}
+
+casadi_int iris_gazebo_full_paper_kernel_dynamics_setup_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_full_paper_kernel_dynamics_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_dynamics_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_dynamics_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_dynamics_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_dynamics_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_full_paper_kernel_dynamics_fast:(i0[17],i1[4],i2[3],i3[36],i4[32])->(o0[17]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a02;
+  a03=arg[0]? arg[0][6] : 0;
+  a04=(2.*a03);
+  a05=arg[0]? arg[0][8] : 0;
+  a06=(a04*a05);
+  a07=arg[0]? arg[0][9] : 0;
+  a08=(2.*a07);
+  a09=arg[0]? arg[0][7] : 0;
+  a10=(a08*a09);
+  a10=(a06+a10);
+  a11=arg[0]? arg[0][13] : 0;
+  a12=casadi_fabs(a11);
+  a12=(a11*a12);
+  a13=arg[3]? arg[3][22] : 0;
+  a14=(a12*a13);
+  a15=0.;
+  a16=1.;
+  a17=arg[3]? arg[3][7] : 0;
+  a18=arg[0]? arg[0][11] : 0;
+  a19=(a17*a18);
+  a20=arg[2]? arg[2][1] : 0;
+  a01=(a01-a20);
+  a20=(a04*a09);
+  a21=-2.;
+  a21=(a21*a05);
+  a21=(a21*a07);
+  a21=(a20+a21);
+  a22=(a01*a21);
+  a23=arg[2]? arg[2][0] : 0;
+  a00=(a00-a23);
+  a23=(a00*a10);
+  a22=(a22-a23);
+  a24=arg[2]? arg[2][2] : 0;
+  a02=(a02-a24);
+  a24=casadi_sq(a05);
+  a24=(2.*a24);
+  a25=-1.;
+  a26=casadi_sq(a09);
+  a26=(2.*a26);
+  a25=(a25+a26);
+  a26=(a24+a25);
+  a27=(a02*a26);
+  a22=(a22+a27);
+  a27=(a19+a22);
+  a28=arg[3]? arg[3][11] : 0;
+  a29=arg[0]? arg[0][10] : 0;
+  a30=(a28*a29);
+  a27=(a27-a30);
+  a27=casadi_fabs(a27);
+  a31=arg[4]? arg[4][27] : 0;
+  a27=(a27*a31);
+  a27=(a16-a27);
+  a27=casadi_fmax(a15,a27);
+  a14=(a14*a27);
+  a27=arg[3]? arg[3][32] : 0;
+  a32=(a27*a11);
+  a33=(a01*a21);
+  a23=(a23-a33);
+  a33=(a02*a26);
+  a23=(a23-a33);
+  a30=(a30+a23);
+  a30=(a30-a19);
+  a32=(a32*a30);
+  a14=(a14-a32);
+  a32=(a10*a14);
+  a30=arg[0]? arg[0][14] : 0;
+  a19=casadi_fabs(a30);
+  a19=(a30*a19);
+  a33=(a19*a13);
+  a34=arg[3]? arg[3][8] : 0;
+  a35=(a34*a18);
+  a36=(a22+a35);
+  a37=arg[3]? arg[3][12] : 0;
+  a38=(a37*a29);
+  a36=(a36-a38);
+  a36=casadi_fabs(a36);
+  a36=(a36*a31);
+  a36=(a16-a36);
+  a36=casadi_fmax(a15,a36);
+  a33=(a33*a36);
+  a36=(a27*a30);
+  a38=(a23+a38);
+  a38=(a38-a35);
+  a36=(a36*a38);
+  a33=(a33-a36);
+  a36=(a10*a33);
+  a32=(a32+a36);
+  a36=arg[0]? arg[0][15] : 0;
+  a38=casadi_fabs(a36);
+  a35=(a38*a13);
+  a35=(a35*a36);
+  a39=arg[3]? arg[3][9] : 0;
+  a40=(a39*a18);
+  a41=(a22+a40);
+  a42=arg[3]? arg[3][13] : 0;
+  a43=(a42*a29);
+  a41=(a41-a43);
+  a41=casadi_fabs(a41);
+  a41=(a41*a31);
+  a41=(a16-a41);
+  a41=casadi_fmax(a15,a41);
+  a35=(a35*a41);
+  a41=(a27*a36);
+  a43=(a23+a43);
+  a43=(a43-a40);
+  a41=(a41*a43);
+  a35=(a35-a41);
+  a41=(a10*a35);
+  a32=(a32+a41);
+  a41=arg[0]? arg[0][16] : 0;
+  a43=casadi_fabs(a41);
+  a13=(a43*a13);
+  a13=(a13*a41);
+  a40=arg[3]? arg[3][10] : 0;
+  a44=(a40*a18);
+  a22=(a22+a44);
+  a45=arg[3]? arg[3][14] : 0;
+  a46=(a45*a29);
+  a22=(a22-a46);
+  a22=casadi_fabs(a22);
+  a22=(a22*a31);
+  a22=(a16-a22);
+  a22=casadi_fmax(a15,a22);
+  a13=(a13*a22);
+  a27=(a27*a41);
+  a46=(a23+a46);
+  a46=(a46-a44);
+  a27=(a27*a46);
+  a13=(a13-a27);
+  a27=(a10*a13);
+  a32=(a32+a27);
+  a16=(a16-a24);
+  a24=casadi_sq(a07);
+  a24=(2.*a24);
+  a16=(a16-a24);
+  a27=(a00*a16);
+  a04=(a04*a07);
+  a46=(2.*a09);
+  a46=(a46*a05);
+  a44=(a04+a46);
+  a22=(a01*a44);
+  a27=(a27+a22);
+  a22=(2.*a09);
+  a22=(a22*a07);
+  a22=(a22-a06);
+  a06=(a02*a22);
+  a27=(a27+a06);
+  a06=arg[3]? arg[3][20] : 0;
+  a31=arg[0]? arg[0][12] : 0;
+  a47=(a06*a31);
+  a48=(a27-a47);
+  a49=arg[3]? arg[3][21] : 0;
+  a50=(a49*a18);
+  a48=(a48+a50);
+  a51=1.0000000000000001e-18;
+  a52=arg[3]? arg[3][19] : 0;
+  a53=(a52*a31);
+  a54=(a49*a29);
+  a53=(a53-a54);
+  a46=(a46-a04);
+  a00=(a46*a00);
+  a24=(a24+a25);
+  a01=(a01*a24);
+  a00=(a00-a01);
+  a08=(a08*a05);
+  a20=(a20+a08);
+  a02=(a02*a20);
+  a00=(a00+a02);
+  a02=(a53+a00);
+  a08=casadi_sq(a02);
+  a51=(a51+a08);
+  a08=(a52*a18);
+  a23=(a23-a08);
+  a01=(a06*a29);
+  a23=(a23+a01);
+  a25=casadi_sq(a23);
+  a51=(a51+a25);
+  a25=casadi_sq(a48);
+  a51=(a51+a25);
+  a51=sqrt(a51);
+  a48=(a48*a51);
+  a25=arg[3]? arg[3][33] : 0;
+  a48=(a48*a25);
+  a25=(a48*a16);
+  a32=(a32-a25);
+  a02=(a02*a51);
+  a25=arg[3]? arg[3][34] : 0;
+  a02=(a02*a25);
+  a25=(a02*a46);
+  a32=(a32-a25);
+  a23=(a23*a51);
+  a51=arg[3]? arg[3][35] : 0;
+  a23=(a23*a51);
+  a51=(a23*a10);
+  a32=(a32-a51);
+  a51=arg[3]? arg[3][31] : 0;
+  a25=(a51*a11);
+  a17=(a17*a31);
+  a17=(a00+a17);
+  a04=arg[3]? arg[3][15] : 0;
+  a54=(a04*a29);
+  a17=(a17-a54);
+  a17=(a25*a17);
+  a54=(a46*a17);
+  a32=(a32-a54);
+  a54=(a51*a30);
+  a34=(a34*a31);
+  a34=(a00+a34);
+  a55=arg[3]? arg[3][16] : 0;
+  a56=(a55*a29);
+  a34=(a34-a56);
+  a34=(a54*a34);
+  a56=(a46*a34);
+  a32=(a32-a56);
+  a56=(a51*a36);
+  a39=(a39*a31);
+  a39=(a00+a39);
+  a57=arg[3]? arg[3][17] : 0;
+  a58=(a57*a29);
+  a39=(a39-a58);
+  a39=(a56*a39);
+  a58=(a46*a39);
+  a32=(a32-a58);
+  a51=(a51*a41);
+  a40=(a40*a31);
+  a00=(a00+a40);
+  a40=arg[3]? arg[3][18] : 0;
+  a58=(a40*a29);
+  a00=(a00-a58);
+  a00=(a51*a00);
+  a58=(a46*a00);
+  a32=(a32-a58);
+  a04=(a04*a18);
+  a04=(a27+a04);
+  a28=(a28*a31);
+  a04=(a04-a28);
+  a25=(a25*a04);
+  a04=(a16*a25);
+  a32=(a32-a04);
+  a55=(a55*a18);
+  a55=(a27+a55);
+  a37=(a37*a31);
+  a55=(a55-a37);
+  a54=(a54*a55);
+  a55=(a16*a54);
+  a32=(a32-a55);
+  a57=(a57*a18);
+  a57=(a27+a57);
+  a42=(a42*a31);
+  a57=(a57-a42);
+  a56=(a56*a57);
+  a57=(a16*a56);
+  a32=(a32-a57);
+  a40=(a40*a18);
+  a27=(a27+a40);
+  a45=(a45*a31);
+  a27=(a27-a45);
+  a51=(a51*a27);
+  a27=(a16*a51);
+  a32=(a32-a27);
+  a27=arg[4]? arg[4][28] : 0;
+  a32=(a32*a27);
+  a50=(a50-a47);
+  a47=(a50*a31);
+  a45=arg[4]? arg[4][14] : 0;
+  a40=arg[4]? arg[4][0] : 0;
+  a57=(a25*a40);
+  a42=arg[4]? arg[4][1] : 0;
+  a55=(a42*a14);
+  a57=(a57+a55);
+  a55=arg[4]? arg[4][2] : 0;
+  a37=(a54*a55);
+  a57=(a57+a37);
+  a37=arg[4]? arg[4][3] : 0;
+  a04=(a37*a33);
+  a57=(a57+a04);
+  a04=arg[4]? arg[4][4] : 0;
+  a28=(a56*a04);
+  a57=(a57+a28);
+  a28=arg[4]? arg[4][5] : 0;
+  a58=(a28*a35);
+  a57=(a57+a58);
+  a58=arg[4]? arg[4][6] : 0;
+  a59=(a51*a58);
+  a57=(a57+a59);
+  a59=arg[4]? arg[4][7] : 0;
+  a60=(a59*a13);
+  a57=(a57+a60);
+  a60=arg[4]? arg[4][8] : 0;
+  a60=(a60*a31);
+  a61=arg[4]? arg[4][9] : 0;
+  a62=(a61*a29);
+  a60=(a60+a62);
+  a62=arg[4]? arg[4][10] : 0;
+  a63=(a62*a18);
+  a60=(a60+a63);
+  a63=arg[4]? arg[4][11] : 0;
+  a63=(a63*a31);
+  a60=(a60+a63);
+  a63=(a60*a29);
+  a57=(a57+a63);
+  a63=arg[3]? arg[3][24] : 0;
+  a64=(a63*a29);
+  a65=(a64*a11);
+  a57=(a57+a65);
+  a65=(a64*a30);
+  a57=(a57+a65);
+  a61=(a61*a31);
+  a65=arg[4]? arg[4][12] : 0;
+  a65=(a65*a29);
+  a61=(a61+a65);
+  a65=arg[4]? arg[4][13] : 0;
+  a66=(a65*a18);
+  a61=(a61+a66);
+  a66=(a61*a31);
+  a57=(a57-a66);
+  a66=(a64*a36);
+  a57=(a57-a66);
+  a64=(a64*a41);
+  a57=(a57-a64);
+  a64=(a45*a57);
+  a66=arg[4]? arg[4][20] : 0;
+  a67=arg[4]? arg[4][15] : 0;
+  a67=(a67*a18);
+  a62=(a62*a31);
+  a67=(a67+a62);
+  a65=(a65*a29);
+  a67=(a67+a65);
+  a65=(a67*a31);
+  a62=arg[4]? arg[4][16] : 0;
+  a68=(a62*a14);
+  a65=(a65-a68);
+  a40=(a17*a40);
+  a65=(a65-a40);
+  a40=arg[4]? arg[4][17] : 0;
+  a68=(a40*a33);
+  a65=(a65-a68);
+  a55=(a34*a55);
+  a65=(a65-a55);
+  a55=arg[4]? arg[4][18] : 0;
+  a68=(a55*a35);
+  a65=(a65-a68);
+  a04=(a39*a04);
+  a65=(a65-a04);
+  a04=arg[4]? arg[4][19] : 0;
+  a68=(a04*a13);
+  a65=(a65-a68);
+  a58=(a00*a58);
+  a65=(a65-a58);
+  a60=(a60*a18);
+  a65=(a65-a60);
+  a60=(a63*a18);
+  a58=(a60*a11);
+  a65=(a65-a58);
+  a60=(a60*a30);
+  a65=(a65-a60);
+  a60=(a63*a36);
+  a60=(a60*a18);
+  a65=(a65+a60);
+  a63=(a63*a41);
+  a63=(a63*a18);
+  a65=(a65+a63);
+  a63=(a66*a65);
+  a64=(a64+a63);
+  a61=(a61*a18);
+  a42=(a42*a17);
+  a61=(a61+a42);
+  a37=(a37*a34);
+  a61=(a61+a37);
+  a28=(a28*a39);
+  a61=(a61+a28);
+  a59=(a59*a00);
+  a61=(a61+a59);
+  a67=(a67*a29);
+  a61=(a61-a67);
+  a67=arg[3]? arg[3][23] : 0;
+  a12=(a12*a67);
+  a61=(a61-a12);
+  a19=(a19*a67);
+  a61=(a61-a19);
+  a62=(a62*a25);
+  a61=(a61-a62);
+  a40=(a40*a54);
+  a61=(a61-a40);
+  a55=(a55*a56);
+  a61=(a61-a55);
+  a04=(a04*a51);
+  a61=(a61-a04);
+  a38=(a38*a67);
+  a38=(a38*a36);
+  a61=(a61+a38);
+  a43=(a43*a67);
+  a43=(a43*a41);
+  a61=(a61+a43);
+  a43=arg[4]? arg[4][21] : 0;
+  a43=(a61*a43);
+  a64=(a64+a43);
+  a43=arg[4]? arg[4][29] : 0;
+  a64=(a64*a43);
+  a67=(a64*a52);
+  a47=(a47+a67);
+  a66=(a61*a66);
+  a67=arg[4]? arg[4][23] : 0;
+  a38=(a57*a67);
+  a66=(a66+a38);
+  a38=arg[4]? arg[4][24] : 0;
+  a38=(a65*a38);
+  a66=(a66+a38);
+  a38=(a66*a43);
+  a04=(a38*a49);
+  a47=(a47-a04);
+  a01=(a01-a08);
+  a08=(a01*a29);
+  a47=(a47-a08);
+  a46=(a47*a46);
+  a08=(a53*a29);
+  a61=(a61*a45);
+  a65=(a65*a67);
+  a61=(a61+a65);
+  a65=arg[4]? arg[4][25] : 0;
+  a57=(a57*a65);
+  a61=(a61+a57);
+  a57=(a61*a43);
+  a52=(a57*a52);
+  a08=(a08-a52);
+  a50=(a50*a18);
+  a08=(a08-a50);
+  a66=(a66*a43);
+  a66=(a66*a06);
+  a08=(a08+a66);
+  a10=(a08*a10);
+  a46=(a46+a10);
+  a01=(a01*a18);
+  a53=(a53*a31);
+  a01=(a01-a53);
+  a06=(a64*a06);
+  a01=(a01-a06);
+  a61=(a61*a43);
+  a61=(a61*a49);
+  a01=(a01+a61);
+  a16=(a01*a16);
+  a46=(a46+a16);
+  a32=(a32-a46);
+  if (res[0]!=0) res[0][3]=a32;
+  a32=(a47*a24);
+  a46=(a08*a21);
+  a32=(a32+a46);
+  a46=(a01*a44);
+  a32=(a32-a46);
+  a46=(a02*a24);
+  a16=(a21*a14);
+  a61=(a21*a33);
+  a16=(a16+a61);
+  a61=(a21*a35);
+  a16=(a16+a61);
+  a61=(a21*a13);
+  a16=(a16+a61);
+  a61=(a48*a44);
+  a16=(a16+a61);
+  a46=(a46-a16);
+  a21=(a23*a21);
+  a46=(a46+a21);
+  a21=(a44*a25);
+  a46=(a46-a21);
+  a21=(a44*a54);
+  a46=(a46-a21);
+  a21=(a44*a56);
+  a46=(a46-a21);
+  a44=(a44*a51);
+  a46=(a46-a44);
+  a44=(a24*a17);
+  a46=(a46+a44);
+  a44=(a24*a34);
+  a46=(a46+a44);
+  a44=(a24*a39);
+  a46=(a46+a44);
+  a24=(a24*a00);
+  a46=(a46+a24);
+  a46=(a46*a27);
+  a32=(a32+a46);
+  if (res[0]!=0) res[0][4]=a32;
+  a08=(a08*a26);
+  a47=(a47*a20);
+  a08=(a08-a47);
+  a01=(a01*a22);
+  a08=(a08-a01);
+  a23=(a23*a26);
+  a14=(a26*a14);
+  a33=(a26*a33);
+  a14=(a14+a33);
+  a35=(a26*a35);
+  a14=(a14+a35);
+  a26=(a26*a13);
+  a14=(a14+a26);
+  a48=(a48*a22);
+  a14=(a14+a48);
+  a02=(a02*a20);
+  a14=(a14+a02);
+  a23=(a23-a14);
+  a25=(a22*a25);
+  a23=(a23-a25);
+  a54=(a22*a54);
+  a23=(a23-a54);
+  a56=(a22*a56);
+  a23=(a23-a56);
+  a22=(a22*a51);
+  a23=(a23-a22);
+  a17=(a20*a17);
+  a23=(a23-a17);
+  a34=(a20*a34);
+  a23=(a23-a34);
+  a39=(a20*a39);
+  a23=(a23-a39);
+  a20=(a20*a00);
+  a23=(a23-a20);
+  a20=arg[4]? arg[4][26] : 0;
+  a23=(a23-a20);
+  a23=(a23*a27);
+  a08=(a08+a23);
+  if (res[0]!=0) res[0][5]=a08;
+  a08=5.0000000000000000e-01;
+  a29=(a08*a29);
+  a23=(a29*a09);
+  a27=(a08*a05);
+  a20=(a27*a18);
+  a23=(a23+a20);
+  a20=(a08*a07);
+  a00=(a20*a31);
+  a23=(a23+a00);
+  a23=(-a23);
+  if (res[0]!=0) res[0][6]=a23;
+  a23=(a29*a03);
+  a27=(a27*a31);
+  a23=(a23+a27);
+  a20=(a20*a18);
+  a23=(a23-a20);
+  if (res[0]!=0) res[0][7]=a23;
+  a07=(a29*a07);
+  a03=(a08*a03);
+  a23=(a03*a18);
+  a07=(a07+a23);
+  a08=(a08*a09);
+  a09=(a08*a31);
+  a07=(a07-a09);
+  if (res[0]!=0) res[0][8]=a07;
+  a03=(a03*a31);
+  a08=(a08*a18);
+  a03=(a03+a08);
+  a29=(a29*a05);
+  a03=(a03-a29);
+  if (res[0]!=0) res[0][9]=a03;
+  if (res[0]!=0) res[0][10]=a38;
+  if (res[0]!=0) res[0][11]=a57;
+  if (res[0]!=0) res[0][12]=a64;
+  a64=arg[3]? arg[3][26] : 0;
+  a11=(a64-a11);
+  a57=arg[3]? arg[3][25] : 0;
+  a38=arg[1]? arg[1][0] : 0;
+  a38=(a57*a38);
+  a11=(a11+a38);
+  a38=casadi_fmin(a15,a11);
+  a03=arg[4]? arg[4][30] : 0;
+  a38=(a38*a03);
+  a11=casadi_fmax(a15,a11);
+  a29=arg[4]? arg[4][31] : 0;
+  a11=(a11*a29);
+  a38=(a38+a11);
+  if (res[0]!=0) res[0][13]=a38;
+  a30=(a64-a30);
+  a38=arg[1]? arg[1][1] : 0;
+  a38=(a57*a38);
+  a30=(a30+a38);
+  a38=casadi_fmin(a15,a30);
+  a38=(a38*a03);
+  a30=casadi_fmax(a15,a30);
+  a30=(a30*a29);
+  a38=(a38+a30);
+  if (res[0]!=0) res[0][14]=a38;
+  a36=(a64-a36);
+  a38=arg[1]? arg[1][2] : 0;
+  a38=(a57*a38);
+  a36=(a36+a38);
+  a38=casadi_fmin(a15,a36);
+  a38=(a38*a03);
+  a36=casadi_fmax(a15,a36);
+  a36=(a36*a29);
+  a38=(a38+a36);
+  if (res[0]!=0) res[0][15]=a38;
+  a64=(a64-a41);
+  a41=arg[1]? arg[1][3] : 0;
+  a57=(a57*a41);
+  a64=(a64+a57);
+  a57=casadi_fmin(a15,a64);
+  a57=(a57*a03);
+  a15=casadi_fmax(a15,a64);
+  a15=(a15*a29);
+  a57=(a57+a15);
+  if (res[0]!=0) res[0][16]=a57;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  res[0] = o0;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_fast_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_full_paper_kernel_dynamics_fast_release(int mem) {
+}
+
+void iris_gazebo_full_paper_kernel_dynamics_fast_incref(void) {
+}
+
+void iris_gazebo_full_paper_kernel_dynamics_fast_decref(void) {
+}
+
+casadi_int iris_gazebo_full_paper_kernel_dynamics_fast_n_in(void) { return 5;}
+
+casadi_int iris_gazebo_full_paper_kernel_dynamics_fast_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_full_paper_kernel_dynamics_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_dynamics_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_dynamics_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_dynamics_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s2;
+    case 2: return casadi_s7;
+    case 3: return casadi_s3;
+    case 4: return casadi_s6;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_dynamics_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_full_paper_kernel_controller_setup:(i0[36],i1[16])->(o0[80]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][30] : 0;
+  a00=(a00*a01);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=5.0000000000000000e-01;
+  a01=arg[1]? arg[1][15] : 0;
+  a00=(a00<a01);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=(!a00);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=4.;
+  a01=arg[1]? arg[1][14] : 0;
+  a00=(a00*a01);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=1.;
+  a02=arg[0]? arg[0][11] : 0;
+  a03=arg[0]? arg[0][20] : 0;
+  a02=(a02-a03);
+  a04=casadi_sq(a02);
+  a04=(a00+a04);
+  a05=arg[0]? arg[0][19] : 0;
+  a06=arg[0]? arg[0][7] : 0;
+  a06=(a05-a06);
+  a07=casadi_sq(a06);
+  a04=(a04+a07);
+  a07=arg[0]? arg[0][23] : 0;
+  a08=arg[0]? arg[0][22] : 0;
+  a07=(a07/a08);
+  a09=casadi_sq(a07);
+  a04=(a04+a09);
+  a04=sqrt(a04);
+  a09=(1./a04);
+  a10=arg[0]? arg[0][14] : 0;
+  a10=(a10-a03);
+  a02=(a02/a04);
+  a11=(a10*a02);
+  a11=(a09+a11);
+  a12=arg[0]? arg[0][10] : 0;
+  a12=(a05-a12);
+  a06=(a06/a04);
+  a13=(a12*a06);
+  a11=(a11+a13);
+  a13=(a07/a04);
+  a14=(a07*a13);
+  a11=(a11-a14);
+  a15=(a11/a04);
+  a15=(a00-a15);
+  a16=arg[0]? arg[0][12] : 0;
+  a16=(a16-a03);
+  a17=(a16*a02);
+  a17=(a09+a17);
+  a18=arg[0]? arg[0][8] : 0;
+  a18=(a05-a18);
+  a19=(a18*a06);
+  a17=(a17+a19);
+  a17=(a17+a14);
+  a19=(a17/a04);
+  a19=(a00-a19);
+  a20=casadi_sq(a19);
+  a21=(a17*a02);
+  a16=(a16-a21);
+  a21=casadi_sq(a16);
+  a20=(a20+a21);
+  a21=(a17*a06);
+  a18=(a18-a21);
+  a21=casadi_sq(a18);
+  a20=(a20+a21);
+  a21=(a17*a13);
+  a21=(a21-a07);
+  a22=casadi_sq(a21);
+  a20=(a20+a22);
+  a20=sqrt(a20);
+  a19=(a19/a20);
+  a22=(a15*a19);
+  a23=(a11*a02);
+  a10=(a10-a23);
+  a16=(a16/a20);
+  a23=(a10*a16);
+  a22=(a22+a23);
+  a23=(a11*a06);
+  a12=(a12-a23);
+  a18=(a18/a20);
+  a23=(a12*a18);
+  a22=(a22+a23);
+  a23=(a11*a13);
+  a23=(a07+a23);
+  a21=(a21/a20);
+  a24=(a23*a21);
+  a22=(a22+a24);
+  a24=(a22*a19);
+  a15=(a15-a24);
+  a24=arg[0]? arg[0][13] : 0;
+  a24=(a24-a03);
+  a03=(a24*a02);
+  a03=(a09+a03);
+  a25=arg[0]? arg[0][9] : 0;
+  a05=(a05-a25);
+  a25=(a05*a06);
+  a03=(a03+a25);
+  a03=(a03-a14);
+  a14=(a03/a04);
+  a00=(a00-a14);
+  a14=(a00*a19);
+  a25=(a03*a02);
+  a24=(a24-a25);
+  a25=(a24*a16);
+  a14=(a14+a25);
+  a25=(a03*a06);
+  a05=(a05-a25);
+  a25=(a05*a18);
+  a14=(a14+a25);
+  a25=(a03*a13);
+  a07=(a07+a25);
+  a25=(a07*a21);
+  a14=(a14+a25);
+  a25=(a14*a19);
+  a00=(a00-a25);
+  a25=casadi_sq(a00);
+  a26=(a14*a16);
+  a24=(a24-a26);
+  a26=casadi_sq(a24);
+  a25=(a25+a26);
+  a26=(a14*a18);
+  a05=(a05-a26);
+  a26=casadi_sq(a05);
+  a25=(a25+a26);
+  a26=(a14*a21);
+  a07=(a07-a26);
+  a26=casadi_sq(a07);
+  a25=(a25+a26);
+  a25=sqrt(a25);
+  a00=(a00/a25);
+  a26=(a15*a00);
+  a27=(a22*a16);
+  a10=(a10-a27);
+  a24=(a24/a25);
+  a27=(a10*a24);
+  a26=(a26+a27);
+  a27=(a22*a18);
+  a12=(a12-a27);
+  a05=(a05/a25);
+  a27=(a12*a05);
+  a26=(a26+a27);
+  a27=(a22*a21);
+  a23=(a23-a27);
+  a07=(a07/a25);
+  a27=(a23*a07);
+  a26=(a26+a27);
+  a27=(a26*a00);
+  a15=(a15-a27);
+  a27=casadi_sq(a15);
+  a28=(a26*a24);
+  a10=(a10-a28);
+  a28=casadi_sq(a10);
+  a27=(a27+a28);
+  a28=(a26*a05);
+  a12=(a12-a28);
+  a28=casadi_sq(a12);
+  a27=(a27+a28);
+  a28=(a26*a07);
+  a23=(a23-a28);
+  a28=casadi_sq(a23);
+  a27=(a27+a28);
+  a27=sqrt(a27);
+  a15=(a15/a27);
+  a15=(a15/a27);
+  a28=(a11*a15);
+  a09=(a09-a28);
+  a28=(a26*a15);
+  a00=(a00-a28);
+  a00=(a00/a25);
+  a28=(a03*a00);
+  a09=(a09-a28);
+  a28=(a22*a15);
+  a19=(a19-a28);
+  a28=(a14*a00);
+  a19=(a19-a28);
+  a19=(a19/a20);
+  a28=(a17*a19);
+  a09=(a09-a28);
+  a09=(a09/a04);
+  if (res[0]!=0) res[0][4]=a09;
+  a28=arg[1]? arg[1][11] : 0;
+  a28=(-a28);
+  if (res[0]!=0) res[0][5]=a28;
+  if (res[0]!=0) res[0][6]=a02;
+  if (res[0]!=0) res[0][7]=a06;
+  a10=(a10/a27);
+  if (res[0]!=0) res[0][8]=a10;
+  a12=(a12/a27);
+  if (res[0]!=0) res[0][9]=a12;
+  if (res[0]!=0) res[0][10]=a27;
+  if (res[0]!=0) res[0][11]=a11;
+  if (res[0]!=0) res[0][12]=a24;
+  if (res[0]!=0) res[0][13]=a05;
+  if (res[0]!=0) res[0][14]=a26;
+  if (res[0]!=0) res[0][15]=a25;
+  if (res[0]!=0) res[0][16]=a03;
+  if (res[0]!=0) res[0][17]=a16;
+  if (res[0]!=0) res[0][18]=a18;
+  if (res[0]!=0) res[0][19]=a22;
+  if (res[0]!=0) res[0][20]=a14;
+  if (res[0]!=0) res[0][21]=a20;
+  if (res[0]!=0) res[0][22]=a17;
+  if (res[0]!=0) res[0][23]=a04;
+  a18=9.9999999999999998e-13;
+  a16=casadi_fmax(a09,a18);
+  if (res[0]!=0) res[0][24]=a16;
+  a05=casadi_fmax(a19,a18);
+  if (res[0]!=0) res[0][25]=a05;
+  a24=casadi_fmax(a00,a18);
+  if (res[0]!=0) res[0][26]=a24;
+  a12=casadi_fmax(a15,a18);
+  if (res[0]!=0) res[0][27]=a12;
+  a10=(a01/a16);
+  if (res[0]!=0) res[0][28]=a10;
+  a10=(a01/a05);
+  if (res[0]!=0) res[0][29]=a10;
+  a10=(a01/a24);
+  if (res[0]!=0) res[0][30]=a10;
+  a01=(a01/a12);
+  if (res[0]!=0) res[0][31]=a01;
+  a01=casadi_fabs(a09);
+  a01=(a18<a01);
+  if (res[0]!=0) res[0][32]=a01;
+  a01=(!a01);
+  a10=-1.0000000000000000e+30;
+  a06=(a01?a10:0);
+  if (res[0]!=0) res[0][33]=a06;
+  if (res[0]!=0) res[0][34]=a19;
+  a06=casadi_fabs(a19);
+  a06=(a18<a06);
+  if (res[0]!=0) res[0][35]=a06;
+  a06=(!a06);
+  if (res[0]!=0) res[0][36]=a06;
+  if (res[0]!=0) res[0][37]=a00;
+  a06=casadi_fabs(a00);
+  a06=(a18<a06);
+  if (res[0]!=0) res[0][38]=a06;
+  a06=(!a06);
+  if (res[0]!=0) res[0][39]=a06;
+  if (res[0]!=0) res[0][40]=a15;
+  a06=casadi_fabs(a15);
+  a06=(a18<a06);
+  if (res[0]!=0) res[0][41]=a06;
+  a06=(!a06);
+  if (res[0]!=0) res[0][42]=a06;
+  a06=1.0000000000000000e+30;
+  a01=(a01?a06:0);
+  if (res[0]!=0) res[0][43]=a01;
+  a01=arg[1]? arg[1][12] : 0;
+  a01=(-a01);
+  if (res[0]!=0) res[0][44]=a01;
+  a01=arg[1]? arg[1][13] : 0;
+  a01=(-a01);
+  if (res[0]!=0) res[0][45]=a01;
+  a23=(a23/a27);
+  a23=(a23/a27);
+  a11=(a11*a23);
+  a13=(a13+a11);
+  a26=(a26*a23);
+  a07=(a07-a26);
+  a07=(a07/a25);
+  a03=(a03*a07);
+  a13=(a13+a03);
+  a22=(a22*a23);
+  a21=(a21-a22);
+  a14=(a14*a07);
+  a21=(a21-a14);
+  a21=(a21/a20);
+  a17=(a17*a21);
+  a13=(a13+a17);
+  a13=(a13/a04);
+  if (res[0]!=0) res[0][46]=a13;
+  a17=casadi_fabs(a13);
+  a17=(a18<a17);
+  if (res[0]!=0) res[0][47]=a17;
+  a17=(!a17);
+  a10=(a17?a10:0);
+  if (res[0]!=0) res[0][48]=a10;
+  if (res[0]!=0) res[0][49]=a21;
+  a10=casadi_fabs(a21);
+  a10=(a18<a10);
+  if (res[0]!=0) res[0][50]=a10;
+  a10=(!a10);
+  if (res[0]!=0) res[0][51]=a10;
+  if (res[0]!=0) res[0][52]=a07;
+  a10=casadi_fabs(a07);
+  a10=(a18<a10);
+  if (res[0]!=0) res[0][53]=a10;
+  a10=(!a10);
+  if (res[0]!=0) res[0][54]=a10;
+  if (res[0]!=0) res[0][55]=a23;
+  a10=casadi_fabs(a23);
+  a18=(a18<a10);
+  if (res[0]!=0) res[0][56]=a18;
+  a18=(!a18);
+  if (res[0]!=0) res[0][57]=a18;
+  a17=(a17?a06:0);
+  if (res[0]!=0) res[0][58]=a17;
+  a08=sqrt(a08);
+  if (res[0]!=0) res[0][59]=a08;
+  a17=arg[1]? arg[1][3] : 0;
+  a17=(-a17);
+  if (res[0]!=0) res[0][60]=a17;
+  a27=(1./a27);
+  if (res[0]!=0) res[0][61]=a27;
+  a25=(1./a25);
+  if (res[0]!=0) res[0][62]=a25;
+  a20=(1./a20);
+  if (res[0]!=0) res[0][63]=a20;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][64]=a04;
+  a16=(1./a16);
+  if (res[0]!=0) res[0][65]=a16;
+  a05=(1./a05);
+  if (res[0]!=0) res[0][66]=a05;
+  a24=(1./a24);
+  if (res[0]!=0) res[0][67]=a24;
+  a12=(1./a12);
+  if (res[0]!=0) res[0][68]=a12;
+  a09=(1./a09);
+  if (res[0]!=0) res[0][69]=a09;
+  a19=(1./a19);
+  if (res[0]!=0) res[0][70]=a19;
+  a00=(1./a00);
+  if (res[0]!=0) res[0][71]=a00;
+  a15=(1./a15);
+  if (res[0]!=0) res[0][72]=a15;
+  a15=1.5915494309189535e-01;
+  if (res[0]!=0) res[0][73]=a15;
+  a13=(1./a13);
+  if (res[0]!=0) res[0][74]=a13;
+  a21=(1./a21);
+  if (res[0]!=0) res[0][75]=a21;
+  a07=(1./a07);
+  if (res[0]!=0) res[0][76]=a07;
+  a23=(1./a23);
+  if (res[0]!=0) res[0][77]=a23;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][78]=a08;
+  a08=arg[0]? arg[0][25] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][79]=a08;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_setup_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_full_paper_kernel_controller_setup_release(int mem) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_setup_incref(void) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_setup_decref(void) {
+}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_setup_n_in(void) { return 2;}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_setup_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_full_paper_kernel_controller_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_full_paper_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_full_paper_kernel_controller_fast:(i0[17],i1,i2[4],i3[36],i4[16],i5,i6[80])->(o0[4],o1) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38;
+  a00=arg[6]? arg[6][1] : 0;
+  a01=arg[6]? arg[6][0] : 0;
+  a02=arg[4]? arg[4][0] : 0;
+  a03=arg[2]? arg[2][0] : 0;
+  a04=arg[0]? arg[0][2] : 0;
+  a03=(a03-a04);
+  a02=(a02*a03);
+  a01=(a01+a02);
+  a02=arg[4]? arg[4][2] : 0;
+  a04=arg[0]? arg[0][5] : 0;
+  a02=(a02*a04);
+  a01=(a01-a02);
+  a02=arg[4]? arg[4][1] : 0;
+  a04=arg[1]? arg[1][0] : 0;
+  a02=(a02*a04);
+  a01=(a01+a02);
+  a02=1.;
+  a05=arg[0]? arg[0][7] : 0;
+  a06=casadi_sq(a05);
+  a07=arg[0]? arg[0][8] : 0;
+  a08=casadi_sq(a07);
+  a06=(a06+a08);
+  a06=(2.*a06);
+  a06=(a02-a06);
+  a09=5.0000000000000000e-01;
+  a09=casadi_fmax(a06,a09);
+  a09=(a01/a09);
+  a00=(a00?a09:0);
+  a09=arg[6]? arg[6][2] : 0;
+  a09=(a09?a01:0);
+  a00=(a00+a09);
+  a09=0.;
+  a01=casadi_fmax(a00,a09);
+  a10=arg[6]? arg[6][3] : 0;
+  a01=casadi_fmin(a01,a10);
+  a11=arg[6]? arg[6][4] : 0;
+  a12=(a01*a11);
+  a13=9.9999999999999998e-13;
+  a14=arg[6]? arg[6][6] : 0;
+  a15=arg[4]? arg[4][6] : 0;
+  a16=arg[4]? arg[4][5] : 0;
+  a17=arg[2]? arg[2][1] : 0;
+  a18=arg[0]? arg[0][9] : 0;
+  a19=(a07*a18);
+  a20=arg[0]? arg[0][6] : 0;
+  a21=(a20*a05);
+  a19=(a19+a21);
+  a19=(2.*a19);
+  a19=atan2(a19,a06);
+  a17=(a17-a19);
+  a16=(a16*a17);
+  a17=arg[6]? arg[6][5] : 0;
+  a16=casadi_fmax(a16,a17);
+  a19=arg[4]? arg[4][11] : 0;
+  a16=casadi_fmin(a16,a19);
+  a06=arg[0]? arg[0][10] : 0;
+  a16=(a16-a06);
+  a15=(a15*a16);
+  a14=(a14*a15);
+  a16=arg[6]? arg[6][7] : 0;
+  a06=arg[4]? arg[4][8] : 0;
+  a21=arg[4]? arg[4][7] : 0;
+  a22=arg[2]? arg[2][2] : 0;
+  a23=(a20*a07);
+  a24=(a05*a18);
+  a23=(a23-a24);
+  a23=(2.*a23);
+  a24=-1.;
+  a23=casadi_fmax(a23,a24);
+  a23=casadi_fmin(a23,a02);
+  a23=asin(a23);
+  a22=(a22-a23);
+  a21=(a21*a22);
+  a21=casadi_fmax(a21,a17);
+  a21=casadi_fmin(a21,a19);
+  a19=arg[0]? arg[0][11] : 0;
+  a21=(a21-a19);
+  a06=(a06*a21);
+  a16=(a16*a06);
+  a14=(a14+a16);
+  a16=arg[6]? arg[6][11] : 0;
+  a21=arg[6]? arg[6][8] : 0;
+  a21=(a21*a15);
+  a19=arg[6]? arg[6][9] : 0;
+  a19=(a19*a06);
+  a21=(a21+a19);
+  a19=arg[6]? arg[6][61] : 0;
+  a21=(a21*a19);
+  a16=(a16*a21);
+  a14=(a14-a16);
+  a16=arg[6]? arg[6][16] : 0;
+  a19=arg[6]? arg[6][12] : 0;
+  a19=(a19*a15);
+  a17=arg[6]? arg[6][13] : 0;
+  a17=(a17*a06);
+  a19=(a19+a17);
+  a17=arg[6]? arg[6][14] : 0;
+  a17=(a17*a21);
+  a19=(a19-a17);
+  a17=arg[6]? arg[6][62] : 0;
+  a19=(a19*a17);
+  a16=(a16*a19);
+  a14=(a14-a16);
+  a16=arg[6]? arg[6][22] : 0;
+  a17=arg[6]? arg[6][17] : 0;
+  a17=(a17*a15);
+  a15=arg[6]? arg[6][18] : 0;
+  a15=(a15*a06);
+  a17=(a17+a15);
+  a15=arg[6]? arg[6][19] : 0;
+  a15=(a15*a21);
+  a17=(a17-a15);
+  a15=arg[6]? arg[6][20] : 0;
+  a15=(a15*a19);
+  a17=(a17-a15);
+  a15=arg[6]? arg[6][63] : 0;
+  a17=(a17*a15);
+  a16=(a16*a17);
+  a14=(a14-a16);
+  a16=arg[6]? arg[6][64] : 0;
+  a14=(a14*a16);
+  a16=arg[6]? arg[6][65] : 0;
+  a16=(a14*a16);
+  a15=arg[6]? arg[6][66] : 0;
+  a15=(a17*a15);
+  a06=casadi_fmin(a16,a15);
+  a22=arg[6]? arg[6][67] : 0;
+  a22=(a19*a22);
+  a06=casadi_fmin(a06,a22);
+  a23=arg[6]? arg[6][68] : 0;
+  a23=(a21*a23);
+  a06=casadi_fmin(a06,a23);
+  a16=(a16-a06);
+  a24=(a13<a16);
+  a25=arg[6]? arg[6][28] : 0;
+  a25=(a25/a16);
+  a25=(a24?a25:0);
+  a24=(!a24);
+  a24=(a24?a02:0);
+  a25=(a25+a24);
+  a25=casadi_fmin(a02,a25);
+  a15=(a15-a06);
+  a24=(a13<a15);
+  a16=arg[6]? arg[6][29] : 0;
+  a16=(a16/a15);
+  a16=(a24?a16:0);
+  a24=(!a24);
+  a24=(a24?a02:0);
+  a16=(a16+a24);
+  a25=casadi_fmin(a25,a16);
+  a22=(a22-a06);
+  a16=(a13<a22);
+  a24=arg[6]? arg[6][30] : 0;
+  a24=(a24/a22);
+  a24=(a16?a24:0);
+  a16=(!a16);
+  a16=(a16?a02:0);
+  a24=(a24+a16);
+  a25=casadi_fmin(a25,a24);
+  a23=(a23-a06);
+  a13=(a13<a23);
+  a06=arg[6]? arg[6][31] : 0;
+  a06=(a06/a23);
+  a06=(a13?a06:0);
+  a13=(!a13);
+  a13=(a13?a02:0);
+  a06=(a06+a13);
+  a25=casadi_fmin(a25,a06);
+  a14=(a25*a14);
+  a12=(a12+a14);
+  a14=arg[6]? arg[6][41] : 0;
+  a06=arg[6]? arg[6][38] : 0;
+  a13=arg[6]? arg[6][35] : 0;
+  a23=arg[6]? arg[6][32] : 0;
+  a24=-1.0000000000000000e+30;
+  a16=arg[6]? arg[6][69] : 0;
+  a22=(a12*a16);
+  a22=(-a22);
+  a22=(a23?a22:0);
+  a15=arg[4]? arg[4][14] : 0;
+  a26=(a15-a12);
+  a26=(a26*a16);
+  a26=(a23?a26:0);
+  a16=casadi_fmin(a22,a26);
+  a16=casadi_fmax(a24,a16);
+  a16=(a23?a16:0);
+  a27=arg[6]? arg[6][33] : 0;
+  a16=(a16+a27);
+  a27=arg[6]? arg[6][34] : 0;
+  a28=(a01*a27);
+  a17=(a25*a17);
+  a28=(a28+a17);
+  a17=arg[6]? arg[6][70] : 0;
+  a29=(a28*a17);
+  a29=(-a29);
+  a29=(a13?a29:0);
+  a30=(a15-a28);
+  a30=(a30*a17);
+  a30=(a13?a30:0);
+  a17=casadi_fmin(a29,a30);
+  a17=casadi_fmax(a16,a17);
+  a17=(a13?a17:0);
+  a31=arg[6]? arg[6][36] : 0;
+  a16=(a31?a16:0);
+  a17=(a17+a16);
+  a16=arg[6]? arg[6][37] : 0;
+  a32=(a01*a16);
+  a19=(a25*a19);
+  a32=(a32+a19);
+  a19=arg[6]? arg[6][71] : 0;
+  a33=(a32*a19);
+  a33=(-a33);
+  a33=(a06?a33:0);
+  a34=(a15-a32);
+  a34=(a34*a19);
+  a34=(a06?a34:0);
+  a19=casadi_fmin(a33,a34);
+  a19=casadi_fmax(a17,a19);
+  a19=(a06?a19:0);
+  a35=arg[6]? arg[6][39] : 0;
+  a17=(a35?a17:0);
+  a19=(a19+a17);
+  a17=arg[6]? arg[6][40] : 0;
+  a36=(a01*a17);
+  a25=(a25*a21);
+  a36=(a36+a25);
+  a25=arg[6]? arg[6][72] : 0;
+  a21=(a36*a25);
+  a21=(-a21);
+  a21=(a14?a21:0);
+  a37=(a15-a36);
+  a37=(a37*a25);
+  a37=(a14?a37:0);
+  a25=casadi_fmin(a21,a37);
+  a25=casadi_fmax(a19,a25);
+  a25=(a14?a25:0);
+  a38=arg[6]? arg[6][42] : 0;
+  a19=(a38?a19:0);
+  a25=(a25+a19);
+  a25=casadi_fmax(a09,a25);
+  a19=1.0000000000000000e+30;
+  a22=casadi_fmax(a22,a26);
+  a22=casadi_fmin(a19,a22);
+  a23=(a23?a22:0);
+  a22=arg[6]? arg[6][43] : 0;
+  a23=(a23+a22);
+  a29=casadi_fmax(a29,a30);
+  a29=casadi_fmin(a23,a29);
+  a13=(a13?a29:0);
+  a31=(a31?a23:0);
+  a13=(a13+a31);
+  a33=casadi_fmax(a33,a34);
+  a33=casadi_fmin(a13,a33);
+  a06=(a06?a33:0);
+  a35=(a35?a13:0);
+  a06=(a06+a35);
+  a21=casadi_fmax(a21,a37);
+  a21=casadi_fmin(a06,a21);
+  a14=(a14?a21:0);
+  a38=(a38?a06:0);
+  a14=(a14+a38);
+  a25=casadi_fmin(a25,a14);
+  a11=(a25*a11);
+  a12=(a12+a11);
+  a11=arg[4]? arg[4][10] : 0;
+  a14=arg[4]? arg[4][9] : 0;
+  a38=arg[2]? arg[2][3] : 0;
+  a05=(a05*a07);
+  a20=(a20*a18);
+  a05=(a05+a20);
+  a05=(2.*a05);
+  a18=casadi_sq(a18);
+  a08=(a08+a18);
+  a08=(2.*a08);
+  a08=(a02-a08);
+  a05=atan2(a05,a08);
+  a38=(a38-a05);
+  a05=6.2831853071795862e+00;
+  a08=3.1415926535897931e+00;
+  a08=(a38+a08);
+  a18=arg[6]? arg[6][73] : 0;
+  a08=(a08*a18);
+  a08=floor(a08);
+  a05=(a05*a08);
+  a38=(a38-a05);
+  a14=(a14*a38);
+  a38=arg[6]? arg[6][44] : 0;
+  a14=casadi_fmax(a14,a38);
+  a38=arg[4]? arg[4][12] : 0;
+  a14=casadi_fmin(a14,a38);
+  a38=arg[0]? arg[0][12] : 0;
+  a14=(a14-a38);
+  a11=(a11*a14);
+  a14=arg[6]? arg[6][45] : 0;
+  a11=casadi_fmax(a11,a14);
+  a14=arg[4]? arg[4][13] : 0;
+  a11=casadi_fmin(a11,a14);
+  a14=arg[6]? arg[6][56] : 0;
+  a38=arg[6]? arg[6][53] : 0;
+  a05=arg[6]? arg[6][50] : 0;
+  a08=arg[6]? arg[6][47] : 0;
+  a18=arg[6]? arg[6][74] : 0;
+  a20=(a12*a18);
+  a20=(a08?a20:0);
+  a07=(a15-a12);
+  a07=(a07*a18);
+  a07=(-a07);
+  a07=(a08?a07:0);
+  a18=casadi_fmin(a20,a07);
+  a24=casadi_fmax(a24,a18);
+  a24=(a08?a24:0);
+  a18=arg[6]? arg[6][48] : 0;
+  a24=(a24+a18);
+  a27=(a25*a27);
+  a28=(a28+a27);
+  a27=arg[6]? arg[6][75] : 0;
+  a18=(a28*a27);
+  a18=(-a18);
+  a18=(a05?a18:0);
+  a06=(a15-a28);
+  a06=(a06*a27);
+  a06=(a05?a06:0);
+  a27=casadi_fmin(a18,a06);
+  a27=casadi_fmax(a24,a27);
+  a27=(a05?a27:0);
+  a21=arg[6]? arg[6][51] : 0;
+  a24=(a21?a24:0);
+  a27=(a27+a24);
+  a16=(a25*a16);
+  a32=(a32+a16);
+  a16=arg[6]? arg[6][76] : 0;
+  a24=(a32*a16);
+  a24=(-a24);
+  a24=(a38?a24:0);
+  a37=(a15-a32);
+  a37=(a37*a16);
+  a37=(a38?a37:0);
+  a16=casadi_fmin(a24,a37);
+  a16=casadi_fmax(a27,a16);
+  a16=(a38?a16:0);
+  a35=arg[6]? arg[6][54] : 0;
+  a27=(a35?a27:0);
+  a16=(a16+a27);
+  a25=(a25*a17);
+  a36=(a36+a25);
+  a25=arg[6]? arg[6][77] : 0;
+  a17=(a36*a25);
+  a17=(-a17);
+  a17=(a14?a17:0);
+  a27=(a15-a36);
+  a27=(a27*a25);
+  a27=(a14?a27:0);
+  a25=casadi_fmin(a17,a27);
+  a25=casadi_fmax(a16,a25);
+  a25=(a14?a25:0);
+  a13=arg[6]? arg[6][57] : 0;
+  a16=(a13?a16:0);
+  a25=(a25+a16);
+  a25=casadi_fmin(a25,a09);
+  a11=casadi_fmax(a11,a25);
+  a20=casadi_fmax(a20,a07);
+  a19=casadi_fmin(a19,a20);
+  a08=(a08?a19:0);
+  a19=arg[6]? arg[6][58] : 0;
+  a08=(a08+a19);
+  a18=casadi_fmax(a18,a06);
+  a18=casadi_fmin(a08,a18);
+  a05=(a05?a18:0);
+  a21=(a21?a08:0);
+  a05=(a05+a21);
+  a24=casadi_fmax(a24,a37);
+  a24=casadi_fmin(a05,a24);
+  a38=(a38?a24:0);
+  a35=(a35?a05:0);
+  a38=(a38+a35);
+  a17=casadi_fmax(a17,a27);
+  a17=casadi_fmin(a38,a17);
+  a14=(a14?a17:0);
+  a13=(a13?a38:0);
+  a14=(a14+a13);
+  a14=casadi_fmax(a14,a09);
+  a11=casadi_fmin(a11,a14);
+  a14=arg[6]? arg[6][46] : 0;
+  a14=(a11*a14);
+  a12=(a12-a14);
+  a12=casadi_fmax(a12,a09);
+  a12=casadi_fmin(a12,a15);
+  a12=casadi_fmax(a12,a09);
+  a12=sqrt(a12);
+  a14=arg[6]? arg[6][78] : 0;
+  a12=(a12*a14);
+  a13=arg[3]? arg[3][26] : 0;
+  a12=(a12-a13);
+  a38=arg[6]? arg[6][79] : 0;
+  a12=(a12*a38);
+  a12=casadi_fmax(a12,a09);
+  a12=casadi_fmin(a12,a02);
+  if (res[0]!=0) res[0][0]=a12;
+  a12=arg[6]? arg[6][49] : 0;
+  a12=(a11*a12);
+  a28=(a28+a12);
+  a28=casadi_fmax(a28,a09);
+  a28=casadi_fmin(a28,a15);
+  a28=casadi_fmax(a28,a09);
+  a28=sqrt(a28);
+  a28=(a28*a14);
+  a28=(a28-a13);
+  a28=(a28*a38);
+  a28=casadi_fmax(a28,a09);
+  a28=casadi_fmin(a28,a02);
+  if (res[0]!=0) res[0][1]=a28;
+  a28=arg[6]? arg[6][52] : 0;
+  a28=(a11*a28);
+  a32=(a32+a28);
+  a32=casadi_fmax(a32,a09);
+  a32=casadi_fmin(a32,a15);
+  a32=casadi_fmax(a32,a09);
+  a32=sqrt(a32);
+  a32=(a32*a14);
+  a32=(a32-a13);
+  a32=(a32*a38);
+  a32=casadi_fmax(a32,a09);
+  a32=casadi_fmin(a32,a02);
+  if (res[0]!=0) res[0][2]=a32;
+  a32=arg[6]? arg[6][55] : 0;
+  a11=(a11*a32);
+  a36=(a36+a11);
+  a36=casadi_fmax(a36,a09);
+  a36=casadi_fmin(a36,a15);
+  a36=casadi_fmax(a36,a09);
+  a36=sqrt(a36);
+  a36=(a36*a14);
+  a36=(a36-a13);
+  a36=(a36*a38);
+  a36=casadi_fmax(a36,a09);
+  a36=casadi_fmin(a36,a02);
+  if (res[0]!=0) res[0][3]=a36;
+  a10=(a10<=a00);
+  a36=(a00<=a09);
+  a10=(a10||a36);
+  a00=(a00-a01);
+  a00=(a03*a00);
+  a09=(a09<a00);
+  a10=(a10&&a09);
+  a09=arg[4]? arg[4][4] : 0;
+  a00=casadi_fabs(a03);
+  a09=(a09<=a00);
+  a10=(a10||a09);
+  a10=(!a10);
+  a09=arg[5]? arg[5][0] : 0;
+  a03=(a03*a09);
+  a10=(a10?a03:0);
+  a04=(a04+a10);
+  a10=arg[6]? arg[6][60] : 0;
+  a04=casadi_fmax(a04,a10);
+  a10=arg[4]? arg[4][3] : 0;
+  a04=casadi_fmin(a04,a10);
+  if (res[1]!=0) res[1][0]=a04;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_full_paper_kernel_controller_fast_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_full_paper_kernel_controller_fast_release(int mem) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_fast_incref(void) {
+}
+
+void iris_gazebo_full_paper_kernel_controller_fast_decref(void) {
+}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_fast_n_in(void) { return 7;}
+
+casadi_int iris_gazebo_full_paper_kernel_controller_fast_n_out(void) { return 2;}
+
+casadi_real iris_gazebo_full_paper_kernel_controller_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_full_paper_kernel_controller_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s1;
+    case 6: return casadi_s8;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_full_paper_kernel_controller_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_full_paper_kernel_controller_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_full_paper_kernel_controller_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+

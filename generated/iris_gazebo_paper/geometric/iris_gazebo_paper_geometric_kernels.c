@@ -1,0 +1,3501 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) iris_gazebo_paper_geometric_casadi_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_s8 CASADI_PREFIX(s8)
+#define casadi_sq CASADI_PREFIX(sq)
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+/* Configuration this file was compiled with */
+void iris_gazebo_paper_geometric_casadi_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+int iris_gazebo_paper_geometric_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+int iris_gazebo_paper_geometric_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {17, 1, 1};
+static const casadi_int casadi_s1[3] = {3, 1, 1};
+static const casadi_int casadi_s2[3] = {14, 1, 1};
+static const casadi_int casadi_s3[3] = {36, 1, 1};
+static const casadi_int casadi_s4[3] = {13, 1, 1};
+static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {18, 1, 1};
+static const casadi_int casadi_s7[3] = {4, 1, 1};
+static const casadi_int casadi_s8[3] = {86, 1, 1};
+
+/* iris_gazebo_paper_geometric_kernel_controller:(i0[17],i1[3],i2[14],i3[36],i4[13],i5,i6[18])->(o0[4],o1[3]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80;
+  a00=arg[3]? arg[3][0] : 0;
+  a01=arg[2]? arg[2][6] : 0;
+  a01=(a00*a01);
+  a02=arg[4]? arg[4][0] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=arg[2]? arg[2][0] : 0;
+  a03=(a03-a04);
+  a04=(a02*a03);
+  a05=arg[4]? arg[4][1] : 0;
+  a06=arg[0]? arg[0][3] : 0;
+  a07=arg[2]? arg[2][3] : 0;
+  a06=(a06-a07);
+  a06=(a05*a06);
+  a04=(a04+a06);
+  a06=arg[4]? arg[4][2] : 0;
+  a07=arg[1]? arg[1][0] : 0;
+  a08=(a06*a07);
+  a04=(a04+a08);
+  a01=(a01-a04);
+  a04=1.;
+  a08=arg[3]? arg[3][30] : 0;
+  a09=(a00*a08);
+  a10=arg[0]? arg[0][2] : 0;
+  a11=arg[2]? arg[2][2] : 0;
+  a10=(a10-a11);
+  a11=(a02*a10);
+  a12=arg[0]? arg[0][5] : 0;
+  a13=arg[2]? arg[2][5] : 0;
+  a12=(a12-a13);
+  a12=(a05*a12);
+  a11=(a11+a12);
+  a12=arg[1]? arg[1][2] : 0;
+  a13=(a06*a12);
+  a11=(a11+a13);
+  a09=(a09-a11);
+  a11=arg[2]? arg[2][8] : 0;
+  a11=(a00*a11);
+  a09=(a09+a11);
+  a11=1.0000000000000001e-01;
+  a11=(a11*a00);
+  a11=(a11*a08);
+  a09=casadi_fmax(a09,a11);
+  a11=arg[4]? arg[4][10] : 0;
+  a11=tan(a11);
+  a11=(a09*a11);
+  a08=casadi_sq(a01);
+  a13=arg[2]? arg[2][7] : 0;
+  a13=(a00*a13);
+  a14=arg[0]? arg[0][1] : 0;
+  a15=arg[2]? arg[2][1] : 0;
+  a14=(a14-a15);
+  a02=(a02*a14);
+  a15=arg[0]? arg[0][4] : 0;
+  a16=arg[2]? arg[2][4] : 0;
+  a15=(a15-a16);
+  a05=(a05*a15);
+  a02=(a02+a05);
+  a05=arg[1]? arg[1][1] : 0;
+  a06=(a06*a05);
+  a02=(a02+a06);
+  a13=(a13-a02);
+  a02=casadi_sq(a13);
+  a08=(a08+a02);
+  a02=9.9999999999999998e-13;
+  a08=(a08+a02);
+  a08=sqrt(a08);
+  a11=(a11/a08);
+  a11=casadi_fmin(a04,a11);
+  a01=(a01*a11);
+  a08=arg[0]? arg[0][7] : 0;
+  a06=arg[0]? arg[0][9] : 0;
+  a15=(a08*a06);
+  a16=arg[0]? arg[0][6] : 0;
+  a17=arg[0]? arg[0][8] : 0;
+  a18=(a16*a17);
+  a19=(a15+a18);
+  a19=(2.*a19);
+  a20=(a01*a19);
+  a13=(a13*a11);
+  a11=(a17*a06);
+  a21=(a16*a08);
+  a22=(a11-a21);
+  a22=(2.*a22);
+  a23=(a13*a22);
+  a20=(a20+a23);
+  a23=casadi_sq(a08);
+  a24=casadi_sq(a17);
+  a25=(a23+a24);
+  a25=(2.*a25);
+  a25=(a04-a25);
+  a26=(a09*a25);
+  a20=(a20+a26);
+  a26=0.;
+  a20=casadi_fmax(a20,a26);
+  a27=4.;
+  a28=arg[4]? arg[4][12] : 0;
+  a27=(a27*a28);
+  a20=casadi_fmin(a20,a27);
+  a27=arg[3]? arg[3][11] : 0;
+  a29=casadi_sq(a27);
+  a29=(a04+a29);
+  a30=arg[3]? arg[3][7] : 0;
+  a31=casadi_sq(a30);
+  a29=(a29+a31);
+  a31=arg[3]? arg[3][23] : 0;
+  a32=arg[3]? arg[3][22] : 0;
+  a31=(a31/a32);
+  a32=casadi_sq(a31);
+  a29=(a29+a32);
+  a29=sqrt(a29);
+  a29=(1./a29);
+  a32=arg[3]? arg[3][14] : 0;
+  a33=arg[6]? arg[6][0] : 0;
+  a27=(a27*a33);
+  a34=(a32*a27);
+  a34=(a29+a34);
+  a35=arg[3]? arg[3][10] : 0;
+  a30=(a30*a33);
+  a36=(a35*a30);
+  a34=(a34+a36);
+  a36=(a31*a33);
+  a37=(a31*a36);
+  a34=(a34-a37);
+  a38=(a34*a33);
+  a38=(a04-a38);
+  a39=arg[3]? arg[3][12] : 0;
+  a40=(a39*a27);
+  a40=(a29+a40);
+  a41=arg[3]? arg[3][8] : 0;
+  a42=(a41*a30);
+  a40=(a40+a42);
+  a40=(a40+a37);
+  a42=(a40*a33);
+  a42=(a04-a42);
+  a43=arg[6]? arg[6][1] : 0;
+  a42=(a42*a43);
+  a44=(a38*a42);
+  a45=(a34*a27);
+  a32=(a32-a45);
+  a45=(a40*a27);
+  a39=(a39-a45);
+  a39=(a39*a43);
+  a45=(a32*a39);
+  a44=(a44+a45);
+  a45=(a34*a30);
+  a45=(a45-a35);
+  a35=(a40*a30);
+  a35=(a35-a41);
+  a35=(a35*a43);
+  a41=(a45*a35);
+  a44=(a44+a41);
+  a41=(a34*a36);
+  a41=(a31+a41);
+  a46=(a40*a36);
+  a46=(a46-a31);
+  a46=(a46*a43);
+  a47=(a41*a46);
+  a44=(a44+a47);
+  a47=(a44*a42);
+  a38=(a38-a47);
+  a47=arg[3]? arg[3][13] : 0;
+  a48=(a47*a27);
+  a48=(a29+a48);
+  a49=arg[3]? arg[3][9] : 0;
+  a50=(a49*a30);
+  a48=(a48+a50);
+  a48=(a48-a37);
+  a37=(a48*a33);
+  a37=(a04-a37);
+  a50=(a37*a42);
+  a51=(a48*a27);
+  a47=(a47-a51);
+  a51=(a47*a39);
+  a50=(a50+a51);
+  a51=(a48*a30);
+  a51=(a51-a49);
+  a49=(a51*a35);
+  a50=(a50+a49);
+  a49=(a48*a36);
+  a31=(a31+a49);
+  a49=(a31*a46);
+  a50=(a50+a49);
+  a49=(a50*a42);
+  a37=(a37-a49);
+  a49=arg[6]? arg[6][2] : 0;
+  a37=(a37*a49);
+  a52=(a38*a37);
+  a53=(a44*a39);
+  a32=(a32-a53);
+  a53=(a50*a39);
+  a47=(a47-a53);
+  a47=(a47*a49);
+  a53=(a32*a47);
+  a52=(a52+a53);
+  a53=(a44*a35);
+  a45=(a45-a53);
+  a53=(a50*a35);
+  a51=(a51-a53);
+  a51=(a51*a49);
+  a53=(a45*a51);
+  a52=(a52+a53);
+  a53=(a44*a46);
+  a41=(a41-a53);
+  a53=(a50*a46);
+  a31=(a31-a53);
+  a31=(a31*a49);
+  a53=(a41*a31);
+  a52=(a52+a53);
+  a53=(a52*a37);
+  a38=(a38-a53);
+  a53=arg[6]? arg[6][3] : 0;
+  a38=(a38*a53);
+  a38=(a38*a53);
+  a54=(a34*a38);
+  a29=(a29-a54);
+  a54=(a52*a38);
+  a37=(a37-a54);
+  a37=(a37*a49);
+  a54=(a48*a37);
+  a29=(a29-a54);
+  a54=(a44*a38);
+  a42=(a42-a54);
+  a54=(a50*a37);
+  a42=(a42-a54);
+  a42=(a42*a43);
+  a54=(a40*a42);
+  a29=(a29-a54);
+  a29=(a29*a33);
+  a54=(a20*a29);
+  a55=arg[0]? arg[0][11] : 0;
+  a56=arg[3]? arg[3][5] : 0;
+  a57=arg[3]? arg[3][21] : 0;
+  a58=arg[3]? arg[3][19] : 0;
+  a59=(a57*a58);
+  a59=(a00*a59);
+  a59=(a56+a59);
+  a60=arg[0]? arg[0][10] : 0;
+  a59=(a59*a60);
+  a61=arg[3]? arg[3][6] : 0;
+  a62=arg[3]? arg[3][20] : 0;
+  a63=(a57*a62);
+  a63=(a00*a63);
+  a63=(a61+a63);
+  a63=(a63*a55);
+  a59=(a59+a63);
+  a63=arg[3]? arg[3][3] : 0;
+  a64=casadi_sq(a58);
+  a65=casadi_sq(a62);
+  a66=(a64+a65);
+  a67=(a00*a66);
+  a63=(a63-a67);
+  a67=arg[0]? arg[0][12] : 0;
+  a63=(a63*a67);
+  a59=(a59+a63);
+  a63=(a55*a59);
+  a68=arg[3]? arg[3][4] : 0;
+  a69=(a62*a58);
+  a69=(a00*a69);
+  a69=(a68+a69);
+  a69=(a69*a60);
+  a70=arg[3]? arg[3][2] : 0;
+  a71=casadi_sq(a57);
+  a66=(a66+a71);
+  a65=(a66-a65);
+  a65=(a00*a65);
+  a70=(a70-a65);
+  a70=(a70*a55);
+  a69=(a69+a70);
+  a70=(a62*a57);
+  a70=(a00*a70);
+  a61=(a61+a70);
+  a61=(a61*a67);
+  a69=(a69+a61);
+  a61=(a67*a69);
+  a63=(a63-a61);
+  a61=arg[4]? arg[4][4] : 0;
+  a70=5.0000000000000000e-01;
+  a65=casadi_sq(a01);
+  a71=casadi_sq(a13);
+  a65=(a65+a71);
+  a71=casadi_sq(a09);
+  a65=(a65+a71);
+  a65=sqrt(a65);
+  a01=(a01/a65);
+  a08=(a08*a17);
+  a16=(a16*a06);
+  a17=(a08-a16);
+  a17=(2.*a17);
+  a71=(a01*a17);
+  a13=(a13/a65);
+  a06=casadi_sq(a06);
+  a23=(a23+a06);
+  a23=(2.*a23);
+  a23=(a04-a23);
+  a72=(a13*a23);
+  a71=(a71+a72);
+  a09=(a09/a65);
+  a11=(a11+a21);
+  a11=(2.*a11);
+  a21=(a09*a11);
+  a71=(a71+a21);
+  a21=arg[2]? arg[2][12] : 0;
+  a72=cos(a21);
+  a73=(a09*a72);
+  a21=sin(a21);
+  a74=(a09*a21);
+  a75=casadi_sq(a74);
+  a76=casadi_sq(a73);
+  a75=(a75+a76);
+  a21=(a01*a21);
+  a72=(a13*a72);
+  a21=(a21-a72);
+  a72=casadi_sq(a21);
+  a75=(a75+a72);
+  a75=sqrt(a75);
+  a73=(a73/a75);
+  a72=(a22*a73);
+  a74=(a74/a75);
+  a76=(a19*a74);
+  a72=(a72-a76);
+  a21=(a21/a75);
+  a75=(a25*a21);
+  a72=(a72+a75);
+  a71=(a71-a72);
+  a71=(a70*a71);
+  a61=(a61*a71);
+  a71=arg[4]? arg[4][7] : 0;
+  a08=(a08+a16);
+  a08=(2.*a08);
+  a16=(a08*a73);
+  a24=(a24+a06);
+  a24=(2.*a24);
+  a24=(a04-a24);
+  a06=(a24*a74);
+  a16=(a16-a06);
+  a15=(a15-a18);
+  a15=(2.*a15);
+  a18=(a15*a21);
+  a16=(a16+a18);
+  a18=arg[2]? arg[2][9] : 0;
+  a18=(a00*a18);
+  a06=(a01*a18);
+  a75=arg[2]? arg[2][10] : 0;
+  a75=(a00*a75);
+  a76=(a13*a75);
+  a06=(a06+a76);
+  a76=arg[2]? arg[2][11] : 0;
+  a76=(a00*a76);
+  a77=(a09*a76);
+  a06=(a06+a77);
+  a77=(a06*a01);
+  a18=(a18-a77);
+  a18=(a18/a65);
+  a77=(a73*a09);
+  a78=(a21*a13);
+  a77=(a77-a78);
+  a78=(a18*a77);
+  a79=(a06*a13);
+  a75=(a75-a79);
+  a75=(a75/a65);
+  a79=(a21*a01);
+  a80=(a74*a09);
+  a79=(a79+a80);
+  a80=(a75*a79);
+  a78=(a78+a80);
+  a06=(a06*a09);
+  a76=(a76-a06);
+  a76=(a76/a65);
+  a65=(a74*a13);
+  a06=(a73*a01);
+  a65=(a65+a06);
+  a06=(a76*a65);
+  a78=(a78-a06);
+  a16=(a16*a78);
+  a06=(a24*a77);
+  a80=(a08*a79);
+  a06=(a06+a80);
+  a80=(a15*a65);
+  a06=(a06-a80);
+  a75=(a75*a73);
+  a18=(a18*a74);
+  a75=(a75-a18);
+  a76=(a76*a21);
+  a75=(a75+a76);
+  a06=(a06*a75);
+  a16=(a16-a06);
+  a06=(a24*a01);
+  a76=(a08*a13);
+  a06=(a06+a76);
+  a76=(a15*a09);
+  a06=(a06+a76);
+  a76=arg[2]? arg[2][13] : 0;
+  a76=(a76*a09);
+  a18=(a06*a76);
+  a16=(a16+a18);
+  a16=(a60-a16);
+  a71=(a71*a16);
+  a61=(a61+a71);
+  a63=(a63-a61);
+  a27=(a27*a63);
+  a61=arg[3]? arg[3][1] : 0;
+  a66=(a66-a64);
+  a66=(a00*a66);
+  a61=(a61-a66);
+  a61=(a61*a60);
+  a62=(a58*a62);
+  a62=(a00*a62);
+  a68=(a68+a62);
+  a68=(a68*a55);
+  a61=(a61+a68);
+  a58=(a58*a57);
+  a00=(a00*a58);
+  a56=(a56+a00);
+  a56=(a56*a67);
+  a61=(a61+a56);
+  a56=(a67*a61);
+  a59=(a60*a59);
+  a56=(a56-a59);
+  a59=arg[4]? arg[4][5] : 0;
+  a00=(a77*a19);
+  a58=(a79*a22);
+  a00=(a00+a58);
+  a58=(a65*a25);
+  a00=(a00-a58);
+  a00=(a00-a06);
+  a00=(a70*a00);
+  a59=(a59*a00);
+  a00=arg[4]? arg[4][8] : 0;
+  a06=(a23*a73);
+  a58=(a17*a74);
+  a06=(a06-a58);
+  a58=(a11*a21);
+  a06=(a06+a58);
+  a06=(a06*a78);
+  a58=(a17*a77);
+  a57=(a23*a79);
+  a58=(a58+a57);
+  a57=(a11*a65);
+  a58=(a58-a57);
+  a57=(a58*a75);
+  a06=(a06-a57);
+  a17=(a17*a01);
+  a23=(a23*a13);
+  a17=(a17+a23);
+  a11=(a11*a09);
+  a17=(a17+a11);
+  a17=(a17*a76);
+  a06=(a06+a17);
+  a06=(a55-a06);
+  a00=(a00*a06);
+  a59=(a59+a00);
+  a56=(a56-a59);
+  a30=(a30*a56);
+  a27=(a27-a30);
+  a30=(a52*a47);
+  a32=(a32-a30);
+  a32=(a32*a53);
+  a32=(a32*a63);
+  a30=(a52*a51);
+  a45=(a45-a30);
+  a45=(a45*a53);
+  a45=(a45*a56);
+  a32=(a32+a45);
+  a32=(a32*a53);
+  a45=(a34*a32);
+  a27=(a27-a45);
+  a47=(a47*a63);
+  a51=(a51*a56);
+  a47=(a47+a51);
+  a51=(a52*a32);
+  a47=(a47-a51);
+  a47=(a47*a49);
+  a51=(a48*a47);
+  a27=(a27-a51);
+  a39=(a39*a63);
+  a35=(a35*a56);
+  a39=(a39+a35);
+  a35=(a44*a32);
+  a39=(a39-a35);
+  a35=(a50*a47);
+  a39=(a39-a35);
+  a39=(a39*a43);
+  a35=(a40*a39);
+  a27=(a27-a35);
+  a27=(a27*a33);
+  a35=arg[6]? arg[6][4] : 0;
+  a56=(a27*a35);
+  a63=arg[6]? arg[6][5] : 0;
+  a51=(a39*a63);
+  a45=casadi_fmin(a56,a51);
+  a30=arg[6]? arg[6][6] : 0;
+  a59=(a47*a30);
+  a45=casadi_fmin(a45,a59);
+  a00=arg[6]? arg[6][7] : 0;
+  a06=(a32*a00);
+  a45=casadi_fmin(a45,a06);
+  a56=(a56-a45);
+  a17=(a02<a56);
+  a35=(a28*a35);
+  a35=(a35/a56);
+  a35=(a17?a35:0);
+  a17=(!a17);
+  a17=(a17?a04:0);
+  a35=(a35+a17);
+  a35=casadi_fmin(a04,a35);
+  a51=(a51-a45);
+  a17=(a02<a51);
+  a63=(a28*a63);
+  a63=(a63/a51);
+  a63=(a17?a63:0);
+  a17=(!a17);
+  a17=(a17?a04:0);
+  a63=(a63+a17);
+  a35=casadi_fmin(a35,a63);
+  a59=(a59-a45);
+  a63=(a02<a59);
+  a30=(a28*a30);
+  a30=(a30/a59);
+  a30=(a63?a30:0);
+  a63=(!a63);
+  a63=(a63?a04:0);
+  a30=(a30+a63);
+  a35=casadi_fmin(a35,a30);
+  a06=(a06-a45);
+  a45=(a02<a06);
+  a00=(a28*a00);
+  a00=(a00/a06);
+  a00=(a45?a00:0);
+  a45=(!a45);
+  a45=(a45?a04:0);
+  a00=(a00+a45);
+  a35=casadi_fmin(a35,a00);
+  a27=(a35*a27);
+  a54=(a54+a27);
+  a27=casadi_fabs(a38);
+  a27=(a02<a27);
+  a00=casadi_fabs(a37);
+  a00=(a02<a00);
+  a45=casadi_fabs(a42);
+  a45=(a02<a45);
+  a06=casadi_fabs(a29);
+  a06=(a02<a06);
+  a30=-1.0000000000000000e+30;
+  a63=arg[6]? arg[6][8] : 0;
+  a59=(a54*a63);
+  a59=(-a59);
+  a59=(a06?a59:0);
+  a17=(a28-a54);
+  a17=(a17*a63);
+  a17=(a06?a17:0);
+  a63=casadi_fmin(a59,a17);
+  a63=casadi_fmax(a30,a63);
+  a63=(a06?a63:0);
+  a51=(!a06);
+  a56=(a51?a30:0);
+  a63=(a63+a56);
+  a56=(a20*a42);
+  a39=(a35*a39);
+  a56=(a56+a39);
+  a39=arg[6]? arg[6][9] : 0;
+  a11=(a56*a39);
+  a11=(-a11);
+  a11=(a45?a11:0);
+  a23=(a28-a56);
+  a23=(a23*a39);
+  a23=(a45?a23:0);
+  a39=casadi_fmin(a11,a23);
+  a39=casadi_fmax(a63,a39);
+  a39=(a45?a39:0);
+  a57=(!a45);
+  a63=(a57?a63:0);
+  a39=(a39+a63);
+  a63=(a20*a37);
+  a47=(a35*a47);
+  a63=(a63+a47);
+  a47=arg[6]? arg[6][10] : 0;
+  a68=(a63*a47);
+  a68=(-a68);
+  a68=(a00?a68:0);
+  a62=(a28-a63);
+  a62=(a62*a47);
+  a62=(a00?a62:0);
+  a47=casadi_fmin(a68,a62);
+  a47=casadi_fmax(a39,a47);
+  a47=(a00?a47:0);
+  a66=(!a00);
+  a39=(a66?a39:0);
+  a47=(a47+a39);
+  a20=(a20*a38);
+  a35=(a35*a32);
+  a20=(a20+a35);
+  a35=arg[6]? arg[6][11] : 0;
+  a32=(a20*a35);
+  a32=(-a32);
+  a32=(a27?a32:0);
+  a39=(a28-a20);
+  a39=(a39*a35);
+  a39=(a27?a39:0);
+  a35=casadi_fmin(a32,a39);
+  a35=casadi_fmax(a47,a35);
+  a35=(a27?a35:0);
+  a64=(!a27);
+  a47=(a64?a47:0);
+  a35=(a35+a47);
+  a35=casadi_fmax(a26,a35);
+  a47=1.0000000000000000e+30;
+  a59=casadi_fmax(a59,a17);
+  a59=casadi_fmin(a47,a59);
+  a06=(a06?a59:0);
+  a51=(a51?a47:0);
+  a06=(a06+a51);
+  a11=casadi_fmax(a11,a23);
+  a11=casadi_fmin(a06,a11);
+  a45=(a45?a11:0);
+  a57=(a57?a06:0);
+  a45=(a45+a57);
+  a68=casadi_fmax(a68,a62);
+  a68=casadi_fmin(a45,a68);
+  a00=(a00?a68:0);
+  a66=(a66?a45:0);
+  a00=(a00+a66);
+  a32=casadi_fmax(a32,a39);
+  a32=casadi_fmin(a00,a32);
+  a27=(a27?a32:0);
+  a64=(a64?a00:0);
+  a27=(a27+a64);
+  a35=casadi_fmin(a35,a27);
+  a29=(a35*a29);
+  a54=(a54+a29);
+  a60=(a60*a69);
+  a55=(a55*a61);
+  a60=(a60-a55);
+  a55=arg[4]? arg[4][6] : 0;
+  a73=(a73*a08);
+  a74=(a74*a24);
+  a73=(a73-a74);
+  a21=(a21*a15);
+  a73=(a73+a21);
+  a73=(a73-a58);
+  a70=(a70*a73);
+  a55=(a55*a70);
+  a70=arg[4]? arg[4][9] : 0;
+  a72=(a72*a78);
+  a77=(a19*a77);
+  a79=(a22*a79);
+  a77=(a77+a79);
+  a65=(a25*a65);
+  a77=(a77-a65);
+  a77=(a77*a75);
+  a72=(a72-a77);
+  a19=(a19*a01);
+  a22=(a22*a13);
+  a19=(a19+a22);
+  a25=(a25*a09);
+  a19=(a19+a25);
+  a19=(a19*a76);
+  a72=(a72+a19);
+  a67=(a67-a72);
+  a70=(a70*a67);
+  a55=(a55+a70);
+  a60=(a60-a55);
+  a55=arg[4]? arg[4][11] : 0;
+  a70=(-a55);
+  a60=casadi_fmax(a60,a70);
+  a60=casadi_fmin(a60,a55);
+  a55=(a52*a31);
+  a41=(a41-a55);
+  a41=(a41*a53);
+  a41=(a41*a53);
+  a53=casadi_fabs(a41);
+  a53=(a02<a53);
+  a52=(a52*a41);
+  a31=(a31-a52);
+  a31=(a31*a49);
+  a49=casadi_fabs(a31);
+  a49=(a02<a49);
+  a44=(a44*a41);
+  a46=(a46-a44);
+  a50=(a50*a31);
+  a46=(a46-a50);
+  a46=(a46*a43);
+  a43=casadi_fabs(a46);
+  a43=(a02<a43);
+  a34=(a34*a41);
+  a36=(a36+a34);
+  a48=(a48*a31);
+  a36=(a36+a48);
+  a40=(a40*a46);
+  a36=(a36+a40);
+  a36=(a36*a33);
+  a33=casadi_fabs(a36);
+  a02=(a02<a33);
+  a33=arg[6]? arg[6][12] : 0;
+  a40=(a54*a33);
+  a40=(a02?a40:0);
+  a48=(a28-a54);
+  a48=(a48*a33);
+  a48=(-a48);
+  a48=(a02?a48:0);
+  a33=casadi_fmin(a40,a48);
+  a33=casadi_fmax(a30,a33);
+  a33=(a02?a33:0);
+  a34=(!a02);
+  a30=(a34?a30:0);
+  a33=(a33+a30);
+  a42=(a35*a42);
+  a56=(a56+a42);
+  a42=arg[6]? arg[6][13] : 0;
+  a30=(a56*a42);
+  a30=(-a30);
+  a30=(a43?a30:0);
+  a50=(a28-a56);
+  a50=(a50*a42);
+  a50=(a43?a50:0);
+  a42=casadi_fmin(a30,a50);
+  a42=casadi_fmax(a33,a42);
+  a42=(a43?a42:0);
+  a44=(!a43);
+  a33=(a44?a33:0);
+  a42=(a42+a33);
+  a37=(a35*a37);
+  a63=(a63+a37);
+  a37=arg[6]? arg[6][14] : 0;
+  a33=(a63*a37);
+  a33=(-a33);
+  a33=(a49?a33:0);
+  a52=(a28-a63);
+  a52=(a52*a37);
+  a52=(a49?a52:0);
+  a37=casadi_fmin(a33,a52);
+  a37=casadi_fmax(a42,a37);
+  a37=(a49?a37:0);
+  a55=(!a49);
+  a42=(a55?a42:0);
+  a37=(a37+a42);
+  a35=(a35*a38);
+  a20=(a20+a35);
+  a35=arg[6]? arg[6][15] : 0;
+  a38=(a20*a35);
+  a38=(-a38);
+  a38=(a53?a38:0);
+  a42=(a28-a20);
+  a42=(a42*a35);
+  a42=(a53?a42:0);
+  a35=casadi_fmin(a38,a42);
+  a35=casadi_fmax(a37,a35);
+  a35=(a53?a35:0);
+  a70=(!a53);
+  a37=(a70?a37:0);
+  a35=(a35+a37);
+  a35=casadi_fmin(a35,a26);
+  a60=casadi_fmax(a60,a35);
+  a40=casadi_fmax(a40,a48);
+  a40=casadi_fmin(a47,a40);
+  a02=(a02?a40:0);
+  a34=(a34?a47:0);
+  a02=(a02+a34);
+  a30=casadi_fmax(a30,a50);
+  a30=casadi_fmin(a02,a30);
+  a43=(a43?a30:0);
+  a44=(a44?a02:0);
+  a43=(a43+a44);
+  a33=casadi_fmax(a33,a52);
+  a33=casadi_fmin(a43,a33);
+  a49=(a49?a33:0);
+  a55=(a55?a43:0);
+  a49=(a49+a55);
+  a38=casadi_fmax(a38,a42);
+  a38=casadi_fmin(a49,a38);
+  a53=(a53?a38:0);
+  a70=(a70?a49:0);
+  a53=(a53+a70);
+  a53=casadi_fmax(a53,a26);
+  a60=casadi_fmin(a60,a53);
+  a36=(a60*a36);
+  a54=(a54-a36);
+  a54=casadi_fmax(a54,a26);
+  a54=casadi_fmin(a54,a28);
+  a54=casadi_fmax(a54,a26);
+  a54=sqrt(a54);
+  a36=arg[6]? arg[6][16] : 0;
+  a54=(a54*a36);
+  a53=arg[3]? arg[3][26] : 0;
+  a54=(a54-a53);
+  a70=arg[6]? arg[6][17] : 0;
+  a54=(a54*a70);
+  a54=casadi_fmax(a54,a26);
+  a54=casadi_fmin(a54,a04);
+  if (res[0]!=0) res[0][0]=a54;
+  a46=(a60*a46);
+  a56=(a56+a46);
+  a56=casadi_fmax(a56,a26);
+  a56=casadi_fmin(a56,a28);
+  a56=casadi_fmax(a56,a26);
+  a56=sqrt(a56);
+  a56=(a56*a36);
+  a56=(a56-a53);
+  a56=(a56*a70);
+  a56=casadi_fmax(a56,a26);
+  a56=casadi_fmin(a56,a04);
+  if (res[0]!=0) res[0][1]=a56;
+  a31=(a60*a31);
+  a63=(a63+a31);
+  a63=casadi_fmax(a63,a26);
+  a63=casadi_fmin(a63,a28);
+  a63=casadi_fmax(a63,a26);
+  a63=sqrt(a63);
+  a63=(a63*a36);
+  a63=(a63-a53);
+  a63=(a63*a70);
+  a63=casadi_fmax(a63,a26);
+  a63=casadi_fmin(a63,a04);
+  if (res[0]!=0) res[0][2]=a63;
+  a60=(a60*a41);
+  a20=(a20+a60);
+  a20=casadi_fmax(a20,a26);
+  a20=casadi_fmin(a20,a28);
+  a20=casadi_fmax(a20,a26);
+  a20=sqrt(a20);
+  a20=(a20*a36);
+  a20=(a20-a53);
+  a20=(a20*a70);
+  a20=casadi_fmax(a20,a26);
+  a20=casadi_fmin(a20,a04);
+  if (res[0]!=0) res[0][3]=a20;
+  a20=arg[5]? arg[5][0] : 0;
+  a03=(a03*a20);
+  a07=(a07+a03);
+  a03=arg[4]? arg[4][3] : 0;
+  a04=(-a03);
+  a07=casadi_fmax(a07,a04);
+  a07=casadi_fmin(a07,a03);
+  if (res[1]!=0) res[1][0]=a07;
+  a14=(a14*a20);
+  a05=(a05+a14);
+  a05=casadi_fmax(a05,a04);
+  a05=casadi_fmin(a05,a03);
+  if (res[1]!=0) res[1][1]=a05;
+  a10=(a10*a20);
+  a12=(a12+a10);
+  a12=casadi_fmax(a12,a04);
+  a12=casadi_fmin(a12,a03);
+  if (res[1]!=0) res[1][2]=a12;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_release(int mem) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_incref(void) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_n_in(void) { return 7;}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_n_out(void) { return 2;}
+
+casadi_real iris_gazebo_paper_geometric_kernel_controller_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s6;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_geometric_kernel_controller_reciprocals:(i0[36],i1[13])->(o0[18]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25;
+  a00=1.;
+  a01=arg[0]? arg[0][11] : 0;
+  a02=casadi_sq(a01);
+  a02=(a00+a02);
+  a03=arg[0]? arg[0][7] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a04=arg[0]? arg[0][23] : 0;
+  a05=arg[0]? arg[0][22] : 0;
+  a04=(a04/a05);
+  a06=casadi_sq(a04);
+  a02=(a02+a06);
+  a02=sqrt(a02);
+  a06=(1./a02);
+  if (res[0]!=0) res[0][0]=a06;
+  a06=(1./a02);
+  a07=arg[0]? arg[0][12] : 0;
+  a01=(a01/a02);
+  a08=(a07*a01);
+  a08=(a06+a08);
+  a09=arg[0]? arg[0][8] : 0;
+  a03=(a03/a02);
+  a10=(a09*a03);
+  a08=(a08+a10);
+  a10=(a04/a02);
+  a11=(a04*a10);
+  a08=(a08+a11);
+  a12=(a08/a02);
+  a12=(a00-a12);
+  a13=casadi_sq(a12);
+  a14=(a08*a01);
+  a07=(a07-a14);
+  a14=casadi_sq(a07);
+  a13=(a13+a14);
+  a14=(a08*a03);
+  a14=(a14-a09);
+  a09=casadi_sq(a14);
+  a13=(a13+a09);
+  a09=(a08*a10);
+  a09=(a09-a04);
+  a15=casadi_sq(a09);
+  a13=(a13+a15);
+  a13=sqrt(a13);
+  a15=(1./a13);
+  if (res[0]!=0) res[0][1]=a15;
+  a15=arg[0]? arg[0][13] : 0;
+  a16=(a15*a01);
+  a16=(a06+a16);
+  a17=arg[0]? arg[0][9] : 0;
+  a18=(a17*a03);
+  a16=(a16+a18);
+  a16=(a16-a11);
+  a18=(a16/a02);
+  a18=(a00-a18);
+  a12=(a12/a13);
+  a19=(a18*a12);
+  a20=(a16*a01);
+  a15=(a15-a20);
+  a07=(a07/a13);
+  a20=(a15*a07);
+  a19=(a19+a20);
+  a20=(a16*a03);
+  a20=(a20-a17);
+  a14=(a14/a13);
+  a17=(a20*a14);
+  a19=(a19+a17);
+  a17=(a16*a10);
+  a17=(a04+a17);
+  a09=(a09/a13);
+  a21=(a17*a09);
+  a19=(a19+a21);
+  a21=(a19*a12);
+  a18=(a18-a21);
+  a21=casadi_sq(a18);
+  a22=(a19*a07);
+  a15=(a15-a22);
+  a22=casadi_sq(a15);
+  a21=(a21+a22);
+  a22=(a19*a14);
+  a20=(a20-a22);
+  a22=casadi_sq(a20);
+  a21=(a21+a22);
+  a22=(a19*a09);
+  a17=(a17-a22);
+  a22=casadi_sq(a17);
+  a21=(a21+a22);
+  a21=sqrt(a21);
+  a22=(1./a21);
+  if (res[0]!=0) res[0][2]=a22;
+  a22=arg[0]? arg[0][14] : 0;
+  a23=(a22*a01);
+  a23=(a06+a23);
+  a24=arg[0]? arg[0][10] : 0;
+  a25=(a24*a03);
+  a23=(a23+a25);
+  a23=(a23-a11);
+  a11=(a23/a02);
+  a00=(a00-a11);
+  a11=(a00*a12);
+  a01=(a23*a01);
+  a22=(a22-a01);
+  a01=(a22*a07);
+  a11=(a11+a01);
+  a03=(a23*a03);
+  a03=(a03-a24);
+  a24=(a03*a14);
+  a11=(a11+a24);
+  a24=(a23*a10);
+  a04=(a04+a24);
+  a24=(a04*a09);
+  a11=(a11+a24);
+  a24=(a11*a12);
+  a00=(a00-a24);
+  a18=(a18/a21);
+  a24=(a00*a18);
+  a07=(a11*a07);
+  a22=(a22-a07);
+  a15=(a15/a21);
+  a07=(a22*a15);
+  a24=(a24+a07);
+  a14=(a11*a14);
+  a03=(a03-a14);
+  a20=(a20/a21);
+  a14=(a03*a20);
+  a24=(a24+a14);
+  a14=(a11*a09);
+  a04=(a04-a14);
+  a17=(a17/a21);
+  a14=(a04*a17);
+  a24=(a24+a14);
+  a14=(a24*a18);
+  a00=(a00-a14);
+  a14=casadi_sq(a00);
+  a15=(a24*a15);
+  a22=(a22-a15);
+  a22=casadi_sq(a22);
+  a14=(a14+a22);
+  a20=(a24*a20);
+  a03=(a03-a20);
+  a03=casadi_sq(a03);
+  a14=(a14+a03);
+  a03=(a24*a17);
+  a04=(a04-a03);
+  a03=casadi_sq(a04);
+  a14=(a14+a03);
+  a14=sqrt(a14);
+  a03=(1./a14);
+  if (res[0]!=0) res[0][3]=a03;
+  a00=(a00/a14);
+  a00=(a00/a14);
+  a03=(a23*a00);
+  a06=(a06-a03);
+  a03=(a24*a00);
+  a18=(a18-a03);
+  a18=(a18/a21);
+  a03=(a16*a18);
+  a06=(a06-a03);
+  a03=(a11*a00);
+  a12=(a12-a03);
+  a03=(a19*a18);
+  a12=(a12-a03);
+  a12=(a12/a13);
+  a03=(a08*a12);
+  a06=(a06-a03);
+  a06=(a06/a02);
+  a03=9.9999999999999998e-13;
+  a20=casadi_fmax(a06,a03);
+  a20=(1./a20);
+  if (res[0]!=0) res[0][4]=a20;
+  a20=casadi_fmax(a12,a03);
+  a20=(1./a20);
+  if (res[0]!=0) res[0][5]=a20;
+  a20=casadi_fmax(a18,a03);
+  a20=(1./a20);
+  if (res[0]!=0) res[0][6]=a20;
+  a03=casadi_fmax(a00,a03);
+  a03=(1./a03);
+  if (res[0]!=0) res[0][7]=a03;
+  a06=(1./a06);
+  if (res[0]!=0) res[0][8]=a06;
+  a12=(1./a12);
+  if (res[0]!=0) res[0][9]=a12;
+  a18=(1./a18);
+  if (res[0]!=0) res[0][10]=a18;
+  a00=(1./a00);
+  if (res[0]!=0) res[0][11]=a00;
+  a04=(a04/a14);
+  a04=(a04/a14);
+  a23=(a23*a04);
+  a10=(a10+a23);
+  a24=(a24*a04);
+  a17=(a17-a24);
+  a17=(a17/a21);
+  a16=(a16*a17);
+  a10=(a10+a16);
+  a11=(a11*a04);
+  a09=(a09-a11);
+  a19=(a19*a17);
+  a09=(a09-a19);
+  a09=(a09/a13);
+  a08=(a08*a09);
+  a10=(a10+a08);
+  a10=(a10/a02);
+  a10=(1./a10);
+  if (res[0]!=0) res[0][12]=a10;
+  a09=(1./a09);
+  if (res[0]!=0) res[0][13]=a09;
+  a17=(1./a17);
+  if (res[0]!=0) res[0][14]=a17;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][15]=a04;
+  a05=sqrt(a05);
+  a05=(1./a05);
+  if (res[0]!=0) res[0][16]=a05;
+  a05=arg[0]? arg[0][25] : 0;
+  a05=(1./a05);
+  if (res[0]!=0) res[0][17]=a05;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_reciprocals_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_reciprocals_release(int mem) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_reciprocals_incref(void) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_reciprocals_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_reciprocals_n_in(void) { return 2;}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_reciprocals_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_geometric_kernel_controller_reciprocals_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_reciprocals_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_reciprocals_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_geometric_kernel_ground:(x[17])->(x_ground[17]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  a1=0.;
+  a2=(a0<a1);
+  a3=(!a2);
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][2]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][3] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][4] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][5] : 0;
+  a1=casadi_fmax(a3,a1);
+  a1=(a2?a1:0);
+  a2=(!a2);
+  a2=(a2?a3:0);
+  a1=(a1+a2);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a1;
+  a1=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a1;
+  a1=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a1;
+  a1=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a1;
+  a1=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a1;
+  a1=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a1;
+  a1=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a1;
+  a1=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a1;
+  a1=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a1;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  res[0] = x_ground;
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_ground_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_geometric_kernel_ground_release(int mem) {
+}
+
+void iris_gazebo_paper_geometric_kernel_ground_incref(void) {
+}
+
+void iris_gazebo_paper_geometric_kernel_ground_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_geometric_kernel_ground_n_in(void) { return 1;}
+
+casadi_int iris_gazebo_paper_geometric_kernel_ground_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_geometric_kernel_ground_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_ground_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_ground_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x_ground";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_ground_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_ground_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_geometric_kernel_ground_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_geometric_kernel_dynamics_setup:(i0[36])->(o0[13]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  a00=arg[0]? arg[0][30] : 0;
+  a01=arg[0]? arg[0][0] : 0;
+  a00=(a00*a01);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][4] : 0;
+  a02=arg[0]? arg[0][6] : 0;
+  a03=(a00*a02);
+  a04=arg[0]? arg[0][5] : 0;
+  a05=arg[0]? arg[0][2] : 0;
+  a06=(a04*a05);
+  a03=(a03-a06);
+  if (res[0]!=0) res[0][1]=a03;
+  a03=(a04*a02);
+  a06=arg[0]? arg[0][3] : 0;
+  a07=(a00*a06);
+  a03=(a03-a07);
+  if (res[0]!=0) res[0][2]=a03;
+  a03=(a05*a06);
+  a07=casadi_sq(a02);
+  a03=(a03-a07);
+  if (res[0]!=0) res[0][3]=a03;
+  a03=arg[0]? arg[0][1] : 0;
+  a08=(a03*a05);
+  a08=(a08*a06);
+  a07=(a07*a03);
+  a09=casadi_sq(a04);
+  a10=(a09*a05);
+  a07=(a07+a10);
+  a10=casadi_sq(a00);
+  a11=(a10*a06);
+  a07=(a07+a11);
+  a08=(a08-a07);
+  a07=(2.*a00);
+  a07=(a07*a04);
+  a07=(a07*a02);
+  a08=(a08+a07);
+  if (res[0]!=0) res[0][4]=a08;
+  a00=(a00*a04);
+  a02=(a03*a02);
+  a00=(a00-a02);
+  if (res[0]!=0) res[0][5]=a00;
+  a06=(a03*a06);
+  a06=(a06-a09);
+  if (res[0]!=0) res[0][6]=a06;
+  a03=(a03*a05);
+  a03=(a03-a10);
+  if (res[0]!=0) res[0][7]=a03;
+  a03=arg[0]? arg[0][29] : 0;
+  a03=(1./a03);
+  if (res[0]!=0) res[0][8]=a03;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][9]=a01;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][10]=a08;
+  a08=arg[0]? arg[0][28] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][11]=a08;
+  a08=arg[0]? arg[0][27] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][12]=a08;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  res[0] = o0;
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_setup_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_geometric_kernel_dynamics_setup_release(int mem) {
+}
+
+void iris_gazebo_paper_geometric_kernel_dynamics_setup_incref(void) {
+}
+
+void iris_gazebo_paper_geometric_kernel_dynamics_setup_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_geometric_kernel_dynamics_setup_n_in(void) { return 1;}
+
+casadi_int iris_gazebo_paper_geometric_kernel_dynamics_setup_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_geometric_kernel_dynamics_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_dynamics_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_dynamics_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_dynamics_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_dynamics_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_geometric_kernel_dynamics_fast:(i0[17],i1[4],i2[3],i3[36],i4[13])->(o0[17]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a02;
+  a03=arg[0]? arg[0][13] : 0;
+  a04=casadi_fabs(a03);
+  a04=(a03*a04);
+  a05=arg[3]? arg[3][22] : 0;
+  a06=(a04*a05);
+  a07=0.;
+  a08=1.;
+  a09=arg[0]? arg[0][6] : 0;
+  a10=(2.*a09);
+  a11=arg[0]? arg[0][7] : 0;
+  a12=(a10*a11);
+  a13=-2.;
+  a14=arg[0]? arg[0][8] : 0;
+  a13=(a13*a14);
+  a15=arg[0]? arg[0][9] : 0;
+  a13=(a13*a15);
+  a13=(a12+a13);
+  a16=arg[2]? arg[2][1] : 0;
+  a01=(a01-a16);
+  a16=(a13*a01);
+  a17=(a10*a14);
+  a18=(2.*a15);
+  a19=(a18*a11);
+  a19=(a17+a19);
+  a20=arg[2]? arg[2][0] : 0;
+  a00=(a00-a20);
+  a20=(a19*a00);
+  a16=(a16-a20);
+  a21=arg[2]? arg[2][2] : 0;
+  a02=(a02-a21);
+  a21=casadi_sq(a14);
+  a21=(2.*a21);
+  a22=-1.;
+  a23=casadi_sq(a11);
+  a23=(2.*a23);
+  a22=(a22+a23);
+  a23=(a21+a22);
+  a24=(a02*a23);
+  a16=(a16+a24);
+  a24=arg[3]? arg[3][7] : 0;
+  a25=arg[0]? arg[0][11] : 0;
+  a26=(a24*a25);
+  a27=(a16+a26);
+  a28=arg[3]? arg[3][11] : 0;
+  a29=arg[0]? arg[0][10] : 0;
+  a30=(a28*a29);
+  a27=(a27-a30);
+  a27=casadi_fabs(a27);
+  a31=arg[4]? arg[4][8] : 0;
+  a27=(a27*a31);
+  a27=(a08-a27);
+  a27=casadi_fmax(a07,a27);
+  a06=(a06*a27);
+  a27=arg[3]? arg[3][32] : 0;
+  a32=(a27*a03);
+  a33=(a13*a01);
+  a20=(a20-a33);
+  a33=(a02*a23);
+  a20=(a20-a33);
+  a30=(a20+a30);
+  a30=(a30-a26);
+  a32=(a32*a30);
+  a06=(a06-a32);
+  a32=(a06*a19);
+  a30=arg[0]? arg[0][14] : 0;
+  a26=casadi_fabs(a30);
+  a26=(a30*a26);
+  a33=(a26*a05);
+  a34=arg[3]? arg[3][8] : 0;
+  a35=(a34*a25);
+  a36=(a16+a35);
+  a37=arg[3]? arg[3][12] : 0;
+  a38=(a37*a29);
+  a36=(a36-a38);
+  a36=casadi_fabs(a36);
+  a36=(a36*a31);
+  a36=(a08-a36);
+  a36=casadi_fmax(a07,a36);
+  a33=(a33*a36);
+  a36=(a27*a30);
+  a38=(a20+a38);
+  a38=(a38-a35);
+  a36=(a36*a38);
+  a33=(a33-a36);
+  a36=(a33*a19);
+  a32=(a32+a36);
+  a36=arg[0]? arg[0][15] : 0;
+  a38=casadi_fabs(a36);
+  a35=(a38*a05);
+  a35=(a35*a36);
+  a39=arg[3]? arg[3][9] : 0;
+  a40=(a39*a25);
+  a41=(a16+a40);
+  a42=arg[3]? arg[3][13] : 0;
+  a43=(a42*a29);
+  a41=(a41-a43);
+  a41=casadi_fabs(a41);
+  a41=(a41*a31);
+  a41=(a08-a41);
+  a41=casadi_fmax(a07,a41);
+  a35=(a35*a41);
+  a41=(a27*a36);
+  a43=(a20+a43);
+  a43=(a43-a40);
+  a41=(a41*a43);
+  a35=(a35-a41);
+  a41=(a35*a19);
+  a32=(a32+a41);
+  a41=arg[0]? arg[0][16] : 0;
+  a43=casadi_fabs(a41);
+  a05=(a43*a05);
+  a05=(a05*a41);
+  a40=arg[3]? arg[3][10] : 0;
+  a44=(a40*a25);
+  a16=(a16+a44);
+  a45=arg[3]? arg[3][14] : 0;
+  a46=(a45*a29);
+  a16=(a16-a46);
+  a16=casadi_fabs(a16);
+  a16=(a16*a31);
+  a16=(a08-a16);
+  a16=casadi_fmax(a07,a16);
+  a05=(a05*a16);
+  a27=(a27*a41);
+  a46=(a20+a46);
+  a46=(a46-a44);
+  a27=(a27*a46);
+  a05=(a05-a27);
+  a27=(a05*a19);
+  a32=(a32+a27);
+  a08=(a08-a21);
+  a21=casadi_sq(a15);
+  a21=(2.*a21);
+  a08=(a08-a21);
+  a27=(2.*a11);
+  a27=(a27*a15);
+  a27=(a27-a17);
+  a17=(a02*a27);
+  a46=(a08*a00);
+  a17=(a17+a46);
+  a10=(a10*a15);
+  a46=(2.*a11);
+  a46=(a46*a14);
+  a44=(a10+a46);
+  a16=(a44*a01);
+  a17=(a17+a16);
+  a16=1.0000000000000001e-18;
+  a31=casadi_sq(a20);
+  a16=(a16+a31);
+  a18=(a18*a14);
+  a12=(a12+a18);
+  a02=(a02*a12);
+  a46=(a46-a10);
+  a00=(a46*a00);
+  a02=(a02+a00);
+  a22=(a22+a21);
+  a01=(a22*a01);
+  a02=(a02-a01);
+  a01=casadi_sq(a02);
+  a16=(a16+a01);
+  a01=casadi_sq(a17);
+  a16=(a16+a01);
+  a16=sqrt(a16);
+  a01=(a17*a16);
+  a21=arg[3]? arg[3][33] : 0;
+  a01=(a01*a21);
+  a21=(a08*a01);
+  a32=(a32-a21);
+  a21=arg[3]? arg[3][31] : 0;
+  a00=(a21*a03);
+  a10=arg[3]? arg[3][15] : 0;
+  a18=(a10*a25);
+  a18=(a17+a18);
+  a31=arg[0]? arg[0][12] : 0;
+  a47=(a28*a31);
+  a18=(a18-a47);
+  a47=(a00*a18);
+  a48=(a08*a47);
+  a32=(a32-a48);
+  a48=(a21*a30);
+  a49=arg[3]? arg[3][16] : 0;
+  a50=(a49*a25);
+  a50=(a17+a50);
+  a51=(a37*a31);
+  a50=(a50-a51);
+  a51=(a48*a50);
+  a52=(a08*a51);
+  a32=(a32-a52);
+  a52=(a21*a36);
+  a53=arg[3]? arg[3][17] : 0;
+  a54=(a53*a25);
+  a54=(a17+a54);
+  a55=(a42*a31);
+  a54=(a54-a55);
+  a55=(a52*a54);
+  a56=(a08*a55);
+  a32=(a32-a56);
+  a56=(a21*a41);
+  a57=arg[3]? arg[3][18] : 0;
+  a58=(a57*a25);
+  a17=(a17+a58);
+  a58=(a45*a31);
+  a17=(a17-a58);
+  a58=(a56*a17);
+  a08=(a08*a58);
+  a32=(a32-a08);
+  a08=(a02*a16);
+  a59=arg[3]? arg[3][34] : 0;
+  a08=(a08*a59);
+  a59=(a46*a08);
+  a32=(a32-a59);
+  a59=(a24*a31);
+  a59=(a02+a59);
+  a60=(a10*a29);
+  a59=(a59-a60);
+  a00=(a00*a59);
+  a59=(a46*a00);
+  a32=(a32-a59);
+  a59=(a34*a31);
+  a59=(a02+a59);
+  a60=(a49*a29);
+  a59=(a59-a60);
+  a48=(a48*a59);
+  a59=(a46*a48);
+  a32=(a32-a59);
+  a59=(a39*a31);
+  a59=(a02+a59);
+  a60=(a53*a29);
+  a59=(a59-a60);
+  a52=(a52*a59);
+  a59=(a46*a52);
+  a32=(a32-a59);
+  a59=(a40*a31);
+  a02=(a02+a59);
+  a59=(a57*a29);
+  a02=(a02-a59);
+  a56=(a56*a02);
+  a46=(a46*a56);
+  a32=(a32-a46);
+  a20=(a20*a16);
+  a16=arg[3]? arg[3][35] : 0;
+  a20=(a20*a16);
+  a19=(a19*a20);
+  a32=(a32-a19);
+  a19=arg[4]? arg[4][9] : 0;
+  a32=(a32*a19);
+  if (res[0]!=0) res[0][3]=a32;
+  a32=(a13*a20);
+  a16=(a13*a06);
+  a46=(a13*a33);
+  a16=(a16+a46);
+  a46=(a13*a35);
+  a16=(a16+a46);
+  a13=(a13*a05);
+  a16=(a16+a13);
+  a32=(a32-a16);
+  a16=(a22*a08);
+  a32=(a32+a16);
+  a16=(a22*a00);
+  a32=(a32+a16);
+  a16=(a22*a48);
+  a32=(a32+a16);
+  a16=(a22*a52);
+  a32=(a32+a16);
+  a22=(a22*a56);
+  a32=(a32+a22);
+  a22=(a44*a01);
+  a32=(a32-a22);
+  a22=(a44*a47);
+  a32=(a32-a22);
+  a22=(a44*a51);
+  a32=(a32-a22);
+  a22=(a44*a55);
+  a32=(a32-a22);
+  a44=(a44*a58);
+  a32=(a32-a44);
+  a32=(a32*a19);
+  if (res[0]!=0) res[0][4]=a32;
+  a20=(a23*a20);
+  a32=(a23*a06);
+  a44=(a23*a33);
+  a32=(a32+a44);
+  a44=(a23*a35);
+  a32=(a32+a44);
+  a23=(a23*a05);
+  a32=(a32+a23);
+  a20=(a20-a32);
+  a08=(a12*a08);
+  a20=(a20-a08);
+  a08=(a12*a00);
+  a20=(a20-a08);
+  a08=(a12*a48);
+  a20=(a20-a08);
+  a08=(a12*a52);
+  a20=(a20-a08);
+  a12=(a12*a56);
+  a20=(a20-a12);
+  a01=(a27*a01);
+  a20=(a20-a01);
+  a01=(a27*a47);
+  a20=(a20-a01);
+  a01=(a27*a51);
+  a20=(a20-a01);
+  a01=(a27*a55);
+  a20=(a20-a01);
+  a27=(a27*a58);
+  a20=(a20-a27);
+  a27=arg[4]? arg[4][0] : 0;
+  a20=(a20-a27);
+  a20=(a20*a19);
+  if (res[0]!=0) res[0][5]=a20;
+  a20=5.0000000000000000e-01;
+  a19=(a20*a29);
+  a27=(a19*a11);
+  a01=(a20*a14);
+  a12=(a01*a25);
+  a27=(a27+a12);
+  a12=(a20*a15);
+  a08=(a12*a31);
+  a27=(a27+a08);
+  a27=(-a27);
+  if (res[0]!=0) res[0][6]=a27;
+  a27=(a19*a09);
+  a01=(a01*a31);
+  a27=(a27+a01);
+  a12=(a12*a25);
+  a27=(a27-a12);
+  if (res[0]!=0) res[0][7]=a27;
+  a15=(a19*a15);
+  a09=(a20*a09);
+  a27=(a09*a25);
+  a15=(a15+a27);
+  a20=(a20*a11);
+  a11=(a20*a31);
+  a15=(a15-a11);
+  if (res[0]!=0) res[0][8]=a15;
+  a09=(a09*a31);
+  a20=(a20*a25);
+  a09=(a09+a20);
+  a19=(a19*a14);
+  a09=(a09-a19);
+  if (res[0]!=0) res[0][9]=a09;
+  a09=arg[4]? arg[4][1] : 0;
+  a19=arg[3]? arg[3][1] : 0;
+  a19=(a19*a29);
+  a14=arg[3]? arg[3][4] : 0;
+  a20=(a14*a25);
+  a19=(a19+a20);
+  a20=arg[3]? arg[3][5] : 0;
+  a15=(a20*a31);
+  a19=(a19+a15);
+  a15=(a19*a25);
+  a11=arg[3]? arg[3][23] : 0;
+  a04=(a04*a11);
+  a15=(a15-a04);
+  a26=(a26*a11);
+  a15=(a15-a26);
+  a26=(a00*a24);
+  a15=(a15-a26);
+  a26=(a48*a34);
+  a15=(a15-a26);
+  a26=(a52*a39);
+  a15=(a15-a26);
+  a26=(a56*a40);
+  a15=(a15-a26);
+  a14=(a14*a29);
+  a26=arg[3]? arg[3][2] : 0;
+  a26=(a26*a25);
+  a14=(a14+a26);
+  a26=arg[3]? arg[3][6] : 0;
+  a04=(a26*a31);
+  a14=(a14+a04);
+  a04=(a14*a29);
+  a15=(a15-a04);
+  a38=(a38*a11);
+  a38=(a38*a36);
+  a15=(a15+a38);
+  a43=(a43*a11);
+  a43=(a43*a41);
+  a15=(a15+a43);
+  a18=(a18*a21);
+  a18=(a18*a03);
+  a18=(a18*a28);
+  a15=(a15+a18);
+  a50=(a50*a21);
+  a50=(a50*a30);
+  a50=(a50*a37);
+  a15=(a15+a50);
+  a54=(a54*a21);
+  a54=(a54*a36);
+  a54=(a54*a42);
+  a15=(a15+a54);
+  a17=(a17*a21);
+  a17=(a17*a41);
+  a17=(a17*a45);
+  a15=(a15+a17);
+  a17=(a09*a15);
+  a21=arg[4]? arg[4][2] : 0;
+  a20=(a20*a29);
+  a26=(a26*a25);
+  a20=(a20+a26);
+  a26=arg[3]? arg[3][3] : 0;
+  a26=(a26*a31);
+  a20=(a20+a26);
+  a26=(a20*a29);
+  a24=(a06*a24);
+  a26=(a26-a24);
+  a34=(a33*a34);
+  a26=(a26-a34);
+  a39=(a35*a39);
+  a26=(a26-a39);
+  a40=(a05*a40);
+  a26=(a26-a40);
+  a47=(a47*a10);
+  a26=(a26-a47);
+  a51=(a51*a49);
+  a26=(a26-a51);
+  a55=(a55*a53);
+  a26=(a26-a55);
+  a58=(a58*a57);
+  a26=(a26-a58);
+  a19=(a19*a31);
+  a26=(a26-a19);
+  a19=arg[3]? arg[3][24] : 0;
+  a58=(a19*a29);
+  a55=(a58*a36);
+  a26=(a26-a55);
+  a58=(a58*a41);
+  a26=(a26-a58);
+  a58=(a19*a03);
+  a58=(a58*a29);
+  a26=(a26+a58);
+  a58=(a19*a30);
+  a58=(a58*a29);
+  a26=(a26+a58);
+  a58=(a21*a26);
+  a17=(a17+a58);
+  a06=(a06*a28);
+  a33=(a33*a37);
+  a06=(a06+a33);
+  a35=(a35*a42);
+  a06=(a06+a35);
+  a05=(a05*a45);
+  a06=(a06+a05);
+  a00=(a00*a10);
+  a06=(a06+a00);
+  a48=(a48*a49);
+  a06=(a06+a48);
+  a52=(a52*a53);
+  a06=(a06+a52);
+  a56=(a56*a57);
+  a06=(a06+a56);
+  a14=(a14*a31);
+  a06=(a06+a14);
+  a19=(a19*a25);
+  a14=(a19*a36);
+  a06=(a06+a14);
+  a14=(a19*a41);
+  a06=(a06+a14);
+  a20=(a20*a25);
+  a06=(a06-a20);
+  a20=(a19*a03);
+  a06=(a06-a20);
+  a19=(a19*a30);
+  a06=(a06-a19);
+  a19=arg[4]? arg[4][3] : 0;
+  a19=(a06*a19);
+  a17=(a17+a19);
+  a19=arg[4]? arg[4][10] : 0;
+  a17=(a17*a19);
+  if (res[0]!=0) res[0][10]=a17;
+  a21=(a06*a21);
+  a17=arg[4]? arg[4][5] : 0;
+  a20=(a15*a17);
+  a21=(a21+a20);
+  a20=arg[4]? arg[4][6] : 0;
+  a20=(a26*a20);
+  a21=(a21+a20);
+  a21=(a21*a19);
+  if (res[0]!=0) res[0][11]=a21;
+  a06=(a06*a09);
+  a26=(a26*a17);
+  a06=(a06+a26);
+  a26=arg[4]? arg[4][7] : 0;
+  a15=(a15*a26);
+  a06=(a06+a15);
+  a06=(a06*a19);
+  if (res[0]!=0) res[0][12]=a06;
+  a06=arg[3]? arg[3][26] : 0;
+  a03=(a06-a03);
+  a19=arg[3]? arg[3][25] : 0;
+  a15=arg[1]? arg[1][0] : 0;
+  a15=(a19*a15);
+  a03=(a03+a15);
+  a15=casadi_fmin(a07,a03);
+  a26=arg[4]? arg[4][11] : 0;
+  a15=(a15*a26);
+  a03=casadi_fmax(a07,a03);
+  a17=arg[4]? arg[4][12] : 0;
+  a03=(a03*a17);
+  a15=(a15+a03);
+  if (res[0]!=0) res[0][13]=a15;
+  a30=(a06-a30);
+  a15=arg[1]? arg[1][1] : 0;
+  a15=(a19*a15);
+  a30=(a30+a15);
+  a15=casadi_fmin(a07,a30);
+  a15=(a15*a26);
+  a30=casadi_fmax(a07,a30);
+  a30=(a30*a17);
+  a15=(a15+a30);
+  if (res[0]!=0) res[0][14]=a15;
+  a36=(a06-a36);
+  a15=arg[1]? arg[1][2] : 0;
+  a15=(a19*a15);
+  a36=(a36+a15);
+  a15=casadi_fmin(a07,a36);
+  a15=(a15*a26);
+  a36=casadi_fmax(a07,a36);
+  a36=(a36*a17);
+  a15=(a15+a36);
+  if (res[0]!=0) res[0][15]=a15;
+  a06=(a06-a41);
+  a41=arg[1]? arg[1][3] : 0;
+  a19=(a19*a41);
+  a06=(a06+a19);
+  a19=casadi_fmin(a07,a06);
+  a19=(a19*a26);
+  a07=casadi_fmax(a07,a06);
+  a07=(a07*a17);
+  a19=(a19+a07);
+  if (res[0]!=0) res[0][16]=a19;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  res[0] = o0;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_fast_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_geometric_kernel_dynamics_fast_release(int mem) {
+}
+
+void iris_gazebo_paper_geometric_kernel_dynamics_fast_incref(void) {
+}
+
+void iris_gazebo_paper_geometric_kernel_dynamics_fast_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_geometric_kernel_dynamics_fast_n_in(void) { return 5;}
+
+casadi_int iris_gazebo_paper_geometric_kernel_dynamics_fast_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_geometric_kernel_dynamics_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_dynamics_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_dynamics_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_dynamics_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_dynamics_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_geometric_kernel_controller_setup:(i0[36],i1[13])->(o0[86]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][30] : 0;
+  a02=(a00*a01);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=1.0000000000000001e-01;
+  a02=(a02*a00);
+  a02=(a02*a01);
+  if (res[0]!=0) res[0][1]=a02;
+  a02=arg[1]? arg[1][10] : 0;
+  a02=tan(a02);
+  if (res[0]!=0) res[0][2]=a02;
+  a02=4.;
+  a01=arg[1]? arg[1][12] : 0;
+  a02=(a02*a01);
+  if (res[0]!=0) res[0][3]=a02;
+  a02=1.;
+  a03=arg[0]? arg[0][11] : 0;
+  a04=casadi_sq(a03);
+  a04=(a02+a04);
+  a05=arg[0]? arg[0][7] : 0;
+  a06=casadi_sq(a05);
+  a04=(a04+a06);
+  a06=arg[0]? arg[0][23] : 0;
+  a07=arg[0]? arg[0][22] : 0;
+  a06=(a06/a07);
+  a08=casadi_sq(a06);
+  a04=(a04+a08);
+  a04=sqrt(a04);
+  a08=(1./a04);
+  a09=arg[0]? arg[0][14] : 0;
+  a03=(a03/a04);
+  a10=(a09*a03);
+  a10=(a08+a10);
+  a11=arg[0]? arg[0][10] : 0;
+  a05=(a05/a04);
+  a12=(a11*a05);
+  a10=(a10+a12);
+  a12=(a06/a04);
+  a13=(a06*a12);
+  a10=(a10-a13);
+  a14=(a10/a04);
+  a14=(a02-a14);
+  a15=arg[0]? arg[0][12] : 0;
+  a16=(a15*a03);
+  a16=(a08+a16);
+  a17=arg[0]? arg[0][8] : 0;
+  a18=(a17*a05);
+  a16=(a16+a18);
+  a16=(a16+a13);
+  a18=(a16/a04);
+  a18=(a02-a18);
+  a19=casadi_sq(a18);
+  a20=(a16*a03);
+  a15=(a15-a20);
+  a20=casadi_sq(a15);
+  a19=(a19+a20);
+  a20=(a16*a05);
+  a20=(a20-a17);
+  a17=casadi_sq(a20);
+  a19=(a19+a17);
+  a17=(a16*a12);
+  a17=(a17-a06);
+  a21=casadi_sq(a17);
+  a19=(a19+a21);
+  a19=sqrt(a19);
+  a18=(a18/a19);
+  a21=(a14*a18);
+  a22=(a10*a03);
+  a09=(a09-a22);
+  a15=(a15/a19);
+  a22=(a09*a15);
+  a21=(a21+a22);
+  a22=(a10*a05);
+  a22=(a22-a11);
+  a20=(a20/a19);
+  a11=(a22*a20);
+  a21=(a21+a11);
+  a11=(a10*a12);
+  a11=(a06+a11);
+  a17=(a17/a19);
+  a23=(a11*a17);
+  a21=(a21+a23);
+  a23=(a21*a18);
+  a14=(a14-a23);
+  a23=arg[0]? arg[0][13] : 0;
+  a24=(a23*a03);
+  a24=(a08+a24);
+  a25=arg[0]? arg[0][9] : 0;
+  a26=(a25*a05);
+  a24=(a24+a26);
+  a24=(a24-a13);
+  a13=(a24/a04);
+  a02=(a02-a13);
+  a13=(a02*a18);
+  a26=(a24*a03);
+  a23=(a23-a26);
+  a26=(a23*a15);
+  a13=(a13+a26);
+  a26=(a24*a05);
+  a26=(a26-a25);
+  a25=(a26*a20);
+  a13=(a13+a25);
+  a25=(a24*a12);
+  a06=(a06+a25);
+  a25=(a06*a17);
+  a13=(a13+a25);
+  a25=(a13*a18);
+  a02=(a02-a25);
+  a25=casadi_sq(a02);
+  a27=(a13*a15);
+  a23=(a23-a27);
+  a27=casadi_sq(a23);
+  a25=(a25+a27);
+  a27=(a13*a20);
+  a26=(a26-a27);
+  a27=casadi_sq(a26);
+  a25=(a25+a27);
+  a27=(a13*a17);
+  a06=(a06-a27);
+  a27=casadi_sq(a06);
+  a25=(a25+a27);
+  a25=sqrt(a25);
+  a02=(a02/a25);
+  a27=(a14*a02);
+  a28=(a21*a15);
+  a09=(a09-a28);
+  a23=(a23/a25);
+  a28=(a09*a23);
+  a27=(a27+a28);
+  a28=(a21*a20);
+  a22=(a22-a28);
+  a26=(a26/a25);
+  a28=(a22*a26);
+  a27=(a27+a28);
+  a28=(a21*a17);
+  a11=(a11-a28);
+  a06=(a06/a25);
+  a28=(a11*a06);
+  a27=(a27+a28);
+  a28=(a27*a02);
+  a14=(a14-a28);
+  a28=casadi_sq(a14);
+  a29=(a27*a23);
+  a09=(a09-a29);
+  a29=casadi_sq(a09);
+  a28=(a28+a29);
+  a29=(a27*a26);
+  a22=(a22-a29);
+  a29=casadi_sq(a22);
+  a28=(a28+a29);
+  a29=(a27*a06);
+  a11=(a11-a29);
+  a29=casadi_sq(a11);
+  a28=(a28+a29);
+  a28=sqrt(a28);
+  a14=(a14/a28);
+  a14=(a14/a28);
+  a29=(a10*a14);
+  a08=(a08-a29);
+  a29=(a27*a14);
+  a02=(a02-a29);
+  a02=(a02/a25);
+  a29=(a24*a02);
+  a08=(a08-a29);
+  a29=(a21*a14);
+  a18=(a18-a29);
+  a29=(a13*a02);
+  a18=(a18-a29);
+  a18=(a18/a19);
+  a29=(a16*a18);
+  a08=(a08-a29);
+  a08=(a08/a04);
+  if (res[0]!=0) res[0][4]=a08;
+  a29=arg[0]? arg[0][5] : 0;
+  a30=arg[0]? arg[0][21] : 0;
+  a31=arg[0]? arg[0][19] : 0;
+  a32=(a30*a31);
+  a32=(a00*a32);
+  a32=(a29+a32);
+  if (res[0]!=0) res[0][5]=a32;
+  a32=arg[0]? arg[0][6] : 0;
+  a33=arg[0]? arg[0][20] : 0;
+  a34=(a30*a33);
+  a34=(a00*a34);
+  a34=(a32+a34);
+  if (res[0]!=0) res[0][6]=a34;
+  a34=arg[0]? arg[0][3] : 0;
+  a35=casadi_sq(a31);
+  a36=casadi_sq(a33);
+  a37=(a35+a36);
+  a38=(a00*a37);
+  a34=(a34-a38);
+  if (res[0]!=0) res[0][7]=a34;
+  a34=arg[0]? arg[0][4] : 0;
+  a38=(a33*a31);
+  a38=(a00*a38);
+  a38=(a34+a38);
+  if (res[0]!=0) res[0][8]=a38;
+  a38=arg[0]? arg[0][2] : 0;
+  a39=casadi_sq(a30);
+  a37=(a37+a39);
+  a36=(a37-a36);
+  a36=(a00*a36);
+  a38=(a38-a36);
+  if (res[0]!=0) res[0][9]=a38;
+  a38=(a33*a30);
+  a38=(a00*a38);
+  a32=(a32+a38);
+  if (res[0]!=0) res[0][10]=a32;
+  if (res[0]!=0) res[0][11]=a03;
+  a03=arg[0]? arg[0][1] : 0;
+  a37=(a37-a35);
+  a37=(a00*a37);
+  a03=(a03-a37);
+  if (res[0]!=0) res[0][12]=a03;
+  a33=(a31*a33);
+  a33=(a00*a33);
+  a34=(a34+a33);
+  if (res[0]!=0) res[0][13]=a34;
+  a31=(a31*a30);
+  a00=(a00*a31);
+  a29=(a29+a00);
+  if (res[0]!=0) res[0][14]=a29;
+  if (res[0]!=0) res[0][15]=a05;
+  a09=(a09/a28);
+  if (res[0]!=0) res[0][16]=a09;
+  a22=(a22/a28);
+  if (res[0]!=0) res[0][17]=a22;
+  if (res[0]!=0) res[0][18]=a28;
+  if (res[0]!=0) res[0][19]=a10;
+  if (res[0]!=0) res[0][20]=a23;
+  if (res[0]!=0) res[0][21]=a26;
+  if (res[0]!=0) res[0][22]=a27;
+  if (res[0]!=0) res[0][23]=a25;
+  if (res[0]!=0) res[0][24]=a24;
+  if (res[0]!=0) res[0][25]=a15;
+  if (res[0]!=0) res[0][26]=a20;
+  if (res[0]!=0) res[0][27]=a21;
+  if (res[0]!=0) res[0][28]=a13;
+  if (res[0]!=0) res[0][29]=a19;
+  if (res[0]!=0) res[0][30]=a16;
+  if (res[0]!=0) res[0][31]=a04;
+  a20=9.9999999999999998e-13;
+  a15=casadi_fmax(a08,a20);
+  if (res[0]!=0) res[0][32]=a15;
+  a26=casadi_fmax(a18,a20);
+  if (res[0]!=0) res[0][33]=a26;
+  a23=casadi_fmax(a02,a20);
+  if (res[0]!=0) res[0][34]=a23;
+  a22=casadi_fmax(a14,a20);
+  if (res[0]!=0) res[0][35]=a22;
+  a09=(a01/a15);
+  if (res[0]!=0) res[0][36]=a09;
+  a09=(a01/a26);
+  if (res[0]!=0) res[0][37]=a09;
+  a09=(a01/a23);
+  if (res[0]!=0) res[0][38]=a09;
+  a01=(a01/a22);
+  if (res[0]!=0) res[0][39]=a01;
+  a01=casadi_fabs(a08);
+  a01=(a20<a01);
+  if (res[0]!=0) res[0][40]=a01;
+  a01=(!a01);
+  a09=-1.0000000000000000e+30;
+  a05=(a01?a09:0);
+  if (res[0]!=0) res[0][41]=a05;
+  if (res[0]!=0) res[0][42]=a18;
+  a05=casadi_fabs(a18);
+  a05=(a20<a05);
+  if (res[0]!=0) res[0][43]=a05;
+  a05=(!a05);
+  if (res[0]!=0) res[0][44]=a05;
+  if (res[0]!=0) res[0][45]=a02;
+  a05=casadi_fabs(a02);
+  a05=(a20<a05);
+  if (res[0]!=0) res[0][46]=a05;
+  a05=(!a05);
+  if (res[0]!=0) res[0][47]=a05;
+  if (res[0]!=0) res[0][48]=a14;
+  a05=casadi_fabs(a14);
+  a05=(a20<a05);
+  if (res[0]!=0) res[0][49]=a05;
+  a05=(!a05);
+  if (res[0]!=0) res[0][50]=a05;
+  a05=1.0000000000000000e+30;
+  a01=(a01?a05:0);
+  if (res[0]!=0) res[0][51]=a01;
+  a01=arg[1]? arg[1][11] : 0;
+  a01=(-a01);
+  if (res[0]!=0) res[0][52]=a01;
+  a11=(a11/a28);
+  a11=(a11/a28);
+  a10=(a10*a11);
+  a12=(a12+a10);
+  a27=(a27*a11);
+  a06=(a06-a27);
+  a06=(a06/a25);
+  a24=(a24*a06);
+  a12=(a12+a24);
+  a21=(a21*a11);
+  a17=(a17-a21);
+  a13=(a13*a06);
+  a17=(a17-a13);
+  a17=(a17/a19);
+  a16=(a16*a17);
+  a12=(a12+a16);
+  a12=(a12/a04);
+  if (res[0]!=0) res[0][53]=a12;
+  a16=casadi_fabs(a12);
+  a16=(a20<a16);
+  if (res[0]!=0) res[0][54]=a16;
+  a16=(!a16);
+  a09=(a16?a09:0);
+  if (res[0]!=0) res[0][55]=a09;
+  if (res[0]!=0) res[0][56]=a17;
+  a09=casadi_fabs(a17);
+  a09=(a20<a09);
+  if (res[0]!=0) res[0][57]=a09;
+  a09=(!a09);
+  if (res[0]!=0) res[0][58]=a09;
+  if (res[0]!=0) res[0][59]=a06;
+  a09=casadi_fabs(a06);
+  a09=(a20<a09);
+  if (res[0]!=0) res[0][60]=a09;
+  a09=(!a09);
+  if (res[0]!=0) res[0][61]=a09;
+  if (res[0]!=0) res[0][62]=a11;
+  a09=casadi_fabs(a11);
+  a20=(a20<a09);
+  if (res[0]!=0) res[0][63]=a20;
+  a20=(!a20);
+  if (res[0]!=0) res[0][64]=a20;
+  a16=(a16?a05:0);
+  if (res[0]!=0) res[0][65]=a16;
+  a07=sqrt(a07);
+  if (res[0]!=0) res[0][66]=a07;
+  a16=arg[1]? arg[1][3] : 0;
+  a16=(-a16);
+  if (res[0]!=0) res[0][67]=a16;
+  a28=(1./a28);
+  if (res[0]!=0) res[0][68]=a28;
+  a25=(1./a25);
+  if (res[0]!=0) res[0][69]=a25;
+  a19=(1./a19);
+  if (res[0]!=0) res[0][70]=a19;
+  a04=(1./a04);
+  if (res[0]!=0) res[0][71]=a04;
+  a15=(1./a15);
+  if (res[0]!=0) res[0][72]=a15;
+  a26=(1./a26);
+  if (res[0]!=0) res[0][73]=a26;
+  a23=(1./a23);
+  if (res[0]!=0) res[0][74]=a23;
+  a22=(1./a22);
+  if (res[0]!=0) res[0][75]=a22;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][76]=a08;
+  a18=(1./a18);
+  if (res[0]!=0) res[0][77]=a18;
+  a02=(1./a02);
+  if (res[0]!=0) res[0][78]=a02;
+  a14=(1./a14);
+  if (res[0]!=0) res[0][79]=a14;
+  a12=(1./a12);
+  if (res[0]!=0) res[0][80]=a12;
+  a17=(1./a17);
+  if (res[0]!=0) res[0][81]=a17;
+  a06=(1./a06);
+  if (res[0]!=0) res[0][82]=a06;
+  a11=(1./a11);
+  if (res[0]!=0) res[0][83]=a11;
+  a07=(1./a07);
+  if (res[0]!=0) res[0][84]=a07;
+  a07=arg[0]? arg[0][25] : 0;
+  a07=(1./a07);
+  if (res[0]!=0) res[0][85]=a07;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_setup_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_setup_release(int mem) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_setup_incref(void) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_setup_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_setup_n_in(void) { return 2;}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_setup_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_geometric_kernel_controller_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_geometric_kernel_controller_fast:(i0[17],i1[3],i2[14],i3[36],i4[13],i5,i6[86])->(o0[4],o1[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60;
+  a00=arg[3]? arg[3][0] : 0;
+  a01=arg[2]? arg[2][6] : 0;
+  a01=(a00*a01);
+  a02=arg[4]? arg[4][0] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=arg[2]? arg[2][0] : 0;
+  a03=(a03-a04);
+  a04=(a02*a03);
+  a05=arg[4]? arg[4][1] : 0;
+  a06=arg[0]? arg[0][3] : 0;
+  a07=arg[2]? arg[2][3] : 0;
+  a06=(a06-a07);
+  a06=(a05*a06);
+  a04=(a04+a06);
+  a06=arg[4]? arg[4][2] : 0;
+  a07=arg[1]? arg[1][0] : 0;
+  a08=(a06*a07);
+  a04=(a04+a08);
+  a01=(a01-a04);
+  a04=1.;
+  a08=arg[6]? arg[6][0] : 0;
+  a09=arg[0]? arg[0][2] : 0;
+  a10=arg[2]? arg[2][2] : 0;
+  a09=(a09-a10);
+  a10=(a02*a09);
+  a11=arg[0]? arg[0][5] : 0;
+  a12=arg[2]? arg[2][5] : 0;
+  a11=(a11-a12);
+  a11=(a05*a11);
+  a10=(a10+a11);
+  a11=arg[1]? arg[1][2] : 0;
+  a12=(a06*a11);
+  a10=(a10+a12);
+  a08=(a08-a10);
+  a10=arg[2]? arg[2][8] : 0;
+  a10=(a00*a10);
+  a08=(a08+a10);
+  a10=arg[6]? arg[6][1] : 0;
+  a08=casadi_fmax(a08,a10);
+  a10=arg[6]? arg[6][2] : 0;
+  a10=(a08*a10);
+  a12=casadi_sq(a01);
+  a13=arg[2]? arg[2][7] : 0;
+  a13=(a00*a13);
+  a14=arg[0]? arg[0][1] : 0;
+  a15=arg[2]? arg[2][1] : 0;
+  a14=(a14-a15);
+  a02=(a02*a14);
+  a15=arg[0]? arg[0][4] : 0;
+  a16=arg[2]? arg[2][4] : 0;
+  a15=(a15-a16);
+  a05=(a05*a15);
+  a02=(a02+a05);
+  a05=arg[1]? arg[1][1] : 0;
+  a06=(a06*a05);
+  a02=(a02+a06);
+  a13=(a13-a02);
+  a02=casadi_sq(a13);
+  a12=(a12+a02);
+  a02=9.9999999999999998e-13;
+  a12=(a12+a02);
+  a12=sqrt(a12);
+  a10=(a10/a12);
+  a10=casadi_fmin(a04,a10);
+  a01=(a01*a10);
+  a12=arg[0]? arg[0][7] : 0;
+  a06=arg[0]? arg[0][9] : 0;
+  a15=(a12*a06);
+  a16=arg[0]? arg[0][6] : 0;
+  a17=arg[0]? arg[0][8] : 0;
+  a18=(a16*a17);
+  a19=(a15+a18);
+  a19=(2.*a19);
+  a20=(a01*a19);
+  a13=(a13*a10);
+  a10=(a17*a06);
+  a21=(a16*a12);
+  a22=(a10-a21);
+  a22=(2.*a22);
+  a23=(a13*a22);
+  a20=(a20+a23);
+  a23=casadi_sq(a12);
+  a24=casadi_sq(a17);
+  a25=(a23+a24);
+  a25=(2.*a25);
+  a25=(a04-a25);
+  a26=(a08*a25);
+  a20=(a20+a26);
+  a26=0.;
+  a20=casadi_fmax(a20,a26);
+  a27=arg[6]? arg[6][3] : 0;
+  a20=casadi_fmin(a20,a27);
+  a27=arg[6]? arg[6][4] : 0;
+  a28=(a20*a27);
+  a29=arg[6]? arg[6][11] : 0;
+  a30=arg[0]? arg[0][11] : 0;
+  a31=arg[6]? arg[6][5] : 0;
+  a32=arg[0]? arg[0][10] : 0;
+  a31=(a31*a32);
+  a33=arg[6]? arg[6][6] : 0;
+  a33=(a33*a30);
+  a31=(a31+a33);
+  a33=arg[6]? arg[6][7] : 0;
+  a34=arg[0]? arg[0][12] : 0;
+  a33=(a33*a34);
+  a31=(a31+a33);
+  a33=(a30*a31);
+  a35=arg[6]? arg[6][8] : 0;
+  a35=(a35*a32);
+  a36=arg[6]? arg[6][9] : 0;
+  a36=(a36*a30);
+  a35=(a35+a36);
+  a36=arg[6]? arg[6][10] : 0;
+  a36=(a36*a34);
+  a35=(a35+a36);
+  a36=(a34*a35);
+  a33=(a33-a36);
+  a36=arg[4]? arg[4][4] : 0;
+  a37=5.0000000000000000e-01;
+  a38=casadi_sq(a01);
+  a39=casadi_sq(a13);
+  a38=(a38+a39);
+  a39=casadi_sq(a08);
+  a38=(a38+a39);
+  a38=sqrt(a38);
+  a01=(a01/a38);
+  a12=(a12*a17);
+  a16=(a16*a06);
+  a17=(a12-a16);
+  a17=(2.*a17);
+  a39=(a01*a17);
+  a13=(a13/a38);
+  a06=casadi_sq(a06);
+  a23=(a23+a06);
+  a23=(2.*a23);
+  a23=(a04-a23);
+  a40=(a13*a23);
+  a39=(a39+a40);
+  a08=(a08/a38);
+  a10=(a10+a21);
+  a10=(2.*a10);
+  a21=(a08*a10);
+  a39=(a39+a21);
+  a21=arg[2]? arg[2][12] : 0;
+  a40=cos(a21);
+  a41=(a08*a40);
+  a21=sin(a21);
+  a42=(a08*a21);
+  a43=casadi_sq(a42);
+  a44=casadi_sq(a41);
+  a43=(a43+a44);
+  a21=(a01*a21);
+  a40=(a13*a40);
+  a21=(a21-a40);
+  a40=casadi_sq(a21);
+  a43=(a43+a40);
+  a43=sqrt(a43);
+  a41=(a41/a43);
+  a40=(a22*a41);
+  a42=(a42/a43);
+  a44=(a19*a42);
+  a40=(a40-a44);
+  a21=(a21/a43);
+  a43=(a25*a21);
+  a40=(a40+a43);
+  a39=(a39-a40);
+  a39=(a37*a39);
+  a36=(a36*a39);
+  a39=arg[4]? arg[4][7] : 0;
+  a12=(a12+a16);
+  a12=(2.*a12);
+  a16=(a12*a41);
+  a24=(a24+a06);
+  a24=(2.*a24);
+  a24=(a04-a24);
+  a06=(a24*a42);
+  a16=(a16-a06);
+  a15=(a15-a18);
+  a15=(2.*a15);
+  a18=(a15*a21);
+  a16=(a16+a18);
+  a18=arg[2]? arg[2][9] : 0;
+  a18=(a00*a18);
+  a06=(a01*a18);
+  a43=arg[2]? arg[2][10] : 0;
+  a43=(a00*a43);
+  a44=(a13*a43);
+  a06=(a06+a44);
+  a44=arg[2]? arg[2][11] : 0;
+  a00=(a00*a44);
+  a44=(a08*a00);
+  a06=(a06+a44);
+  a44=(a06*a01);
+  a18=(a18-a44);
+  a18=(a18/a38);
+  a44=(a41*a08);
+  a45=(a21*a13);
+  a44=(a44-a45);
+  a45=(a18*a44);
+  a46=(a06*a13);
+  a43=(a43-a46);
+  a43=(a43/a38);
+  a46=(a21*a01);
+  a47=(a42*a08);
+  a46=(a46+a47);
+  a47=(a43*a46);
+  a45=(a45+a47);
+  a06=(a06*a08);
+  a00=(a00-a06);
+  a00=(a00/a38);
+  a38=(a42*a13);
+  a06=(a41*a01);
+  a38=(a38+a06);
+  a06=(a00*a38);
+  a45=(a45-a06);
+  a16=(a16*a45);
+  a06=(a24*a44);
+  a47=(a12*a46);
+  a06=(a06+a47);
+  a47=(a15*a38);
+  a06=(a06-a47);
+  a43=(a43*a41);
+  a18=(a18*a42);
+  a43=(a43-a18);
+  a00=(a00*a21);
+  a43=(a43+a00);
+  a06=(a06*a43);
+  a16=(a16-a06);
+  a06=(a24*a01);
+  a00=(a12*a13);
+  a06=(a06+a00);
+  a00=(a15*a08);
+  a06=(a06+a00);
+  a00=arg[2]? arg[2][13] : 0;
+  a00=(a00*a08);
+  a18=(a06*a00);
+  a16=(a16+a18);
+  a16=(a32-a16);
+  a39=(a39*a16);
+  a36=(a36+a39);
+  a33=(a33-a36);
+  a29=(a29*a33);
+  a36=arg[6]? arg[6][15] : 0;
+  a39=arg[6]? arg[6][12] : 0;
+  a39=(a39*a32);
+  a16=arg[6]? arg[6][13] : 0;
+  a16=(a16*a30);
+  a39=(a39+a16);
+  a16=arg[6]? arg[6][14] : 0;
+  a16=(a16*a34);
+  a39=(a39+a16);
+  a16=(a34*a39);
+  a31=(a32*a31);
+  a16=(a16-a31);
+  a31=arg[4]? arg[4][5] : 0;
+  a18=(a44*a19);
+  a47=(a46*a22);
+  a18=(a18+a47);
+  a47=(a38*a25);
+  a18=(a18-a47);
+  a18=(a18-a06);
+  a18=(a37*a18);
+  a31=(a31*a18);
+  a18=arg[4]? arg[4][8] : 0;
+  a06=(a23*a41);
+  a47=(a17*a42);
+  a06=(a06-a47);
+  a47=(a10*a21);
+  a06=(a06+a47);
+  a06=(a06*a45);
+  a47=(a17*a44);
+  a48=(a23*a46);
+  a47=(a47+a48);
+  a48=(a10*a38);
+  a47=(a47-a48);
+  a48=(a47*a43);
+  a06=(a06-a48);
+  a17=(a17*a01);
+  a23=(a23*a13);
+  a17=(a17+a23);
+  a10=(a10*a08);
+  a17=(a17+a10);
+  a17=(a17*a00);
+  a06=(a06+a17);
+  a06=(a30-a06);
+  a18=(a18*a06);
+  a31=(a31+a18);
+  a16=(a16-a31);
+  a36=(a36*a16);
+  a29=(a29-a36);
+  a36=arg[6]? arg[6][19] : 0;
+  a31=arg[6]? arg[6][16] : 0;
+  a31=(a31*a33);
+  a18=arg[6]? arg[6][17] : 0;
+  a18=(a18*a16);
+  a31=(a31+a18);
+  a18=arg[6]? arg[6][68] : 0;
+  a31=(a31*a18);
+  a36=(a36*a31);
+  a29=(a29-a36);
+  a36=arg[6]? arg[6][24] : 0;
+  a18=arg[6]? arg[6][20] : 0;
+  a18=(a18*a33);
+  a06=arg[6]? arg[6][21] : 0;
+  a06=(a06*a16);
+  a18=(a18+a06);
+  a06=arg[6]? arg[6][22] : 0;
+  a06=(a06*a31);
+  a18=(a18-a06);
+  a06=arg[6]? arg[6][69] : 0;
+  a18=(a18*a06);
+  a36=(a36*a18);
+  a29=(a29-a36);
+  a36=arg[6]? arg[6][30] : 0;
+  a06=arg[6]? arg[6][25] : 0;
+  a06=(a06*a33);
+  a33=arg[6]? arg[6][26] : 0;
+  a33=(a33*a16);
+  a06=(a06+a33);
+  a33=arg[6]? arg[6][27] : 0;
+  a33=(a33*a31);
+  a06=(a06-a33);
+  a33=arg[6]? arg[6][28] : 0;
+  a33=(a33*a18);
+  a06=(a06-a33);
+  a33=arg[6]? arg[6][70] : 0;
+  a06=(a06*a33);
+  a36=(a36*a06);
+  a29=(a29-a36);
+  a36=arg[6]? arg[6][71] : 0;
+  a29=(a29*a36);
+  a36=arg[6]? arg[6][72] : 0;
+  a36=(a29*a36);
+  a33=arg[6]? arg[6][73] : 0;
+  a33=(a06*a33);
+  a16=casadi_fmin(a36,a33);
+  a17=arg[6]? arg[6][74] : 0;
+  a17=(a18*a17);
+  a16=casadi_fmin(a16,a17);
+  a10=arg[6]? arg[6][75] : 0;
+  a10=(a31*a10);
+  a16=casadi_fmin(a16,a10);
+  a36=(a36-a16);
+  a23=(a02<a36);
+  a48=arg[6]? arg[6][36] : 0;
+  a48=(a48/a36);
+  a48=(a23?a48:0);
+  a23=(!a23);
+  a23=(a23?a04:0);
+  a48=(a48+a23);
+  a48=casadi_fmin(a04,a48);
+  a33=(a33-a16);
+  a23=(a02<a33);
+  a36=arg[6]? arg[6][37] : 0;
+  a36=(a36/a33);
+  a36=(a23?a36:0);
+  a23=(!a23);
+  a23=(a23?a04:0);
+  a36=(a36+a23);
+  a48=casadi_fmin(a48,a36);
+  a17=(a17-a16);
+  a36=(a02<a17);
+  a23=arg[6]? arg[6][38] : 0;
+  a23=(a23/a17);
+  a23=(a36?a23:0);
+  a36=(!a36);
+  a36=(a36?a04:0);
+  a23=(a23+a36);
+  a48=casadi_fmin(a48,a23);
+  a10=(a10-a16);
+  a02=(a02<a10);
+  a16=arg[6]? arg[6][39] : 0;
+  a16=(a16/a10);
+  a16=(a02?a16:0);
+  a02=(!a02);
+  a02=(a02?a04:0);
+  a16=(a16+a02);
+  a48=casadi_fmin(a48,a16);
+  a29=(a48*a29);
+  a28=(a28+a29);
+  a29=arg[6]? arg[6][49] : 0;
+  a16=arg[6]? arg[6][46] : 0;
+  a02=arg[6]? arg[6][43] : 0;
+  a10=arg[6]? arg[6][40] : 0;
+  a23=-1.0000000000000000e+30;
+  a36=arg[6]? arg[6][76] : 0;
+  a17=(a28*a36);
+  a17=(-a17);
+  a17=(a10?a17:0);
+  a33=arg[4]? arg[4][12] : 0;
+  a49=(a33-a28);
+  a49=(a49*a36);
+  a49=(a10?a49:0);
+  a36=casadi_fmin(a17,a49);
+  a36=casadi_fmax(a23,a36);
+  a36=(a10?a36:0);
+  a50=arg[6]? arg[6][41] : 0;
+  a36=(a36+a50);
+  a50=arg[6]? arg[6][42] : 0;
+  a51=(a20*a50);
+  a06=(a48*a06);
+  a51=(a51+a06);
+  a06=arg[6]? arg[6][77] : 0;
+  a52=(a51*a06);
+  a52=(-a52);
+  a52=(a02?a52:0);
+  a53=(a33-a51);
+  a53=(a53*a06);
+  a53=(a02?a53:0);
+  a06=casadi_fmin(a52,a53);
+  a06=casadi_fmax(a36,a06);
+  a06=(a02?a06:0);
+  a54=arg[6]? arg[6][44] : 0;
+  a36=(a54?a36:0);
+  a06=(a06+a36);
+  a36=arg[6]? arg[6][45] : 0;
+  a55=(a20*a36);
+  a18=(a48*a18);
+  a55=(a55+a18);
+  a18=arg[6]? arg[6][78] : 0;
+  a56=(a55*a18);
+  a56=(-a56);
+  a56=(a16?a56:0);
+  a57=(a33-a55);
+  a57=(a57*a18);
+  a57=(a16?a57:0);
+  a18=casadi_fmin(a56,a57);
+  a18=casadi_fmax(a06,a18);
+  a18=(a16?a18:0);
+  a58=arg[6]? arg[6][47] : 0;
+  a06=(a58?a06:0);
+  a18=(a18+a06);
+  a06=arg[6]? arg[6][48] : 0;
+  a20=(a20*a06);
+  a48=(a48*a31);
+  a20=(a20+a48);
+  a48=arg[6]? arg[6][79] : 0;
+  a31=(a20*a48);
+  a31=(-a31);
+  a31=(a29?a31:0);
+  a59=(a33-a20);
+  a59=(a59*a48);
+  a59=(a29?a59:0);
+  a48=casadi_fmin(a31,a59);
+  a48=casadi_fmax(a18,a48);
+  a48=(a29?a48:0);
+  a60=arg[6]? arg[6][50] : 0;
+  a18=(a60?a18:0);
+  a48=(a48+a18);
+  a48=casadi_fmax(a26,a48);
+  a18=1.0000000000000000e+30;
+  a17=casadi_fmax(a17,a49);
+  a17=casadi_fmin(a18,a17);
+  a10=(a10?a17:0);
+  a17=arg[6]? arg[6][51] : 0;
+  a10=(a10+a17);
+  a52=casadi_fmax(a52,a53);
+  a52=casadi_fmin(a10,a52);
+  a02=(a02?a52:0);
+  a54=(a54?a10:0);
+  a02=(a02+a54);
+  a56=casadi_fmax(a56,a57);
+  a56=casadi_fmin(a02,a56);
+  a16=(a16?a56:0);
+  a58=(a58?a02:0);
+  a16=(a16+a58);
+  a31=casadi_fmax(a31,a59);
+  a31=casadi_fmin(a16,a31);
+  a29=(a29?a31:0);
+  a60=(a60?a16:0);
+  a29=(a29+a60);
+  a48=casadi_fmin(a48,a29);
+  a27=(a48*a27);
+  a28=(a28+a27);
+  a32=(a32*a35);
+  a30=(a30*a39);
+  a32=(a32-a30);
+  a30=arg[4]? arg[4][6] : 0;
+  a41=(a41*a12);
+  a42=(a42*a24);
+  a41=(a41-a42);
+  a21=(a21*a15);
+  a41=(a41+a21);
+  a41=(a41-a47);
+  a37=(a37*a41);
+  a30=(a30*a37);
+  a37=arg[4]? arg[4][9] : 0;
+  a40=(a40*a45);
+  a44=(a19*a44);
+  a46=(a22*a46);
+  a44=(a44+a46);
+  a38=(a25*a38);
+  a44=(a44-a38);
+  a44=(a44*a43);
+  a40=(a40-a44);
+  a19=(a19*a01);
+  a22=(a22*a13);
+  a19=(a19+a22);
+  a25=(a25*a08);
+  a19=(a19+a25);
+  a19=(a19*a00);
+  a40=(a40+a19);
+  a34=(a34-a40);
+  a37=(a37*a34);
+  a30=(a30+a37);
+  a32=(a32-a30);
+  a30=arg[6]? arg[6][52] : 0;
+  a32=casadi_fmax(a32,a30);
+  a30=arg[4]? arg[4][11] : 0;
+  a32=casadi_fmin(a32,a30);
+  a30=arg[6]? arg[6][63] : 0;
+  a37=arg[6]? arg[6][60] : 0;
+  a34=arg[6]? arg[6][57] : 0;
+  a40=arg[6]? arg[6][54] : 0;
+  a19=arg[6]? arg[6][80] : 0;
+  a00=(a28*a19);
+  a00=(a40?a00:0);
+  a25=(a33-a28);
+  a25=(a25*a19);
+  a25=(-a25);
+  a25=(a40?a25:0);
+  a19=casadi_fmin(a00,a25);
+  a23=casadi_fmax(a23,a19);
+  a23=(a40?a23:0);
+  a19=arg[6]? arg[6][55] : 0;
+  a23=(a23+a19);
+  a50=(a48*a50);
+  a51=(a51+a50);
+  a50=arg[6]? arg[6][81] : 0;
+  a19=(a51*a50);
+  a19=(-a19);
+  a19=(a34?a19:0);
+  a08=(a33-a51);
+  a08=(a08*a50);
+  a08=(a34?a08:0);
+  a50=casadi_fmin(a19,a08);
+  a50=casadi_fmax(a23,a50);
+  a50=(a34?a50:0);
+  a22=arg[6]? arg[6][58] : 0;
+  a23=(a22?a23:0);
+  a50=(a50+a23);
+  a36=(a48*a36);
+  a55=(a55+a36);
+  a36=arg[6]? arg[6][82] : 0;
+  a23=(a55*a36);
+  a23=(-a23);
+  a23=(a37?a23:0);
+  a13=(a33-a55);
+  a13=(a13*a36);
+  a13=(a37?a13:0);
+  a36=casadi_fmin(a23,a13);
+  a36=casadi_fmax(a50,a36);
+  a36=(a37?a36:0);
+  a01=arg[6]? arg[6][61] : 0;
+  a50=(a01?a50:0);
+  a36=(a36+a50);
+  a48=(a48*a06);
+  a20=(a20+a48);
+  a48=arg[6]? arg[6][83] : 0;
+  a06=(a20*a48);
+  a06=(-a06);
+  a06=(a30?a06:0);
+  a50=(a33-a20);
+  a50=(a50*a48);
+  a50=(a30?a50:0);
+  a48=casadi_fmin(a06,a50);
+  a48=casadi_fmax(a36,a48);
+  a48=(a30?a48:0);
+  a44=arg[6]? arg[6][64] : 0;
+  a36=(a44?a36:0);
+  a48=(a48+a36);
+  a48=casadi_fmin(a48,a26);
+  a32=casadi_fmax(a32,a48);
+  a00=casadi_fmax(a00,a25);
+  a18=casadi_fmin(a18,a00);
+  a40=(a40?a18:0);
+  a18=arg[6]? arg[6][65] : 0;
+  a40=(a40+a18);
+  a19=casadi_fmax(a19,a08);
+  a19=casadi_fmin(a40,a19);
+  a34=(a34?a19:0);
+  a22=(a22?a40:0);
+  a34=(a34+a22);
+  a23=casadi_fmax(a23,a13);
+  a23=casadi_fmin(a34,a23);
+  a37=(a37?a23:0);
+  a01=(a01?a34:0);
+  a37=(a37+a01);
+  a06=casadi_fmax(a06,a50);
+  a06=casadi_fmin(a37,a06);
+  a30=(a30?a06:0);
+  a44=(a44?a37:0);
+  a30=(a30+a44);
+  a30=casadi_fmax(a30,a26);
+  a32=casadi_fmin(a32,a30);
+  a30=arg[6]? arg[6][53] : 0;
+  a30=(a32*a30);
+  a28=(a28-a30);
+  a28=casadi_fmax(a28,a26);
+  a28=casadi_fmin(a28,a33);
+  a28=casadi_fmax(a28,a26);
+  a28=sqrt(a28);
+  a30=arg[6]? arg[6][84] : 0;
+  a28=(a28*a30);
+  a44=arg[3]? arg[3][26] : 0;
+  a28=(a28-a44);
+  a37=arg[6]? arg[6][85] : 0;
+  a28=(a28*a37);
+  a28=casadi_fmax(a28,a26);
+  a28=casadi_fmin(a28,a04);
+  if (res[0]!=0) res[0][0]=a28;
+  a28=arg[6]? arg[6][56] : 0;
+  a28=(a32*a28);
+  a51=(a51+a28);
+  a51=casadi_fmax(a51,a26);
+  a51=casadi_fmin(a51,a33);
+  a51=casadi_fmax(a51,a26);
+  a51=sqrt(a51);
+  a51=(a51*a30);
+  a51=(a51-a44);
+  a51=(a51*a37);
+  a51=casadi_fmax(a51,a26);
+  a51=casadi_fmin(a51,a04);
+  if (res[0]!=0) res[0][1]=a51;
+  a51=arg[6]? arg[6][59] : 0;
+  a51=(a32*a51);
+  a55=(a55+a51);
+  a55=casadi_fmax(a55,a26);
+  a55=casadi_fmin(a55,a33);
+  a55=casadi_fmax(a55,a26);
+  a55=sqrt(a55);
+  a55=(a55*a30);
+  a55=(a55-a44);
+  a55=(a55*a37);
+  a55=casadi_fmax(a55,a26);
+  a55=casadi_fmin(a55,a04);
+  if (res[0]!=0) res[0][2]=a55;
+  a55=arg[6]? arg[6][62] : 0;
+  a32=(a32*a55);
+  a20=(a20+a32);
+  a20=casadi_fmax(a20,a26);
+  a20=casadi_fmin(a20,a33);
+  a20=casadi_fmax(a20,a26);
+  a20=sqrt(a20);
+  a20=(a20*a30);
+  a20=(a20-a44);
+  a20=(a20*a37);
+  a20=casadi_fmax(a20,a26);
+  a20=casadi_fmin(a20,a04);
+  if (res[0]!=0) res[0][3]=a20;
+  a20=arg[5]? arg[5][0] : 0;
+  a03=(a03*a20);
+  a07=(a07+a03);
+  a03=arg[6]? arg[6][67] : 0;
+  a07=casadi_fmax(a07,a03);
+  a04=arg[4]? arg[4][3] : 0;
+  a07=casadi_fmin(a07,a04);
+  if (res[1]!=0) res[1][0]=a07;
+  a14=(a14*a20);
+  a05=(a05+a14);
+  a05=casadi_fmax(a05,a03);
+  a05=casadi_fmin(a05,a04);
+  if (res[1]!=0) res[1][1]=a05;
+  a09=(a09*a20);
+  a11=(a11+a09);
+  a11=casadi_fmax(a11,a03);
+  a11=casadi_fmin(a11,a04);
+  if (res[1]!=0) res[1][2]=a11;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_fast_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_fast_release(int mem) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_fast_incref(void) {
+}
+
+void iris_gazebo_paper_geometric_kernel_controller_fast_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_fast_n_in(void) { return 7;}
+
+casadi_int iris_gazebo_paper_geometric_kernel_controller_fast_n_out(void) { return 2;}
+
+casadi_real iris_gazebo_paper_geometric_kernel_controller_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_geometric_kernel_controller_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s8;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_geometric_kernel_controller_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_geometric_kernel_controller_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+

@@ -1,0 +1,4576 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) iris_gazebo_paper_px4_casadi_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s10 CASADI_PREFIX(s10)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_s8 CASADI_PREFIX(s8)
+#define casadi_s9 CASADI_PREFIX(s9)
+#define casadi_sq CASADI_PREFIX(sq)
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+/* Configuration this file was compiled with */
+void iris_gazebo_paper_px4_casadi_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+int iris_gazebo_paper_px4_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+int iris_gazebo_paper_px4_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {17, 1, 1};
+static const casadi_int casadi_s1[3] = {19, 1, 1};
+static const casadi_int casadi_s2[3] = {14, 1, 1};
+static const casadi_int casadi_s3[3] = {36, 1, 1};
+static const casadi_int casadi_s4[3] = {45, 1, 1};
+static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {21, 1, 1};
+static const casadi_int casadi_s7[3] = {4, 1, 1};
+static const casadi_int casadi_s8[3] = {13, 1, 1};
+static const casadi_int casadi_s9[3] = {3, 1, 1};
+static const casadi_int casadi_s10[3] = {119, 1, 1};
+
+/* iris_gazebo_paper_px4_kernel_controller:(i0[17],i1[19],i2[14],i3[36],i4[45],i5,i6[21])->(o0[4],o1[19]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  a000=4.;
+  a001=arg[4]? arg[4][11] : 0;
+  a002=cos(a001);
+  a003=9.8066499999999994e+00;
+  a004=arg[2]? arg[2][6] : 0;
+  a005=arg[2]? arg[2][0] : 0;
+  a006=arg[0]? arg[0][0] : 0;
+  a005=(a005-a006);
+  a006=arg[4]? arg[4][0] : 0;
+  a005=(a005*a006);
+  a007=arg[2]? arg[2][3] : 0;
+  a008=(a005+a007);
+  a009=casadi_sq(a008);
+  a010=arg[2]? arg[2][1] : 0;
+  a011=arg[0]? arg[0][1] : 0;
+  a010=(a010-a011);
+  a010=(a010*a006);
+  a006=arg[2]? arg[2][4] : 0;
+  a011=(a010+a006);
+  a012=casadi_sq(a011);
+  a009=(a009+a012);
+  a009=sqrt(a009);
+  a012=arg[4]? arg[4][8] : 0;
+  a009=(a009<=a012);
+  a008=(a009?a008:0);
+  a013=(!a009);
+  a014=casadi_sq(a005);
+  a015=casadi_sq(a010);
+  a014=(a014+a015);
+  a015=1.0000000000000001e-09;
+  a016=(a014+a015);
+  a016=sqrt(a016);
+  a017=(a012<=a016);
+  a018=(a005/a016);
+  a018=(a018*a012);
+  a019=(a017?a018:0);
+  a020=(!a017);
+  a021=(a007-a005);
+  a021=casadi_sq(a021);
+  a022=(a006-a010);
+  a022=casadi_sq(a022);
+  a021=(a021+a022);
+  a021=sqrt(a021);
+  a022=1.0000000000000000e-03;
+  a021=(a021<a022);
+  a018=(a021?a018:0);
+  a023=(!a021);
+  a024=(a016<a022);
+  a025=casadi_sq(a007);
+  a026=casadi_sq(a006);
+  a025=(a025+a026);
+  a025=(a025+a015);
+  a025=sqrt(a025);
+  a007=(a007/a025);
+  a026=(a007*a012);
+  a026=(a024?a026:0);
+  a027=(!a024);
+  a028=(a007*a005);
+  a006=(a006/a025);
+  a025=(a006*a010);
+  a028=(a028+a025);
+  a025=casadi_sq(a028);
+  a029=casadi_sq(a012);
+  a014=(a014-a029);
+  a025=(a025-a014);
+  a014=0.;
+  a025=casadi_fmax(a025,a014);
+  a025=sqrt(a025);
+  a025=(a025-a028);
+  a007=(a025*a007);
+  a005=(a005+a007);
+  a005=(a027?a005:0);
+  a026=(a026+a005);
+  a026=(a023?a026:0);
+  a018=(a018+a026);
+  a018=(a020?a018:0);
+  a019=(a019+a018);
+  a019=(a013?a019:0);
+  a008=(a008+a019);
+  a019=arg[0]? arg[0][3] : 0;
+  a008=(a008-a019);
+  a018=arg[4]? arg[4][2] : 0;
+  a026=(a008*a018);
+  a004=(a004+a026);
+  a026=arg[1]? arg[1][0] : 0;
+  a004=(a004+a026);
+  a005=arg[1]? arg[1][3] : 0;
+  a007=arg[4]? arg[4][15] : 0;
+  a028=(a014<a007);
+  a029=arg[5]? arg[5][0] : 0;
+  a030=6.2831853071795862e+00;
+  a007=casadi_fmax(a007,a015);
+  a007=(a030*a007);
+  a007=(1./a007);
+  a007=(a029+a007);
+  a007=(a029/a007);
+  a007=(a028?a007:0);
+  a028=(!a028);
+  a031=1.;
+  a028=(a028?a031:0);
+  a007=(a007+a028);
+  a028=arg[1]? arg[1][6] : 0;
+  a028=(a019-a028);
+  a028=(a028/a029);
+  a028=(a028-a005);
+  a028=(a007*a028);
+  a005=(a005+a028);
+  a028=arg[4]? arg[4][4] : 0;
+  a032=(a005*a028);
+  a004=(a004-a032);
+  a032=casadi_sq(a004);
+  a033=arg[2]? arg[2][7] : 0;
+  a009=(a009?a011:0);
+  a016=(a010/a016);
+  a016=(a016*a012);
+  a017=(a017?a016:0);
+  a021=(a021?a016:0);
+  a012=(a006*a012);
+  a024=(a024?a012:0);
+  a025=(a025*a006);
+  a010=(a010+a025);
+  a027=(a027?a010:0);
+  a024=(a024+a027);
+  a023=(a023?a024:0);
+  a021=(a021+a023);
+  a020=(a020?a021:0);
+  a017=(a017+a020);
+  a013=(a013?a017:0);
+  a009=(a009+a013);
+  a013=arg[0]? arg[0][4] : 0;
+  a009=(a009-a013);
+  a017=(a009*a018);
+  a033=(a033+a017);
+  a017=arg[1]? arg[1][1] : 0;
+  a033=(a033+a017);
+  a020=arg[1]? arg[1][4] : 0;
+  a021=arg[1]? arg[1][7] : 0;
+  a021=(a013-a021);
+  a021=(a021/a029);
+  a021=(a021-a020);
+  a021=(a007*a021);
+  a020=(a020+a021);
+  a028=(a020*a028);
+  a033=(a033-a028);
+  a028=casadi_sq(a033);
+  a032=(a032+a028);
+  a028=9.6170384222499990e+01;
+  a028=(a032+a028);
+  a028=sqrt(a028);
+  a021=(a003/a028);
+  a023=(a002<=a021);
+  a024=(a004/a028);
+  a027=(a023?a024:0);
+  a010=(!a023);
+  a001=sin(a001);
+  a025=(a001*a024);
+  a024=casadi_sq(a024);
+  a028=(a033/a028);
+  a006=casadi_sq(a028);
+  a024=(a024+a006);
+  a006=9.9999999999999998e-13;
+  a024=(a024+a006);
+  a024=sqrt(a024);
+  a025=(a025/a024);
+  a025=(a010?a025:0);
+  a027=(a027+a025);
+  a025=arg[4]? arg[4][43] : 0;
+  a012=arg[2]? arg[2][8] : 0;
+  a016=arg[2]? arg[2][5] : 0;
+  a011=arg[2]? arg[2][2] : 0;
+  a034=arg[0]? arg[0][2] : 0;
+  a011=(a011-a034);
+  a034=arg[4]? arg[4][1] : 0;
+  a011=(a011*a034);
+  a016=(a016+a011);
+  a011=arg[4]? arg[4][10] : 0;
+  a011=(-a011);
+  a016=casadi_fmax(a016,a011);
+  a011=arg[4]? arg[4][9] : 0;
+  a016=casadi_fmin(a016,a011);
+  a011=arg[0]? arg[0][5] : 0;
+  a016=(a016-a011);
+  a034=arg[4]? arg[4][5] : 0;
+  a034=(a016*a034);
+  a012=(a012+a034);
+  a034=arg[1]? arg[1][2] : 0;
+  a035=-9.8066499999999994e+00;
+  a034=casadi_fmax(a034,a035);
+  a034=casadi_fmin(a034,a003);
+  a012=(a012+a034);
+  a035=arg[1]? arg[1][5] : 0;
+  a036=arg[1]? arg[1][8] : 0;
+  a036=(a011-a036);
+  a036=(a036/a029);
+  a036=(a036-a035);
+  a007=(a007*a036);
+  a035=(a035+a007);
+  a007=arg[4]? arg[4][7] : 0;
+  a007=(a035*a007);
+  a012=(a012-a007);
+  a012=(a012*a025);
+  a012=(a012/a003);
+  a012=(a025+a012);
+  a021=(a023?a021:0);
+  a002=(a010?a002:0);
+  a021=(a021+a002);
+  a012=(a012/a021);
+  a002=arg[4]? arg[4][12] : 0;
+  a012=casadi_fmax(a012,a002);
+  a027=(a027*a012);
+  a007=arg[4]? arg[4][13] : 0;
+  a036=casadi_sq(a007);
+  a021=(a021*a012);
+  a037=casadi_sq(a027);
+  a023=(a023?a028:0);
+  a001=(a001*a028);
+  a001=(a001/a024);
+  a010=(a010?a001:0);
+  a023=(a023+a010);
+  a023=(a023*a012);
+  a012=casadi_sq(a023);
+  a037=(a037+a012);
+  a012=1.0000000000000001e-18;
+  a037=(a037+a012);
+  a037=sqrt(a037);
+  a012=arg[4]? arg[4][14] : 0;
+  a012=casadi_fmin(a037,a012);
+  a012=casadi_sq(a012);
+  a012=(a036-a012);
+  a012=casadi_fmax(a012,a014);
+  a012=sqrt(a012);
+  a012=casadi_fmin(a021,a012);
+  a010=casadi_sq(a012);
+  a036=(a036-a010);
+  a036=casadi_fmax(a036,a014);
+  a036=sqrt(a036);
+  a001=(a036<a037);
+  a036=(a036/a037);
+  a036=(a001?a036:0);
+  a001=(!a001);
+  a001=(a001?a031:0);
+  a036=(a036+a001);
+  a027=(a027*a036);
+  a001=casadi_sq(a027);
+  a023=(a023*a036);
+  a036=casadi_sq(a023);
+  a001=(a001+a036);
+  a001=(a001+a010);
+  a001=sqrt(a001);
+  a000=(a000*a001);
+  a010=arg[4]? arg[4][44] : 0;
+  a000=(a000*a010);
+  a036=arg[3]? arg[3][11] : 0;
+  a037=casadi_sq(a036);
+  a037=(a031+a037);
+  a024=arg[3]? arg[3][7] : 0;
+  a028=casadi_sq(a024);
+  a037=(a037+a028);
+  a028=arg[3]? arg[3][23] : 0;
+  a038=arg[6]? arg[6][0] : 0;
+  a039=(a028*a038);
+  a040=casadi_sq(a039);
+  a037=(a037+a040);
+  a037=sqrt(a037);
+  a037=(1./a037);
+  a040=arg[3]? arg[3][14] : 0;
+  a041=arg[6]? arg[6][1] : 0;
+  a042=(a036*a041);
+  a043=(a040*a042);
+  a043=(a037+a043);
+  a044=arg[3]? arg[3][10] : 0;
+  a045=(a024*a041);
+  a046=(a044*a045);
+  a043=(a043+a046);
+  a046=(a039*a041);
+  a047=(a039*a046);
+  a043=(a043-a047);
+  a048=(a043*a041);
+  a048=(a031-a048);
+  a049=arg[3]? arg[3][12] : 0;
+  a050=(a049*a042);
+  a050=(a037+a050);
+  a051=arg[3]? arg[3][8] : 0;
+  a052=(a051*a045);
+  a050=(a050+a052);
+  a050=(a050+a047);
+  a052=(a050*a041);
+  a052=(a031-a052);
+  a053=arg[6]? arg[6][2] : 0;
+  a052=(a052*a053);
+  a054=(a048*a052);
+  a055=(a043*a042);
+  a055=(a040-a055);
+  a056=(a050*a042);
+  a056=(a049-a056);
+  a056=(a056*a053);
+  a057=(a055*a056);
+  a054=(a054+a057);
+  a057=(a043*a045);
+  a057=(a057-a044);
+  a058=(a050*a045);
+  a058=(a058-a051);
+  a058=(a058*a053);
+  a059=(a057*a058);
+  a054=(a054+a059);
+  a059=(a043*a046);
+  a059=(a039+a059);
+  a060=(a050*a046);
+  a060=(a060-a039);
+  a060=(a060*a053);
+  a061=(a059*a060);
+  a054=(a054+a061);
+  a061=(a054*a052);
+  a048=(a048-a061);
+  a061=arg[3]? arg[3][13] : 0;
+  a062=(a061*a042);
+  a062=(a037+a062);
+  a063=arg[3]? arg[3][9] : 0;
+  a064=(a063*a045);
+  a062=(a062+a064);
+  a062=(a062-a047);
+  a047=(a062*a041);
+  a047=(a031-a047);
+  a064=(a047*a052);
+  a065=(a062*a042);
+  a065=(a061-a065);
+  a066=(a065*a056);
+  a064=(a064+a066);
+  a066=(a062*a045);
+  a066=(a066-a063);
+  a067=(a066*a058);
+  a064=(a064+a067);
+  a067=(a062*a046);
+  a039=(a039+a067);
+  a067=(a039*a060);
+  a064=(a064+a067);
+  a067=(a064*a052);
+  a047=(a047-a067);
+  a067=arg[6]? arg[6][3] : 0;
+  a047=(a047*a067);
+  a068=(a048*a047);
+  a069=(a054*a056);
+  a055=(a055-a069);
+  a069=(a064*a056);
+  a065=(a065-a069);
+  a065=(a065*a067);
+  a069=(a055*a065);
+  a068=(a068+a069);
+  a069=(a054*a058);
+  a057=(a057-a069);
+  a069=(a064*a058);
+  a066=(a066-a069);
+  a066=(a066*a067);
+  a069=(a057*a066);
+  a068=(a068+a069);
+  a069=(a054*a060);
+  a059=(a059-a069);
+  a069=(a064*a060);
+  a039=(a039-a069);
+  a039=(a039*a067);
+  a069=(a059*a039);
+  a068=(a068+a069);
+  a069=(a068*a047);
+  a048=(a048-a069);
+  a069=arg[6]? arg[6][4] : 0;
+  a048=(a048*a069);
+  a048=(a048*a069);
+  a070=(a043*a048);
+  a037=(a037-a070);
+  a070=(a068*a048);
+  a047=(a047-a070);
+  a047=(a047*a067);
+  a070=(a062*a047);
+  a037=(a037-a070);
+  a070=(a054*a048);
+  a052=(a052-a070);
+  a070=(a064*a047);
+  a052=(a052-a070);
+  a052=(a052*a053);
+  a070=(a050*a052);
+  a037=(a037-a070);
+  a037=(a037*a041);
+  a070=(a000*a037);
+  a071=arg[4]? arg[4][27] : 0;
+  a072=arg[4]? arg[4][23] : 0;
+  a073=arg[0]? arg[0][6] : 0;
+  a074=casadi_sq(a073);
+  a075=arg[0]? arg[0][7] : 0;
+  a076=casadi_sq(a075);
+  a074=(a074+a076);
+  a076=arg[0]? arg[0][8] : 0;
+  a077=casadi_sq(a076);
+  a074=(a074+a077);
+  a077=arg[0]? arg[0][9] : 0;
+  a078=casadi_sq(a077);
+  a074=(a074+a078);
+  a074=sqrt(a074);
+  a073=(a073/a074);
+  a077=(a077/a074);
+  a075=(a075/a074);
+  a078=(a077*a075);
+  a076=(a076/a074);
+  a074=(a073*a076);
+  a079=(a078+a074);
+  a080=(a075*a077);
+  a081=(a080+a074);
+  a079=(a079+a081);
+  a081=(a027/a001);
+  a082=(a079*a081);
+  a083=(a077*a076);
+  a084=(a073*a075);
+  a085=(a083-a084);
+  a086=(a076*a077);
+  a087=(a086-a084);
+  a085=(a085+a087);
+  a087=(a023/a001);
+  a088=(a085*a087);
+  a082=(a082+a088);
+  a088=casadi_sq(a077);
+  a089=casadi_sq(a073);
+  a088=(a088+a089);
+  a089=casadi_sq(a076);
+  a090=casadi_sq(a075);
+  a089=(a089+a090);
+  a088=(a088-a089);
+  a012=(a012/a001);
+  a001=(a088*a012);
+  a082=(a082+a001);
+  a082=(a031+a082);
+  a001=casadi_sq(a082);
+  a089=(a085*a012);
+  a090=(a088*a087);
+  a089=(a089-a090);
+  a090=casadi_sq(a089);
+  a001=(a001+a090);
+  a090=(a088*a081);
+  a091=(a079*a012);
+  a090=(a090-a091);
+  a091=casadi_sq(a090);
+  a001=(a001+a091);
+  a079=(a079*a087);
+  a085=(a085*a081);
+  a079=(a079-a085);
+  a085=casadi_sq(a079);
+  a001=(a001+a085);
+  a001=sqrt(a001);
+  a082=(a082/a001);
+  a085=(a082*a073);
+  a089=(a089/a001);
+  a091=(a089*a075);
+  a090=(a090/a001);
+  a092=(a090*a076);
+  a091=(a091+a092);
+  a079=(a079/a001);
+  a001=(a079*a077);
+  a091=(a091+a001);
+  a085=(a085-a091);
+  a091=arg[4]? arg[4][19] : 0;
+  a001=(a082*a075);
+  a092=(a073*a089);
+  a001=(a001+a092);
+  a092=(a090*a077);
+  a093=(a079*a076);
+  a092=(a092-a093);
+  a001=(a001+a092);
+  a092=(a082*a077);
+  a093=(a073*a079);
+  a092=(a092+a093);
+  a093=(a089*a076);
+  a094=(a090*a075);
+  a093=(a093-a094);
+  a092=(a092+a093);
+  a093=(a001*a092);
+  a082=(a082*a076);
+  a090=(a073*a090);
+  a082=(a082+a090);
+  a079=(a079*a075);
+  a089=(a089*a077);
+  a079=(a079-a089);
+  a082=(a082+a079);
+  a079=(a085*a082);
+  a093=(a093-a079);
+  a089=(a092*a001);
+  a089=(a089-a079);
+  a093=(a093+a089);
+  a089=arg[2]? arg[2][12] : 0;
+  a079=cos(a089);
+  a090=(a079*a012);
+  a094=casadi_sq(a090);
+  a089=sin(a089);
+  a095=(a089*a012);
+  a096=casadi_sq(a095);
+  a094=(a094+a096);
+  a089=(a089*a087);
+  a079=(a079*a081);
+  a089=(a089+a079);
+  a079=casadi_sq(a089);
+  a094=(a094+a079);
+  a094=sqrt(a094);
+  a090=(a090/a094);
+  a079=(a093*a090);
+  a096=casadi_sq(a001);
+  a097=casadi_sq(a085);
+  a096=(a096+a097);
+  a097=casadi_sq(a092);
+  a098=casadi_sq(a082);
+  a097=(a097+a098);
+  a096=(a096-a097);
+  a089=(a089/a094);
+  a097=(a096*a089);
+  a079=(a079+a097);
+  a079=(a079*a087);
+  a087=(a001*a082);
+  a097=(a085*a092);
+  a087=(a087+a097);
+  a098=(a082*a001);
+  a098=(a098+a097);
+  a087=(a087+a098);
+  a098=(a087*a089);
+  a095=(a095/a094);
+  a094=(a093*a095);
+  a098=(a098+a094);
+  a098=(a098*a081);
+  a079=(a079-a098);
+  a098=(a096*a095);
+  a081=(a087*a090);
+  a098=(a098-a081);
+  a098=(a098*a012);
+  a079=(a079+a098);
+  a096=(a096*a090);
+  a087=(a087*a095);
+  a096=(a096+a087);
+  a093=(a093*a089);
+  a096=(a096-a093);
+  a079=atan2(a079,a096);
+  a079=(a091*a079);
+  a096=arg[6]? arg[6][5] : 0;
+  a079=(a079*a096);
+  a093=cos(a079);
+  a089=(a085*a093);
+  a079=sin(a079);
+  a087=(a092*a079);
+  a089=(a089-a087);
+  a087=(a073*a089);
+  a095=(a093*a001);
+  a090=(a082*a079);
+  a095=(a095+a090);
+  a090=(a075*a095);
+  a082=(a093*a082);
+  a001=(a001*a079);
+  a082=(a082-a001);
+  a001=(a076*a082);
+  a090=(a090+a001);
+  a085=(a085*a079);
+  a093=(a093*a092);
+  a085=(a085+a093);
+  a093=(a077*a085);
+  a090=(a090+a093);
+  a087=(a087+a090);
+  a087=(a087<a014);
+  a090=-1.;
+  a090=(a087?a090:0);
+  a087=(!a087);
+  a087=(a087?a031:0);
+  a090=(a090+a087);
+  a090=(2.*a090);
+  a087=(a073*a095);
+  a093=(a089*a075);
+  a087=(a087-a093);
+  a093=(a077*a082);
+  a092=(a076*a085);
+  a093=(a093-a092);
+  a087=(a087+a093);
+  a087=(a090*a087);
+  a093=arg[4]? arg[4][16] : 0;
+  a087=(a087*a093);
+  a078=(a078-a074);
+  a080=(a080-a074);
+  a078=(a078+a080);
+  a080=arg[2]? arg[2][13] : 0;
+  a078=(a078*a080);
+  a087=(a087+a078);
+  a078=arg[4]? arg[4][20] : 0;
+  a074=(-a078);
+  a087=casadi_fmax(a087,a074);
+  a087=casadi_fmin(a087,a078);
+  a078=arg[0]? arg[0][10] : 0;
+  a074=(a087-a078);
+  a072=(a072*a074);
+  a093=arg[4]? arg[4][25] : 0;
+  a092=arg[1]? arg[1][12] : 0;
+  a079=arg[4]? arg[4][42] : 0;
+  a001=(a014<a079);
+  a079=casadi_fmax(a079,a015);
+  a079=(a030*a079);
+  a079=(1./a079);
+  a079=(a029+a079);
+  a079=(a029/a079);
+  a079=(a001?a079:0);
+  a001=(!a001);
+  a001=(a001?a031:0);
+  a079=(a079+a001);
+  a001=arg[1]? arg[1][15] : 0;
+  a001=(a078-a001);
+  a001=(a001/a029);
+  a001=(a001-a092);
+  a001=(a079*a001);
+  a092=(a092+a001);
+  a093=(a093*a092);
+  a072=(a072-a093);
+  a072=(a071*a072);
+  a093=arg[1]? arg[1][9] : 0;
+  a072=(a072+a093);
+  a001=arg[4]? arg[4][26] : 0;
+  a001=(a001*a087);
+  a072=(a072+a001);
+  a001=(a068*a065);
+  a055=(a055-a001);
+  a055=(a055*a069);
+  a001=(a055*a069);
+  a087=(a043*a001);
+  a087=(a042-a087);
+  a098=(a068*a001);
+  a098=(a065-a098);
+  a098=(a098*a067);
+  a012=(a062*a098);
+  a087=(a087-a012);
+  a012=(a054*a001);
+  a012=(a056-a012);
+  a081=(a064*a098);
+  a012=(a012-a081);
+  a012=(a012*a053);
+  a081=(a050*a012);
+  a087=(a087-a081);
+  a087=(a087*a041);
+  a081=casadi_sq(a087);
+  a094=casadi_sq(a012);
+  a081=(a081+a094);
+  a094=casadi_sq(a098);
+  a081=(a081+a094);
+  a094=casadi_sq(a001);
+  a081=(a081+a094);
+  a087=casadi_fabs(a087);
+  a012=casadi_fabs(a012);
+  a094=casadi_fmax(a087,a012);
+  a098=casadi_fabs(a098);
+  a094=casadi_fmax(a094,a098);
+  a001=casadi_fabs(a001);
+  a094=casadi_fmax(a094,a001);
+  a094=(a022*a094);
+  a087=(a094<a087);
+  a087=(a087?a031:0);
+  a012=(a094<a012);
+  a012=(a012?a031:0);
+  a087=(a087+a012);
+  a098=(a094<a098);
+  a098=(a098?a031:0);
+  a087=(a087+a098);
+  a094=(a094<a001);
+  a094=(a094?a031:0);
+  a087=(a087+a094);
+  a087=(a087*a096);
+  a081=(a081/a087);
+  a081=sqrt(a081);
+  a081=(a010/a081);
+  a072=(a072*a081);
+  a042=(a042*a072);
+  a087=arg[4]? arg[4][32] : 0;
+  a094=arg[4]? arg[4][28] : 0;
+  a001=(a073*a082);
+  a098=(a089*a076);
+  a001=(a001-a098);
+  a098=(a075*a085);
+  a012=(a077*a095);
+  a098=(a098-a012);
+  a001=(a001+a098);
+  a001=(a090*a001);
+  a098=arg[4]? arg[4][17] : 0;
+  a001=(a001*a098);
+  a083=(a083+a084);
+  a084=(a084+a086);
+  a083=(a083+a084);
+  a083=(a083*a080);
+  a001=(a001+a083);
+  a083=arg[4]? arg[4][21] : 0;
+  a084=(-a083);
+  a001=casadi_fmax(a001,a084);
+  a001=casadi_fmin(a001,a083);
+  a083=arg[0]? arg[0][11] : 0;
+  a084=(a001-a083);
+  a094=(a094*a084);
+  a086=arg[4]? arg[4][30] : 0;
+  a098=arg[1]? arg[1][13] : 0;
+  a012=arg[1]? arg[1][16] : 0;
+  a012=(a083-a012);
+  a012=(a012/a029);
+  a012=(a012-a098);
+  a012=(a079*a012);
+  a098=(a098+a012);
+  a086=(a086*a098);
+  a094=(a094-a086);
+  a094=(a087*a094);
+  a086=arg[1]? arg[1][10] : 0;
+  a094=(a094+a086);
+  a012=arg[4]? arg[4][31] : 0;
+  a012=(a012*a001);
+  a094=(a094+a012);
+  a012=(a068*a066);
+  a057=(a057-a012);
+  a057=(a057*a069);
+  a012=(a057*a069);
+  a001=(a043*a012);
+  a001=(a045+a001);
+  a097=(a068*a012);
+  a097=(a066-a097);
+  a097=(a097*a067);
+  a099=(a062*a097);
+  a001=(a001+a099);
+  a099=(a054*a012);
+  a099=(a058-a099);
+  a100=(a064*a097);
+  a099=(a099-a100);
+  a099=(a099*a053);
+  a100=(a050*a099);
+  a001=(a001+a100);
+  a001=(a001*a041);
+  a100=casadi_sq(a001);
+  a101=casadi_sq(a099);
+  a100=(a100+a101);
+  a101=casadi_sq(a097);
+  a100=(a100+a101);
+  a101=casadi_sq(a012);
+  a100=(a100+a101);
+  a001=casadi_fabs(a001);
+  a099=casadi_fabs(a099);
+  a101=casadi_fmax(a001,a099);
+  a097=casadi_fabs(a097);
+  a101=casadi_fmax(a101,a097);
+  a012=casadi_fabs(a012);
+  a101=casadi_fmax(a101,a012);
+  a022=(a022*a101);
+  a001=(a022<a001);
+  a001=(a001?a031:0);
+  a099=(a022<a099);
+  a099=(a099?a031:0);
+  a001=(a001+a099);
+  a097=(a022<a097);
+  a097=(a097?a031:0);
+  a001=(a001+a097);
+  a022=(a022<a012);
+  a022=(a022?a031:0);
+  a001=(a001+a022);
+  a001=(a001*a096);
+  a100=(a100/a001);
+  a100=sqrt(a100);
+  a100=(a010/a100);
+  a094=(a094*a100);
+  a045=(a045*a094);
+  a042=(a042-a045);
+  a055=(a055*a072);
+  a057=(a057*a094);
+  a055=(a055+a057);
+  a055=(a055*a069);
+  a057=(a043*a055);
+  a042=(a042-a057);
+  a065=(a065*a072);
+  a066=(a066*a094);
+  a065=(a065+a066);
+  a066=(a068*a055);
+  a065=(a065-a066);
+  a065=(a065*a067);
+  a066=(a062*a065);
+  a042=(a042-a066);
+  a056=(a056*a072);
+  a058=(a058*a094);
+  a056=(a056+a058);
+  a058=(a054*a055);
+  a056=(a056-a058);
+  a058=(a064*a065);
+  a056=(a056-a058);
+  a056=(a056*a053);
+  a058=(a050*a056);
+  a042=(a042-a058);
+  a042=(a042*a041);
+  a058=arg[6]? arg[6][6] : 0;
+  a066=(a042*a058);
+  a057=arg[6]? arg[6][7] : 0;
+  a045=(a056*a057);
+  a001=casadi_fmin(a066,a045);
+  a096=arg[6]? arg[6][8] : 0;
+  a022=(a065*a096);
+  a001=casadi_fmin(a001,a022);
+  a012=arg[6]? arg[6][9] : 0;
+  a097=(a055*a012);
+  a001=casadi_fmin(a001,a097);
+  a066=(a066-a001);
+  a099=(a006<a066);
+  a058=(a010*a058);
+  a058=(a058/a066);
+  a058=(a099?a058:0);
+  a099=(!a099);
+  a099=(a099?a031:0);
+  a058=(a058+a099);
+  a058=casadi_fmin(a031,a058);
+  a045=(a045-a001);
+  a099=(a006<a045);
+  a057=(a010*a057);
+  a057=(a057/a045);
+  a057=(a099?a057:0);
+  a099=(!a099);
+  a099=(a099?a031:0);
+  a057=(a057+a099);
+  a058=casadi_fmin(a058,a057);
+  a022=(a022-a001);
+  a057=(a006<a022);
+  a096=(a010*a096);
+  a096=(a096/a022);
+  a096=(a057?a096:0);
+  a057=(!a057);
+  a057=(a057?a031:0);
+  a096=(a096+a057);
+  a058=casadi_fmin(a058,a096);
+  a097=(a097-a001);
+  a001=(a006<a097);
+  a012=(a010*a012);
+  a012=(a012/a097);
+  a012=(a001?a012:0);
+  a001=(!a001);
+  a001=(a001?a031:0);
+  a012=(a012+a001);
+  a058=casadi_fmin(a058,a012);
+  a042=(a058*a042);
+  a070=(a070+a042);
+  a042=casadi_fabs(a048);
+  a042=(a006<a042);
+  a012=casadi_fabs(a047);
+  a012=(a006<a012);
+  a001=casadi_fabs(a052);
+  a001=(a006<a001);
+  a097=casadi_fabs(a037);
+  a097=(a006<a097);
+  a096=-1.0000000000000000e+30;
+  a057=arg[6]? arg[6][10] : 0;
+  a022=(a070*a057);
+  a022=(-a022);
+  a022=(a097?a022:0);
+  a099=(a010-a070);
+  a099=(a099*a057);
+  a099=(a097?a099:0);
+  a057=casadi_fmin(a022,a099);
+  a057=casadi_fmax(a096,a057);
+  a057=(a097?a057:0);
+  a045=(!a097);
+  a066=(a045?a096:0);
+  a057=(a057+a066);
+  a066=(a000*a052);
+  a056=(a058*a056);
+  a066=(a066+a056);
+  a056=arg[6]? arg[6][11] : 0;
+  a101=(a066*a056);
+  a101=(-a101);
+  a101=(a001?a101:0);
+  a102=(a010-a066);
+  a102=(a102*a056);
+  a102=(a001?a102:0);
+  a056=casadi_fmin(a101,a102);
+  a056=casadi_fmax(a057,a056);
+  a056=(a001?a056:0);
+  a103=(!a001);
+  a057=(a103?a057:0);
+  a056=(a056+a057);
+  a057=(a000*a047);
+  a065=(a058*a065);
+  a057=(a057+a065);
+  a065=arg[6]? arg[6][12] : 0;
+  a104=(a057*a065);
+  a104=(-a104);
+  a104=(a012?a104:0);
+  a105=(a010-a057);
+  a105=(a105*a065);
+  a105=(a012?a105:0);
+  a065=casadi_fmin(a104,a105);
+  a065=casadi_fmax(a056,a065);
+  a065=(a012?a065:0);
+  a106=(!a012);
+  a056=(a106?a056:0);
+  a065=(a065+a056);
+  a000=(a000*a048);
+  a058=(a058*a055);
+  a000=(a000+a058);
+  a058=arg[6]? arg[6][13] : 0;
+  a055=(a000*a058);
+  a055=(-a055);
+  a055=(a042?a055:0);
+  a056=(a010-a000);
+  a056=(a056*a058);
+  a056=(a042?a056:0);
+  a058=casadi_fmin(a055,a056);
+  a058=casadi_fmax(a065,a058);
+  a058=(a042?a058:0);
+  a107=(!a042);
+  a065=(a107?a065:0);
+  a058=(a058+a065);
+  a058=casadi_fmax(a014,a058);
+  a065=1.0000000000000000e+30;
+  a022=casadi_fmax(a022,a099);
+  a022=casadi_fmin(a065,a022);
+  a097=(a097?a022:0);
+  a045=(a045?a065:0);
+  a097=(a097+a045);
+  a101=casadi_fmax(a101,a102);
+  a101=casadi_fmin(a097,a101);
+  a001=(a001?a101:0);
+  a103=(a103?a097:0);
+  a001=(a001+a103);
+  a104=casadi_fmax(a104,a105);
+  a104=casadi_fmin(a001,a104);
+  a012=(a012?a104:0);
+  a106=(a106?a001:0);
+  a012=(a012+a106);
+  a055=casadi_fmax(a055,a056);
+  a055=casadi_fmin(a012,a055);
+  a042=(a042?a055:0);
+  a107=(a107?a012:0);
+  a042=(a042+a107);
+  a058=casadi_fmin(a058,a042);
+  a037=(a058*a037);
+  a070=(a070+a037);
+  a037=arg[1]? arg[1][18] : 0;
+  a042=arg[4]? arg[4][41] : 0;
+  a107=(a014<a042);
+  a042=casadi_fmax(a042,a015);
+  a030=(a030*a042);
+  a030=(1./a030);
+  a030=(a029+a030);
+  a030=(a029/a030);
+  a030=(a107?a030:0);
+  a107=(!a107);
+  a107=(a107?a031:0);
+  a030=(a030+a107);
+  a107=arg[4]? arg[4][37] : 0;
+  a042=arg[4]? arg[4][33] : 0;
+  a073=(a073*a085);
+  a089=(a089*a077);
+  a073=(a073-a089);
+  a076=(a076*a095);
+  a075=(a075*a082);
+  a076=(a076-a075);
+  a073=(a073+a076);
+  a090=(a090*a073);
+  a073=1.0000000000000000e-04;
+  a076=(a073<a091);
+  a075=arg[4]? arg[4][18] : 0;
+  a091=casadi_fmax(a091,a073);
+  a091=(a075/a091);
+  a091=(a076?a091:0);
+  a076=(!a076);
+  a076=(a076?a075:0);
+  a091=(a091+a076);
+  a090=(a090*a091);
+  a088=(a088*a080);
+  a090=(a090+a088);
+  a088=arg[4]? arg[4][22] : 0;
+  a080=(-a088);
+  a090=casadi_fmax(a090,a080);
+  a090=casadi_fmin(a090,a088);
+  a088=arg[0]? arg[0][12] : 0;
+  a080=(a090-a088);
+  a042=(a042*a080);
+  a091=arg[4]? arg[4][35] : 0;
+  a076=arg[1]? arg[1][14] : 0;
+  a075=arg[1]? arg[1][17] : 0;
+  a075=(a088-a075);
+  a075=(a075/a029);
+  a075=(a075-a076);
+  a079=(a079*a075);
+  a076=(a076+a079);
+  a091=(a091*a076);
+  a042=(a042-a091);
+  a042=(a107*a042);
+  a091=arg[1]? arg[1][11] : 0;
+  a042=(a042+a091);
+  a079=arg[4]? arg[4][36] : 0;
+  a079=(a079*a090);
+  a042=(a042+a079);
+  a042=(a042-a037);
+  a030=(a030*a042);
+  a037=(a037+a030);
+  a030=(a068*a039);
+  a059=(a059-a030);
+  a059=(a059*a069);
+  a059=(a059*a069);
+  a043=(a043*a059);
+  a046=(a046+a043);
+  a068=(a068*a059);
+  a039=(a039-a068);
+  a039=(a039*a067);
+  a062=(a062*a039);
+  a046=(a046+a062);
+  a054=(a054*a059);
+  a060=(a060-a054);
+  a064=(a064*a039);
+  a060=(a060-a064);
+  a060=(a060*a053);
+  a050=(a050*a060);
+  a046=(a046+a050);
+  a046=(a046*a041);
+  a041=casadi_fabs(a046);
+  a050=casadi_fabs(a060);
+  a053=casadi_fmax(a041,a050);
+  a064=casadi_fabs(a039);
+  a053=casadi_fmax(a053,a064);
+  a054=casadi_fabs(a059);
+  a053=casadi_fmax(a053,a054);
+  a053=(a010/a053);
+  a062=(a037*a053);
+  a067=(-a053);
+  a067=casadi_fmax(a062,a067);
+  a067=casadi_fmin(a067,a053);
+  a054=(a006<a054);
+  a064=(a006<a064);
+  a050=(a006<a050);
+  a006=(a006<a041);
+  a041=arg[6]? arg[6][14] : 0;
+  a068=(a070*a041);
+  a068=(a006?a068:0);
+  a043=(a010-a070);
+  a043=(a043*a041);
+  a043=(-a043);
+  a043=(a006?a043:0);
+  a041=casadi_fmin(a068,a043);
+  a041=casadi_fmax(a096,a041);
+  a041=(a006?a041:0);
+  a069=(!a006);
+  a096=(a069?a096:0);
+  a041=(a041+a096);
+  a052=(a058*a052);
+  a066=(a066+a052);
+  a052=arg[6]? arg[6][15] : 0;
+  a096=(a066*a052);
+  a096=(-a096);
+  a096=(a050?a096:0);
+  a030=(a010-a066);
+  a030=(a030*a052);
+  a030=(a050?a030:0);
+  a052=casadi_fmin(a096,a030);
+  a052=casadi_fmax(a041,a052);
+  a052=(a050?a052:0);
+  a042=(!a050);
+  a041=(a042?a041:0);
+  a052=(a052+a041);
+  a047=(a058*a047);
+  a057=(a057+a047);
+  a047=arg[6]? arg[6][16] : 0;
+  a041=(a057*a047);
+  a041=(-a041);
+  a041=(a064?a041:0);
+  a079=(a010-a057);
+  a079=(a079*a047);
+  a079=(a064?a079:0);
+  a047=casadi_fmin(a041,a079);
+  a047=casadi_fmax(a052,a047);
+  a047=(a064?a047:0);
+  a090=(!a064);
+  a052=(a090?a052:0);
+  a047=(a047+a052);
+  a058=(a058*a048);
+  a000=(a000+a058);
+  a058=arg[6]? arg[6][17] : 0;
+  a048=(a000*a058);
+  a048=(-a048);
+  a048=(a054?a048:0);
+  a052=(a010-a000);
+  a052=(a052*a058);
+  a052=(a054?a052:0);
+  a058=casadi_fmin(a048,a052);
+  a058=casadi_fmax(a047,a058);
+  a058=(a054?a058:0);
+  a075=(!a054);
+  a047=(a075?a047:0);
+  a058=(a058+a047);
+  a058=casadi_fmin(a058,a014);
+  a067=casadi_fmax(a067,a058);
+  a068=casadi_fmax(a068,a043);
+  a068=casadi_fmin(a065,a068);
+  a006=(a006?a068:0);
+  a069=(a069?a065:0);
+  a006=(a006+a069);
+  a096=casadi_fmax(a096,a030);
+  a096=casadi_fmin(a006,a096);
+  a050=(a050?a096:0);
+  a042=(a042?a006:0);
+  a050=(a050+a042);
+  a041=casadi_fmax(a041,a079);
+  a041=casadi_fmin(a050,a041);
+  a064=(a064?a041:0);
+  a090=(a090?a050:0);
+  a064=(a064+a090);
+  a048=casadi_fmax(a048,a052);
+  a048=casadi_fmin(a064,a048);
+  a054=(a054?a048:0);
+  a075=(a075?a064:0);
+  a054=(a054+a075);
+  a054=casadi_fmax(a054,a014);
+  a067=casadi_fmin(a067,a054);
+  a046=(a067*a046);
+  a070=(a070-a046);
+  a070=casadi_fmax(a070,a014);
+  a070=casadi_fmin(a070,a010);
+  a046=casadi_fmax(a070,a014);
+  a046=sqrt(a046);
+  a054=arg[6]? arg[6][18] : 0;
+  a046=(a046*a054);
+  a075=arg[3]? arg[3][26] : 0;
+  a046=(a046-a075);
+  a064=arg[6]? arg[6][19] : 0;
+  a046=(a046*a064);
+  a046=casadi_fmax(a046,a014);
+  a046=casadi_fmin(a046,a031);
+  if (res[0]!=0) res[0][0]=a046;
+  a060=(a067*a060);
+  a066=(a066+a060);
+  a066=casadi_fmax(a066,a014);
+  a066=casadi_fmin(a066,a010);
+  a060=casadi_fmax(a066,a014);
+  a060=sqrt(a060);
+  a060=(a060*a054);
+  a060=(a060-a075);
+  a060=(a060*a064);
+  a060=casadi_fmax(a060,a014);
+  a060=casadi_fmin(a060,a031);
+  if (res[0]!=0) res[0][1]=a060;
+  a039=(a067*a039);
+  a057=(a057+a039);
+  a057=casadi_fmax(a057,a014);
+  a057=casadi_fmin(a057,a010);
+  a039=casadi_fmax(a057,a014);
+  a039=sqrt(a039);
+  a039=(a039*a054);
+  a039=(a039-a075);
+  a039=(a039*a064);
+  a039=casadi_fmax(a039,a014);
+  a039=casadi_fmin(a039,a031);
+  if (res[0]!=0) res[0][2]=a039;
+  a067=(a067*a059);
+  a000=(a000+a067);
+  a000=casadi_fmax(a000,a014);
+  a000=casadi_fmin(a000,a010);
+  a010=casadi_fmax(a000,a014);
+  a010=sqrt(a010);
+  a010=(a010*a054);
+  a010=(a010-a075);
+  a010=(a010*a064);
+  a010=casadi_fmax(a010,a014);
+  a010=casadi_fmin(a010,a031);
+  if (res[0]!=0) res[0][3]=a010;
+  a003=(a003/a025);
+  a027=(a027*a003);
+  a025=casadi_sq(a027);
+  a023=(a023*a003);
+  a003=casadi_sq(a023);
+  a025=(a025+a003);
+  a025=(a025<a032);
+  a032=2.;
+  a032=(a032/a018);
+  a004=(a004-a027);
+  a004=(a032*a004);
+  a004=(a025?a004:0);
+  a008=(a008-a004);
+  a004=arg[4]? arg[4][3] : 0;
+  a008=(a008*a004);
+  a008=(a008*a029);
+  a026=(a026+a008);
+  if (res[1]!=0) res[1][0]=a026;
+  a033=(a033-a023);
+  a032=(a032*a033);
+  a025=(a025?a032:0);
+  a009=(a009-a025);
+  a009=(a009*a004);
+  a009=(a009*a029);
+  a017=(a017+a009);
+  if (res[1]!=0) res[1][1]=a017;
+  a002=(a021<=a002);
+  a017=(a016<=a014);
+  a002=(a002&&a017);
+  a007=(a007<=a021);
+  a021=(a014<=a016);
+  a007=(a007&&a021);
+  a002=(a002||a007);
+  a002=(!a002);
+  a007=arg[4]? arg[4][6] : 0;
+  a016=(a016*a007);
+  a016=(a016*a029);
+  a002=(a002?a016:0);
+  a034=(a034+a002);
+  if (res[1]!=0) res[1][2]=a034;
+  if (res[1]!=0) res[1][3]=a005;
+  if (res[1]!=0) res[1][4]=a020;
+  if (res[1]!=0) res[1][5]=a035;
+  if (res[1]!=0) res[1][6]=a019;
+  if (res[1]!=0) res[1][7]=a013;
+  if (res[1]!=0) res[1][8]=a011;
+  a011=arg[3]? arg[3][22] : 0;
+  a036=(a011*a036);
+  a036=(a036*a070);
+  a049=(a011*a049);
+  a049=(a049*a066);
+  a036=(a036+a049);
+  a061=(a011*a061);
+  a061=(a061*a057);
+  a036=(a036+a061);
+  a040=(a011*a040);
+  a040=(a040*a000);
+  a036=(a036+a040);
+  a036=(a036*a038);
+  a072=(a072-a036);
+  a081=(a015*a081);
+  a036=(-a081);
+  a036=(a072<a036);
+  a081=(a081<a072);
+  a072=casadi_fmin(a074,a014);
+  a072=(a081?a072:0);
+  a081=(!a081);
+  a081=(a081?a074:0);
+  a072=(a072+a081);
+  a081=casadi_fmax(a072,a014);
+  a081=(a036?a081:0);
+  a036=(!a036);
+  a036=(a036?a072:0);
+  a081=(a081+a036);
+  a036=arg[6]? arg[6][20] : 0;
+  a072=(a081*a036);
+  a072=casadi_sq(a072);
+  a072=(a031-a072);
+  a072=casadi_fmax(a014,a072);
+  a074=arg[4]? arg[4][24] : 0;
+  a071=(a071*a074);
+  a072=(a072*a071);
+  a072=(a072*a081);
+  a072=(a072*a029);
+  a093=(a093+a072);
+  a072=arg[4]? arg[4][38] : 0;
+  a081=(-a072);
+  a093=casadi_fmax(a093,a081);
+  a093=casadi_fmin(a093,a072);
+  if (res[1]!=0) res[1][9]=a093;
+  a024=(a011*a024);
+  a024=(a024*a070);
+  a051=(a011*a051);
+  a051=(a051*a066);
+  a024=(a024+a051);
+  a063=(a011*a063);
+  a063=(a063*a057);
+  a024=(a024+a063);
+  a011=(a011*a044);
+  a011=(a011*a000);
+  a024=(a024+a011);
+  a024=(a024*a038);
+  a094=(a094+a024);
+  a100=(a015*a100);
+  a024=(-a100);
+  a024=(a094<a024);
+  a100=(a100<a094);
+  a094=casadi_fmin(a084,a014);
+  a094=(a100?a094:0);
+  a100=(!a100);
+  a100=(a100?a084:0);
+  a094=(a094+a100);
+  a100=casadi_fmax(a094,a014);
+  a100=(a024?a100:0);
+  a024=(!a024);
+  a024=(a024?a094:0);
+  a100=(a100+a024);
+  a024=(a100*a036);
+  a024=casadi_sq(a024);
+  a024=(a031-a024);
+  a024=casadi_fmax(a014,a024);
+  a094=arg[4]? arg[4][29] : 0;
+  a087=(a087*a094);
+  a024=(a024*a087);
+  a024=(a024*a100);
+  a024=(a024*a029);
+  a086=(a086+a024);
+  a024=arg[4]? arg[4][39] : 0;
+  a100=(-a024);
+  a086=casadi_fmax(a086,a100);
+  a086=casadi_fmin(a086,a024);
+  if (res[1]!=0) res[1][10]=a086;
+  a057=(a028*a057);
+  a070=(a028*a070);
+  a066=(a028*a066);
+  a070=(a070+a066);
+  a057=(a057-a070);
+  a028=(a028*a000);
+  a057=(a057+a028);
+  a057=(a057*a038);
+  a062=(a062-a057);
+  a015=(a015*a053);
+  a053=(-a015);
+  a053=(a062<a053);
+  a015=(a015<a062);
+  a062=casadi_fmin(a080,a014);
+  a062=(a015?a062:0);
+  a015=(!a015);
+  a015=(a015?a080:0);
+  a062=(a062+a015);
+  a015=casadi_fmax(a062,a014);
+  a015=(a053?a015:0);
+  a053=(!a053);
+  a053=(a053?a062:0);
+  a015=(a015+a053);
+  a036=(a015*a036);
+  a036=casadi_sq(a036);
+  a031=(a031-a036);
+  a014=casadi_fmax(a014,a031);
+  a031=arg[4]? arg[4][34] : 0;
+  a107=(a107*a031);
+  a014=(a014*a107);
+  a014=(a014*a015);
+  a014=(a014*a029);
+  a091=(a091+a014);
+  a014=arg[4]? arg[4][40] : 0;
+  a029=(-a014);
+  a091=casadi_fmax(a091,a029);
+  a091=casadi_fmin(a091,a014);
+  if (res[1]!=0) res[1][11]=a091;
+  if (res[1]!=0) res[1][12]=a092;
+  if (res[1]!=0) res[1][13]=a098;
+  if (res[1]!=0) res[1][14]=a076;
+  if (res[1]!=0) res[1][15]=a078;
+  if (res[1]!=0) res[1][16]=a083;
+  if (res[1]!=0) res[1][17]=a088;
+  if (res[1]!=0) res[1][18]=a037;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_px4_kernel_controller_release(int mem) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_incref(void) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_n_in(void) { return 7;}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_n_out(void) { return 2;}
+
+casadi_real iris_gazebo_paper_px4_kernel_controller_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s6;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_px4_kernel_controller_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_px4_kernel_controller_reciprocals:(i0[36],i1[45])->(o0[21]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25;
+  a00=arg[0]? arg[0][22] : 0;
+  a01=(1./a00);
+  if (res[0]!=0) res[0][0]=a01;
+  a01=1.;
+  a02=arg[0]? arg[0][11] : 0;
+  a03=casadi_sq(a02);
+  a03=(a01+a03);
+  a04=arg[0]? arg[0][7] : 0;
+  a05=casadi_sq(a04);
+  a03=(a03+a05);
+  a05=arg[0]? arg[0][23] : 0;
+  a05=(a05/a00);
+  a06=casadi_sq(a05);
+  a03=(a03+a06);
+  a03=sqrt(a03);
+  a06=(1./a03);
+  if (res[0]!=0) res[0][1]=a06;
+  a06=(1./a03);
+  a07=arg[0]? arg[0][12] : 0;
+  a02=(a02/a03);
+  a08=(a07*a02);
+  a08=(a06+a08);
+  a09=arg[0]? arg[0][8] : 0;
+  a04=(a04/a03);
+  a10=(a09*a04);
+  a08=(a08+a10);
+  a10=(a05/a03);
+  a11=(a05*a10);
+  a08=(a08+a11);
+  a12=(a08/a03);
+  a12=(a01-a12);
+  a13=casadi_sq(a12);
+  a14=(a08*a02);
+  a07=(a07-a14);
+  a14=casadi_sq(a07);
+  a13=(a13+a14);
+  a14=(a08*a04);
+  a14=(a14-a09);
+  a09=casadi_sq(a14);
+  a13=(a13+a09);
+  a09=(a08*a10);
+  a09=(a09-a05);
+  a15=casadi_sq(a09);
+  a13=(a13+a15);
+  a13=sqrt(a13);
+  a15=(1./a13);
+  if (res[0]!=0) res[0][2]=a15;
+  a15=arg[0]? arg[0][13] : 0;
+  a16=(a15*a02);
+  a16=(a06+a16);
+  a17=arg[0]? arg[0][9] : 0;
+  a18=(a17*a04);
+  a16=(a16+a18);
+  a16=(a16-a11);
+  a18=(a16/a03);
+  a18=(a01-a18);
+  a12=(a12/a13);
+  a19=(a18*a12);
+  a20=(a16*a02);
+  a15=(a15-a20);
+  a07=(a07/a13);
+  a20=(a15*a07);
+  a19=(a19+a20);
+  a20=(a16*a04);
+  a20=(a20-a17);
+  a14=(a14/a13);
+  a17=(a20*a14);
+  a19=(a19+a17);
+  a17=(a16*a10);
+  a17=(a05+a17);
+  a09=(a09/a13);
+  a21=(a17*a09);
+  a19=(a19+a21);
+  a21=(a19*a12);
+  a18=(a18-a21);
+  a21=casadi_sq(a18);
+  a22=(a19*a07);
+  a15=(a15-a22);
+  a22=casadi_sq(a15);
+  a21=(a21+a22);
+  a22=(a19*a14);
+  a20=(a20-a22);
+  a22=casadi_sq(a20);
+  a21=(a21+a22);
+  a22=(a19*a09);
+  a17=(a17-a22);
+  a22=casadi_sq(a17);
+  a21=(a21+a22);
+  a21=sqrt(a21);
+  a22=(1./a21);
+  if (res[0]!=0) res[0][3]=a22;
+  a22=arg[0]? arg[0][14] : 0;
+  a23=(a22*a02);
+  a23=(a06+a23);
+  a24=arg[0]? arg[0][10] : 0;
+  a25=(a24*a04);
+  a23=(a23+a25);
+  a23=(a23-a11);
+  a11=(a23/a03);
+  a01=(a01-a11);
+  a11=(a01*a12);
+  a02=(a23*a02);
+  a22=(a22-a02);
+  a02=(a22*a07);
+  a11=(a11+a02);
+  a04=(a23*a04);
+  a04=(a04-a24);
+  a24=(a04*a14);
+  a11=(a11+a24);
+  a24=(a23*a10);
+  a05=(a05+a24);
+  a24=(a05*a09);
+  a11=(a11+a24);
+  a24=(a11*a12);
+  a01=(a01-a24);
+  a18=(a18/a21);
+  a24=(a01*a18);
+  a07=(a11*a07);
+  a22=(a22-a07);
+  a15=(a15/a21);
+  a07=(a22*a15);
+  a24=(a24+a07);
+  a14=(a11*a14);
+  a04=(a04-a14);
+  a20=(a20/a21);
+  a14=(a04*a20);
+  a24=(a24+a14);
+  a14=(a11*a09);
+  a05=(a05-a14);
+  a17=(a17/a21);
+  a14=(a05*a17);
+  a24=(a24+a14);
+  a14=(a24*a18);
+  a01=(a01-a14);
+  a14=casadi_sq(a01);
+  a15=(a24*a15);
+  a22=(a22-a15);
+  a22=casadi_sq(a22);
+  a14=(a14+a22);
+  a20=(a24*a20);
+  a04=(a04-a20);
+  a04=casadi_sq(a04);
+  a14=(a14+a04);
+  a04=(a24*a17);
+  a05=(a05-a04);
+  a04=casadi_sq(a05);
+  a14=(a14+a04);
+  a14=sqrt(a14);
+  a04=(1./a14);
+  if (res[0]!=0) res[0][4]=a04;
+  a04=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][5]=a04;
+  a01=(a01/a14);
+  a01=(a01/a14);
+  a04=(a23*a01);
+  a06=(a06-a04);
+  a04=(a24*a01);
+  a18=(a18-a04);
+  a18=(a18/a21);
+  a04=(a16*a18);
+  a06=(a06-a04);
+  a04=(a11*a01);
+  a12=(a12-a04);
+  a04=(a19*a18);
+  a12=(a12-a04);
+  a12=(a12/a13);
+  a04=(a08*a12);
+  a06=(a06-a04);
+  a06=(a06/a03);
+  a04=9.9999999999999998e-13;
+  a20=casadi_fmax(a06,a04);
+  a20=(1./a20);
+  if (res[0]!=0) res[0][6]=a20;
+  a20=casadi_fmax(a12,a04);
+  a20=(1./a20);
+  if (res[0]!=0) res[0][7]=a20;
+  a20=casadi_fmax(a18,a04);
+  a20=(1./a20);
+  if (res[0]!=0) res[0][8]=a20;
+  a04=casadi_fmax(a01,a04);
+  a04=(1./a04);
+  if (res[0]!=0) res[0][9]=a04;
+  a06=(1./a06);
+  if (res[0]!=0) res[0][10]=a06;
+  a12=(1./a12);
+  if (res[0]!=0) res[0][11]=a12;
+  a18=(1./a18);
+  if (res[0]!=0) res[0][12]=a18;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][13]=a01;
+  a05=(a05/a14);
+  a05=(a05/a14);
+  a23=(a23*a05);
+  a10=(a10+a23);
+  a24=(a24*a05);
+  a17=(a17-a24);
+  a17=(a17/a21);
+  a16=(a16*a17);
+  a10=(a10+a16);
+  a11=(a11*a05);
+  a09=(a09-a11);
+  a19=(a19*a17);
+  a09=(a09-a19);
+  a09=(a09/a13);
+  a08=(a08*a09);
+  a10=(a10+a08);
+  a10=(a10/a03);
+  a10=(1./a10);
+  if (res[0]!=0) res[0][14]=a10;
+  a09=(1./a09);
+  if (res[0]!=0) res[0][15]=a09;
+  a17=(1./a17);
+  if (res[0]!=0) res[0][16]=a17;
+  a05=(1./a05);
+  if (res[0]!=0) res[0][17]=a05;
+  a00=sqrt(a00);
+  a00=(1./a00);
+  if (res[0]!=0) res[0][18]=a00;
+  a00=arg[0]? arg[0][25] : 0;
+  a00=(1./a00);
+  if (res[0]!=0) res[0][19]=a00;
+  a00=1.4323944878270581e-01;
+  if (res[0]!=0) res[0][20]=a00;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller_reciprocals(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_reciprocals_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_reciprocals_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_px4_kernel_controller_reciprocals_release(int mem) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_reciprocals_incref(void) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_reciprocals_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_reciprocals_n_in(void) { return 2;}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_reciprocals_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_px4_kernel_controller_reciprocals_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_reciprocals_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_reciprocals_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_reciprocals_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_reciprocals_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_px4_kernel_controller_reciprocals_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller_reciprocals_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_px4_kernel_ground:(x[17])->(x_ground[17]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][2] : 0;
+  a1=0.;
+  a2=(a0<a1);
+  a3=(!a2);
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][2]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][3] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=(!a2);
+  a0=arg[0]? arg[0][4] : 0;
+  a3=(a3?a0:0);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][5] : 0;
+  a1=casadi_fmax(a3,a1);
+  a1=(a2?a1:0);
+  a2=(!a2);
+  a2=(a2?a3:0);
+  a1=(a1+a2);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=arg[0]? arg[0][6] : 0;
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[0]? arg[0][7] : 0;
+  if (res[0]!=0) res[0][7]=a1;
+  a1=arg[0]? arg[0][8] : 0;
+  if (res[0]!=0) res[0][8]=a1;
+  a1=arg[0]? arg[0][9] : 0;
+  if (res[0]!=0) res[0][9]=a1;
+  a1=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][10]=a1;
+  a1=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][11]=a1;
+  a1=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][12]=a1;
+  a1=arg[0]? arg[0][13] : 0;
+  if (res[0]!=0) res[0][13]=a1;
+  a1=arg[0]? arg[0][14] : 0;
+  if (res[0]!=0) res[0][14]=a1;
+  a1=arg[0]? arg[0][15] : 0;
+  if (res[0]!=0) res[0][15]=a1;
+  a1=arg[0]? arg[0][16] : 0;
+  if (res[0]!=0) res[0][16]=a1;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  res[0] = x_ground;
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_ground_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_px4_kernel_ground_release(int mem) {
+}
+
+void iris_gazebo_paper_px4_kernel_ground_incref(void) {
+}
+
+void iris_gazebo_paper_px4_kernel_ground_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_px4_kernel_ground_n_in(void) { return 1;}
+
+casadi_int iris_gazebo_paper_px4_kernel_ground_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_px4_kernel_ground_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_ground_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_ground_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x_ground";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_ground_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_ground_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_px4_kernel_ground_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_px4_kernel_dynamics_setup:(i0[36])->(o0[13]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  a00=arg[0]? arg[0][30] : 0;
+  a01=arg[0]? arg[0][0] : 0;
+  a00=(a00*a01);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][4] : 0;
+  a02=arg[0]? arg[0][6] : 0;
+  a03=(a00*a02);
+  a04=arg[0]? arg[0][5] : 0;
+  a05=arg[0]? arg[0][2] : 0;
+  a06=(a04*a05);
+  a03=(a03-a06);
+  if (res[0]!=0) res[0][1]=a03;
+  a03=(a04*a02);
+  a06=arg[0]? arg[0][3] : 0;
+  a07=(a00*a06);
+  a03=(a03-a07);
+  if (res[0]!=0) res[0][2]=a03;
+  a03=(a05*a06);
+  a07=casadi_sq(a02);
+  a03=(a03-a07);
+  if (res[0]!=0) res[0][3]=a03;
+  a03=arg[0]? arg[0][1] : 0;
+  a08=(a03*a05);
+  a08=(a08*a06);
+  a07=(a07*a03);
+  a09=casadi_sq(a04);
+  a10=(a09*a05);
+  a07=(a07+a10);
+  a10=casadi_sq(a00);
+  a11=(a10*a06);
+  a07=(a07+a11);
+  a08=(a08-a07);
+  a07=(2.*a00);
+  a07=(a07*a04);
+  a07=(a07*a02);
+  a08=(a08+a07);
+  if (res[0]!=0) res[0][4]=a08;
+  a00=(a00*a04);
+  a02=(a03*a02);
+  a00=(a00-a02);
+  if (res[0]!=0) res[0][5]=a00;
+  a06=(a03*a06);
+  a06=(a06-a09);
+  if (res[0]!=0) res[0][6]=a06;
+  a03=(a03*a05);
+  a03=(a03-a10);
+  if (res[0]!=0) res[0][7]=a03;
+  a03=arg[0]? arg[0][29] : 0;
+  a03=(1./a03);
+  if (res[0]!=0) res[0][8]=a03;
+  a01=(1./a01);
+  if (res[0]!=0) res[0][9]=a01;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][10]=a08;
+  a08=arg[0]? arg[0][28] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][11]=a08;
+  a08=arg[0]? arg[0][27] : 0;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][12]=a08;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  res[0] = o0;
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_setup_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_px4_kernel_dynamics_setup_release(int mem) {
+}
+
+void iris_gazebo_paper_px4_kernel_dynamics_setup_incref(void) {
+}
+
+void iris_gazebo_paper_px4_kernel_dynamics_setup_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_px4_kernel_dynamics_setup_n_in(void) { return 1;}
+
+casadi_int iris_gazebo_paper_px4_kernel_dynamics_setup_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_px4_kernel_dynamics_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_dynamics_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_dynamics_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_dynamics_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_dynamics_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_px4_kernel_dynamics_fast:(i0[17],i1[4],i2[3],i3[36],i4[13])->(o0[17]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a02;
+  a03=arg[0]? arg[0][13] : 0;
+  a04=casadi_fabs(a03);
+  a04=(a03*a04);
+  a05=arg[3]? arg[3][22] : 0;
+  a06=(a04*a05);
+  a07=0.;
+  a08=1.;
+  a09=arg[0]? arg[0][6] : 0;
+  a10=(2.*a09);
+  a11=arg[0]? arg[0][7] : 0;
+  a12=(a10*a11);
+  a13=-2.;
+  a14=arg[0]? arg[0][8] : 0;
+  a13=(a13*a14);
+  a15=arg[0]? arg[0][9] : 0;
+  a13=(a13*a15);
+  a13=(a12+a13);
+  a16=arg[2]? arg[2][1] : 0;
+  a01=(a01-a16);
+  a16=(a13*a01);
+  a17=(a10*a14);
+  a18=(2.*a15);
+  a19=(a18*a11);
+  a19=(a17+a19);
+  a20=arg[2]? arg[2][0] : 0;
+  a00=(a00-a20);
+  a20=(a19*a00);
+  a16=(a16-a20);
+  a21=arg[2]? arg[2][2] : 0;
+  a02=(a02-a21);
+  a21=casadi_sq(a14);
+  a21=(2.*a21);
+  a22=-1.;
+  a23=casadi_sq(a11);
+  a23=(2.*a23);
+  a22=(a22+a23);
+  a23=(a21+a22);
+  a24=(a02*a23);
+  a16=(a16+a24);
+  a24=arg[3]? arg[3][7] : 0;
+  a25=arg[0]? arg[0][11] : 0;
+  a26=(a24*a25);
+  a27=(a16+a26);
+  a28=arg[3]? arg[3][11] : 0;
+  a29=arg[0]? arg[0][10] : 0;
+  a30=(a28*a29);
+  a27=(a27-a30);
+  a27=casadi_fabs(a27);
+  a31=arg[4]? arg[4][8] : 0;
+  a27=(a27*a31);
+  a27=(a08-a27);
+  a27=casadi_fmax(a07,a27);
+  a06=(a06*a27);
+  a27=arg[3]? arg[3][32] : 0;
+  a32=(a27*a03);
+  a33=(a13*a01);
+  a20=(a20-a33);
+  a33=(a02*a23);
+  a20=(a20-a33);
+  a30=(a20+a30);
+  a30=(a30-a26);
+  a32=(a32*a30);
+  a06=(a06-a32);
+  a32=(a06*a19);
+  a30=arg[0]? arg[0][14] : 0;
+  a26=casadi_fabs(a30);
+  a26=(a30*a26);
+  a33=(a26*a05);
+  a34=arg[3]? arg[3][8] : 0;
+  a35=(a34*a25);
+  a36=(a16+a35);
+  a37=arg[3]? arg[3][12] : 0;
+  a38=(a37*a29);
+  a36=(a36-a38);
+  a36=casadi_fabs(a36);
+  a36=(a36*a31);
+  a36=(a08-a36);
+  a36=casadi_fmax(a07,a36);
+  a33=(a33*a36);
+  a36=(a27*a30);
+  a38=(a20+a38);
+  a38=(a38-a35);
+  a36=(a36*a38);
+  a33=(a33-a36);
+  a36=(a33*a19);
+  a32=(a32+a36);
+  a36=arg[0]? arg[0][15] : 0;
+  a38=casadi_fabs(a36);
+  a35=(a38*a05);
+  a35=(a35*a36);
+  a39=arg[3]? arg[3][9] : 0;
+  a40=(a39*a25);
+  a41=(a16+a40);
+  a42=arg[3]? arg[3][13] : 0;
+  a43=(a42*a29);
+  a41=(a41-a43);
+  a41=casadi_fabs(a41);
+  a41=(a41*a31);
+  a41=(a08-a41);
+  a41=casadi_fmax(a07,a41);
+  a35=(a35*a41);
+  a41=(a27*a36);
+  a43=(a20+a43);
+  a43=(a43-a40);
+  a41=(a41*a43);
+  a35=(a35-a41);
+  a41=(a35*a19);
+  a32=(a32+a41);
+  a41=arg[0]? arg[0][16] : 0;
+  a43=casadi_fabs(a41);
+  a05=(a43*a05);
+  a05=(a05*a41);
+  a40=arg[3]? arg[3][10] : 0;
+  a44=(a40*a25);
+  a16=(a16+a44);
+  a45=arg[3]? arg[3][14] : 0;
+  a46=(a45*a29);
+  a16=(a16-a46);
+  a16=casadi_fabs(a16);
+  a16=(a16*a31);
+  a16=(a08-a16);
+  a16=casadi_fmax(a07,a16);
+  a05=(a05*a16);
+  a27=(a27*a41);
+  a46=(a20+a46);
+  a46=(a46-a44);
+  a27=(a27*a46);
+  a05=(a05-a27);
+  a27=(a05*a19);
+  a32=(a32+a27);
+  a08=(a08-a21);
+  a21=casadi_sq(a15);
+  a21=(2.*a21);
+  a08=(a08-a21);
+  a27=(2.*a11);
+  a27=(a27*a15);
+  a27=(a27-a17);
+  a17=(a02*a27);
+  a46=(a08*a00);
+  a17=(a17+a46);
+  a10=(a10*a15);
+  a46=(2.*a11);
+  a46=(a46*a14);
+  a44=(a10+a46);
+  a16=(a44*a01);
+  a17=(a17+a16);
+  a16=1.0000000000000001e-18;
+  a31=casadi_sq(a20);
+  a16=(a16+a31);
+  a18=(a18*a14);
+  a12=(a12+a18);
+  a02=(a02*a12);
+  a46=(a46-a10);
+  a00=(a46*a00);
+  a02=(a02+a00);
+  a22=(a22+a21);
+  a01=(a22*a01);
+  a02=(a02-a01);
+  a01=casadi_sq(a02);
+  a16=(a16+a01);
+  a01=casadi_sq(a17);
+  a16=(a16+a01);
+  a16=sqrt(a16);
+  a01=(a17*a16);
+  a21=arg[3]? arg[3][33] : 0;
+  a01=(a01*a21);
+  a21=(a08*a01);
+  a32=(a32-a21);
+  a21=arg[3]? arg[3][31] : 0;
+  a00=(a21*a03);
+  a10=arg[3]? arg[3][15] : 0;
+  a18=(a10*a25);
+  a18=(a17+a18);
+  a31=arg[0]? arg[0][12] : 0;
+  a47=(a28*a31);
+  a18=(a18-a47);
+  a47=(a00*a18);
+  a48=(a08*a47);
+  a32=(a32-a48);
+  a48=(a21*a30);
+  a49=arg[3]? arg[3][16] : 0;
+  a50=(a49*a25);
+  a50=(a17+a50);
+  a51=(a37*a31);
+  a50=(a50-a51);
+  a51=(a48*a50);
+  a52=(a08*a51);
+  a32=(a32-a52);
+  a52=(a21*a36);
+  a53=arg[3]? arg[3][17] : 0;
+  a54=(a53*a25);
+  a54=(a17+a54);
+  a55=(a42*a31);
+  a54=(a54-a55);
+  a55=(a52*a54);
+  a56=(a08*a55);
+  a32=(a32-a56);
+  a56=(a21*a41);
+  a57=arg[3]? arg[3][18] : 0;
+  a58=(a57*a25);
+  a17=(a17+a58);
+  a58=(a45*a31);
+  a17=(a17-a58);
+  a58=(a56*a17);
+  a08=(a08*a58);
+  a32=(a32-a08);
+  a08=(a02*a16);
+  a59=arg[3]? arg[3][34] : 0;
+  a08=(a08*a59);
+  a59=(a46*a08);
+  a32=(a32-a59);
+  a59=(a24*a31);
+  a59=(a02+a59);
+  a60=(a10*a29);
+  a59=(a59-a60);
+  a00=(a00*a59);
+  a59=(a46*a00);
+  a32=(a32-a59);
+  a59=(a34*a31);
+  a59=(a02+a59);
+  a60=(a49*a29);
+  a59=(a59-a60);
+  a48=(a48*a59);
+  a59=(a46*a48);
+  a32=(a32-a59);
+  a59=(a39*a31);
+  a59=(a02+a59);
+  a60=(a53*a29);
+  a59=(a59-a60);
+  a52=(a52*a59);
+  a59=(a46*a52);
+  a32=(a32-a59);
+  a59=(a40*a31);
+  a02=(a02+a59);
+  a59=(a57*a29);
+  a02=(a02-a59);
+  a56=(a56*a02);
+  a46=(a46*a56);
+  a32=(a32-a46);
+  a20=(a20*a16);
+  a16=arg[3]? arg[3][35] : 0;
+  a20=(a20*a16);
+  a19=(a19*a20);
+  a32=(a32-a19);
+  a19=arg[4]? arg[4][9] : 0;
+  a32=(a32*a19);
+  if (res[0]!=0) res[0][3]=a32;
+  a32=(a13*a20);
+  a16=(a13*a06);
+  a46=(a13*a33);
+  a16=(a16+a46);
+  a46=(a13*a35);
+  a16=(a16+a46);
+  a13=(a13*a05);
+  a16=(a16+a13);
+  a32=(a32-a16);
+  a16=(a22*a08);
+  a32=(a32+a16);
+  a16=(a22*a00);
+  a32=(a32+a16);
+  a16=(a22*a48);
+  a32=(a32+a16);
+  a16=(a22*a52);
+  a32=(a32+a16);
+  a22=(a22*a56);
+  a32=(a32+a22);
+  a22=(a44*a01);
+  a32=(a32-a22);
+  a22=(a44*a47);
+  a32=(a32-a22);
+  a22=(a44*a51);
+  a32=(a32-a22);
+  a22=(a44*a55);
+  a32=(a32-a22);
+  a44=(a44*a58);
+  a32=(a32-a44);
+  a32=(a32*a19);
+  if (res[0]!=0) res[0][4]=a32;
+  a20=(a23*a20);
+  a32=(a23*a06);
+  a44=(a23*a33);
+  a32=(a32+a44);
+  a44=(a23*a35);
+  a32=(a32+a44);
+  a23=(a23*a05);
+  a32=(a32+a23);
+  a20=(a20-a32);
+  a08=(a12*a08);
+  a20=(a20-a08);
+  a08=(a12*a00);
+  a20=(a20-a08);
+  a08=(a12*a48);
+  a20=(a20-a08);
+  a08=(a12*a52);
+  a20=(a20-a08);
+  a12=(a12*a56);
+  a20=(a20-a12);
+  a01=(a27*a01);
+  a20=(a20-a01);
+  a01=(a27*a47);
+  a20=(a20-a01);
+  a01=(a27*a51);
+  a20=(a20-a01);
+  a01=(a27*a55);
+  a20=(a20-a01);
+  a27=(a27*a58);
+  a20=(a20-a27);
+  a27=arg[4]? arg[4][0] : 0;
+  a20=(a20-a27);
+  a20=(a20*a19);
+  if (res[0]!=0) res[0][5]=a20;
+  a20=5.0000000000000000e-01;
+  a19=(a20*a29);
+  a27=(a19*a11);
+  a01=(a20*a14);
+  a12=(a01*a25);
+  a27=(a27+a12);
+  a12=(a20*a15);
+  a08=(a12*a31);
+  a27=(a27+a08);
+  a27=(-a27);
+  if (res[0]!=0) res[0][6]=a27;
+  a27=(a19*a09);
+  a01=(a01*a31);
+  a27=(a27+a01);
+  a12=(a12*a25);
+  a27=(a27-a12);
+  if (res[0]!=0) res[0][7]=a27;
+  a15=(a19*a15);
+  a09=(a20*a09);
+  a27=(a09*a25);
+  a15=(a15+a27);
+  a20=(a20*a11);
+  a11=(a20*a31);
+  a15=(a15-a11);
+  if (res[0]!=0) res[0][8]=a15;
+  a09=(a09*a31);
+  a20=(a20*a25);
+  a09=(a09+a20);
+  a19=(a19*a14);
+  a09=(a09-a19);
+  if (res[0]!=0) res[0][9]=a09;
+  a09=arg[4]? arg[4][1] : 0;
+  a19=arg[3]? arg[3][1] : 0;
+  a19=(a19*a29);
+  a14=arg[3]? arg[3][4] : 0;
+  a20=(a14*a25);
+  a19=(a19+a20);
+  a20=arg[3]? arg[3][5] : 0;
+  a15=(a20*a31);
+  a19=(a19+a15);
+  a15=(a19*a25);
+  a11=arg[3]? arg[3][23] : 0;
+  a04=(a04*a11);
+  a15=(a15-a04);
+  a26=(a26*a11);
+  a15=(a15-a26);
+  a26=(a00*a24);
+  a15=(a15-a26);
+  a26=(a48*a34);
+  a15=(a15-a26);
+  a26=(a52*a39);
+  a15=(a15-a26);
+  a26=(a56*a40);
+  a15=(a15-a26);
+  a14=(a14*a29);
+  a26=arg[3]? arg[3][2] : 0;
+  a26=(a26*a25);
+  a14=(a14+a26);
+  a26=arg[3]? arg[3][6] : 0;
+  a04=(a26*a31);
+  a14=(a14+a04);
+  a04=(a14*a29);
+  a15=(a15-a04);
+  a38=(a38*a11);
+  a38=(a38*a36);
+  a15=(a15+a38);
+  a43=(a43*a11);
+  a43=(a43*a41);
+  a15=(a15+a43);
+  a18=(a18*a21);
+  a18=(a18*a03);
+  a18=(a18*a28);
+  a15=(a15+a18);
+  a50=(a50*a21);
+  a50=(a50*a30);
+  a50=(a50*a37);
+  a15=(a15+a50);
+  a54=(a54*a21);
+  a54=(a54*a36);
+  a54=(a54*a42);
+  a15=(a15+a54);
+  a17=(a17*a21);
+  a17=(a17*a41);
+  a17=(a17*a45);
+  a15=(a15+a17);
+  a17=(a09*a15);
+  a21=arg[4]? arg[4][2] : 0;
+  a20=(a20*a29);
+  a26=(a26*a25);
+  a20=(a20+a26);
+  a26=arg[3]? arg[3][3] : 0;
+  a26=(a26*a31);
+  a20=(a20+a26);
+  a26=(a20*a29);
+  a24=(a06*a24);
+  a26=(a26-a24);
+  a34=(a33*a34);
+  a26=(a26-a34);
+  a39=(a35*a39);
+  a26=(a26-a39);
+  a40=(a05*a40);
+  a26=(a26-a40);
+  a47=(a47*a10);
+  a26=(a26-a47);
+  a51=(a51*a49);
+  a26=(a26-a51);
+  a55=(a55*a53);
+  a26=(a26-a55);
+  a58=(a58*a57);
+  a26=(a26-a58);
+  a19=(a19*a31);
+  a26=(a26-a19);
+  a19=arg[3]? arg[3][24] : 0;
+  a58=(a19*a29);
+  a55=(a58*a36);
+  a26=(a26-a55);
+  a58=(a58*a41);
+  a26=(a26-a58);
+  a58=(a19*a03);
+  a58=(a58*a29);
+  a26=(a26+a58);
+  a58=(a19*a30);
+  a58=(a58*a29);
+  a26=(a26+a58);
+  a58=(a21*a26);
+  a17=(a17+a58);
+  a06=(a06*a28);
+  a33=(a33*a37);
+  a06=(a06+a33);
+  a35=(a35*a42);
+  a06=(a06+a35);
+  a05=(a05*a45);
+  a06=(a06+a05);
+  a00=(a00*a10);
+  a06=(a06+a00);
+  a48=(a48*a49);
+  a06=(a06+a48);
+  a52=(a52*a53);
+  a06=(a06+a52);
+  a56=(a56*a57);
+  a06=(a06+a56);
+  a14=(a14*a31);
+  a06=(a06+a14);
+  a19=(a19*a25);
+  a14=(a19*a36);
+  a06=(a06+a14);
+  a14=(a19*a41);
+  a06=(a06+a14);
+  a20=(a20*a25);
+  a06=(a06-a20);
+  a20=(a19*a03);
+  a06=(a06-a20);
+  a19=(a19*a30);
+  a06=(a06-a19);
+  a19=arg[4]? arg[4][3] : 0;
+  a19=(a06*a19);
+  a17=(a17+a19);
+  a19=arg[4]? arg[4][10] : 0;
+  a17=(a17*a19);
+  if (res[0]!=0) res[0][10]=a17;
+  a21=(a06*a21);
+  a17=arg[4]? arg[4][5] : 0;
+  a20=(a15*a17);
+  a21=(a21+a20);
+  a20=arg[4]? arg[4][6] : 0;
+  a20=(a26*a20);
+  a21=(a21+a20);
+  a21=(a21*a19);
+  if (res[0]!=0) res[0][11]=a21;
+  a06=(a06*a09);
+  a26=(a26*a17);
+  a06=(a06+a26);
+  a26=arg[4]? arg[4][7] : 0;
+  a15=(a15*a26);
+  a06=(a06+a15);
+  a06=(a06*a19);
+  if (res[0]!=0) res[0][12]=a06;
+  a06=arg[3]? arg[3][26] : 0;
+  a03=(a06-a03);
+  a19=arg[3]? arg[3][25] : 0;
+  a15=arg[1]? arg[1][0] : 0;
+  a15=(a19*a15);
+  a03=(a03+a15);
+  a15=casadi_fmin(a07,a03);
+  a26=arg[4]? arg[4][11] : 0;
+  a15=(a15*a26);
+  a03=casadi_fmax(a07,a03);
+  a17=arg[4]? arg[4][12] : 0;
+  a03=(a03*a17);
+  a15=(a15+a03);
+  if (res[0]!=0) res[0][13]=a15;
+  a30=(a06-a30);
+  a15=arg[1]? arg[1][1] : 0;
+  a15=(a19*a15);
+  a30=(a30+a15);
+  a15=casadi_fmin(a07,a30);
+  a15=(a15*a26);
+  a30=casadi_fmax(a07,a30);
+  a30=(a30*a17);
+  a15=(a15+a30);
+  if (res[0]!=0) res[0][14]=a15;
+  a36=(a06-a36);
+  a15=arg[1]? arg[1][2] : 0;
+  a15=(a19*a15);
+  a36=(a36+a15);
+  a15=casadi_fmin(a07,a36);
+  a15=(a15*a26);
+  a36=casadi_fmax(a07,a36);
+  a36=(a36*a17);
+  a15=(a15+a36);
+  if (res[0]!=0) res[0][15]=a15;
+  a06=(a06-a41);
+  a41=arg[1]? arg[1][3] : 0;
+  a19=(a19*a41);
+  a06=(a06+a19);
+  a19=casadi_fmin(a07,a06);
+  a19=(a19*a26);
+  a07=casadi_fmax(a07,a06);
+  a07=(a07*a17);
+  a19=(a19+a07);
+  if (res[0]!=0) res[0][16]=a19;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  res[0] = o0;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_fast_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_px4_kernel_dynamics_fast_release(int mem) {
+}
+
+void iris_gazebo_paper_px4_kernel_dynamics_fast_incref(void) {
+}
+
+void iris_gazebo_paper_px4_kernel_dynamics_fast_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_px4_kernel_dynamics_fast_n_in(void) { return 5;}
+
+casadi_int iris_gazebo_paper_px4_kernel_dynamics_fast_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_px4_kernel_dynamics_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_dynamics_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_dynamics_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_dynamics_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s9;
+    case 3: return casadi_s3;
+    case 4: return casadi_s8;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_dynamics_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_px4_kernel_controller_setup:(i0[36],i1[45])->(o0[119]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  a00=arg[1]? arg[1][8] : 0;
+  a00=casadi_sq(a00);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=6.2831853071795862e+00;
+  a01=arg[1]? arg[1][15] : 0;
+  a02=1.0000000000000001e-09;
+  a03=casadi_fmax(a01,a02);
+  a03=(a00*a03);
+  a03=(1./a03);
+  if (res[0]!=0) res[0][1]=a03;
+  a03=0.;
+  a01=(a03<a01);
+  if (res[0]!=0) res[0][2]=a01;
+  a01=(!a01);
+  a04=1.;
+  a01=(a01?a04:0);
+  if (res[0]!=0) res[0][3]=a01;
+  a01=arg[1]? arg[1][11] : 0;
+  a05=cos(a01);
+  if (res[0]!=0) res[0][4]=a05;
+  a01=sin(a01);
+  if (res[0]!=0) res[0][5]=a01;
+  a01=arg[1]? arg[1][10] : 0;
+  a01=(-a01);
+  if (res[0]!=0) res[0][6]=a01;
+  a01=arg[1]? arg[1][13] : 0;
+  a01=casadi_sq(a01);
+  if (res[0]!=0) res[0][7]=a01;
+  a01=arg[0]? arg[0][11] : 0;
+  a05=casadi_sq(a01);
+  a05=(a04+a05);
+  a06=arg[0]? arg[0][7] : 0;
+  a07=casadi_sq(a06);
+  a05=(a05+a07);
+  a07=arg[0]? arg[0][23] : 0;
+  a08=arg[0]? arg[0][22] : 0;
+  a07=(a07/a08);
+  a09=casadi_sq(a07);
+  a05=(a05+a09);
+  a05=sqrt(a05);
+  a09=(1./a05);
+  a10=arg[0]? arg[0][14] : 0;
+  a11=(a01/a05);
+  a12=(a10*a11);
+  a12=(a09+a12);
+  a13=arg[0]? arg[0][10] : 0;
+  a14=(a06/a05);
+  a15=(a13*a14);
+  a12=(a12+a15);
+  a15=(a07/a05);
+  a16=(a07*a15);
+  a12=(a12-a16);
+  a17=(a12/a05);
+  a17=(a04-a17);
+  a18=arg[0]? arg[0][12] : 0;
+  a19=(a18*a11);
+  a19=(a09+a19);
+  a20=arg[0]? arg[0][8] : 0;
+  a21=(a20*a14);
+  a19=(a19+a21);
+  a19=(a19+a16);
+  a21=(a19/a05);
+  a21=(a04-a21);
+  a22=casadi_sq(a21);
+  a23=(a19*a11);
+  a23=(a18-a23);
+  a24=casadi_sq(a23);
+  a22=(a22+a24);
+  a24=(a19*a14);
+  a24=(a24-a20);
+  a25=casadi_sq(a24);
+  a22=(a22+a25);
+  a25=(a19*a15);
+  a25=(a25-a07);
+  a26=casadi_sq(a25);
+  a22=(a22+a26);
+  a22=sqrt(a22);
+  a21=(a21/a22);
+  a26=(a17*a21);
+  a27=(a12*a11);
+  a27=(a10-a27);
+  a23=(a23/a22);
+  a28=(a27*a23);
+  a26=(a26+a28);
+  a28=(a12*a14);
+  a28=(a28-a13);
+  a24=(a24/a22);
+  a29=(a28*a24);
+  a26=(a26+a29);
+  a29=(a12*a15);
+  a29=(a07+a29);
+  a25=(a25/a22);
+  a30=(a29*a25);
+  a26=(a26+a30);
+  a30=(a26*a21);
+  a17=(a17-a30);
+  a30=arg[0]? arg[0][13] : 0;
+  a31=(a30*a11);
+  a31=(a09+a31);
+  a32=arg[0]? arg[0][9] : 0;
+  a33=(a32*a14);
+  a31=(a31+a33);
+  a31=(a31-a16);
+  a16=(a31/a05);
+  a16=(a04-a16);
+  a33=(a16*a21);
+  a34=(a31*a11);
+  a34=(a30-a34);
+  a35=(a34*a23);
+  a33=(a33+a35);
+  a35=(a31*a14);
+  a35=(a35-a32);
+  a36=(a35*a24);
+  a33=(a33+a36);
+  a36=(a31*a15);
+  a07=(a07+a36);
+  a36=(a07*a25);
+  a33=(a33+a36);
+  a36=(a33*a21);
+  a16=(a16-a36);
+  a36=casadi_sq(a16);
+  a37=(a33*a23);
+  a34=(a34-a37);
+  a37=casadi_sq(a34);
+  a36=(a36+a37);
+  a37=(a33*a24);
+  a35=(a35-a37);
+  a37=casadi_sq(a35);
+  a36=(a36+a37);
+  a37=(a33*a25);
+  a07=(a07-a37);
+  a37=casadi_sq(a07);
+  a36=(a36+a37);
+  a36=sqrt(a36);
+  a16=(a16/a36);
+  a37=(a17*a16);
+  a38=(a26*a23);
+  a27=(a27-a38);
+  a34=(a34/a36);
+  a38=(a27*a34);
+  a37=(a37+a38);
+  a38=(a26*a24);
+  a28=(a28-a38);
+  a35=(a35/a36);
+  a38=(a28*a35);
+  a37=(a37+a38);
+  a38=(a26*a25);
+  a29=(a29-a38);
+  a07=(a07/a36);
+  a38=(a29*a07);
+  a37=(a37+a38);
+  a38=(a37*a16);
+  a17=(a17-a38);
+  a38=casadi_sq(a17);
+  a39=(a37*a34);
+  a27=(a27-a39);
+  a39=casadi_sq(a27);
+  a38=(a38+a39);
+  a39=(a37*a35);
+  a28=(a28-a39);
+  a39=casadi_sq(a28);
+  a38=(a38+a39);
+  a39=(a37*a07);
+  a29=(a29-a39);
+  a39=casadi_sq(a29);
+  a38=(a38+a39);
+  a38=sqrt(a38);
+  a17=(a17/a38);
+  a17=(a17/a38);
+  a39=(a12*a17);
+  a09=(a09-a39);
+  a39=(a37*a17);
+  a16=(a16-a39);
+  a16=(a16/a36);
+  a39=(a31*a16);
+  a09=(a09-a39);
+  a39=(a26*a17);
+  a21=(a21-a39);
+  a39=(a33*a16);
+  a21=(a21-a39);
+  a21=(a21/a22);
+  a39=(a19*a21);
+  a09=(a09-a39);
+  a09=(a09/a05);
+  if (res[0]!=0) res[0][8]=a09;
+  a39=arg[1]? arg[1][20] : 0;
+  a39=(-a39);
+  if (res[0]!=0) res[0][9]=a39;
+  a39=arg[1]? arg[1][42] : 0;
+  a40=casadi_fmax(a39,a02);
+  a40=(a00*a40);
+  a40=(1./a40);
+  if (res[0]!=0) res[0][10]=a40;
+  a39=(a03<a39);
+  if (res[0]!=0) res[0][11]=a39;
+  a39=(!a39);
+  a39=(a39?a04:0);
+  if (res[0]!=0) res[0][12]=a39;
+  a39=arg[1]? arg[1][44] : 0;
+  a27=(a27/a38);
+  a40=(a27/a38);
+  a41=(a12*a40);
+  a41=(a11-a41);
+  a42=(a37*a40);
+  a42=(a34-a42);
+  a42=(a42/a36);
+  a43=(a31*a42);
+  a41=(a41-a43);
+  a43=(a26*a40);
+  a43=(a23-a43);
+  a44=(a33*a42);
+  a43=(a43-a44);
+  a43=(a43/a22);
+  a44=(a19*a43);
+  a41=(a41-a44);
+  a41=(a41/a05);
+  a44=casadi_sq(a41);
+  a45=casadi_sq(a43);
+  a44=(a44+a45);
+  a45=casadi_sq(a42);
+  a44=(a44+a45);
+  a45=casadi_sq(a40);
+  a44=(a44+a45);
+  a45=1.0000000000000000e-03;
+  a41=casadi_fabs(a41);
+  a43=casadi_fabs(a43);
+  a46=casadi_fmax(a41,a43);
+  a42=casadi_fabs(a42);
+  a46=casadi_fmax(a46,a42);
+  a40=casadi_fabs(a40);
+  a46=casadi_fmax(a46,a40);
+  a46=(a45*a46);
+  a41=(a46<a41);
+  a41=(a41?a04:0);
+  a43=(a46<a43);
+  a43=(a43?a04:0);
+  a41=(a41+a43);
+  a42=(a46<a42);
+  a42=(a42?a04:0);
+  a41=(a41+a42);
+  a46=(a46<a40);
+  a46=(a46?a04:0);
+  a41=(a41+a46);
+  a46=2.;
+  a41=(a41/a46);
+  a44=(a44/a41);
+  a44=sqrt(a44);
+  a44=(a39/a44);
+  if (res[0]!=0) res[0][13]=a44;
+  if (res[0]!=0) res[0][14]=a11;
+  a11=arg[1]? arg[1][21] : 0;
+  a11=(-a11);
+  if (res[0]!=0) res[0][15]=a11;
+  a28=(a28/a38);
+  a11=(a28/a38);
+  a41=(a12*a11);
+  a41=(a14+a41);
+  a40=(a37*a11);
+  a40=(a35-a40);
+  a40=(a40/a36);
+  a42=(a31*a40);
+  a41=(a41+a42);
+  a42=(a26*a11);
+  a42=(a24-a42);
+  a43=(a33*a40);
+  a42=(a42-a43);
+  a42=(a42/a22);
+  a43=(a19*a42);
+  a41=(a41+a43);
+  a41=(a41/a05);
+  a43=casadi_sq(a41);
+  a47=casadi_sq(a42);
+  a43=(a43+a47);
+  a47=casadi_sq(a40);
+  a43=(a43+a47);
+  a47=casadi_sq(a11);
+  a43=(a43+a47);
+  a41=casadi_fabs(a41);
+  a42=casadi_fabs(a42);
+  a47=casadi_fmax(a41,a42);
+  a40=casadi_fabs(a40);
+  a47=casadi_fmax(a47,a40);
+  a11=casadi_fabs(a11);
+  a47=casadi_fmax(a47,a11);
+  a45=(a45*a47);
+  a41=(a45<a41);
+  a41=(a41?a04:0);
+  a42=(a45<a42);
+  a42=(a42?a04:0);
+  a41=(a41+a42);
+  a40=(a45<a40);
+  a40=(a40?a04:0);
+  a41=(a41+a40);
+  a45=(a45<a11);
+  a45=(a45?a04:0);
+  a41=(a41+a45);
+  a41=(a41/a46);
+  a43=(a43/a41);
+  a43=sqrt(a43);
+  a43=(a39/a43);
+  if (res[0]!=0) res[0][16]=a43;
+  if (res[0]!=0) res[0][17]=a14;
+  if (res[0]!=0) res[0][18]=a27;
+  if (res[0]!=0) res[0][19]=a28;
+  if (res[0]!=0) res[0][20]=a38;
+  if (res[0]!=0) res[0][21]=a12;
+  if (res[0]!=0) res[0][22]=a34;
+  if (res[0]!=0) res[0][23]=a35;
+  if (res[0]!=0) res[0][24]=a37;
+  if (res[0]!=0) res[0][25]=a36;
+  if (res[0]!=0) res[0][26]=a31;
+  if (res[0]!=0) res[0][27]=a23;
+  if (res[0]!=0) res[0][28]=a24;
+  if (res[0]!=0) res[0][29]=a26;
+  if (res[0]!=0) res[0][30]=a33;
+  if (res[0]!=0) res[0][31]=a22;
+  if (res[0]!=0) res[0][32]=a19;
+  if (res[0]!=0) res[0][33]=a05;
+  a24=9.9999999999999998e-13;
+  a23=casadi_fmax(a09,a24);
+  if (res[0]!=0) res[0][34]=a23;
+  a35=casadi_fmax(a21,a24);
+  if (res[0]!=0) res[0][35]=a35;
+  a34=casadi_fmax(a16,a24);
+  if (res[0]!=0) res[0][36]=a34;
+  a28=casadi_fmax(a17,a24);
+  if (res[0]!=0) res[0][37]=a28;
+  a27=(a39/a23);
+  if (res[0]!=0) res[0][38]=a27;
+  a27=(a39/a35);
+  if (res[0]!=0) res[0][39]=a27;
+  a27=(a39/a34);
+  if (res[0]!=0) res[0][40]=a27;
+  a27=(a39/a28);
+  if (res[0]!=0) res[0][41]=a27;
+  a27=casadi_fabs(a09);
+  a27=(a24<a27);
+  if (res[0]!=0) res[0][42]=a27;
+  a27=(!a27);
+  a14=-1.0000000000000000e+30;
+  a41=(a27?a14:0);
+  if (res[0]!=0) res[0][43]=a41;
+  if (res[0]!=0) res[0][44]=a21;
+  a41=casadi_fabs(a21);
+  a41=(a24<a41);
+  if (res[0]!=0) res[0][45]=a41;
+  a41=(!a41);
+  if (res[0]!=0) res[0][46]=a41;
+  if (res[0]!=0) res[0][47]=a16;
+  a41=casadi_fabs(a16);
+  a41=(a24<a41);
+  if (res[0]!=0) res[0][48]=a41;
+  a41=(!a41);
+  if (res[0]!=0) res[0][49]=a41;
+  if (res[0]!=0) res[0][50]=a17;
+  a41=casadi_fabs(a17);
+  a41=(a24<a41);
+  if (res[0]!=0) res[0][51]=a41;
+  a41=(!a41);
+  if (res[0]!=0) res[0][52]=a41;
+  a41=1.0000000000000000e+30;
+  a27=(a27?a41:0);
+  if (res[0]!=0) res[0][53]=a27;
+  a27=arg[1]? arg[1][41] : 0;
+  a45=casadi_fmax(a27,a02);
+  a00=(a00*a45);
+  a00=(1./a00);
+  if (res[0]!=0) res[0][54]=a00;
+  a03=(a03<a27);
+  if (res[0]!=0) res[0][55]=a03;
+  a03=(!a03);
+  a03=(a03?a04:0);
+  if (res[0]!=0) res[0][56]=a03;
+  a03=1.0000000000000000e-04;
+  a04=arg[1]? arg[1][19] : 0;
+  a27=(a03<a04);
+  a00=arg[1]? arg[1][18] : 0;
+  a04=casadi_fmax(a04,a03);
+  a04=(a00/a04);
+  a04=(a27?a04:0);
+  a27=(!a27);
+  a27=(a27?a00:0);
+  a04=(a04+a27);
+  if (res[0]!=0) res[0][57]=a04;
+  a04=arg[1]? arg[1][22] : 0;
+  a04=(-a04);
+  if (res[0]!=0) res[0][58]=a04;
+  a29=(a29/a38);
+  a29=(a29/a38);
+  a12=(a12*a29);
+  a15=(a15+a12);
+  a37=(a37*a29);
+  a07=(a07-a37);
+  a07=(a07/a36);
+  a31=(a31*a07);
+  a15=(a15+a31);
+  a26=(a26*a29);
+  a25=(a25-a26);
+  a33=(a33*a07);
+  a25=(a25-a33);
+  a25=(a25/a22);
+  a19=(a19*a25);
+  a15=(a15+a19);
+  a15=(a15/a05);
+  a19=casadi_fabs(a15);
+  a33=casadi_fabs(a25);
+  a26=casadi_fmax(a19,a33);
+  a31=casadi_fabs(a07);
+  a26=casadi_fmax(a26,a31);
+  a37=casadi_fabs(a29);
+  a26=casadi_fmax(a26,a37);
+  a39=(a39/a26);
+  if (res[0]!=0) res[0][59]=a39;
+  a26=(-a39);
+  if (res[0]!=0) res[0][60]=a26;
+  if (res[0]!=0) res[0][61]=a15;
+  a19=(a24<a19);
+  if (res[0]!=0) res[0][62]=a19;
+  a19=(!a19);
+  a14=(a19?a14:0);
+  if (res[0]!=0) res[0][63]=a14;
+  if (res[0]!=0) res[0][64]=a25;
+  a33=(a24<a33);
+  if (res[0]!=0) res[0][65]=a33;
+  a33=(!a33);
+  if (res[0]!=0) res[0][66]=a33;
+  if (res[0]!=0) res[0][67]=a07;
+  a31=(a24<a31);
+  if (res[0]!=0) res[0][68]=a31;
+  a31=(!a31);
+  if (res[0]!=0) res[0][69]=a31;
+  if (res[0]!=0) res[0][70]=a29;
+  a24=(a24<a37);
+  if (res[0]!=0) res[0][71]=a24;
+  a24=(!a24);
+  if (res[0]!=0) res[0][72]=a24;
+  a19=(a19?a41:0);
+  if (res[0]!=0) res[0][73]=a19;
+  a19=sqrt(a08);
+  if (res[0]!=0) res[0][74]=a19;
+  a41=9.8066499999999994e+00;
+  a24=arg[1]? arg[1][43] : 0;
+  a41=(a41/a24);
+  if (res[0]!=0) res[0][75]=a41;
+  a41=arg[1]? arg[1][2] : 0;
+  a46=(a46/a41);
+  if (res[0]!=0) res[0][76]=a46;
+  a01=(a08*a01);
+  if (res[0]!=0) res[0][77]=a01;
+  a18=(a08*a18);
+  if (res[0]!=0) res[0][78]=a18;
+  a30=(a08*a30);
+  if (res[0]!=0) res[0][79]=a30;
+  a10=(a08*a10);
+  if (res[0]!=0) res[0][80]=a10;
+  a44=(a02*a44);
+  a10=(-a44);
+  if (res[0]!=0) res[0][81]=a10;
+  if (res[0]!=0) res[0][82]=a44;
+  a44=arg[1]? arg[1][27] : 0;
+  a10=arg[1]? arg[1][24] : 0;
+  a44=(a44*a10);
+  if (res[0]!=0) res[0][83]=a44;
+  a44=arg[1]? arg[1][38] : 0;
+  a44=(-a44);
+  if (res[0]!=0) res[0][84]=a44;
+  a06=(a08*a06);
+  if (res[0]!=0) res[0][85]=a06;
+  a20=(a08*a20);
+  if (res[0]!=0) res[0][86]=a20;
+  a32=(a08*a32);
+  if (res[0]!=0) res[0][87]=a32;
+  a13=(a08*a13);
+  if (res[0]!=0) res[0][88]=a13;
+  a43=(a02*a43);
+  a13=(-a43);
+  if (res[0]!=0) res[0][89]=a13;
+  if (res[0]!=0) res[0][90]=a43;
+  a43=arg[1]? arg[1][32] : 0;
+  a13=arg[1]? arg[1][29] : 0;
+  a43=(a43*a13);
+  if (res[0]!=0) res[0][91]=a43;
+  a43=arg[1]? arg[1][39] : 0;
+  a43=(-a43);
+  if (res[0]!=0) res[0][92]=a43;
+  a02=(a02*a39);
+  a39=(-a02);
+  if (res[0]!=0) res[0][93]=a39;
+  if (res[0]!=0) res[0][94]=a02;
+  a02=arg[1]? arg[1][37] : 0;
+  a39=arg[1]? arg[1][34] : 0;
+  a02=(a02*a39);
+  if (res[0]!=0) res[0][95]=a02;
+  a02=arg[1]? arg[1][40] : 0;
+  a02=(-a02);
+  if (res[0]!=0) res[0][96]=a02;
+  a02=1.0197162129779283e-01;
+  if (res[0]!=0) res[0][97]=a02;
+  a02=5.0000000000000000e-01;
+  if (res[0]!=0) res[0][98]=a02;
+  a38=(1./a38);
+  if (res[0]!=0) res[0][99]=a38;
+  a36=(1./a36);
+  if (res[0]!=0) res[0][100]=a36;
+  a22=(1./a22);
+  if (res[0]!=0) res[0][101]=a22;
+  a05=(1./a05);
+  if (res[0]!=0) res[0][102]=a05;
+  a23=(1./a23);
+  if (res[0]!=0) res[0][103]=a23;
+  a35=(1./a35);
+  if (res[0]!=0) res[0][104]=a35;
+  a34=(1./a34);
+  if (res[0]!=0) res[0][105]=a34;
+  a28=(1./a28);
+  if (res[0]!=0) res[0][106]=a28;
+  a09=(1./a09);
+  if (res[0]!=0) res[0][107]=a09;
+  a21=(1./a21);
+  if (res[0]!=0) res[0][108]=a21;
+  a16=(1./a16);
+  if (res[0]!=0) res[0][109]=a16;
+  a17=(1./a17);
+  if (res[0]!=0) res[0][110]=a17;
+  a15=(1./a15);
+  if (res[0]!=0) res[0][111]=a15;
+  a25=(1./a25);
+  if (res[0]!=0) res[0][112]=a25;
+  a07=(1./a07);
+  if (res[0]!=0) res[0][113]=a07;
+  a29=(1./a29);
+  if (res[0]!=0) res[0][114]=a29;
+  a19=(1./a19);
+  if (res[0]!=0) res[0][115]=a19;
+  a19=arg[0]? arg[0][25] : 0;
+  a19=(1./a19);
+  if (res[0]!=0) res[0][116]=a19;
+  a08=(1./a08);
+  if (res[0]!=0) res[0][117]=a08;
+  a08=1.4323944878270581e-01;
+  if (res[0]!=0) res[0][118]=a08;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  res[0] = o0;
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_setup_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_px4_kernel_controller_setup_release(int mem) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_setup_incref(void) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_setup_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_setup_n_in(void) { return 2;}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_setup_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_px4_kernel_controller_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_px4_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_px4_kernel_controller_fast:(i0[17],i1[19],i2[14],i3[36],i4[45],i5,i6[119])->(o0[4],o1[19]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70;
+  a00=4.;
+  a01=arg[6]? arg[6][4] : 0;
+  a02=9.8066499999999994e+00;
+  a03=arg[2]? arg[2][6] : 0;
+  a04=arg[2]? arg[2][0] : 0;
+  a05=arg[0]? arg[0][0] : 0;
+  a04=(a04-a05);
+  a05=arg[4]? arg[4][0] : 0;
+  a04=(a04*a05);
+  a06=arg[2]? arg[2][3] : 0;
+  a07=(a04+a06);
+  a08=casadi_sq(a07);
+  a09=arg[2]? arg[2][1] : 0;
+  a10=arg[0]? arg[0][1] : 0;
+  a09=(a09-a10);
+  a09=(a09*a05);
+  a05=arg[2]? arg[2][4] : 0;
+  a10=(a09+a05);
+  a11=casadi_sq(a10);
+  a08=(a08+a11);
+  a08=sqrt(a08);
+  a11=arg[4]? arg[4][8] : 0;
+  a08=(a08<=a11);
+  a07=(a08?a07:0);
+  a12=(!a08);
+  a13=casadi_sq(a04);
+  a14=casadi_sq(a09);
+  a13=(a13+a14);
+  a14=1.0000000000000001e-09;
+  a15=(a13+a14);
+  a15=sqrt(a15);
+  a16=(a11<=a15);
+  a17=(a04/a15);
+  a17=(a17*a11);
+  a18=(a16?a17:0);
+  a19=(!a16);
+  a20=(a06-a04);
+  a20=casadi_sq(a20);
+  a21=(a05-a09);
+  a21=casadi_sq(a21);
+  a20=(a20+a21);
+  a20=sqrt(a20);
+  a21=1.0000000000000000e-03;
+  a20=(a20<a21);
+  a17=(a20?a17:0);
+  a22=(!a20);
+  a21=(a15<a21);
+  a23=casadi_sq(a06);
+  a24=casadi_sq(a05);
+  a23=(a23+a24);
+  a23=(a23+a14);
+  a23=sqrt(a23);
+  a06=(a06/a23);
+  a14=(a06*a11);
+  a14=(a21?a14:0);
+  a24=(!a21);
+  a25=(a06*a04);
+  a05=(a05/a23);
+  a23=(a05*a09);
+  a25=(a25+a23);
+  a23=casadi_sq(a25);
+  a26=arg[6]? arg[6][0] : 0;
+  a13=(a13-a26);
+  a23=(a23-a13);
+  a13=0.;
+  a23=casadi_fmax(a23,a13);
+  a23=sqrt(a23);
+  a23=(a23-a25);
+  a06=(a23*a06);
+  a04=(a04+a06);
+  a04=(a24?a04:0);
+  a14=(a14+a04);
+  a14=(a22?a14:0);
+  a17=(a17+a14);
+  a17=(a19?a17:0);
+  a18=(a18+a17);
+  a18=(a12?a18:0);
+  a07=(a07+a18);
+  a18=arg[0]? arg[0][3] : 0;
+  a07=(a07-a18);
+  a17=arg[4]? arg[4][2] : 0;
+  a14=(a07*a17);
+  a03=(a03+a14);
+  a14=arg[1]? arg[1][0] : 0;
+  a03=(a03+a14);
+  a04=arg[1]? arg[1][3] : 0;
+  a06=arg[6]? arg[6][2] : 0;
+  a25=arg[5]? arg[5][0] : 0;
+  a26=arg[6]? arg[6][1] : 0;
+  a26=(a25+a26);
+  a26=(a25/a26);
+  a06=(a06?a26:0);
+  a26=arg[6]? arg[6][3] : 0;
+  a06=(a06+a26);
+  a26=arg[1]? arg[1][6] : 0;
+  a26=(a18-a26);
+  a26=(a26/a25);
+  a26=(a26-a04);
+  a26=(a06*a26);
+  a04=(a04+a26);
+  a26=arg[4]? arg[4][4] : 0;
+  a27=(a04*a26);
+  a03=(a03-a27);
+  a27=casadi_sq(a03);
+  a28=arg[2]? arg[2][7] : 0;
+  a08=(a08?a10:0);
+  a15=(a09/a15);
+  a15=(a15*a11);
+  a16=(a16?a15:0);
+  a20=(a20?a15:0);
+  a11=(a05*a11);
+  a21=(a21?a11:0);
+  a23=(a23*a05);
+  a09=(a09+a23);
+  a24=(a24?a09:0);
+  a21=(a21+a24);
+  a22=(a22?a21:0);
+  a20=(a20+a22);
+  a19=(a19?a20:0);
+  a16=(a16+a19);
+  a12=(a12?a16:0);
+  a08=(a08+a12);
+  a12=arg[0]? arg[0][4] : 0;
+  a08=(a08-a12);
+  a17=(a08*a17);
+  a28=(a28+a17);
+  a17=arg[1]? arg[1][1] : 0;
+  a28=(a28+a17);
+  a16=arg[1]? arg[1][4] : 0;
+  a19=arg[1]? arg[1][7] : 0;
+  a19=(a12-a19);
+  a19=(a19/a25);
+  a19=(a19-a16);
+  a19=(a06*a19);
+  a16=(a16+a19);
+  a26=(a16*a26);
+  a28=(a28-a26);
+  a26=casadi_sq(a28);
+  a27=(a27+a26);
+  a26=9.6170384222499990e+01;
+  a26=(a27+a26);
+  a26=sqrt(a26);
+  a19=(a02/a26);
+  a20=(a01<=a19);
+  a22=(a03/a26);
+  a21=(a20?a22:0);
+  a24=(!a20);
+  a09=arg[6]? arg[6][5] : 0;
+  a23=(a09*a22);
+  a22=casadi_sq(a22);
+  a26=(a28/a26);
+  a05=casadi_sq(a26);
+  a22=(a22+a05);
+  a05=9.9999999999999998e-13;
+  a22=(a22+a05);
+  a22=sqrt(a22);
+  a23=(a23/a22);
+  a23=(a24?a23:0);
+  a21=(a21+a23);
+  a23=arg[4]? arg[4][43] : 0;
+  a11=arg[2]? arg[2][8] : 0;
+  a15=arg[2]? arg[2][5] : 0;
+  a10=arg[2]? arg[2][2] : 0;
+  a29=arg[0]? arg[0][2] : 0;
+  a10=(a10-a29);
+  a29=arg[4]? arg[4][1] : 0;
+  a10=(a10*a29);
+  a15=(a15+a10);
+  a10=arg[6]? arg[6][6] : 0;
+  a15=casadi_fmax(a15,a10);
+  a10=arg[4]? arg[4][9] : 0;
+  a15=casadi_fmin(a15,a10);
+  a10=arg[0]? arg[0][5] : 0;
+  a15=(a15-a10);
+  a29=arg[4]? arg[4][5] : 0;
+  a29=(a15*a29);
+  a11=(a11+a29);
+  a29=arg[1]? arg[1][2] : 0;
+  a30=-9.8066499999999994e+00;
+  a29=casadi_fmax(a29,a30);
+  a29=casadi_fmin(a29,a02);
+  a11=(a11+a29);
+  a02=arg[1]? arg[1][5] : 0;
+  a30=arg[1]? arg[1][8] : 0;
+  a30=(a10-a30);
+  a30=(a30/a25);
+  a30=(a30-a02);
+  a06=(a06*a30);
+  a02=(a02+a06);
+  a06=arg[4]? arg[4][7] : 0;
+  a06=(a02*a06);
+  a11=(a11-a06);
+  a11=(a11*a23);
+  a06=arg[6]? arg[6][97] : 0;
+  a11=(a11*a06);
+  a23=(a23+a11);
+  a19=(a20?a19:0);
+  a01=(a24?a01:0);
+  a19=(a19+a01);
+  a23=(a23/a19);
+  a01=arg[4]? arg[4][12] : 0;
+  a23=casadi_fmax(a23,a01);
+  a21=(a21*a23);
+  a11=arg[6]? arg[6][7] : 0;
+  a19=(a19*a23);
+  a06=casadi_sq(a21);
+  a20=(a20?a26:0);
+  a09=(a09*a26);
+  a09=(a09/a22);
+  a24=(a24?a09:0);
+  a20=(a20+a24);
+  a20=(a20*a23);
+  a23=casadi_sq(a20);
+  a06=(a06+a23);
+  a23=1.0000000000000001e-18;
+  a06=(a06+a23);
+  a06=sqrt(a06);
+  a23=arg[4]? arg[4][14] : 0;
+  a23=casadi_fmin(a06,a23);
+  a23=casadi_sq(a23);
+  a23=(a11-a23);
+  a23=casadi_fmax(a23,a13);
+  a23=sqrt(a23);
+  a23=casadi_fmin(a19,a23);
+  a24=casadi_sq(a23);
+  a11=(a11-a24);
+  a11=casadi_fmax(a11,a13);
+  a11=sqrt(a11);
+  a09=(a11<a06);
+  a11=(a11/a06);
+  a11=(a09?a11:0);
+  a09=(!a09);
+  a06=1.;
+  a09=(a09?a06:0);
+  a11=(a11+a09);
+  a21=(a21*a11);
+  a09=casadi_sq(a21);
+  a20=(a20*a11);
+  a11=casadi_sq(a20);
+  a09=(a09+a11);
+  a09=(a09+a24);
+  a09=sqrt(a09);
+  a00=(a00*a09);
+  a24=arg[4]? arg[4][44] : 0;
+  a00=(a00*a24);
+  a11=arg[6]? arg[6][8] : 0;
+  a22=(a00*a11);
+  a26=arg[6]? arg[6][14] : 0;
+  a30=arg[4]? arg[4][27] : 0;
+  a31=arg[4]? arg[4][23] : 0;
+  a32=arg[0]? arg[0][6] : 0;
+  a33=casadi_sq(a32);
+  a34=arg[0]? arg[0][7] : 0;
+  a35=casadi_sq(a34);
+  a33=(a33+a35);
+  a35=arg[0]? arg[0][8] : 0;
+  a36=casadi_sq(a35);
+  a33=(a33+a36);
+  a36=arg[0]? arg[0][9] : 0;
+  a37=casadi_sq(a36);
+  a33=(a33+a37);
+  a33=sqrt(a33);
+  a32=(a32/a33);
+  a36=(a36/a33);
+  a34=(a34/a33);
+  a37=(a36*a34);
+  a35=(a35/a33);
+  a33=(a32*a35);
+  a38=(a37+a33);
+  a39=(a34*a36);
+  a40=(a39+a33);
+  a38=(a38+a40);
+  a40=(a21/a09);
+  a41=(a38*a40);
+  a42=(a36*a35);
+  a43=(a32*a34);
+  a44=(a42-a43);
+  a45=(a35*a36);
+  a46=(a45-a43);
+  a44=(a44+a46);
+  a46=(a20/a09);
+  a47=(a44*a46);
+  a41=(a41+a47);
+  a47=casadi_sq(a36);
+  a48=casadi_sq(a32);
+  a47=(a47+a48);
+  a48=casadi_sq(a35);
+  a49=casadi_sq(a34);
+  a48=(a48+a49);
+  a47=(a47-a48);
+  a23=(a23/a09);
+  a09=(a47*a23);
+  a41=(a41+a09);
+  a41=(a06+a41);
+  a09=casadi_sq(a41);
+  a48=(a44*a23);
+  a49=(a47*a46);
+  a48=(a48-a49);
+  a49=casadi_sq(a48);
+  a09=(a09+a49);
+  a49=(a47*a40);
+  a50=(a38*a23);
+  a49=(a49-a50);
+  a50=casadi_sq(a49);
+  a09=(a09+a50);
+  a38=(a38*a46);
+  a44=(a44*a40);
+  a38=(a38-a44);
+  a44=casadi_sq(a38);
+  a09=(a09+a44);
+  a09=sqrt(a09);
+  a41=(a41/a09);
+  a44=(a41*a32);
+  a48=(a48/a09);
+  a50=(a48*a34);
+  a49=(a49/a09);
+  a51=(a49*a35);
+  a50=(a50+a51);
+  a38=(a38/a09);
+  a09=(a38*a36);
+  a50=(a50+a09);
+  a44=(a44-a50);
+  a50=arg[4]? arg[4][19] : 0;
+  a09=(a41*a34);
+  a51=(a32*a48);
+  a09=(a09+a51);
+  a51=(a49*a36);
+  a52=(a38*a35);
+  a51=(a51-a52);
+  a09=(a09+a51);
+  a51=(a41*a36);
+  a52=(a32*a38);
+  a51=(a51+a52);
+  a52=(a48*a35);
+  a53=(a49*a34);
+  a52=(a52-a53);
+  a51=(a51+a52);
+  a52=(a09*a51);
+  a41=(a41*a35);
+  a49=(a32*a49);
+  a41=(a41+a49);
+  a38=(a38*a34);
+  a48=(a48*a36);
+  a38=(a38-a48);
+  a41=(a41+a38);
+  a38=(a44*a41);
+  a52=(a52-a38);
+  a48=(a51*a09);
+  a48=(a48-a38);
+  a52=(a52+a48);
+  a48=arg[2]? arg[2][12] : 0;
+  a38=cos(a48);
+  a49=(a38*a23);
+  a53=casadi_sq(a49);
+  a48=sin(a48);
+  a54=(a48*a23);
+  a55=casadi_sq(a54);
+  a53=(a53+a55);
+  a48=(a48*a46);
+  a38=(a38*a40);
+  a48=(a48+a38);
+  a38=casadi_sq(a48);
+  a53=(a53+a38);
+  a53=sqrt(a53);
+  a49=(a49/a53);
+  a38=(a52*a49);
+  a55=casadi_sq(a09);
+  a56=casadi_sq(a44);
+  a55=(a55+a56);
+  a56=casadi_sq(a51);
+  a57=casadi_sq(a41);
+  a56=(a56+a57);
+  a55=(a55-a56);
+  a48=(a48/a53);
+  a56=(a55*a48);
+  a38=(a38+a56);
+  a38=(a38*a46);
+  a46=(a09*a41);
+  a56=(a44*a51);
+  a46=(a46+a56);
+  a57=(a41*a09);
+  a57=(a57+a56);
+  a46=(a46+a57);
+  a57=(a46*a48);
+  a54=(a54/a53);
+  a53=(a52*a54);
+  a57=(a57+a53);
+  a57=(a57*a40);
+  a38=(a38-a57);
+  a57=(a55*a54);
+  a40=(a46*a49);
+  a57=(a57-a40);
+  a57=(a57*a23);
+  a38=(a38+a57);
+  a55=(a55*a49);
+  a46=(a46*a54);
+  a55=(a55+a46);
+  a52=(a52*a48);
+  a55=(a55-a52);
+  a38=atan2(a38,a55);
+  a50=(a50*a38);
+  a38=arg[6]? arg[6][98] : 0;
+  a50=(a50*a38);
+  a38=cos(a50);
+  a55=(a44*a38);
+  a50=sin(a50);
+  a52=(a51*a50);
+  a55=(a55-a52);
+  a52=(a32*a55);
+  a48=(a38*a09);
+  a46=(a41*a50);
+  a48=(a48+a46);
+  a46=(a34*a48);
+  a41=(a38*a41);
+  a09=(a09*a50);
+  a41=(a41-a09);
+  a09=(a35*a41);
+  a46=(a46+a09);
+  a44=(a44*a50);
+  a38=(a38*a51);
+  a44=(a44+a38);
+  a38=(a36*a44);
+  a46=(a46+a38);
+  a52=(a52+a46);
+  a52=(a52<a13);
+  a46=-1.;
+  a46=(a52?a46:0);
+  a52=(!a52);
+  a52=(a52?a06:0);
+  a46=(a46+a52);
+  a46=(2.*a46);
+  a52=(a32*a48);
+  a38=(a55*a34);
+  a52=(a52-a38);
+  a38=(a36*a41);
+  a51=(a35*a44);
+  a38=(a38-a51);
+  a52=(a52+a38);
+  a52=(a46*a52);
+  a38=arg[4]? arg[4][16] : 0;
+  a52=(a52*a38);
+  a37=(a37-a33);
+  a39=(a39-a33);
+  a37=(a37+a39);
+  a39=arg[2]? arg[2][13] : 0;
+  a37=(a37*a39);
+  a52=(a52+a37);
+  a37=arg[6]? arg[6][9] : 0;
+  a52=casadi_fmax(a52,a37);
+  a37=arg[4]? arg[4][20] : 0;
+  a52=casadi_fmin(a52,a37);
+  a37=arg[0]? arg[0][10] : 0;
+  a33=(a52-a37);
+  a31=(a31*a33);
+  a38=arg[4]? arg[4][25] : 0;
+  a51=arg[1]? arg[1][12] : 0;
+  a50=arg[6]? arg[6][11] : 0;
+  a09=arg[6]? arg[6][10] : 0;
+  a09=(a25+a09);
+  a09=(a25/a09);
+  a50=(a50?a09:0);
+  a09=arg[6]? arg[6][12] : 0;
+  a50=(a50+a09);
+  a09=arg[1]? arg[1][15] : 0;
+  a09=(a37-a09);
+  a09=(a09/a25);
+  a09=(a09-a51);
+  a09=(a50*a09);
+  a51=(a51+a09);
+  a38=(a38*a51);
+  a31=(a31-a38);
+  a30=(a30*a31);
+  a31=arg[1]? arg[1][9] : 0;
+  a30=(a30+a31);
+  a38=arg[4]? arg[4][26] : 0;
+  a38=(a38*a52);
+  a30=(a30+a38);
+  a38=arg[6]? arg[6][13] : 0;
+  a30=(a30*a38);
+  a26=(a26*a30);
+  a38=arg[6]? arg[6][17] : 0;
+  a52=arg[4]? arg[4][32] : 0;
+  a09=arg[4]? arg[4][28] : 0;
+  a54=(a32*a41);
+  a49=(a55*a35);
+  a54=(a54-a49);
+  a49=(a34*a44);
+  a57=(a36*a48);
+  a49=(a49-a57);
+  a54=(a54+a49);
+  a54=(a46*a54);
+  a49=arg[4]? arg[4][17] : 0;
+  a54=(a54*a49);
+  a42=(a42+a43);
+  a43=(a43+a45);
+  a42=(a42+a43);
+  a42=(a42*a39);
+  a54=(a54+a42);
+  a42=arg[6]? arg[6][15] : 0;
+  a54=casadi_fmax(a54,a42);
+  a42=arg[4]? arg[4][21] : 0;
+  a54=casadi_fmin(a54,a42);
+  a42=arg[0]? arg[0][11] : 0;
+  a43=(a54-a42);
+  a09=(a09*a43);
+  a45=arg[4]? arg[4][30] : 0;
+  a49=arg[1]? arg[1][13] : 0;
+  a57=arg[1]? arg[1][16] : 0;
+  a57=(a42-a57);
+  a57=(a57/a25);
+  a57=(a57-a49);
+  a57=(a50*a57);
+  a49=(a49+a57);
+  a45=(a45*a49);
+  a09=(a09-a45);
+  a52=(a52*a09);
+  a09=arg[1]? arg[1][10] : 0;
+  a52=(a52+a09);
+  a45=arg[4]? arg[4][31] : 0;
+  a45=(a45*a54);
+  a52=(a52+a45);
+  a45=arg[6]? arg[6][16] : 0;
+  a52=(a52*a45);
+  a38=(a38*a52);
+  a26=(a26-a38);
+  a38=arg[6]? arg[6][21] : 0;
+  a45=arg[6]? arg[6][18] : 0;
+  a45=(a45*a30);
+  a54=arg[6]? arg[6][19] : 0;
+  a54=(a54*a52);
+  a45=(a45+a54);
+  a54=arg[6]? arg[6][99] : 0;
+  a45=(a45*a54);
+  a38=(a38*a45);
+  a26=(a26-a38);
+  a38=arg[6]? arg[6][26] : 0;
+  a54=arg[6]? arg[6][22] : 0;
+  a54=(a54*a30);
+  a57=arg[6]? arg[6][23] : 0;
+  a57=(a57*a52);
+  a54=(a54+a57);
+  a57=arg[6]? arg[6][24] : 0;
+  a57=(a57*a45);
+  a54=(a54-a57);
+  a57=arg[6]? arg[6][100] : 0;
+  a54=(a54*a57);
+  a38=(a38*a54);
+  a26=(a26-a38);
+  a38=arg[6]? arg[6][32] : 0;
+  a57=arg[6]? arg[6][27] : 0;
+  a57=(a57*a30);
+  a23=arg[6]? arg[6][28] : 0;
+  a23=(a23*a52);
+  a57=(a57+a23);
+  a23=arg[6]? arg[6][29] : 0;
+  a23=(a23*a45);
+  a57=(a57-a23);
+  a23=arg[6]? arg[6][30] : 0;
+  a23=(a23*a54);
+  a57=(a57-a23);
+  a23=arg[6]? arg[6][101] : 0;
+  a57=(a57*a23);
+  a38=(a38*a57);
+  a26=(a26-a38);
+  a38=arg[6]? arg[6][102] : 0;
+  a26=(a26*a38);
+  a38=arg[6]? arg[6][103] : 0;
+  a38=(a26*a38);
+  a23=arg[6]? arg[6][104] : 0;
+  a23=(a57*a23);
+  a40=casadi_fmin(a38,a23);
+  a53=arg[6]? arg[6][105] : 0;
+  a53=(a54*a53);
+  a40=casadi_fmin(a40,a53);
+  a56=arg[6]? arg[6][106] : 0;
+  a56=(a45*a56);
+  a40=casadi_fmin(a40,a56);
+  a38=(a38-a40);
+  a58=(a05<a38);
+  a59=arg[6]? arg[6][38] : 0;
+  a59=(a59/a38);
+  a59=(a58?a59:0);
+  a58=(!a58);
+  a58=(a58?a06:0);
+  a59=(a59+a58);
+  a59=casadi_fmin(a06,a59);
+  a23=(a23-a40);
+  a58=(a05<a23);
+  a38=arg[6]? arg[6][39] : 0;
+  a38=(a38/a23);
+  a38=(a58?a38:0);
+  a58=(!a58);
+  a58=(a58?a06:0);
+  a38=(a38+a58);
+  a59=casadi_fmin(a59,a38);
+  a53=(a53-a40);
+  a38=(a05<a53);
+  a58=arg[6]? arg[6][40] : 0;
+  a58=(a58/a53);
+  a58=(a38?a58:0);
+  a38=(!a38);
+  a38=(a38?a06:0);
+  a58=(a58+a38);
+  a59=casadi_fmin(a59,a58);
+  a56=(a56-a40);
+  a05=(a05<a56);
+  a40=arg[6]? arg[6][41] : 0;
+  a40=(a40/a56);
+  a40=(a05?a40:0);
+  a05=(!a05);
+  a05=(a05?a06:0);
+  a40=(a40+a05);
+  a59=casadi_fmin(a59,a40);
+  a26=(a59*a26);
+  a22=(a22+a26);
+  a26=arg[6]? arg[6][51] : 0;
+  a40=arg[6]? arg[6][48] : 0;
+  a05=arg[6]? arg[6][45] : 0;
+  a56=arg[6]? arg[6][42] : 0;
+  a58=-1.0000000000000000e+30;
+  a38=arg[6]? arg[6][107] : 0;
+  a53=(a22*a38);
+  a53=(-a53);
+  a53=(a56?a53:0);
+  a23=(a24-a22);
+  a23=(a23*a38);
+  a23=(a56?a23:0);
+  a38=casadi_fmin(a53,a23);
+  a38=casadi_fmax(a58,a38);
+  a38=(a56?a38:0);
+  a60=arg[6]? arg[6][43] : 0;
+  a38=(a38+a60);
+  a60=arg[6]? arg[6][44] : 0;
+  a61=(a00*a60);
+  a57=(a59*a57);
+  a61=(a61+a57);
+  a57=arg[6]? arg[6][108] : 0;
+  a62=(a61*a57);
+  a62=(-a62);
+  a62=(a05?a62:0);
+  a63=(a24-a61);
+  a63=(a63*a57);
+  a63=(a05?a63:0);
+  a57=casadi_fmin(a62,a63);
+  a57=casadi_fmax(a38,a57);
+  a57=(a05?a57:0);
+  a64=arg[6]? arg[6][46] : 0;
+  a38=(a64?a38:0);
+  a57=(a57+a38);
+  a38=arg[6]? arg[6][47] : 0;
+  a65=(a00*a38);
+  a54=(a59*a54);
+  a65=(a65+a54);
+  a54=arg[6]? arg[6][109] : 0;
+  a66=(a65*a54);
+  a66=(-a66);
+  a66=(a40?a66:0);
+  a67=(a24-a65);
+  a67=(a67*a54);
+  a67=(a40?a67:0);
+  a54=casadi_fmin(a66,a67);
+  a54=casadi_fmax(a57,a54);
+  a54=(a40?a54:0);
+  a68=arg[6]? arg[6][49] : 0;
+  a57=(a68?a57:0);
+  a54=(a54+a57);
+  a57=arg[6]? arg[6][50] : 0;
+  a00=(a00*a57);
+  a59=(a59*a45);
+  a00=(a00+a59);
+  a59=arg[6]? arg[6][110] : 0;
+  a45=(a00*a59);
+  a45=(-a45);
+  a45=(a26?a45:0);
+  a69=(a24-a00);
+  a69=(a69*a59);
+  a69=(a26?a69:0);
+  a59=casadi_fmin(a45,a69);
+  a59=casadi_fmax(a54,a59);
+  a59=(a26?a59:0);
+  a70=arg[6]? arg[6][52] : 0;
+  a54=(a70?a54:0);
+  a59=(a59+a54);
+  a59=casadi_fmax(a13,a59);
+  a54=1.0000000000000000e+30;
+  a53=casadi_fmax(a53,a23);
+  a53=casadi_fmin(a54,a53);
+  a56=(a56?a53:0);
+  a53=arg[6]? arg[6][53] : 0;
+  a56=(a56+a53);
+  a62=casadi_fmax(a62,a63);
+  a62=casadi_fmin(a56,a62);
+  a05=(a05?a62:0);
+  a64=(a64?a56:0);
+  a05=(a05+a64);
+  a66=casadi_fmax(a66,a67);
+  a66=casadi_fmin(a05,a66);
+  a40=(a40?a66:0);
+  a68=(a68?a05:0);
+  a40=(a40+a68);
+  a45=casadi_fmax(a45,a69);
+  a45=casadi_fmin(a40,a45);
+  a26=(a26?a45:0);
+  a70=(a70?a40:0);
+  a26=(a26+a70);
+  a59=casadi_fmin(a59,a26);
+  a11=(a59*a11);
+  a22=(a22+a11);
+  a11=arg[1]? arg[1][18] : 0;
+  a26=arg[6]? arg[6][55] : 0;
+  a70=arg[6]? arg[6][54] : 0;
+  a70=(a25+a70);
+  a70=(a25/a70);
+  a26=(a26?a70:0);
+  a70=arg[6]? arg[6][56] : 0;
+  a26=(a26+a70);
+  a70=arg[4]? arg[4][37] : 0;
+  a40=arg[4]? arg[4][33] : 0;
+  a32=(a32*a44);
+  a55=(a55*a36);
+  a32=(a32-a55);
+  a35=(a35*a48);
+  a34=(a34*a41);
+  a35=(a35-a34);
+  a32=(a32+a35);
+  a46=(a46*a32);
+  a32=arg[6]? arg[6][57] : 0;
+  a46=(a46*a32);
+  a47=(a47*a39);
+  a46=(a46+a47);
+  a47=arg[6]? arg[6][58] : 0;
+  a46=casadi_fmax(a46,a47);
+  a47=arg[4]? arg[4][22] : 0;
+  a46=casadi_fmin(a46,a47);
+  a47=arg[0]? arg[0][12] : 0;
+  a39=(a46-a47);
+  a40=(a40*a39);
+  a32=arg[4]? arg[4][35] : 0;
+  a35=arg[1]? arg[1][14] : 0;
+  a34=arg[1]? arg[1][17] : 0;
+  a34=(a47-a34);
+  a34=(a34/a25);
+  a34=(a34-a35);
+  a50=(a50*a34);
+  a35=(a35+a50);
+  a32=(a32*a35);
+  a40=(a40-a32);
+  a70=(a70*a40);
+  a40=arg[1]? arg[1][11] : 0;
+  a70=(a70+a40);
+  a32=arg[4]? arg[4][36] : 0;
+  a32=(a32*a46);
+  a70=(a70+a32);
+  a70=(a70-a11);
+  a26=(a26*a70);
+  a11=(a11+a26);
+  a26=arg[6]? arg[6][59] : 0;
+  a70=(a11*a26);
+  a32=arg[6]? arg[6][60] : 0;
+  a32=casadi_fmax(a70,a32);
+  a32=casadi_fmin(a32,a26);
+  a26=arg[6]? arg[6][71] : 0;
+  a46=arg[6]? arg[6][68] : 0;
+  a50=arg[6]? arg[6][65] : 0;
+  a34=arg[6]? arg[6][62] : 0;
+  a41=arg[6]? arg[6][111] : 0;
+  a48=(a22*a41);
+  a48=(a34?a48:0);
+  a55=(a24-a22);
+  a55=(a55*a41);
+  a55=(-a55);
+  a55=(a34?a55:0);
+  a41=casadi_fmin(a48,a55);
+  a58=casadi_fmax(a58,a41);
+  a58=(a34?a58:0);
+  a41=arg[6]? arg[6][63] : 0;
+  a58=(a58+a41);
+  a60=(a59*a60);
+  a61=(a61+a60);
+  a60=arg[6]? arg[6][112] : 0;
+  a41=(a61*a60);
+  a41=(-a41);
+  a41=(a50?a41:0);
+  a36=(a24-a61);
+  a36=(a36*a60);
+  a36=(a50?a36:0);
+  a60=casadi_fmin(a41,a36);
+  a60=casadi_fmax(a58,a60);
+  a60=(a50?a60:0);
+  a44=arg[6]? arg[6][66] : 0;
+  a58=(a44?a58:0);
+  a60=(a60+a58);
+  a38=(a59*a38);
+  a65=(a65+a38);
+  a38=arg[6]? arg[6][113] : 0;
+  a58=(a65*a38);
+  a58=(-a58);
+  a58=(a46?a58:0);
+  a45=(a24-a65);
+  a45=(a45*a38);
+  a45=(a46?a45:0);
+  a38=casadi_fmin(a58,a45);
+  a38=casadi_fmax(a60,a38);
+  a38=(a46?a38:0);
+  a69=arg[6]? arg[6][69] : 0;
+  a60=(a69?a60:0);
+  a38=(a38+a60);
+  a59=(a59*a57);
+  a00=(a00+a59);
+  a59=arg[6]? arg[6][114] : 0;
+  a57=(a00*a59);
+  a57=(-a57);
+  a57=(a26?a57:0);
+  a60=(a24-a00);
+  a60=(a60*a59);
+  a60=(a26?a60:0);
+  a59=casadi_fmin(a57,a60);
+  a59=casadi_fmax(a38,a59);
+  a59=(a26?a59:0);
+  a68=arg[6]? arg[6][72] : 0;
+  a38=(a68?a38:0);
+  a59=(a59+a38);
+  a59=casadi_fmin(a59,a13);
+  a32=casadi_fmax(a32,a59);
+  a48=casadi_fmax(a48,a55);
+  a54=casadi_fmin(a54,a48);
+  a34=(a34?a54:0);
+  a54=arg[6]? arg[6][73] : 0;
+  a34=(a34+a54);
+  a41=casadi_fmax(a41,a36);
+  a41=casadi_fmin(a34,a41);
+  a50=(a50?a41:0);
+  a44=(a44?a34:0);
+  a50=(a50+a44);
+  a58=casadi_fmax(a58,a45);
+  a58=casadi_fmin(a50,a58);
+  a46=(a46?a58:0);
+  a69=(a69?a50:0);
+  a46=(a46+a69);
+  a57=casadi_fmax(a57,a60);
+  a57=casadi_fmin(a46,a57);
+  a26=(a26?a57:0);
+  a68=(a68?a46:0);
+  a26=(a26+a68);
+  a26=casadi_fmax(a26,a13);
+  a32=casadi_fmin(a32,a26);
+  a26=arg[6]? arg[6][61] : 0;
+  a26=(a32*a26);
+  a22=(a22-a26);
+  a22=casadi_fmax(a22,a13);
+  a22=casadi_fmin(a22,a24);
+  a26=casadi_fmax(a22,a13);
+  a26=sqrt(a26);
+  a68=arg[6]? arg[6][115] : 0;
+  a26=(a26*a68);
+  a46=arg[3]? arg[3][26] : 0;
+  a26=(a26-a46);
+  a57=arg[6]? arg[6][116] : 0;
+  a26=(a26*a57);
+  a26=casadi_fmax(a26,a13);
+  a26=casadi_fmin(a26,a06);
+  if (res[0]!=0) res[0][0]=a26;
+  a26=arg[6]? arg[6][64] : 0;
+  a26=(a32*a26);
+  a61=(a61+a26);
+  a61=casadi_fmax(a61,a13);
+  a61=casadi_fmin(a61,a24);
+  a26=casadi_fmax(a61,a13);
+  a26=sqrt(a26);
+  a26=(a26*a68);
+  a26=(a26-a46);
+  a26=(a26*a57);
+  a26=casadi_fmax(a26,a13);
+  a26=casadi_fmin(a26,a06);
+  if (res[0]!=0) res[0][1]=a26;
+  a26=arg[6]? arg[6][67] : 0;
+  a26=(a32*a26);
+  a65=(a65+a26);
+  a65=casadi_fmax(a65,a13);
+  a65=casadi_fmin(a65,a24);
+  a26=casadi_fmax(a65,a13);
+  a26=sqrt(a26);
+  a26=(a26*a68);
+  a26=(a26-a46);
+  a26=(a26*a57);
+  a26=casadi_fmax(a26,a13);
+  a26=casadi_fmin(a26,a06);
+  if (res[0]!=0) res[0][2]=a26;
+  a26=arg[6]? arg[6][70] : 0;
+  a32=(a32*a26);
+  a00=(a00+a32);
+  a00=casadi_fmax(a00,a13);
+  a00=casadi_fmin(a00,a24);
+  a24=casadi_fmax(a00,a13);
+  a24=sqrt(a24);
+  a24=(a24*a68);
+  a24=(a24-a46);
+  a24=(a24*a57);
+  a24=casadi_fmax(a24,a13);
+  a24=casadi_fmin(a24,a06);
+  if (res[0]!=0) res[0][3]=a24;
+  a24=arg[6]? arg[6][75] : 0;
+  a21=(a21*a24);
+  a57=casadi_sq(a21);
+  a20=(a20*a24);
+  a24=casadi_sq(a20);
+  a57=(a57+a24);
+  a57=(a57<a27);
+  a27=arg[6]? arg[6][76] : 0;
+  a03=(a03-a21);
+  a03=(a27*a03);
+  a03=(a57?a03:0);
+  a07=(a07-a03);
+  a03=arg[4]? arg[4][3] : 0;
+  a07=(a07*a03);
+  a07=(a07*a25);
+  a14=(a14+a07);
+  if (res[1]!=0) res[1][0]=a14;
+  a28=(a28-a20);
+  a27=(a27*a28);
+  a57=(a57?a27:0);
+  a08=(a08-a57);
+  a08=(a08*a03);
+  a08=(a08*a25);
+  a17=(a17+a08);
+  if (res[1]!=0) res[1][1]=a17;
+  a01=(a19<=a01);
+  a17=(a15<=a13);
+  a01=(a01&&a17);
+  a17=arg[4]? arg[4][13] : 0;
+  a17=(a17<=a19);
+  a19=(a13<=a15);
+  a17=(a17&&a19);
+  a01=(a01||a17);
+  a01=(!a01);
+  a17=arg[4]? arg[4][6] : 0;
+  a15=(a15*a17);
+  a15=(a15*a25);
+  a01=(a01?a15:0);
+  a29=(a29+a01);
+  if (res[1]!=0) res[1][2]=a29;
+  if (res[1]!=0) res[1][3]=a04;
+  if (res[1]!=0) res[1][4]=a16;
+  if (res[1]!=0) res[1][5]=a02;
+  if (res[1]!=0) res[1][6]=a18;
+  if (res[1]!=0) res[1][7]=a12;
+  if (res[1]!=0) res[1][8]=a10;
+  a10=arg[6]? arg[6][77] : 0;
+  a10=(a10*a22);
+  a12=arg[6]? arg[6][78] : 0;
+  a12=(a12*a61);
+  a10=(a10+a12);
+  a12=arg[6]? arg[6][79] : 0;
+  a12=(a12*a65);
+  a10=(a10+a12);
+  a12=arg[6]? arg[6][80] : 0;
+  a12=(a12*a00);
+  a10=(a10+a12);
+  a12=arg[6]? arg[6][117] : 0;
+  a10=(a10*a12);
+  a30=(a30-a10);
+  a10=arg[6]? arg[6][81] : 0;
+  a10=(a30<a10);
+  a18=arg[6]? arg[6][82] : 0;
+  a18=(a18<a30);
+  a30=casadi_fmin(a33,a13);
+  a30=(a18?a30:0);
+  a18=(!a18);
+  a18=(a18?a33:0);
+  a30=(a30+a18);
+  a18=casadi_fmax(a30,a13);
+  a18=(a10?a18:0);
+  a10=(!a10);
+  a10=(a10?a30:0);
+  a18=(a18+a10);
+  a10=arg[6]? arg[6][118] : 0;
+  a30=(a18*a10);
+  a30=casadi_sq(a30);
+  a30=(a06-a30);
+  a30=casadi_fmax(a13,a30);
+  a33=arg[6]? arg[6][83] : 0;
+  a30=(a30*a33);
+  a30=(a30*a18);
+  a30=(a30*a25);
+  a31=(a31+a30);
+  a30=arg[6]? arg[6][84] : 0;
+  a31=casadi_fmax(a31,a30);
+  a30=arg[4]? arg[4][38] : 0;
+  a31=casadi_fmin(a31,a30);
+  if (res[1]!=0) res[1][9]=a31;
+  a31=arg[6]? arg[6][85] : 0;
+  a31=(a31*a22);
+  a30=arg[6]? arg[6][86] : 0;
+  a30=(a30*a61);
+  a31=(a31+a30);
+  a30=arg[6]? arg[6][87] : 0;
+  a30=(a30*a65);
+  a31=(a31+a30);
+  a30=arg[6]? arg[6][88] : 0;
+  a30=(a30*a00);
+  a31=(a31+a30);
+  a31=(a31*a12);
+  a52=(a52+a31);
+  a31=arg[6]? arg[6][89] : 0;
+  a31=(a52<a31);
+  a30=arg[6]? arg[6][90] : 0;
+  a30=(a30<a52);
+  a52=casadi_fmin(a43,a13);
+  a52=(a30?a52:0);
+  a30=(!a30);
+  a30=(a30?a43:0);
+  a52=(a52+a30);
+  a30=casadi_fmax(a52,a13);
+  a30=(a31?a30:0);
+  a31=(!a31);
+  a31=(a31?a52:0);
+  a30=(a30+a31);
+  a31=(a30*a10);
+  a31=casadi_sq(a31);
+  a31=(a06-a31);
+  a31=casadi_fmax(a13,a31);
+  a52=arg[6]? arg[6][91] : 0;
+  a31=(a31*a52);
+  a31=(a31*a30);
+  a31=(a31*a25);
+  a09=(a09+a31);
+  a31=arg[6]? arg[6][92] : 0;
+  a09=casadi_fmax(a09,a31);
+  a31=arg[4]? arg[4][39] : 0;
+  a09=casadi_fmin(a09,a31);
+  if (res[1]!=0) res[1][10]=a09;
+  a09=arg[3]? arg[3][23] : 0;
+  a65=(a09*a65);
+  a22=(a09*a22);
+  a61=(a09*a61);
+  a22=(a22+a61);
+  a65=(a65-a22);
+  a09=(a09*a00);
+  a65=(a65+a09);
+  a65=(a65*a12);
+  a70=(a70-a65);
+  a65=arg[6]? arg[6][93] : 0;
+  a65=(a70<a65);
+  a12=arg[6]? arg[6][94] : 0;
+  a12=(a12<a70);
+  a70=casadi_fmin(a39,a13);
+  a70=(a12?a70:0);
+  a12=(!a12);
+  a12=(a12?a39:0);
+  a70=(a70+a12);
+  a12=casadi_fmax(a70,a13);
+  a12=(a65?a12:0);
+  a65=(!a65);
+  a65=(a65?a70:0);
+  a12=(a12+a65);
+  a10=(a12*a10);
+  a10=casadi_sq(a10);
+  a06=(a06-a10);
+  a13=casadi_fmax(a13,a06);
+  a06=arg[6]? arg[6][95] : 0;
+  a13=(a13*a06);
+  a13=(a13*a12);
+  a13=(a13*a25);
+  a40=(a40+a13);
+  a13=arg[6]? arg[6][96] : 0;
+  a40=casadi_fmax(a40,a13);
+  a13=arg[4]? arg[4][40] : 0;
+  a40=casadi_fmin(a40,a13);
+  if (res[1]!=0) res[1][11]=a40;
+  if (res[1]!=0) res[1][12]=a51;
+  if (res[1]!=0) res[1][13]=a49;
+  if (res[1]!=0) res[1][14]=a35;
+  if (res[1]!=0) res[1][15]=a37;
+  if (res[1]!=0) res[1][16]=a42;
+  if (res[1]!=0) res[1][17]=a47;
+  if (res[1]!=0) res[1][18]=a11;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, const casadi_real* i5, const casadi_real* i6, casadi_real* o0, casadi_real* o1, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = i0;
+  arg[1] = i1;
+  arg[2] = i2;
+  arg[3] = i3;
+  arg[4] = i4;
+  arg[5] = i5;
+  arg[6] = i6;
+  res[0] = o0;
+  res[1] = o1;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_px4_kernel_controller_fast_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_px4_kernel_controller_fast_release(int mem) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_fast_incref(void) {
+}
+
+void iris_gazebo_paper_px4_kernel_controller_fast_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_fast_n_in(void) { return 7;}
+
+casadi_int iris_gazebo_paper_px4_kernel_controller_fast_n_out(void) { return 2;}
+
+casadi_real iris_gazebo_paper_px4_kernel_controller_fast_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_fast_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "i0";
+    case 1: return "i1";
+    case 2: return "i2";
+    case 3: return "i3";
+    case 4: return "i4";
+    case 5: return "i5";
+    case 6: return "i6";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_px4_kernel_controller_fast_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "o0";
+    case 1: return "o1";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_fast_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    case 6: return casadi_s10;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_px4_kernel_controller_fast_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_px4_kernel_controller_fast_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_px4_kernel_controller_fast_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+
