@@ -26,6 +26,18 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     stand.add_argument("--out", required=True, metavar="FRAME.toml", help="the fitted frame")
     stand.add_argument("--report", required=True, metavar="REPORT.json", help="every fitted number with its 1σ")
     stand.set_defaults(handler=run)
+    flight = kinds.add_parser(
+        "flight",
+        help="the free parameters (k_F, k_m, ...) from a flight log, by least squares on the derived model",
+        description="Equation error on the derived dynamics at the logged states and commands (docs/fitting.md).",
+    )
+    flight.add_argument("log", metavar="LOG", help="the flight log (the data-driven-dynamics CSV)")
+    flight.add_argument("--format", default="ddd", metavar="NAME", help="ddd (default)")
+    flight.add_argument("--frame", required=True, help="the frame fitted: a file or a bundled name")
+    flight.add_argument("--free", required=True, help="the parameters to fit, comma-separated (manifest.json's names)")
+    flight.add_argument("--out", required=True, metavar="FRAME.toml", help="the fitted frame")
+    flight.add_argument("--report", required=True, metavar="REPORT.json", help="every fitted number with its 1σ")
+    flight.set_defaults(handler=run_flight)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -41,4 +53,20 @@ def run(args: argparse.Namespace) -> int:
     for name, why in fit.not_fitted.items():
         print(f"  {name:<16} not fitted: {why}")
     print(f"frame:  {args.out}\nreport: {args.report}\nfitted in {wall * 1e3:.0f} ms")
+    return 0
+
+
+def run_flight(args: argparse.Namespace) -> int:
+    from quadsym.runtime.fit import fit_flight
+
+    start = time.perf_counter()
+    free = [name.strip() for name in args.free.split(",") if name.strip()]
+    fit = fit_flight(args.log, args.out, args.report, frame=args.frame, free=free, format=args.format)
+    print(f"{Path(args.log).name}: {fit.data.rows} rows ({fit.data.dropped} dropped), {fit.data.duration:.1f} s")
+    for name, e in fit.parameters.items():
+        lo, hi = e.ci95
+        print(f"  {name:<16} {e.value:.5g} ± {e.std:.2g} {e.unit}  (95 %: {lo:.5g} … {hi:.5g})")
+    for note in fit.notes:
+        print(f"  note: {note}")
+    print(f"frame:  {args.out}\nreport: {args.report}\nfitted in {time.perf_counter() - start:.1f} s")
     return 0

@@ -14,7 +14,8 @@ from quadsym.runtime.fit.stand import fit_stand as fit_stand_data
 from quadsym.runtime.spec.frame import FRAMES, PAPER_FRAME, load_frame
 from quadsym.runtime.spec.reader import bundled_or_path
 
-__all__ = ["ColumnMap", "Estimate", "StandData", "StandFit", "column_map", "fit_stand", "read_stand"]
+__all__ = ["ColumnMap", "Estimate", "StandData", "StandFit", "column_map", "fit_flight", "fit_stand", "read_stand"]
+FLIGHT_FORMATS = ("ddd",)  # the data-driven-dynamics CSV (ethz-asl); ULog and column maps are not read yet
 
 
 def column_map(data: str | Path, format: str | None = None, columns: str | Path | None = None) -> ColumnMap:
@@ -61,6 +62,42 @@ def fit_stand(
         {
             out: lambda tmp: tmp.write_text(rendered.frame_text, encoding="utf-8"),
             report: lambda tmp: tmp.write_text(rendered.report_text, encoding="utf-8"),
+        }
+    )
+    return fit
+
+
+def fit_flight(
+    log: str | Path,
+    out: str | Path,
+    report: str | Path,
+    *,
+    frame: str | Path,
+    free: list[str],
+    format: str = "ddd",
+):  # noqa: ANN201
+    """Fit the free parameters of `frame` from a flight log; write the fitted frame and the JSON report."""
+    import json
+
+    from quadsym.runtime.fit import flight
+    from quadsym.runtime.vehicle.vehicle import Vehicle
+
+    if format not in FLIGHT_FORMATS:
+        raise InputError(
+            f"argument --format {format}", "--format", f"unknown flight format (known: {', '.join(FLIGHT_FORMATS)})"
+        )
+    out = check_output(out, "--out", (".toml",))
+    report = check_output(report, "--report", (".json",))
+    frame_path = bundled_or_path(frame, FRAMES)
+    check_outputs({"--out": out, "--report": report}, {"the log": log, "the frame": frame_path})
+    vehicle = Vehicle.load(frame_path)
+    fit = flight.fit_flight(flight.read_ddd(log), vehicle, free)
+    text = flight.fitted_frame_text(fit, Path(frame_path), out)
+    body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
+    atomic_write_all(
+        {
+            out: lambda tmp: tmp.write_text(text, encoding="utf-8"),
+            report: lambda tmp: tmp.write_text(body, encoding="utf-8"),
         }
     )
     return fit

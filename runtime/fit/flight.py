@@ -1,0 +1,325 @@
+"""`quadsym fit flight`: a flight log → the free parameters by least squares on the derived model (equation error).
+
+Each sample's logged state (velocity, attitude, body rates; the rotor speeds from the logged commands through the
+frame's own first-order lag, or held at ω_ref(u) for a BLDC frame's steady speed) and commands go through the
+generated CasADi `dynamics`; its linear acceleration, as a body specific force, and its angular acceleration are
+compared with the logged ones. Gauss–Newton with CasADi's exact Jacobian in p; every channel weighted by its
+residual scatter; the standard errors from (JᵀWJ)⁻¹ inflated for the residuals' autocorrelation (docs/fitting.md).
+Conventions: the log's NED world and FRD body are turned into quadsym's ENU and FLU."""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from quadsym.runtime.errors import InputError
+from quadsym.runtime.fit.stand import Estimate
+
+DDD_COLUMNS = (
+    "timestamp", "u0", "u1", "u2", "u3", "vx", "vy", "vz", "q0", "q1", "q2", "q3",
+    "ang_vel_x", "ang_vel_y", "ang_vel_z", "acc_b_x", "acc_b_y", "acc_b_z", "ang_acc_b_x", "ang_acc_b_y", "ang_acc_b_z",
+)  # fmt: skip
+CHANNELS = ("f_x", "f_y", "f_z", "dw_x", "dw_y", "dw_z")  # body specific force (m/s²) and ω̇ (rad/s²), FLU
+MIN_ROWS = 50
+NED_TO_ENU = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+FRD_TO_FLU = np.diag([1.0, -1.0, -1.0])
+SEPARABLE = 0.995  # |correlation| above this: the data cannot tell the two apart
+WEAK = 0.3  # relative standard error above this: weakly identified
+
+
+@dataclass
+class FlightData:
+    source: str
+    sha256: str
+    rows: int  # kept
+    dropped: int  # rows with a NaN, dropped
+    time: np.ndarray  # s, from 0
+    command: np.ndarray  # rows × rotors, u in [0, 1]
+    velocity: np.ndarray  # m/s, world ENU
+    quaternion: np.ndarray  # body FLU → world ENU, scalar first
+    rates: np.ndarray  # rad/s, body FLU
+    force: np.ndarray  # specific force, m/s², body FLU
+    angular: np.ndarray  # rad/s², body FLU
+
+    @property
+    def duration(self) -> float:
+        return float(self.time[-1] - self.time[0]) if self.rows else 0.0
+
+
+def _matrix_to_quaternion(r: np.ndarray) -> np.ndarray:
+    """Unit quaternions (scalar first) of rotation matrices n × 3 × 3 (Shepperd's method, the largest pivot)."""
+    out = np.empty((len(r), 4))
+    for k, m in enumerate(r):
+        t = np.trace(m)
+        candidates = [t, m[0, 0], m[1, 1], m[2, 2]]
+        i = int(np.argmax(candidates))
+        if i == 0:
+            s = math.sqrt(1 + t) * 2
+            q = [s / 4, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s]
+        elif i == 1:
+            s = math.sqrt(1 + 2 * m[0, 0] - t) * 2
+            q = [(m[2, 1] - m[1, 2]) / s, s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s]
+        elif i == 2:
+            s = math.sqrt(1 + 2 * m[1, 1] - t) * 2
+            q = [(m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s]
+        else:
+            s = math.sqrt(1 + 2 * m[2, 2] - t) * 2
+            q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4]
+        out[k] = q if q[0] >= 0 else np.negative(q)
+    return out
+
+
+def rotation(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices of quaternions n × 4 (scalar first)."""
+    w, x, y, z = (q[:, k] for k in range(4))
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        -2,
+    )
+
+
+def ned_frd_to_enu_flu(q_ned_frd: np.ndarray) -> np.ndarray:
+    """R_ENU←FLU = T·R_NED←FRD·B (T swaps north and east and flips down, B flips y and z)."""
+    norm = np.linalg.norm(q_ned_frd, axis=1, keepdims=True)
+    return _matrix_to_quaternion(NED_TO_ENU @ rotation(q_ned_frd / norm) @ FRD_TO_FLU)
+
+
+def read_ddd(path: str | Path) -> FlightData:
+    """The data-driven-dynamics CSV (ethz-asl): PWM µs (1000 → u = 0, 2000 → 1), NED velocities, FRD → NED attitude,
+    FRD rates, specific force and angular acceleration; rows with a NaN are dropped and counted."""
+    path = Path(path)
+    source = str(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise InputError(source, "", f"cannot read the file ({exc.strerror})") from None
+    try:
+        table = list(csv.reader(io.StringIO(raw.decode("utf-8-sig"))))
+    except UnicodeDecodeError:
+        raise InputError(source, "", "not a UTF-8 text file") from None
+    if not table:
+        raise InputError(source, "", "empty: a header line of column names is needed")
+    header = [h.strip() for h in table[0]]
+    missing = [c for c in DDD_COLUMNS if c not in header]
+    if missing:
+        raise InputError(source, missing[0], f"missing column{'s' * (len(missing) > 1)} {', '.join(missing)}")
+    index = [header.index(c) for c in DDD_COLUMNS]
+    values = np.empty((len(table) - 1, len(DDD_COLUMNS)))
+    for row_number, row in enumerate(table[1:], 2):
+        if len(row) != len(header):
+            raise InputError(source, "", f"line {row_number} has {len(row)} fields, the header {len(header)}")
+        for k, i in enumerate(index):
+            try:
+                values[row_number - 2, k] = float(row[i]) if row[i].strip() else math.nan
+            except ValueError:
+                raise InputError(
+                    source, DDD_COLUMNS[k], f"line {row_number}: {row[i][:40]!r} is not a number"
+                ) from None
+    keep = np.all(np.isfinite(values), axis=1)
+    dropped, values = int((~keep).sum()), values[keep]
+    if len(values) < MIN_ROWS:
+        raise InputError(source, "", f"too few samples: {len(values)} complete rows, at least {MIN_ROWS} needed")
+    col = {c: values[:, k] for k, c in enumerate(DDD_COLUMNS)}
+    time = (col["timestamp"] - col["timestamp"][0]) * 1e-6
+    steps = np.diff(time)
+    if np.any(steps <= 0):
+        bad = int(np.argmax(steps <= 0)) + 3
+        raise InputError(source, "timestamp", f"row {bad}: time does not increase (repeated or going back)")
+    command = np.column_stack([(col[f"u{k}"] - 1000.0) / 1000.0 for k in range(4)])
+    vector = lambda name: np.column_stack([col[f"{name}_{a}"] for a in "xyz"])  # noqa: E731
+    return FlightData(
+        source,
+        hashlib.sha256(raw).hexdigest(),
+        len(values),
+        dropped,
+        time,
+        np.clip(command, 0.0, 1.0),
+        np.column_stack([col["vx"], col["vy"], col["vz"]]) @ NED_TO_ENU.T,
+        ned_frd_to_enu_flu(np.column_stack([col[f"q{k}"] for k in range(4)])),
+        vector("ang_vel") @ FRD_TO_FLU.T,
+        vector("acc_b") @ FRD_TO_FLU.T,
+        vector("ang_acc_b") @ FRD_TO_FLU.T,
+    )
+
+
+@dataclass
+class FlightFit:
+    data: FlightData
+    parameters: dict[str, Estimate]
+    initial: dict[str, float]
+    correlation: list[list[float]]
+    channels: dict[str, dict[str, float]]
+    iterations: int
+    notes: list[str] = field(default_factory=list)
+    time_offset: float = 0.0  # s; not estimated yet
+
+
+def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, float]) -> np.ndarray:
+    """The first-order lag of ω_ref(u) over the log (exact for u held over each sample; its up or down constant
+    chosen by the sign of the step), from ω_ref at the first sample."""
+    reference = p["command_scale"] * command + p["command_offset"]
+    out = np.empty_like(reference)
+    out[0] = reference[0]
+    for k in range(1, len(time)):
+        dt = time[k] - time[k - 1]
+        tau = np.where(reference[k - 1] > out[k - 1], p["tau_up"], p["tau_down"])
+        out[k] = reference[k - 1] + (out[k - 1] - reference[k - 1]) * np.exp(-dt / tau)
+    return out
+
+
+def fit_flight(data: FlightData, vehicle, free: list[str], iterations: int = 20) -> FlightFit:  # noqa: ANN001
+    """Gauss–Newton on the equation error of the six channels over every sample."""
+    import casadi as ca
+
+    p_group = vehicle.group("p")
+    unknown = [n for n in free if n not in p_group.names]
+    if unknown:
+        raise InputError("--free", unknown[0], f"not a parameter of this model (it has {', '.join(p_group.names)})")
+    if not free:
+        raise InputError("--free", "", "name at least one parameter to fit")
+    if {"m", "k_F"} <= set(free):
+        raise InputError(
+            "--free",
+            "m,k_F",
+            "flight data fix only k_F/m (thrust over mass): weigh the vehicle, or measure k_F on a stand",
+        )
+    states, n = vehicle.states, data.rows
+    if "i_1" in states:
+        raise InputError(str(vehicle.frame.source), "rotor_model.kind", 'fit flight needs kind = "first_order" for now')
+    p0 = np.array(vehicle.p, dtype=float)
+    values = dict(zip(p_group.names, p0.tolist(), strict=True))
+    omega = rotor_speeds(data.time, data.command, values)
+    x = np.zeros((n, len(states)))
+    x[:, states.indices(("vx", "vy", "vz"))] = data.velocity
+    x[:, states.indices(("qw", "qx", "qy", "qz"))] = data.quaternion
+    x[:, states.indices(("wx", "wy", "wz"))] = data.rates
+    x[:, states.family("omega")] = omega
+    x[:, states.index("z")] = 100.0  # out of any ground effect
+    rot = rotation(data.quaternion)
+    # one symbolic sample: the six predicted channels and their Jacobian in the free parameters
+    f = vehicle.casadi["dynamics"]
+    xs, us, ps = ca.SX.sym("x", len(states)), ca.SX.sym("u", data.command.shape[1]), ca.SX.sym("p", len(p0))
+    r9 = ca.SX.sym("R", 9)
+    rs = ca.reshape(r9, 3, 3)  # column-major
+    xdot = f(xs, us, ca.DM.zeros(3), ps)
+    g = values["g"] if "g" not in free else ps[p_group.index("g")]
+    v_dot = xdot[states.indices(("vx", "vy", "vz"))]
+    channels = ca.vertcat(rs.T @ (ca.vertcat(v_dot[0], v_dot[1], v_dot[2]) + ca.vertcat(0, 0, g)),
+                          xdot[states.indices(("wx", "wy", "wz"))])  # fmt: skip
+    k = p_group.indices(free)
+    one = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]])
+    many = one.map(n)
+    measured = np.column_stack([data.force, data.angular])
+    r_cols = rot.transpose(0, 2, 1).reshape(n, 9).T  # column-major 3 × 3 per sample, as CasADi stacks it
+    p = p0.copy()
+    weights = np.ones(6)
+    for step in range(1, iterations + 1):
+        pred, jac = many(x.T, data.command.T, np.tile(p, (n, 1)).T, r_cols)
+        pred, jac = np.array(pred).T, np.array(jac).reshape(6, n, len(k)).transpose(1, 0, 2)
+        residual = measured - pred
+        if step == 1:
+            weights = 1.0 / np.maximum(residual.std(axis=0), 1e-12)  # each channel by its own scatter
+        a = (jac * weights[None, :, None]).reshape(-1, len(k))
+        b = (residual * weights).reshape(-1)
+        scale = np.maximum(np.abs(p[k]), 1e-30)
+        delta = np.linalg.lstsq(a * scale, b, rcond=None)[0] * scale
+        p[k] += delta
+        if np.all(np.abs(delta) <= 1e-10 * scale):
+            break
+    pred, jac = many(x.T, data.command.T, np.tile(p, (n, 1)).T, r_cols)
+    pred, jac = np.array(pred).T, np.array(jac).reshape(6, n, len(k)).transpose(1, 0, 2)
+    residual = measured - pred
+    a = (jac * weights[None, :, None]).reshape(-1, len(k))
+    wr = residual * weights
+    dof = max(wr.size - len(k), 1)
+    sigma2 = float((wr**2).sum()) / dof
+    # residuals at 100 Hz are correlated (the PWM interpolated from a lower rate): inflate by (1 + ρ)/(1 − ρ)
+    rho = np.array([np.corrcoef(wr[:-1, c], wr[1:, c])[0, 1] for c in range(6)])
+    inflation = float(np.clip(np.mean((1 + rho) / (1 - rho)), 1.0, 1e6))
+    covariance = np.linalg.pinv(a.T @ a) * sigma2 * inflation
+    std = np.sqrt(np.diag(covariance))
+    corr = covariance / np.outer(std, std)
+    notes = [f"standard errors × {math.sqrt(inflation):.3g} for the residuals' lag-1 autocorrelation"]
+    for i in range(len(k)):
+        for j in range(i):
+            if abs(corr[i, j]) > SEPARABLE:
+                raise InputError(
+                    data.source, "--free", f"the data cannot separate {free[j]} and {free[i]} (correlation"
+                    f" {corr[i, j]:.4f}): fix one of them from another measurement"
+                )  # fmt: skip
+    effective = int(dof / inflation)
+    estimates = {}
+    for i, name in enumerate(free):
+        value = float(p[k[i]])
+        note = "weakly identified" if std[i] > WEAK * abs(value) else ""
+        if note:
+            notes.append(f"{name} is weakly identified (1σ {std[i] / abs(value):.0%} of it)")
+        unit = p_group.quantity(name).unit
+        estimates[name] = Estimate(value, unit, float(std[i]), effective, n, float(np.sqrt(sigma2)), "1 (weighted)",
+                                   "equation error: body specific force and angular acceleration", note)  # fmt: skip
+    if "k_m" in free and np.std(data.angular[:, 2]) < 0.05:
+        notes.append("k_m is weakly identified: the log has little yaw excitation")
+    channel_stats = {}
+    for c, name in enumerate(CHANNELS):
+        rmse = float(np.sqrt(np.mean(residual[:, c] ** 2)))
+        var = float(np.var(measured[:, c]))
+        channel_stats[name] = {"rmse": rmse, "r2": 1.0 - rmse**2 / var if var > 0 else math.nan}
+    initial = {name: float(p0[k[i]]) for i, name in enumerate(free)}
+    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, step, notes)
+
+
+FLIGHT_KEYS = {"k_F": "propeller.k_F", "k_m": "propeller.k_m", "I_rot": "propeller.I_rot", "g": "environment.g"}
+FLIGHT_KEYS |= {n: f"rotor_model.{n}" for n in ("command_scale", "command_offset", "tau_up", "tau_down")}
+FLIGHT_KEYS |= {"k_d": "aerodynamics.k_d", "k_z": "aerodynamics.k_z"}
+
+
+def report(fit: FlightFit) -> dict[str, object]:
+    """REPORT.json's content (issue 21's schema, with each number's unit and 95 % interval)."""
+    return {
+        "parameters": {
+            name: {"value": e.value, "std": e.std, "ci95": list(e.ci95), "initial": fit.initial[name], "unit": e.unit}
+            | ({"note": e.note} if e.note else {})
+            for name, e in fit.parameters.items()
+        },
+        "correlation": {"names": list(fit.parameters), "matrix": fit.correlation},
+        "channels": fit.channels,
+        "data": {
+            "file": fit.data.source,
+            "sha256": fit.data.sha256,
+            "rows": fit.data.rows,
+            "dropped": fit.data.dropped,
+            "duration": fit.data.duration,
+            "time_offset": fit.time_offset,
+        },
+        "method": "equation error, Gauss-Newton with CasADi's exact Jacobian",
+        "iterations": fit.iterations,
+        "notes": fit.notes,
+    }
+
+
+def fitted_frame_text(fit: FlightFit, frame_path: Path, out: Path) -> str:
+    """The frame's own text with each fitted number where it stands and a comment of its 1σ and data."""
+    from quadsym.runtime.fit.frame_text import check_rewrite, replace_values, significant
+    from quadsym.runtime.spec.frame import parse_frame
+
+    original = frame_path.read_text(encoding="utf-8")
+    values, notes = {}, {}
+    for name, e in fit.parameters.items():
+        key = FLIGHT_KEYS.get(name)
+        if key is None:
+            continue  # mass properties and geometry: reported only
+        values[key] = significant(e.value, e.std)
+        notes[key] = f"fitted: ±{e.std:.2g} {e.unit} (1σ) from {Path(fit.data.source).name}, {fit.data.rows} rows"
+    text = replace_values(original, str(frame_path), values, notes)
+    parse_frame(check_rewrite(original, text, str(frame_path), values), str(out))
+    return text
