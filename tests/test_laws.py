@@ -199,10 +199,7 @@ def test_every_position_law_flies_every_bundled_frame(frame: str) -> None:
     vehicle = Vehicle.load(FRAMES[frame])
     step, circle = load_scenario("position_step"), load_scenario("circle")
     path = evaluate(circle.trajectory, np.arange(8.0, 16.0 + 1e-9, 0.01))[0]
-    first_order = "i_1" not in vehicle.states  # iris_gazebo: the lqr law is generated for the BLDC model only
     for law in POSITION_LAWS:
-        if law == "lqr" and first_order:
-            continue
         f = simulate(vehicle, with_law(step, law))
         end = np.array([f.at(10.0, n) for n in ("x", "y", "z")])
         assert np.abs(end - [1.0, 1.0, 3.0]).max() < 0.15, (law, end)

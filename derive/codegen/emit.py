@@ -49,7 +49,7 @@ def law_settings(name: str, scenario: Scenario | None) -> dict[str, float]:
     return law.settings(given)
 
 
-BLDC_ONLY_LAWS = ("lqr",)
+BLDC_ONLY_LAWS: tuple[str, ...] = ()  # laws that need motor and ESC states (none: lqr takes either rotor model)
 
 
 def render(model: SymbolicModel, scenario: Scenario | None = None) -> Files:

@@ -12,6 +12,7 @@ in the commanded heading's frame (the dynamics do not depend on yaw), clipped to
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -25,6 +26,7 @@ if TYPE_CHECKING:
 
 RIGID = ("x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "wx", "wy", "wz")  # ax..az: attitude, 2·(qx, qy, qz)
 ROTOR = ("omega", "i", "U")
+ROTOR_UNITS = {"omega": "rad/s", "i": "A", "U": "V"}
 INTEGRALS = ("int_x", "int_y", "int_z", "int_psi")
 KEYS = (
     Entry("max_position", "m", "largest wanted position error (Bryson's rule)", POSITIVE, "controller.max_position"),
@@ -57,21 +59,29 @@ DEFAULTS = {
 }
 
 
-def coordinates(n_rotors: int) -> list[str]:
+def families(names: Iterable[str]) -> tuple[str, ...]:
+    """The rotor families among a state vector's names: speed, current and voltage, or a first-order rotor's
+    speed alone."""
+    present = set(names)
+    return tuple(f for f in ROTOR if f"{f}_1" in present)
+
+
+def coordinates(n_rotors: int, rotor: tuple[str, ...] = ROTOR) -> list[str]:
     """The reduced coordinates' names, then the integrators'."""
-    return [*RIGID, *(f"{s}_{i}" for s in ROTOR for i in range(1, n_rotors + 1)), *INTEGRALS]
+    return [*RIGID, *(f"{s}_{i}" for s in rotor for i in range(1, n_rotors + 1)), *INTEGRALS]
 
 
 def gain_table(layout: Layout) -> Table:
     n = layout.n_rotors
+    rotor = ROTOR if layout.bldc else ("omega",)
     entries = [
         Entry(f"K_{i}_{c}", "1/(unit)", f"feedback of coordinate {c} on ESC {i}")
         for i in range(1, n + 1)
-        for c in coordinates(n)
+        for c in coordinates(n, rotor)
     ]
     entries += [Entry(f"esc0_{i}", "1", f"ESC {i} command at the trim") for i in range(1, n + 1)]
-    entries += [Entry(f"{s}0_{i}", unit, f"rotor {i} {s} at the trim") for s, unit in zip(ROTOR, ("rad/s", "A", "V"),
-                strict=True) for i in range(1, n + 1)]  # fmt: skip
+    entries += [Entry(f"{s}0_{i}", ROTOR_UNITS[s], f"rotor {i} {s} at the trim") for s in rotor
+                for i in range(1, n + 1)]  # fmt: skip
     entries.append(Entry("integral_limit", "m·s", "bound of each error integral", POSITIVE))
     entries.append(Entry("integral_band", "m", "largest position error integrated", POSITIVE))
     entries.append(Entry("yaw_band", "rad", "largest yaw error integrated", POSITIVE))
@@ -109,7 +119,7 @@ class Design:
 def _reduction(ctx: GainContext) -> tuple[np.ndarray, np.ndarray]:
     """T (coordinates × states) and its right inverse at the trim (the quaternion's scalar part held)."""
     s, n = ctx.states, ctx.n_rotors
-    names = coordinates(n)[: -len(INTEGRALS)]
+    names = coordinates(n, families(s.names))[: -len(INTEGRALS)]
     t = np.zeros((len(names), len(s)))
     for row, name in enumerate(names):
         if name in ("ax", "ay", "az"):
@@ -143,7 +153,8 @@ def design(ctx: GainContext) -> Design:
     pick[3, RIGID.index("az")] = 1.0
     f = np.block([[phi, np.zeros((nr, 4))], [dt * pick, np.eye(4)]])
     g = np.vstack([gamma, np.zeros((4, n))])
-    hover_rotor = np.abs(x0[[ctx.states.index(f"{r}_{i}") for r in ROTOR for i in range(1, n + 1)]])
+    rotor = families(ctx.states.names)
+    hover_rotor = np.abs(x0[[ctx.states.index(f"{r}_{i}") for r in rotor for i in range(1, n + 1)]])
     deviation = np.concatenate([
         np.full(3, s["max_position"]), np.full(3, s["max_velocity"]), np.full(3, s["max_angle"]),
         np.full(3, s["max_rate"]), np.maximum(s["max_rotor"] * hover_rotor, 1e-3),
@@ -153,14 +164,14 @@ def design(ctx: GainContext) -> Design:
     r = np.eye(n) / s["max_command"] ** 2
     p = solve_discrete_are(f, g, q, r)
     k = np.linalg.solve(r + g.T @ p @ g, g.T @ p @ f)
-    return Design(f, g, q, r, k, coordinates(n), x0, u0)
+    return Design(f, g, q, r, k, coordinates(n, rotor), x0, u0)
 
 
 def rules(ctx: GainContext) -> dict[str, float]:
     d, n = design(ctx), ctx.n_rotors
     out = {f"K_{i + 1}_{c}": float(d.K[i, j]) for i in range(n) for j, c in enumerate(d.names)}
     out |= {f"esc0_{i + 1}": float(d.u_trim[i]) for i in range(n)}
-    for r in ROTOR:
+    for r in families(ctx.states.names):
         out |= {f"{r}0_{i}": float(d.x_trim[ctx.states.index(f"{r}_{i}")]) for i in range(1, n + 1)}
     return out | {k: ctx.settings[k] for k in ("integral_limit", "integral_band", "yaw_band")}
 
@@ -187,10 +198,11 @@ def build(view: ModelView) -> tuple[ca.SX, ca.SX]:
     e_p = heading @ ca.vertcat(s["x"] - r["x_cmd"], s["y"] - r["y_cmd"], s["z"] - r["z_cmd"])
     e_v = heading @ ca.vertcat(s["vx"] - r["vx_cmd"], s["vy"] - r["vy_cmd"], s["vz"] - r["vz_cmd"])
     rates = ca.vertcat(s["wx"], s["wy"], s["wz"])
-    rotor = [s[f"{q}_{i}"] - g[f"{q}0_{i}"] for q in ROTOR for i in range(1, n + 1)]
+    rotor_families = families(s)
+    rotor = [s[f"{q}_{i}"] - g[f"{q}0_{i}"] for q in rotor_families for i in range(1, n + 1)]
     xc = ca.vertcat(*(view.xc[name] for name in INTEGRALS))
     delta = ca.vertcat(e_p, e_v, attitude, rates, *rotor, xc)
-    names = coordinates(n)
+    names = coordinates(n, rotor_families)
     u = [g[f"esc0_{i}"] - sum(g[f"K_{i}_{c}"] * delta[j] for j, c in enumerate(names)) for i in range(1, n + 1)]
     grow = ca.vertcat(clip(e_p, -g["integral_band"], g["integral_band"]), clip(attitude[2], -g["yaw_band"],
                       g["yaw_band"])) * view.dt  # fmt: skip
