@@ -110,8 +110,15 @@ def test_lqr_nonlinear_loop_follows_its_linear_model_for_a_small_step(vehicle: V
     assert np.abs(f["x"] - np.array(linear)).max() <= 0.01 * 0.01
 
 
-def test_a_user_law_file_flies_as_a_bundled_law(vehicle: Vehicle, tmp_path: Path) -> None:
-    (tmp_path / "pd.py").write_text(PD_LAW)
+def _documented_law() -> str:
+    """The PD law of docs/control.md, as a user copies it from there."""
+    text = (Path(__file__).resolve().parents[1] / "docs" / "control.md").read_text()
+    return text.split("```python\n", 1)[1].split("```", 1)[0]
+
+
+@pytest.mark.parametrize("source", ["test", "docs/control.md"])
+def test_a_user_law_file_flies_as_a_bundled_law(vehicle: Vehicle, tmp_path: Path, source: str) -> None:
+    (tmp_path / "pd.py").write_text(PD_LAW if source == "test" else _documented_law())
     path = tmp_path / "roll.toml"
     path.write_text(ATTITUDE_SCENARIO.format(law="pd.py:build"))
     f = simulate(vehicle, load_scenario(path))
