@@ -261,9 +261,9 @@ def test_mujoco_agrees_in_wind_with_every_effect_on(hummingbird: Vehicle) -> Non
     _, hover = hummingbird.hover()
     inputs = hover + np.array([[0.1, 0.11, 0.1, 0.09], [0.12, 0.1, 0.08, 0.1], [0.1, 0.1, 0.1, 0.1]])
     times, winds = np.array([0.0, 0.5, 1.0]), np.array([[3.0, -1.0, 0.5], [4.0, 2.0, -0.5], [5.0, 0.0, 0.0]])
-    analytical = replay(hummingbird, inputs, times, 2.0, 1e-3, 10, 1e-3, winds=winds)
-    plant = MujocoPlant(hummingbird, 1e-3, 10)
-    engine = replay(hummingbird, inputs, times, 2.0, 1e-3, 10, 1e-3, plant=plant, winds=winds)
+    analytical = replay(hummingbird, inputs, times, 2.0, 1e-3, 2, 1e-3, winds=winds)  # 2 substeps: stable, both
+    plant = MujocoPlant(hummingbird, 1e-3, 2)
+    engine = replay(hummingbird, inputs, times, 2.0, 1e-3, 2, 1e-3, plant=plant, winds=winds)
     assert max(max_difference(analytical, engine).values()) <= 1e-9
     assert np.abs(analytical.x[:, :3] - engine.x[:, :3]).max() <= 1e-9
     assert np.abs(analytical.x - engine.x).max() <= 1e-9 * np.abs(analytical.x).max()  # battery states too
@@ -272,10 +272,11 @@ def test_mujoco_agrees_in_wind_with_every_effect_on(hummingbird: Vehicle) -> Non
 
 @pytest.mark.slow
 def test_mujoco_agrees_over_the_gust_scenario(hummingbird: Vehicle) -> None:
-    scenario = load_scenario("gust")  # to 12 s: the take-off, the gust (7-9 s), the roll and pitch steps
+    # to 12 s: the take-off, the gust (7-9 s), the roll and pitch steps; 2 substeps (stable; both engines take them)
+    scenario = dataclasses.replace(load_scenario("gust"), substeps=2)
     analytical = simulate(hummingbird, scenario, t_final=12.0, sample=scenario.period)
     engine = simulate(
-        hummingbird, scenario, t_final=12.0, sample=scenario.period, plant=MujocoPlant(hummingbird, 1e-3, 5)
+        hummingbird, scenario, t_final=12.0, sample=scenario.period, plant=MujocoPlant(hummingbird, 1e-3, 2)
     )
     assert max(max_difference(analytical, engine).values()) <= 1e-6
 

@@ -240,7 +240,7 @@ def test_an_unknown_bare_name_lists_the_bundled_frames(capsys: pytest.CaptureFix
     assert (
         err.startswith("quadsym: error: hexa_y:")
         and "no such file" in err
-        and "hexa_x, hummingbird, octo_coax_x8" in err
+        and "hexa_x, hummingbird, iris_gazebo, octo_coax_x8" in err
     )
 
 

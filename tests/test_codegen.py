@@ -129,7 +129,16 @@ def test_every_bundled_frames_generated_folder_is_in_sync(generated_root: Path) 
     from quadsym.runtime.spec.scenario import default_scenario, load_scenario
 
     frames = [load_frame(path) for path in bundled_frames()]
-    names = {"paper", "quad_x450", "quad_x450_camera", "hexa_x", "hexa_tilted", "octo_coax_x8", "hummingbird"}
+    names = {
+        "paper",
+        "quad_x450",
+        "quad_x450_camera",
+        "hexa_x",
+        "hexa_tilted",
+        "octo_coax_x8",
+        "hummingbird",
+        "iris_gazebo",
+    }
     assert {f.name for f in frames} == names
     for frame in frames:
         assert emit.check(frame, BOTH, generated_root, load_scenario(default_scenario(frame))) == [], frame.name

@@ -4,6 +4,7 @@ energy with the centre of mass off the origin, momentum in free fall, the inerti
 
 from __future__ import annotations
 
+import dataclasses
 import tomllib
 from pathlib import Path
 
@@ -14,6 +15,7 @@ from support import hand_mass_properties, rotate, textbook_tensor
 from quadsym.runtime.cli import main
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.flight.mujoco import MujocoPlant
+from quadsym.runtime.flight.plan import stable_substeps
 from quadsym.runtime.flight.simulate import replay, simulate
 from quadsym.runtime.spec.frame import bundled_frames, load_frame
 from quadsym.runtime.spec.mass import mass_properties, part_tensor
@@ -103,8 +105,9 @@ def test_each_frame_agrees_with_mujoco_open_loop(vehicle: Vehicle) -> None:
         [[0.01 * (-1) ** i for i in range(n)], [0.005 * (1 if i < n // 2 else -1) for i in range(n)], [0.0] * n]
     )
     times = np.array([0.0, 0.5, 1.0])
-    analytical = replay(vehicle, hover + delta, times, 2.0, 1e-3, 10, 1e-3)
-    engine = replay(vehicle, hover + delta, times, 2.0, 1e-3, 10, 1e-3, plant=MujocoPlant(vehicle, 1e-3, 10))
+    n = _steps(vehicle)
+    analytical = replay(vehicle, hover + delta, times, 2.0, 1e-3, n, 1e-3)
+    engine = replay(vehicle, hover + delta, times, 2.0, 1e-3, n, 1e-3, plant=MujocoPlant(vehicle, 1e-3, n))
     assert max(max_difference(analytical, engine).values()) <= 1e-9
     assert np.abs(analytical.x[:, :3] - engine.x[:, :3]).max() <= 1e-9
     assert np.degrees(np.abs(analytical.angles[-1])).max() > 5.0  # it did turn
@@ -113,12 +116,21 @@ def test_each_frame_agrees_with_mujoco_open_loop(vehicle: Vehicle) -> None:
 MUJOCO_SECONDS = 12.0
 
 
+def _steps(vehicle: Vehicle) -> int:
+    """The fewest RK4 substeps per 1 ms period that keep every mode stable, at least 2: both engines integrate with
+    the same steps, so their agreement does not depend on how many (and MuJoCo's Python callbacks cost per step)."""
+    return max(2, stable_substeps(vehicle.poles(), "rk4", 1e-3))
+
+
 @pytest.mark.slow
 def test_each_frame_agrees_with_mujoco_over_the_paper_scenario(vehicle: Vehicle) -> None:
     _mujoco_or_skip(vehicle)
+    if vehicle.frame.name == "paper":
+        pytest.skip("the paper frame's whole scenario against MuJoCo is test_verify's")
     scenario = load_scenario(default_scenario(vehicle.frame))
     # to 12 s: every command of the scenario (the pitch step at 11 s) and a second after it; the paper frame's
     # whole 20 s is test_verify's
+    scenario = dataclasses.replace(scenario, substeps=_steps(vehicle))
     analytical = simulate(vehicle, scenario, t_final=MUJOCO_SECONDS, sample=scenario.period)
     plant = MujocoPlant(vehicle, scenario.period, scenario.substeps)
     engine = simulate(vehicle, scenario, t_final=MUJOCO_SECONDS, sample=scenario.period, plant=plant)

@@ -311,16 +311,19 @@ def test_table2_shows_the_papers_columns_only_beside_its_own_flight() -> None:
     assert "Fig. 2" in format_table2(table) and "Fig. 2" not in format_table2(table, paper=False)
 
 
-def test_the_centre_of_mass_effect_is_skipped_where_the_centre_is_the_origin() -> None:
+def test_the_centre_of_mass_effect_is_skipped_where_the_centre_is_the_origin(monkeypatch: pytest.MonkeyPatch) -> None:
+    from quadsym.runtime import verify
     from quadsym.runtime.verify import effect_sizes
 
-    hexa = Vehicle.load(FRAMES / "quad_x450.toml")  # its centre of mass at the model origin
-    assert all(hexa.parameter(n) == 0.0 for n in ("cx", "cy", "cz"))
-    scenario = dataclasses.replace(load_scenario("paper_auto"), duration=0.1)
-    flown = simulate(hexa, scenario, sample=scenario.period)
-    sizes, _, skipped = effect_sizes(hexa.frame, hexa, scenario, flown, (0.0, 0.1), {})
-    assert "centre_of_mass_offset" in skipped and "centre_of_mass_offset" not in sizes
-    assert "gyroscopic" in sizes
+    kept = "centre_of_mass_offset"  # the other effects need models generated for quad_x450 (SymPy: slow)
+    monkeypatch.setattr(verify, "EFFECT_LIST", {kept: verify.EFFECT_LIST[kept]})
+    for name, skipped_here in (("quad_x450", True), ("paper", False)):
+        vehicle = Vehicle.load(FRAMES / f"{name}.toml")
+        assert all(vehicle.parameter(n) == 0.0 for n in ("cx", "cy", "cz")) == skipped_here
+        scenario = dataclasses.replace(load_scenario("paper_auto"), duration=0.1)
+        flown = simulate(vehicle, scenario, sample=scenario.period)
+        sizes, _, skipped = effect_sizes(vehicle.frame, vehicle, scenario, flown, (0.0, 0.1), {})
+        assert (kept in skipped) == skipped_here and (kept in sizes) != skipped_here, name
 
 
 def test_the_reference_page_has_every_table_and_key_the_readers_read() -> None:
