@@ -49,17 +49,12 @@ def law_settings(name: str, scenario: Scenario | None) -> dict[str, float]:
     return law.settings(given)
 
 
-BLDC_ONLY_LAWS: tuple[str, ...] = ()  # laws that need motor and ESC states (none: lqr takes either rotor model)
-
-
 def render(model: SymbolicModel, scenario: Scenario | None = None) -> Files:
     """A model's files and, in a subfolder each, those of every bundled law beside it."""
     from quadsym.derive.codegen.law import render_law
 
     files = render_model(model)
     for name in BUNDLED:
-        if name in BLDC_ONLY_LAWS and not model.layout.bldc:
-            continue  # its coordinates hold the motor currents and ESC voltages a first-order rotor has not
         law_files = render_law(bundled(name), files, law_settings(name, scenario), DEFAULT_PERIOD)
         files |= {f"{name}/{file}": data for file, data in law_files.items()}
     return files

@@ -105,12 +105,9 @@ class GainContext:
     source: str = ""  # the scenario file, for errors
 
     def central_inertia(self) -> np.ndarray:
-        v = self.parameters
-        tensor = np.array(
-            [[v["I_xx"], v["I_xy"], v["I_xz"]], [v["I_xy"], v["I_yy"], v["I_yz"]], [v["I_xz"], v["I_yz"], v["I_zz"]]]
-        )
-        c = np.array([v["cx"], v["cy"], v["cz"]])
-        return tensor - v["m"] * ((c @ c) * np.eye(3) - np.outer(c, c))
+        from quadsym.runtime.spec.mass import central_inertia
+
+        return central_inertia(self.parameters)
 
 
 DEFAULT_PERIOD = 1e-3  # s: the controller period of the default gains written into a law's C

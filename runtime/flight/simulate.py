@@ -37,7 +37,7 @@ def simulate(
     loop over that plant with the same controller and ground."""
     p = plan(vehicle, scenario, t_final, sample)
     method = method or scenario.method
-    if plant is None:
+    if plant is None and method != scenario.method:  # plan checked the scenario's own method
         check_step(vehicle, method, p.period, p.substeps, f"{scenario.source} with method {method}")
     if plant is None and method in RK_METHODS:
         p = dataclasses.replace(p, method=RK_METHODS.index(method))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
@@ -181,6 +181,16 @@ class FrameWarning(UserWarning):
 
 
 MEASURED_SLACK = 0.02  # of its largest principal value: how far a measured tensor may fall below the masses' bound
+
+
+def central_inertia(v: Mapping[str, float]) -> np.ndarray:
+    """The inertia about the centre of mass from the parameters (I about the model origin, c its offset):
+    J = I − m·(|c|²·E − c·cᵀ)."""
+    tensor = np.array(
+        [[v["I_xx"], v["I_xy"], v["I_xz"]], [v["I_xy"], v["I_yy"], v["I_yz"]], [v["I_xz"], v["I_yz"], v["I_zz"]]]
+    )
+    c = np.array([v["cx"], v["cy"], v["cz"]])
+    return tensor - v["m"] * ((c @ c) * np.eye(3) - np.outer(c, c))
 
 
 def physical_problem(tensor: np.ndarray) -> str:

@@ -162,7 +162,8 @@ def is_papers(frame: Frame) -> bool:
     def content(f: Frame) -> Frame:
         return dataclasses.replace(f, name="", source="", sha256="")
 
-    return frame.sha256 == load_frame(PAPER_FRAME).sha256 or content(frame) == content(load_frame(PAPER_FRAME))
+    paper = load_frame(PAPER_FRAME)
+    return frame.sha256 == paper.sha256 or content(frame) == content(paper)
 
 
 def frame_and_scenario(frame_arg: str | None, scenario_arg: str | None) -> tuple[Frame, Scenario]:

@@ -29,7 +29,7 @@ from quadsym.runtime.progress import stage
 from quadsym.runtime.spec.authority import check_authority, check_hover, flight_warnings
 from quadsym.runtime.spec.frame import Frame, load_frame
 from quadsym.runtime.spec.manifest import Manifest
-from quadsym.runtime.spec.mass import parameter_vector
+from quadsym.runtime.spec.mass import central_inertia, parameter_vector
 from quadsym.runtime.spec.options import ModelOptions, Variant
 from quadsym.runtime.spec.quantities import Group
 from quadsym.runtime.spec.structure import GENERATED, full_command_thrust, is_bundled, structure
@@ -291,13 +291,8 @@ RIGID_BODY = frozenset({"m", "I_xx", "I_yy", "I_zz", "I_xy", "I_xz", "I_yz"})
 
 
 def _check_central_inertia(v: dict[str, float], changed: list[str]) -> None:
-    """The inertia about the centre of mass, J = I − m·(|c|²·E − c·cᵀ), must be positive definite."""
-    tensor = np.array(
-        [[v["I_xx"], v["I_xy"], v["I_xz"]], [v["I_xy"], v["I_yy"], v["I_yz"]], [v["I_xz"], v["I_yz"], v["I_zz"]]]
-    )
-    c = np.array([v["cx"], v["cy"], v["cz"]])
-    central = tensor - v["m"] * ((c @ c) * np.eye(3) - np.outer(c, c))
-    smallest = float(np.linalg.eigvalsh(central).min())
+    """The inertia about the centre of mass must be positive definite."""
+    smallest = float(np.linalg.eigvalsh(central_inertia(v)).min())
     if smallest <= 0:
         raise ValueError(
             f"with_parameters: {', '.join(changed)} leave an inertia about the centre of mass that is not positive"
