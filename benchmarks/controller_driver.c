@@ -1,11 +1,17 @@
 /* Times one law's generated controller: CONTROLLER(x, xc, ref, p, k, dt, u, xc_next), named by the compiler's -D,
-   with its P_DEFAULT and K_DEFAULT. Reads nx, nxc, nref, then x, then ref from stdin; prints the best ns per call. */
+   with its P_DEFAULT and K_DEFAULT; or, with SOURCE (the law's C, included), the loops' path: SETUP(p, k, c) once,
+   then FAST(x, xc, ref, p, k, dt, c, u, xc_next) per call, c of NC + 1 numbers. Reads nx, nxc, nref, then x, then ref from stdin; prints the best ns per call. */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime under -std=c99 */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
-#ifdef PERIOD_IN_K /* the fused controller before the laws: its period was a gain */
+#if defined(SOURCE) /* the loops' own path: the law's C included, its set-up once, its fast kernel per call */
+#include SOURCE
+#define CALL(x, xc, ref, p, k, dt, u, xc_next) FAST(x, xc, ref, p, k, dt, c_control, u, xc_next)
+#define PREPARE(p, k) SETUP(p, k, c_control)
+static double c_control[NC + 1];
+#elif defined(PERIOD_IN_K) /* the fused controller before the laws: its period was a gain */
 int CONTROLLER(const double *x, const double *xc, const double *ref, const double *p, const double *k, double *u,
                double *xc_next);
 #define CALL(x, xc, ref, p, k, dt, u, xc_next) CONTROLLER(x, xc, ref, p, k, u, xc_next)
@@ -13,6 +19,9 @@ int CONTROLLER(const double *x, const double *xc, const double *ref, const doubl
 int CONTROLLER(const double *x, const double *xc, const double *ref, const double *p, const double *k,
                const double *dt, double *u, double *xc_next);
 #define CALL CONTROLLER
+#endif
+#ifndef PREPARE
+#define PREPARE(p, k)
 #endif
 extern const double P_DEFAULT[];
 extern const double K_DEFAULT[];
@@ -31,7 +40,8 @@ int main(int argc, char **argv) {
     if (scanf("%lf", &x[i]) != 1) return 2;
   for (i = 0; i < nref; ++i)
     if (scanf("%lf", &ref[i]) != 1) return 2;
-  for (round = 0; round < 5; ++round) {
+  PREPARE(P_DEFAULT, K_DEFAULT);
+  for (round = 0; round < 25; ++round) {
     double start = now();
     for (k = 0; k < n; ++k) {
       x[0] = 1e-6 * (k & 1023); /* a position that moves: nothing to hoist */

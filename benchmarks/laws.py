@@ -1,7 +1,8 @@
 """Each bundled law on the paper frame (full model): ns per controller call in C, built as the runtime builds the
-loops (host flags), at hover with the law's default gains; the paper law beside the fused controller of the round
-before the laws (commit fab533e, built from its committed C in the same run); the closed loop's cost per period;
-and the batch kernel's drone-seconds per second with each law."""
+loops (host flags), at hover with the law's default gains, on the loops' own path (the parameter-only work done once
+a flight) and through the API's controller (which redoes it each call); the paper law beside the fused controller of
+the round before the laws (commit fab533e, built from its committed C in the same run); the closed loop's cost per
+period; and the batch kernel's drone-seconds per second with each law."""
 
 from __future__ import annotations
 
@@ -31,28 +32,26 @@ def _flags(manifest_c: dict) -> list[str]:
     return [f for f in manifest_c["flags"] if f != "-fPIC"] + list(manifest_c["host_flags"])
 
 
-def controller_ns(source: Path, prefix: str, flags: list[str], stdin: str, extra: tuple[str, ...] = ()) -> float:
+def controller_ns(
+    source: Path, prefix: str, flags: list[str], stdin: str, extra: tuple[str, ...] = (), fast: bool = False
+) -> float:
+    """ns per call of the API's controller, or (fast) of the loops' set-up-once path through the law's C."""
     with tempfile.TemporaryDirectory() as tmp:
         exe = Path(tmp) / "bench"
-        names = [
-            f"-DCONTROLLER={prefix}_controller",
-            f"-DP_DEFAULT={prefix}_p_default",
-            f"-DK_DEFAULT={prefix}_k_default",
-        ]
-        cmd = [
-            compiler(),
-            *flags,
-            *extra,
-            *names,
-            f"-I{source.parent}",
-            "-o",
-            str(exe),
-            str(DRIVER),
-            str(source),
-            "-lm",
-        ]
+        names = [f"-DP_DEFAULT={prefix}_p_default", f"-DK_DEFAULT={prefix}_k_default"]
+        if fast:
+            names += [
+                f'-DSOURCE="{source}"',
+                f"-DSETUP={prefix}_controller_setup",
+                f"-DFAST={prefix}_controller_fast",
+                f"-DNC={prefix.upper()}_NC_CONTROLLER",
+            ]
+        else:
+            names.append(f"-DCONTROLLER={prefix}_controller")
+        sources = [str(DRIVER)] if fast else [str(DRIVER), str(source)]
+        cmd = [compiler(), *flags, *extra, *names, f"-I{source.parent}", "-o", str(exe), *sources, "-lm"]
         subprocess.run(cmd, check=True)
-        out = subprocess.run([str(exe), "1000000"], input=stdin, check=True, capture_output=True, text=True)
+        out = subprocess.run([str(exe), "200000"], input=stdin, check=True, capture_output=True, text=True)
         return float(out.stdout.split()[0])
 
 
@@ -122,14 +121,18 @@ def report() -> list[str]:
         altitude = next(n for n in ("altitude_cmd", "z_cmd") if n in ref_names)
         stdin = _stdin(x, m.size("xc"), m.size("ref"), {ref_names.index(altitude): float(x[2])})
         source = controller.library.folder / m.c["source"]
-        results[law] = controller_ns(source, m.prefix, _flags(m.c), stdin)
+        results[law] = (
+            controller_ns(source, m.prefix, _flags(m.c), stdin, fast=True),
+            controller_ns(source, m.prefix, _flags(m.c), stdin),
+        )
     before = before_ns(vehicle, x)
-    for law, ns in results.items():
+    lines.append("  ns per period in the loops (set-up once a flight) | the C API's controller call, which redoes it")
+    for law, (fast, api) in results.items():
         goal = GOALS.get(law)
-        note = f" (goal ≤ {goal:.0f} ns)" if goal else ""
+        note = f" (goal ≤ {goal:.0f} ns: {'met' if fast <= goal else 'not met'})" if goal else ""
         if law == "paper" and before:
-            note = f"; the fused controller before the laws ({BEFORE}): {before:.1f} ns → {ns / before:.2f}×"
-        lines.append(f"  {law:10} controller call {ns:7.1f} ns{note}")
+            note = f"; the fused controller before the laws ({BEFORE}): {before:.1f} ns → {api / before:.2f}×"
+        lines.append(f"  {law:10} {fast:7.1f} ns | {api:7.1f} ns{note}")
     for law in BUNDLED:
         lines.append(
             f"  {law:10} closed loop {loop_ns(vehicle, law):7.0f} ns per period (RK3, 1 ms), batch"

@@ -7,7 +7,7 @@ functions (allocation, thrust_to_command, attitude, dynamics); the runtime place
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -164,6 +164,14 @@ def wrap(angle: ca.SX) -> ca.SX:
     import casadi as ca
 
     return angle - 2 * math.pi * ca.floor((angle + math.pi) / (2 * math.pi))
+
+
+def tree_sum(terms: Sequence[Any]) -> Any:
+    """The sum as a balanced tree of pairs: its additions log₂ n deep instead of n (C may not reassociate)."""
+    if len(terms) <= 2:
+        return sum(terms[1:], terms[0]) if terms else 0
+    half = len(terms) // 2
+    return tree_sum(terms[:half]) + tree_sum(terms[half:])
 
 
 def clip(value: Any, low: Any, high: Any) -> Any:

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from quadsym.runtime.control.law import POSITION_COMMANDS, GainContext, Law, ModelView, clip
+from quadsym.runtime.control.law import POSITION_COMMANDS, GainContext, Law, ModelView, clip, tree_sum
 from quadsym.runtime.spec.quantities import POSITION_REFERENCES, POSITIVE, Entry, Layout, Table
 
 if TYPE_CHECKING:
@@ -185,8 +185,8 @@ def _heading_error(view: ModelView) -> tuple[ca.SX, ca.SX]:
     w, x, y, z = s["qw"], s["qx"], s["qy"], s["qz"]
     e = ca.vertcat(c * w + sn * z, c * x + sn * y, c * y - sn * x, c * z - sn * w)  # conj(q_ψ) ⊗ q
     sign = ca.if_else(e[0] < 0, -1, 1)
-    rot = ca.vertcat(ca.horzcat(ca.cos(psi), ca.sin(psi), 0), ca.horzcat(-ca.sin(psi), ca.cos(psi), 0),
-                     ca.horzcat(0, 0, 1))  # fmt: skip
+    cos_psi, sin_psi = c * c - sn * sn, 2 * c * sn  # of the half angle's: one sine and cosine a period
+    rot = ca.vertcat(ca.horzcat(cos_psi, sin_psi, 0), ca.horzcat(-sin_psi, cos_psi, 0), ca.horzcat(0, 0, 1))
     return 2 * sign * e[1:], rot
 
 
@@ -203,7 +203,7 @@ def build(view: ModelView) -> tuple[ca.SX, ca.SX]:
     xc = ca.vertcat(*(view.xc[name] for name in INTEGRALS))
     delta = ca.vertcat(e_p, e_v, attitude, rates, *rotor, xc)
     names = coordinates(n, rotor_families)
-    u = [g[f"esc0_{i}"] - sum(g[f"K_{i}_{c}"] * delta[j] for j, c in enumerate(names)) for i in range(1, n + 1)]
+    u = [g[f"esc0_{i}"] - tree_sum([g[f"K_{i}_{c}"] * delta[j] for j, c in enumerate(names)]) for i in range(1, n + 1)]
     grow = ca.vertcat(clip(e_p, -g["integral_band"], g["integral_band"]), clip(attitude[2], -g["yaw_band"],
                       g["yaw_band"])) * view.dt  # fmt: skip
     return clip(ca.vertcat(*u), 0, 1), clip(xc + grow, -g["integral_limit"], g["integral_limit"])
