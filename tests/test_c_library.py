@@ -223,6 +223,24 @@ def test_jacobians_match_central_differences(c_models: dict[str, Library], varia
         assert _close(ju, ju_fd, 1e-5)
 
 
+def test_dynamics_jvp_is_the_jacobians_times_the_direction(c_models: dict[str, Library], variant: str) -> None:
+    """dynamics_jvp (forward mode) = jac_x·dx + jac_u·du + (∂f/∂d)·dd, the wind's column by central differences."""
+    g = c_models[variant]
+    rng = np.random.default_rng(23)
+    x, u, d = random_states(_names(g), 1, rng, rate_low=5.0)[:, 0], rng.uniform(0, 1, 4), np.array([4.0, -3.0, 1.0])
+    dx, du, dd = rng.normal(0, 1, x.size), rng.normal(0, 1, 4), rng.normal(0, 1, 3)
+    jx = g.call("jac_x", x, u, d, _p(g))[0].reshape((25, 25), order="F")
+    ju = g.call("jac_u", x, u, d, _p(g))[0].reshape((25, 4), order="F")
+    h = 1e-6
+    wind = (g.call("dynamics", x, u, d + h * dd, _p(g))[0] - g.call("dynamics", x, u, d - h * dd, _p(g))[0]) / (2 * h)
+    expected = jx @ dx + ju @ du + wind
+    (jvp,) = g.call("dynamics_jvp", x, u, d, _p(g), dx, du, dd)
+    assert np.abs(jvp - expected).max() <= 1e-6 * (1 + np.abs(expected).max())
+    (de,) = g.call("attitude_jvp", x, dx)
+    euler = lambda y: g.call("attitude", y)[0]  # noqa: E731
+    assert np.allclose(de, (euler(x + h * dx) - euler(x - h * dx)) / (2 * h), rtol=1e-6, atol=1e-8)
+
+
 def test_jacobian_of_the_voltage_rows_is_exact(c_models: dict[str, Library], variant: str) -> None:
     """dU/dt = (k_esc·u − U)/τ_esc: ∂/∂U = −1/τ_esc, ∂/∂u = k_esc/τ_esc (column-major layout checked too)."""
     g = c_models[variant]

@@ -3,6 +3,7 @@ master and its CVode), against quadsym's own flight and replay."""
 
 from __future__ import annotations
 
+import ctypes
 import subprocess
 import zipfile
 from pathlib import Path
@@ -120,6 +121,56 @@ def test_model_exchange_under_cvode_agrees_with_replay(vehicle: Vehicle, me: Pat
     assert np.abs(x[:, :3] - flight.x[rows_at, :3]).max() < 1e-6  # measured 3e-9 m
     assert np.degrees(np.abs(euler - flight.euler[rows_at])).max() < 1e-5  # measured 8e-10°
     assert np.abs(flight.x[:, :3]).max() > 0.5 and np.degrees(np.abs(flight.euler)).max() > 10  # it moved
+
+
+def _me_instance(me: Path, md: object) -> object:
+    from fmpy.fmi2 import FMU2Model
+
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=fmpy.extract(str(me)), modelIdentifier="paper_full", instanceName="j")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.enterContinuousTimeMode()
+    return fmu
+
+
+def test_model_exchange_directional_derivatives_are_the_jacobian(vehicle: Vehicle, me: Path) -> None:
+    """fmi2GetDirectionalDerivative of the derivatives, Euler angles and thrusts, seeded on states and inputs at a
+    tilted, spinning, windy point, against central differences of the FMU's own fmi2GetDerivatives/GetReal."""
+    from fmpy.fmi1 import FMICallException
+
+    md = read_model_description(str(me))
+    assert md.modelExchange.providesDirectionalDerivative
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = _me_instance(me, md)
+    rng = np.random.default_rng(3)
+    x0, u0 = vehicle.hover()
+    x = x0 + rng.normal(0, 0.05, x0.size)
+    q = vehicle.states.indices(["qw", "qx", "qy", "qz"])
+    x[q] /= np.linalg.norm(x[q])
+    states, inputs = vehicle.states.names, vehicle.group("u").names + vehicle.group("d").names
+    point = np.concatenate([x, u0 + 0.05, [3.0, -2.0, 1.0]])
+    known = [vr[n] for n in states + inputs]
+    unknown = [vr[f"der({n})"] for n in states] + [vr[n] for n in ("phi", "theta", "psi", "F_1", "F_3", "z")]
+    seed = rng.normal(0, 1, len(known))
+
+    def outputs(values: np.ndarray) -> np.ndarray:
+        n = len(states)
+        fmu.setContinuousStates((ctypes.c_double * n)(*values[:n]), n)
+        fmu.setReal(known[n:], values[n:].tolist())
+        return np.array(fmu.getReal(unknown))
+
+    h = 1e-6
+    numeric = (outputs(point + h * seed) - outputs(point - h * seed)) / (2 * h)
+    outputs(point)
+    exact = np.array(fmu.getDirectionalDerivative(unknown, known, seed.tolist()))
+    assert (np.abs(exact - numeric) <= 1e-6 * (1 + np.abs(exact))).all()  # measured ≤ 2.4e-7 each
+    assert np.abs(exact[: len(states)]).max() > 1  # the seed moved the derivatives
+    with pytest.raises(FMICallException):  # a parameter is not a known of FMI 2.0's
+        fmu.getDirectionalDerivative(unknown[:1], [vr["m"]], [1.0])
+    fmu.terminate()
+    fmu.freeInstance()
 
 
 def test_the_fmu_refuses_what_its_c_cannot_take(cs_law: Path) -> None:

@@ -86,6 +86,11 @@ def build_functions(model: SymbolicModel, groups: dict[str, Group]) -> dict[str,
             ca.Function("jac_u", args, [ca.densify(ca.jacobian(xdot, u))], names, ["df_du"]),
             "∂f/∂u, NX × NU, column-major",
         ),
+        "dynamics_jvp": Emitted(
+            _jvp(dynamics, args, names, 3),
+            "ẋ's directional derivative (∂f/∂x)·dx + (∂f/∂u)·du + (∂f/∂d)·dd, by CasADi's forward mode",
+            {"dxdot": "x"},
+        ),  # fmt: skip
         "step": Emitted(
             ca.Function("step", [*args, dt], [rk4(dynamics, x, u, d, p, dt)], [*names, "dt"], ["x_next"]),
             "one RK4 step of length dt with u and d held",
@@ -95,6 +100,11 @@ def build_functions(model: SymbolicModel, groups: dict[str, Group]) -> dict[str,
             attitude_function(groups["x"]),
             "Z-Y-X Euler angles φ, θ, ψ (rad) of the state's quaternion",
             {"euler": "euler"},
+        ),
+        "attitude_jvp": Emitted(
+            _jvp(attitude_function(groups["x"]), [x], ["x"], 1),
+            "the Euler angles' directional derivative (∂(φ, θ, ψ)/∂x)·dx",
+            {"deuler": "euler"},
         ),
         "ground": Emitted(
             ground_function(groups["x"]),
@@ -108,6 +118,17 @@ def build_functions(model: SymbolicModel, groups: dict[str, Group]) -> dict[str,
     if model.layout.bldc:  # MuJoCo's rotor kernel: the BLDC model's only (runtime/flight/mujoco.py)
         out["actuators"] = _rotor_functions(model, s)
     return out
+
+
+def _jvp(f: ca.Function, args: list[ca.SX], names: list[str], n_seeded: int) -> ca.Function:
+    """f's output times a direction in its first n_seeded inputs (seeds d<name>, outputs d<output>)."""
+    seeds = [ca.SX.sym(f"d{n}", a.shape[0]) for a, n in zip(args[:n_seeded], names[:n_seeded], strict=True)]
+    (out,) = f.call(args)
+    tangent = ca.jtimes(out, ca.vertcat(*args[:n_seeded]), ca.vertcat(*seeds))
+    return ca.Function(
+        f"{f.name()}_jvp", [*args, *seeds], [tangent], [*names, *(f"d{n}" for n in names[:n_seeded])],
+        [f"d{f.name_out(0)}"],
+    )  # fmt: skip
 
 
 def solve_least_norm(a: ca.SX, b: ca.SX) -> ca.SX:

@@ -23,6 +23,8 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -3866,8 +3868,1305 @@ int hexa_tilted_paper_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz
   return 0;
 }
 
-/* hexa_tilted_paper_kernel_attitude:(x[31])->(euler[3]) */
+/* hexa_tilted_paper_kernel_dynamics_jvp:(x[31],u[6],d[3],p[59],dx[31],du[6],dd[3])->(dxdot[31]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110, a111, a112, a113, a114, a115, a116, a117, a118;
+  a000=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a000;
+  a000=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a000;
+  a000=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a000;
+  a000=arg[0]? arg[0][13] : 0;
+  a001=casadi_sq(a000);
+  a002=arg[3]? arg[3][31] : 0;
+  a003=(a001*a002);
+  a004=arg[3]? arg[3][46] : 0;
+  a005=arg[0]? arg[0][8] : 0;
+  a006=arg[4]? arg[4][7] : 0;
+  a007=(2.*a006);
+  a007=(a005*a007);
+  a008=arg[0]? arg[0][7] : 0;
+  a009=(2.*a008);
+  a010=arg[4]? arg[4][8] : 0;
+  a011=(a009*a010);
+  a007=(a007+a011);
+  a011=arg[0]? arg[0][9] : 0;
+  a012=arg[4]? arg[4][6] : 0;
+  a013=(2.*a012);
+  a014=(a011*a013);
+  a015=arg[0]? arg[0][6] : 0;
+  a016=(2.*a015);
+  a017=arg[4]? arg[4][9] : 0;
+  a018=(a016*a017);
+  a014=(a014+a018);
+  a007=(a007-a014);
+  a007=(a004*a007);
+  a018=(a003*a007);
+  a009=(a009*a005);
+  a019=(a016*a011);
+  a009=(a009-a019);
+  a009=(a004*a009);
+  a020=(2.*a000);
+  a021=arg[4]? arg[4][13] : 0;
+  a020=(a020*a021);
+  a022=(a002*a020);
+  a023=(a009*a022);
+  a018=(a018+a023);
+  a023=casadi_sq(a005);
+  a023=(2.*a023);
+  a024=-1.;
+  a025=casadi_sq(a011);
+  a025=(2.*a025);
+  a024=(a024+a025);
+  a025=(a023+a024);
+  a025=(a004*a025);
+  a026=arg[3]? arg[3][28] : 0;
+  a027=arg[0]? arg[0][16] : 0;
+  a028=(2.*a027);
+  a029=arg[4]? arg[4][16] : 0;
+  a028=(a028*a029);
+  a030=(a026*a028);
+  a031=(a025*a030);
+  a032=casadi_sq(a027);
+  a033=(a032*a026);
+  a034=(2.*a005);
+  a034=(a034*a010);
+  a034=(2.*a034);
+  a035=(2.*a011);
+  a035=(a035*a017);
+  a035=(2.*a035);
+  a036=(a034+a035);
+  a036=(a004*a036);
+  a037=(a033*a036);
+  a031=(a031+a037);
+  a037=arg[3]? arg[3][29] : 0;
+  a038=arg[0]? arg[0][17] : 0;
+  a039=(2.*a038);
+  a040=arg[4]? arg[4][17] : 0;
+  a039=(a039*a040);
+  a041=(a037*a039);
+  a042=(a025*a041);
+  a043=casadi_sq(a038);
+  a044=(a043*a037);
+  a045=(a044*a036);
+  a042=(a042+a045);
+  a031=(a031+a042);
+  a042=arg[3]? arg[3][30] : 0;
+  a045=arg[0]? arg[0][18] : 0;
+  a046=(2.*a045);
+  a047=arg[4]? arg[4][18] : 0;
+  a046=(a046*a047);
+  a048=(a042*a046);
+  a049=(a025*a048);
+  a050=casadi_sq(a045);
+  a051=(a050*a042);
+  a052=(a051*a036);
+  a049=(a049+a052);
+  a031=(a031+a049);
+  a018=(a018-a031);
+  a031=arg[0]? arg[0][14] : 0;
+  a049=casadi_sq(a031);
+  a052=arg[3]? arg[3][32] : 0;
+  a053=(a049*a052);
+  a054=(a053*a007);
+  a055=(2.*a031);
+  a056=arg[4]? arg[4][14] : 0;
+  a055=(a055*a056);
+  a057=(a052*a055);
+  a058=(a009*a057);
+  a054=(a054+a058);
+  a018=(a018+a054);
+  a054=arg[0]? arg[0][15] : 0;
+  a058=casadi_sq(a054);
+  a059=arg[3]? arg[3][33] : 0;
+  a060=(a058*a059);
+  a061=(a060*a007);
+  a062=(2.*a054);
+  a063=arg[4]? arg[4][15] : 0;
+  a062=(a062*a063);
+  a064=(a059*a062);
+  a065=(a009*a064);
+  a061=(a061+a065);
+  a018=(a018+a061);
+  a061=arg[3]? arg[3][34] : 0;
+  a065=(a032*a061);
+  a066=(a065*a007);
+  a067=(a061*a028);
+  a068=(a009*a067);
+  a066=(a066+a068);
+  a018=(a018+a066);
+  a066=arg[3]? arg[3][35] : 0;
+  a068=(a043*a066);
+  a069=(a068*a007);
+  a070=(a066*a039);
+  a071=(a009*a070);
+  a069=(a069+a071);
+  a018=(a018+a069);
+  a069=arg[3]? arg[3][36] : 0;
+  a071=(a050*a069);
+  a007=(a071*a007);
+  a072=(a069*a046);
+  a009=(a009*a072);
+  a007=(a007+a009);
+  a018=(a018+a007);
+  a007=arg[3]? arg[3][37] : 0;
+  a009=(a001*a007);
+  a073=(a005*a013);
+  a074=(a016*a010);
+  a073=(a073+a074);
+  a074=(2.*a006);
+  a075=(a011*a074);
+  a076=(2.*a008);
+  a077=(a076*a017);
+  a075=(a075+a077);
+  a075=(a073+a075);
+  a075=(a004*a075);
+  a077=(a009*a075);
+  a078=(a016*a005);
+  a079=(a076*a011);
+  a079=(a078+a079);
+  a079=(a004*a079);
+  a080=(a007*a020);
+  a081=(a079*a080);
+  a077=(a077+a081);
+  a018=(a018+a077);
+  a077=arg[3]? arg[3][38] : 0;
+  a081=(a049*a077);
+  a082=(a081*a075);
+  a083=(a077*a055);
+  a084=(a079*a083);
+  a082=(a082+a084);
+  a018=(a018+a082);
+  a082=arg[3]? arg[3][39] : 0;
+  a084=(a058*a082);
+  a085=(a084*a075);
+  a086=(a082*a062);
+  a087=(a079*a086);
+  a085=(a085+a087);
+  a018=(a018+a085);
+  a085=arg[3]? arg[3][40] : 0;
+  a087=(a032*a085);
+  a088=(a087*a075);
+  a089=(a085*a028);
+  a090=(a079*a089);
+  a088=(a088+a090);
+  a018=(a018+a088);
+  a088=arg[3]? arg[3][41] : 0;
+  a090=(a043*a088);
+  a091=(a090*a075);
+  a092=(a088*a039);
+  a093=(a079*a092);
+  a091=(a091+a093);
+  a018=(a018+a091);
+  a091=arg[3]? arg[3][42] : 0;
+  a093=(a050*a091);
+  a075=(a093*a075);
+  a094=(a091*a046);
+  a079=(a079*a094);
+  a075=(a075+a079);
+  a018=(a018+a075);
+  a075=arg[3]? arg[3][25] : 0;
+  a079=(a001*a075);
+  a095=(a079*a036);
+  a096=(a075*a020);
+  a097=(a025*a096);
+  a095=(a095+a097);
+  a018=(a018-a095);
+  a095=arg[3]? arg[3][26] : 0;
+  a097=(a049*a095);
+  a098=(a097*a036);
+  a099=(a095*a055);
+  a100=(a025*a099);
+  a098=(a098+a100);
+  a018=(a018-a098);
+  a098=arg[3]? arg[3][27] : 0;
+  a100=(a058*a098);
+  a036=(a100*a036);
+  a101=(a098*a062);
+  a025=(a025*a101);
+  a036=(a036+a025);
+  a018=(a018-a036);
+  a036=arg[3]? arg[3][0] : 0;
+  a018=(a018/a036);
+  if (res[0]!=0) res[0][3]=a018;
+  a018=(a076*a005);
+  a019=(a019+a018);
+  a019=(a004*a019);
+  a018=(a019*a030);
+  a074=(a005*a074);
+  a076=(a076*a010);
+  a074=(a074+a076);
+  a014=(a014+a074);
+  a014=(a004*a014);
+  a074=(a033*a014);
+  a018=(a018+a074);
+  a074=(a019*a041);
+  a076=(a044*a014);
+  a074=(a074+a076);
+  a018=(a018+a074);
+  a074=(a019*a048);
+  a076=(a051*a014);
+  a074=(a074+a076);
+  a018=(a018+a074);
+  a074=casadi_sq(a008);
+  a074=(2.*a074);
+  a024=(a024+a074);
+  a024=(a004*a024);
+  a076=(a024*a022);
+  a025=(2.*a008);
+  a025=(a025*a006);
+  a025=(2.*a025);
+  a035=(a035+a025);
+  a035=(a004*a035);
+  a102=(a003*a035);
+  a076=(a076+a102);
+  a018=(a018-a076);
+  a076=(a024*a057);
+  a102=(a053*a035);
+  a076=(a076+a102);
+  a018=(a018-a076);
+  a076=(a024*a064);
+  a102=(a060*a035);
+  a076=(a076+a102);
+  a018=(a018-a076);
+  a076=(a024*a067);
+  a102=(a065*a035);
+  a076=(a076+a102);
+  a018=(a018-a076);
+  a076=(a024*a070);
+  a102=(a068*a035);
+  a076=(a076+a102);
+  a018=(a018-a076);
+  a024=(a024*a072);
+  a035=(a071*a035);
+  a024=(a024+a035);
+  a018=(a018-a024);
+  a024=(2.*a005);
+  a035=(a024*a011);
+  a076=(a016*a008);
+  a102=(a035-a076);
+  a102=(a004*a102);
+  a103=(a102*a080);
+  a104=(2.*a010);
+  a104=(a011*a104);
+  a024=(a024*a017);
+  a104=(a104+a024);
+  a013=(a008*a013);
+  a016=(a016*a006);
+  a013=(a013+a016);
+  a016=(a104-a013);
+  a016=(a004*a016);
+  a024=(a009*a016);
+  a103=(a103+a024);
+  a018=(a018+a103);
+  a103=(a102*a083);
+  a024=(a081*a016);
+  a103=(a103+a024);
+  a018=(a018+a103);
+  a103=(a102*a086);
+  a024=(a084*a016);
+  a103=(a103+a024);
+  a018=(a018+a103);
+  a103=(a102*a089);
+  a024=(a087*a016);
+  a103=(a103+a024);
+  a018=(a018+a103);
+  a103=(a102*a092);
+  a024=(a090*a016);
+  a103=(a103+a024);
+  a018=(a018+a103);
+  a102=(a102*a094);
+  a016=(a093*a016);
+  a102=(a102+a016);
+  a018=(a018+a102);
+  a102=(a079*a014);
+  a016=(a019*a096);
+  a102=(a102+a016);
+  a018=(a018+a102);
+  a102=(a097*a014);
+  a016=(a019*a099);
+  a102=(a102+a016);
+  a018=(a018+a102);
+  a014=(a100*a014);
+  a019=(a019*a101);
+  a014=(a014+a019);
+  a018=(a018+a014);
+  a018=(a018/a036);
+  if (res[0]!=0) res[0][4]=a018;
+  a018=(2.*a008);
+  a014=(a018*a011);
+  a014=(a014-a078);
+  a014=(a004*a014);
+  a078=(a014*a030);
+  a019=(2.*a006);
+  a019=(a011*a019);
+  a018=(a018*a017);
+  a019=(a019+a018);
+  a019=(a019-a073);
+  a019=(a004*a019);
+  a033=(a033*a019);
+  a078=(a078+a033);
+  a033=(a014*a041);
+  a044=(a044*a019);
+  a033=(a033+a044);
+  a078=(a078+a033);
+  a033=(a014*a048);
+  a051=(a051*a019);
+  a033=(a033+a051);
+  a078=(a078+a033);
+  a076=(a076+a035);
+  a076=(a004*a076);
+  a035=(a076*a022);
+  a013=(a013+a104);
+  a013=(a004*a013);
+  a003=(a003*a013);
+  a035=(a035+a003);
+  a078=(a078+a035);
+  a035=(a076*a057);
+  a053=(a053*a013);
+  a035=(a035+a053);
+  a078=(a078+a035);
+  a035=(a076*a064);
+  a060=(a060*a013);
+  a035=(a035+a060);
+  a078=(a078+a035);
+  a035=(a076*a067);
+  a065=(a065*a013);
+  a035=(a035+a065);
+  a078=(a078+a035);
+  a035=(a076*a070);
+  a068=(a068*a013);
+  a035=(a035+a068);
+  a078=(a078+a035);
+  a076=(a076*a072);
+  a071=(a071*a013);
+  a076=(a076+a071);
+  a078=(a078+a076);
+  a076=1.;
+  a076=(a076-a023);
+  a076=(a076-a074);
+  a076=(a004*a076);
+  a074=(a076*a080);
+  a034=(a034+a025);
+  a034=(a004*a034);
+  a009=(a009*a034);
+  a074=(a074-a009);
+  a078=(a078+a074);
+  a074=(a076*a083);
+  a081=(a081*a034);
+  a074=(a074-a081);
+  a078=(a078+a074);
+  a074=(a076*a086);
+  a084=(a084*a034);
+  a074=(a074-a084);
+  a078=(a078+a074);
+  a074=(a076*a089);
+  a087=(a087*a034);
+  a074=(a074-a087);
+  a078=(a078+a074);
+  a074=(a076*a092);
+  a090=(a090*a034);
+  a074=(a074-a090);
+  a078=(a078+a074);
+  a076=(a076*a094);
+  a093=(a093*a034);
+  a076=(a076-a093);
+  a078=(a078+a076);
+  a079=(a079*a019);
+  a076=(a014*a096);
+  a079=(a079+a076);
+  a078=(a078+a079);
+  a097=(a097*a019);
+  a079=(a014*a099);
+  a097=(a097+a079);
+  a078=(a078+a097);
+  a100=(a100*a019);
+  a014=(a014*a101);
+  a100=(a100+a014);
+  a078=(a078+a100);
+  a078=(a078/a036);
+  if (res[0]!=0) res[0][5]=a078;
+  a078=5.0000000000000000e-01;
+  a036=arg[4]? arg[4][10] : 0;
+  a100=(a078*a036);
+  a014=(a008*a100);
+  a019=arg[0]? arg[0][10] : 0;
+  a097=(a078*a019);
+  a079=(a097*a006);
+  a014=(a014+a079);
+  a079=arg[0]? arg[0][11] : 0;
+  a076=(a078*a010);
+  a093=(a079*a076);
+  a034=(a078*a005);
+  a074=arg[4]? arg[4][11] : 0;
+  a090=(a034*a074);
+  a093=(a093+a090);
+  a014=(a014+a093);
+  a093=arg[0]? arg[0][12] : 0;
+  a090=(a078*a017);
+  a087=(a093*a090);
+  a084=(a078*a011);
+  a081=arg[4]? arg[4][12] : 0;
+  a009=(a084*a081);
+  a087=(a087+a009);
+  a014=(a014+a087);
+  a014=(-a014);
+  if (res[0]!=0) res[0][6]=a014;
+  a014=(a015*a100);
+  a087=(a097*a012);
+  a014=(a014+a087);
+  a076=(a093*a076);
+  a034=(a034*a081);
+  a076=(a076+a034);
+  a014=(a014+a076);
+  a090=(a079*a090);
+  a084=(a084*a074);
+  a090=(a090+a084);
+  a014=(a014-a090);
+  if (res[0]!=0) res[0][7]=a014;
+  a011=(a011*a100);
+  a017=(a097*a017);
+  a011=(a011+a017);
+  a012=(a078*a012);
+  a017=(a079*a012);
+  a015=(a078*a015);
+  a014=(a015*a074);
+  a017=(a017+a014);
+  a011=(a011+a017);
+  a006=(a078*a006);
+  a017=(a093*a006);
+  a078=(a078*a008);
+  a008=(a078*a081);
+  a017=(a017+a008);
+  a011=(a011-a017);
+  if (res[0]!=0) res[0][8]=a011;
+  a012=(a093*a012);
+  a015=(a015*a081);
+  a012=(a012+a015);
+  a006=(a079*a006);
+  a078=(a078*a074);
+  a006=(a006+a078);
+  a012=(a012+a006);
+  a005=(a005*a100);
+  a097=(a097*a010);
+  a005=(a005+a097);
+  a012=(a012-a005);
+  if (res[0]!=0) res[0][9]=a012;
+  a012=arg[3]? arg[3][4] : 0;
+  a005=arg[3]? arg[3][6] : 0;
+  a097=(a012*a005);
+  a010=arg[3]? arg[3][5] : 0;
+  a100=arg[3]? arg[3][2] : 0;
+  a006=(a010*a100);
+  a097=(a097-a006);
+  a006=arg[3]? arg[3][47] : 0;
+  a078=(a006*a055);
+  a015=(a077*a078);
+  a011=(a006*a028);
+  a017=(a085*a011);
+  a015=(a015+a017);
+  a017=(a006*a046);
+  a008=(a091*a017);
+  a015=(a015+a008);
+  a008=arg[3]? arg[3][7] : 0;
+  a022=(a004*a022);
+  a014=(a008*a022);
+  a015=(a015+a014);
+  a014=arg[3]? arg[3][48] : 0;
+  a090=(a014*a019);
+  a084=(a052*a056);
+  a076=(a090*a084);
+  a034=(a052*a031);
+  a087=(a014*a036);
+  a009=(a034*a087);
+  a076=(a076+a009);
+  a015=(a015+a076);
+  a076=arg[3]? arg[3][8] : 0;
+  a057=(a004*a057);
+  a009=(a076*a057);
+  a015=(a015+a009);
+  a009=arg[3]? arg[3][9] : 0;
+  a064=(a004*a064);
+  a025=(a009*a064);
+  a015=(a015+a025);
+  a025=(a061*a029);
+  a023=(a090*a025);
+  a071=(a061*a027);
+  a013=(a071*a087);
+  a023=(a023+a013);
+  a015=(a015+a023);
+  a023=arg[3]? arg[3][10] : 0;
+  a067=(a004*a067);
+  a013=(a023*a067);
+  a015=(a015+a013);
+  a013=arg[3]? arg[3][11] : 0;
+  a070=(a004*a070);
+  a035=(a013*a070);
+  a015=(a015+a035);
+  a035=(a069*a047);
+  a068=(a090*a035);
+  a065=(a069*a045);
+  a060=(a065*a087);
+  a068=(a068+a060);
+  a015=(a015+a068);
+  a068=arg[3]? arg[3][12] : 0;
+  a072=(a004*a072);
+  a060=(a068*a072);
+  a015=(a015+a060);
+  a060=(a014*a074);
+  a053=(a000*a060);
+  a003=(a014*a079);
+  a104=(a003*a021);
+  a053=(a053+a104);
+  a104=(a075*a053);
+  a015=(a015+a104);
+  a104=(a054*a060);
+  a033=(a003*a063);
+  a104=(a104+a033);
+  a033=(a098*a104);
+  a015=(a015+a033);
+  a033=(a038*a060);
+  a051=(a003*a040);
+  a033=(a033+a051);
+  a051=(a037*a033);
+  a015=(a015+a051);
+  a051=arg[3]? arg[3][1] : 0;
+  a044=(a051*a036);
+  a073=(a012*a074);
+  a044=(a044+a073);
+  a073=(a010*a081);
+  a044=(a044+a073);
+  a073=(a079*a044);
+  a018=(a051*a019);
+  a102=(a012*a079);
+  a018=(a018+a102);
+  a102=(a010*a093);
+  a018=(a018+a102);
+  a102=(a018*a074);
+  a073=(a073+a102);
+  a015=(a015+a073);
+  a073=arg[3]? arg[3][16] : 0;
+  a073=(a004*a073);
+  a030=(a073*a030);
+  a015=(a015-a030);
+  a030=arg[3]? arg[3][17] : 0;
+  a030=(a004*a030);
+  a041=(a030*a041);
+  a015=(a015-a041);
+  a041=arg[3]? arg[3][18] : 0;
+  a041=(a004*a041);
+  a048=(a041*a048);
+  a015=(a015-a048);
+  a048=arg[3]? arg[3][13] : 0;
+  a048=(a004*a048);
+  a096=(a048*a096);
+  a015=(a015-a096);
+  a096=(a012*a036);
+  a102=(a100*a074);
+  a096=(a096+a102);
+  a102=(a005*a081);
+  a096=(a096+a102);
+  a102=(a019*a096);
+  a016=(a012*a019);
+  a103=(a100*a079);
+  a016=(a016+a103);
+  a103=(a005*a093);
+  a016=(a016+a103);
+  a103=(a016*a036);
+  a102=(a102+a103);
+  a015=(a015-a102);
+  a102=(a006*a020);
+  a103=(a007*a102);
+  a015=(a015-a103);
+  a103=(a006*a062);
+  a024=(a082*a103);
+  a015=(a015-a024);
+  a024=(a006*a039);
+  a105=(a088*a024);
+  a015=(a015-a105);
+  a105=(a002*a021);
+  a106=(a090*a105);
+  a107=(a002*a000);
+  a108=(a107*a087);
+  a106=(a106+a108);
+  a015=(a015-a106);
+  a106=(a059*a063);
+  a108=(a090*a106);
+  a109=(a059*a054);
+  a110=(a109*a087);
+  a108=(a108+a110);
+  a015=(a015-a108);
+  a108=(a066*a040);
+  a110=(a090*a108);
+  a111=(a066*a038);
+  a112=(a111*a087);
+  a110=(a110+a112);
+  a015=(a015-a110);
+  a110=(a031*a060);
+  a112=(a003*a056);
+  a110=(a110+a112);
+  a112=(a095*a110);
+  a015=(a015-a112);
+  a112=arg[3]? arg[3][14] : 0;
+  a112=(a004*a112);
+  a099=(a112*a099);
+  a015=(a015-a099);
+  a099=arg[3]? arg[3][15] : 0;
+  a099=(a004*a099);
+  a101=(a099*a101);
+  a015=(a015-a101);
+  a101=(a027*a060);
+  a113=(a003*a029);
+  a101=(a101+a113);
+  a113=(a026*a101);
+  a015=(a015-a113);
+  a060=(a045*a060);
+  a003=(a003*a047);
+  a060=(a060+a003);
+  a003=(a042*a060);
+  a015=(a015-a003);
+  a003=(a097*a015);
+  a113=(a010*a005);
+  a114=arg[3]? arg[3][3] : 0;
+  a115=(a012*a114);
+  a113=(a113-a115);
+  a115=(a010*a036);
+  a116=(a005*a074);
+  a115=(a115+a116);
+  a116=(a114*a081);
+  a115=(a115+a116);
+  a116=(a019*a115);
+  a117=(a010*a019);
+  a118=(a005*a079);
+  a117=(a117+a118);
+  a118=(a114*a093);
+  a117=(a117+a118);
+  a118=(a117*a036);
+  a116=(a116+a118);
+  a118=(a002*a102);
+  a116=(a116-a118);
+  a118=(a059*a103);
+  a116=(a116-a118);
+  a118=(a066*a024);
+  a116=(a116-a118);
+  a044=(a093*a044);
+  a018=(a018*a081);
+  a044=(a044+a018);
+  a116=(a116-a044);
+  a044=(a061*a028);
+  a044=(a006*a044);
+  a116=(a116+a044);
+  a044=(a069*a046);
+  a044=(a006*a044);
+  a116=(a116+a044);
+  a044=(a052*a055);
+  a006=(a006*a044);
+  a116=(a116+a006);
+  a006=(a004*a080);
+  a008=(a008*a006);
+  a116=(a116-a008);
+  a008=(a004*a083);
+  a076=(a076*a008);
+  a116=(a116-a076);
+  a076=(a004*a086);
+  a009=(a009*a076);
+  a116=(a116-a009);
+  a009=(a004*a089);
+  a023=(a023*a009);
+  a116=(a116-a023);
+  a023=(a004*a092);
+  a013=(a013*a023);
+  a116=(a116-a013);
+  a013=(a004*a094);
+  a068=(a068*a013);
+  a116=(a116-a068);
+  a068=(a014*a081);
+  a013=(a075*a068);
+  a013=(a000*a013);
+  a023=(a014*a093);
+  a009=(a023*a075);
+  a009=(a009*a021);
+  a013=(a013+a009);
+  a116=(a116-a013);
+  a013=(a098*a068);
+  a013=(a054*a013);
+  a009=(a023*a098);
+  a009=(a009*a063);
+  a013=(a013+a009);
+  a116=(a116-a013);
+  a013=(a037*a068);
+  a013=(a038*a013);
+  a009=(a023*a037);
+  a009=(a009*a040);
+  a013=(a013+a009);
+  a116=(a116-a013);
+  a013=(a077*a087);
+  a013=(a031*a013);
+  a009=(a090*a077);
+  a009=(a009*a056);
+  a013=(a013+a009);
+  a116=(a116-a013);
+  a013=(a085*a087);
+  a013=(a027*a013);
+  a009=(a090*a085);
+  a009=(a009*a029);
+  a013=(a013+a009);
+  a116=(a116-a013);
+  a087=(a091*a087);
+  a087=(a045*a087);
+  a090=(a090*a091);
+  a090=(a090*a047);
+  a087=(a087+a090);
+  a116=(a116-a087);
+  a087=arg[3]? arg[3][22] : 0;
+  a090=(a026*a028);
+  a090=(a004*a090);
+  a090=(a087*a090);
+  a116=(a116+a090);
+  a090=arg[3]? arg[3][23] : 0;
+  a013=(a037*a039);
+  a013=(a004*a013);
+  a013=(a090*a013);
+  a116=(a116+a013);
+  a013=arg[3]? arg[3][24] : 0;
+  a009=(a042*a046);
+  a009=(a004*a009);
+  a009=(a013*a009);
+  a116=(a116+a009);
+  a009=arg[3]? arg[3][19] : 0;
+  a076=(a075*a020);
+  a076=(a004*a076);
+  a076=(a009*a076);
+  a116=(a116+a076);
+  a076=arg[3]? arg[3][20] : 0;
+  a008=(a095*a055);
+  a008=(a004*a008);
+  a008=(a076*a008);
+  a116=(a116+a008);
+  a008=arg[3]? arg[3][21] : 0;
+  a006=(a098*a062);
+  a004=(a004*a006);
+  a004=(a008*a004);
+  a116=(a116+a004);
+  a004=(a014*a095);
+  a006=(a004*a056);
+  a006=(a093*a006);
+  a004=(a004*a031);
+  a004=(a004*a081);
+  a006=(a006+a004);
+  a116=(a116+a006);
+  a006=(a014*a026);
+  a004=(a006*a029);
+  a004=(a093*a004);
+  a006=(a006*a027);
+  a006=(a006*a081);
+  a004=(a004+a006);
+  a116=(a116+a004);
+  a004=(a014*a042);
+  a006=(a004*a047);
+  a006=(a093*a006);
+  a004=(a004*a045);
+  a004=(a004*a081);
+  a006=(a006+a004);
+  a116=(a116+a006);
+  a006=(a014*a007);
+  a004=(a006*a021);
+  a004=(a019*a004);
+  a006=(a006*a000);
+  a006=(a006*a036);
+  a004=(a004+a006);
+  a116=(a116+a004);
+  a004=(a014*a082);
+  a006=(a004*a063);
+  a006=(a019*a006);
+  a004=(a004*a054);
+  a004=(a004*a036);
+  a006=(a006+a004);
+  a116=(a116+a006);
+  a006=(a014*a088);
+  a004=(a006*a040);
+  a019=(a019*a004);
+  a006=(a006*a038);
+  a006=(a006*a036);
+  a019=(a019+a006);
+  a116=(a116+a019);
+  a019=(a113*a116);
+  a003=(a003+a019);
+  a019=(a100*a114);
+  a006=casadi_sq(a005);
+  a019=(a019-a006);
+  a048=(a048*a080);
+  a112=(a112*a083);
+  a048=(a048+a112);
+  a099=(a099*a086);
+  a048=(a048+a099);
+  a073=(a073*a089);
+  a048=(a048+a073);
+  a030=(a030*a092);
+  a048=(a048+a030);
+  a041=(a041*a094);
+  a048=(a048+a041);
+  a093=(a093*a096);
+  a016=(a016*a081);
+  a093=(a093+a016);
+  a048=(a048+a093);
+  a093=(a095*a078);
+  a048=(a048+a093);
+  a093=(a026*a011);
+  a048=(a048+a093);
+  a093=(a042*a017);
+  a048=(a048+a093);
+  a107=(a107*a068);
+  a105=(a023*a105);
+  a107=(a107+a105);
+  a048=(a048+a107);
+  a109=(a109*a068);
+  a106=(a023*a106);
+  a109=(a109+a106);
+  a048=(a048+a109);
+  a111=(a111*a068);
+  a108=(a023*a108);
+  a111=(a111+a108);
+  a048=(a048+a111);
+  a110=(a077*a110);
+  a048=(a048+a110);
+  a101=(a085*a101);
+  a048=(a048+a101);
+  a060=(a091*a060);
+  a048=(a048+a060);
+  a079=(a079*a115);
+  a117=(a117*a074);
+  a079=(a079+a117);
+  a048=(a048-a079);
+  a079=(a075*a102);
+  a048=(a048-a079);
+  a079=(a098*a103);
+  a048=(a048-a079);
+  a079=(a037*a024);
+  a048=(a048-a079);
+  a034=(a034*a068);
+  a084=(a023*a084);
+  a034=(a034+a084);
+  a048=(a048-a034);
+  a071=(a071*a068);
+  a025=(a023*a025);
+  a071=(a071+a025);
+  a048=(a048-a071);
+  a065=(a065*a068);
+  a023=(a023*a035);
+  a065=(a065+a023);
+  a048=(a048-a065);
+  a009=(a009*a022);
+  a048=(a048-a009);
+  a076=(a076*a057);
+  a048=(a048-a076);
+  a008=(a008*a064);
+  a048=(a048-a008);
+  a087=(a087*a067);
+  a048=(a048-a087);
+  a090=(a090*a070);
+  a048=(a048-a090);
+  a013=(a013*a072);
+  a048=(a048-a013);
+  a053=(a007*a053);
+  a048=(a048-a053);
+  a104=(a082*a104);
+  a048=(a048-a104);
+  a033=(a088*a033);
+  a048=(a048-a033);
+  a019=(a019*a048);
+  a003=(a003+a019);
+  a019=(a051*a100);
+  a019=(a019*a114);
+  a006=(a006*a051);
+  a033=casadi_sq(a010);
+  a104=(a033*a100);
+  a006=(a006+a104);
+  a104=casadi_sq(a012);
+  a053=(a104*a114);
+  a006=(a006+a053);
+  a019=(a019-a006);
+  a006=(2.*a012);
+  a006=(a006*a010);
+  a006=(a006*a005);
+  a019=(a019+a006);
+  a003=(a003/a019);
+  if (res[0]!=0) res[0][10]=a003;
+  a113=(a113*a048);
+  a012=(a012*a010);
+  a005=(a051*a005);
+  a012=(a012-a005);
+  a005=(a012*a015);
+  a113=(a113+a005);
+  a114=(a051*a114);
+  a114=(a114-a033);
+  a114=(a114*a116);
+  a113=(a113+a114);
+  a113=(a113/a019);
+  if (res[0]!=0) res[0][11]=a113;
+  a097=(a097*a048);
+  a012=(a012*a116);
+  a097=(a097+a012);
+  a051=(a051*a100);
+  a051=(a051-a104);
+  a051=(a051*a015);
+  a097=(a097+a051);
+  a097=(a097/a019);
+  if (res[0]!=0) res[0][12]=a097;
+  a097=arg[3]? arg[3][52] : 0;
+  a019=arg[4]? arg[4][19] : 0;
+  a051=(a097*a019);
+  a015=arg[3]? arg[3][53] : 0;
+  a104=(a015*a021);
+  a051=(a051-a104);
+  a075=casadi_sq(a075);
+  a075=(a075*a102);
+  a051=(a051-a075);
+  a002=casadi_sq(a002);
+  a002=(a002*a102);
+  a051=(a051-a002);
+  a007=casadi_sq(a007);
+  a007=(a007*a102);
+  a051=(a051-a007);
+  a007=arg[3]? arg[3][54] : 0;
+  a102=(a007*a021);
+  a002=arg[3]? arg[3][55] : 0;
+  a002=casadi_sq(a002);
+  a001=(a001+a002);
+  a001=sqrt(a001);
+  a102=(a102/a001);
+  a000=(a007*a000);
+  a000=(a000/a001);
+  a000=(a000/a001);
+  a001=(2.*a001);
+  a020=(a020/a001);
+  a000=(a000*a020);
+  a102=(a102-a000);
+  a051=(a051-a102);
+  a051=(a051/a014);
+  if (res[0]!=0) res[0][13]=a051;
+  a051=arg[4]? arg[4][20] : 0;
+  a102=(a097*a051);
+  a000=(a015*a056);
+  a102=(a102-a000);
+  a095=casadi_sq(a095);
+  a095=(a095*a078);
+  a102=(a102-a095);
+  a052=casadi_sq(a052);
+  a052=(a052*a078);
+  a102=(a102-a052);
+  a077=casadi_sq(a077);
+  a077=(a077*a078);
+  a102=(a102-a077);
+  a077=(a007*a056);
+  a049=(a049+a002);
+  a049=sqrt(a049);
+  a077=(a077/a049);
+  a031=(a007*a031);
+  a031=(a031/a049);
+  a031=(a031/a049);
+  a049=(2.*a049);
+  a055=(a055/a049);
+  a031=(a031*a055);
+  a077=(a077-a031);
+  a102=(a102-a077);
+  a102=(a102/a014);
+  if (res[0]!=0) res[0][14]=a102;
+  a102=arg[4]? arg[4][21] : 0;
+  a077=(a097*a102);
+  a031=(a015*a063);
+  a077=(a077-a031);
+  a098=casadi_sq(a098);
+  a098=(a098*a103);
+  a077=(a077-a098);
+  a059=casadi_sq(a059);
+  a059=(a059*a103);
+  a077=(a077-a059);
+  a082=casadi_sq(a082);
+  a082=(a082*a103);
+  a077=(a077-a082);
+  a082=(a007*a063);
+  a058=(a058+a002);
+  a058=sqrt(a058);
+  a082=(a082/a058);
+  a054=(a007*a054);
+  a054=(a054/a058);
+  a054=(a054/a058);
+  a058=(2.*a058);
+  a062=(a062/a058);
+  a054=(a054*a062);
+  a082=(a082-a054);
+  a077=(a077-a082);
+  a077=(a077/a014);
+  if (res[0]!=0) res[0][15]=a077;
+  a077=arg[4]? arg[4][22] : 0;
+  a082=(a097*a077);
+  a054=(a015*a029);
+  a082=(a082-a054);
+  a026=casadi_sq(a026);
+  a026=(a026*a011);
+  a082=(a082-a026);
+  a061=casadi_sq(a061);
+  a061=(a061*a011);
+  a082=(a082-a061);
+  a085=casadi_sq(a085);
+  a085=(a085*a011);
+  a082=(a082-a085);
+  a085=(a007*a029);
+  a032=(a032+a002);
+  a032=sqrt(a032);
+  a085=(a085/a032);
+  a027=(a007*a027);
+  a027=(a027/a032);
+  a027=(a027/a032);
+  a032=(2.*a032);
+  a028=(a028/a032);
+  a027=(a027*a028);
+  a085=(a085-a027);
+  a082=(a082-a085);
+  a082=(a082/a014);
+  if (res[0]!=0) res[0][16]=a082;
+  a082=arg[4]? arg[4][23] : 0;
+  a085=(a097*a082);
+  a027=(a015*a040);
+  a085=(a085-a027);
+  a037=casadi_sq(a037);
+  a037=(a037*a024);
+  a085=(a085-a037);
+  a066=casadi_sq(a066);
+  a066=(a066*a024);
+  a085=(a085-a066);
+  a088=casadi_sq(a088);
+  a088=(a088*a024);
+  a085=(a085-a088);
+  a088=(a007*a040);
+  a043=(a043+a002);
+  a043=sqrt(a043);
+  a088=(a088/a043);
+  a038=(a007*a038);
+  a038=(a038/a043);
+  a038=(a038/a043);
+  a043=(2.*a043);
+  a039=(a039/a043);
+  a038=(a038*a039);
+  a088=(a088-a038);
+  a085=(a085-a088);
+  a085=(a085/a014);
+  if (res[0]!=0) res[0][17]=a085;
+  a085=arg[4]? arg[4][24] : 0;
+  a097=(a097*a085);
+  a015=(a015*a047);
+  a097=(a097-a015);
+  a042=casadi_sq(a042);
+  a042=(a042*a017);
+  a097=(a097-a042);
+  a069=casadi_sq(a069);
+  a069=(a069*a017);
+  a097=(a097-a069);
+  a091=casadi_sq(a091);
+  a091=(a091*a017);
+  a097=(a097-a091);
+  a091=(a007*a047);
+  a050=(a050+a002);
+  a050=sqrt(a050);
+  a091=(a091/a050);
+  a007=(a007*a045);
+  a007=(a007/a050);
+  a007=(a007/a050);
+  a050=(2.*a050);
+  a046=(a046/a050);
+  a007=(a007*a046);
+  a091=(a091-a007);
+  a097=(a097-a091);
+  a097=(a097/a014);
+  if (res[0]!=0) res[0][18]=a097;
+  a097=arg[4]? arg[4][25] : 0;
+  a014=arg[3]? arg[3][49] : 0;
+  a019=(a014*a019);
+  a019=(a097-a019);
+  a091=arg[3]? arg[3][51] : 0;
+  a021=(a091*a021);
+  a019=(a019-a021);
+  a021=arg[3]? arg[3][50] : 0;
+  a019=(a019/a021);
+  if (res[0]!=0) res[0][19]=a019;
+  a019=arg[4]? arg[4][26] : 0;
+  a051=(a014*a051);
+  a051=(a019-a051);
+  a056=(a091*a056);
+  a051=(a051-a056);
+  a051=(a051/a021);
+  if (res[0]!=0) res[0][20]=a051;
+  a051=arg[4]? arg[4][27] : 0;
+  a102=(a014*a102);
+  a102=(a051-a102);
+  a063=(a091*a063);
+  a102=(a102-a063);
+  a102=(a102/a021);
+  if (res[0]!=0) res[0][21]=a102;
+  a102=arg[4]? arg[4][28] : 0;
+  a077=(a014*a077);
+  a077=(a102-a077);
+  a029=(a091*a029);
+  a077=(a077-a029);
+  a077=(a077/a021);
+  if (res[0]!=0) res[0][22]=a077;
+  a077=arg[4]? arg[4][29] : 0;
+  a082=(a014*a082);
+  a082=(a077-a082);
+  a040=(a091*a040);
+  a082=(a082-a040);
+  a082=(a082/a021);
+  if (res[0]!=0) res[0][23]=a082;
+  a082=arg[4]? arg[4][30] : 0;
+  a014=(a014*a085);
+  a014=(a082-a014);
+  a091=(a091*a047);
+  a014=(a014-a091);
+  a014=(a014/a021);
+  if (res[0]!=0) res[0][24]=a014;
+  a014=arg[3]? arg[3][56] : 0;
+  a021=arg[5]? arg[5][0] : 0;
+  a021=(a014*a021);
+  a021=(a021-a097);
+  a097=arg[3]? arg[3][57] : 0;
+  a021=(a021/a097);
+  if (res[0]!=0) res[0][25]=a021;
+  a021=arg[5]? arg[5][1] : 0;
+  a021=(a014*a021);
+  a021=(a021-a019);
+  a021=(a021/a097);
+  if (res[0]!=0) res[0][26]=a021;
+  a021=arg[5]? arg[5][2] : 0;
+  a021=(a014*a021);
+  a021=(a021-a051);
+  a021=(a021/a097);
+  if (res[0]!=0) res[0][27]=a021;
+  a021=arg[5]? arg[5][3] : 0;
+  a021=(a014*a021);
+  a021=(a021-a102);
+  a021=(a021/a097);
+  if (res[0]!=0) res[0][28]=a021;
+  a021=arg[5]? arg[5][4] : 0;
+  a021=(a014*a021);
+  a021=(a021-a077);
+  a021=(a021/a097);
+  if (res[0]!=0) res[0][29]=a021;
+  a021=arg[5]? arg[5][5] : 0;
+  a014=(a014*a021);
+  a014=(a014-a082);
+  a014=(a014/a097);
+  if (res[0]!=0) res[0][30]=a014;
+  return 0;
+}
+
+int hexa_tilted_paper_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_tilted_paper_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_tilted_paper_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void hexa_tilted_paper_kernel_dynamics_jvp_release(int mem) {
+}
+
+void hexa_tilted_paper_kernel_dynamics_jvp_incref(void) {
+}
+
+void hexa_tilted_paper_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int hexa_tilted_paper_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int hexa_tilted_paper_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real hexa_tilted_paper_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_tilted_paper_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* hexa_tilted_paper_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_tilted_paper_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_tilted_paper_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int hexa_tilted_paper_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_tilted_paper_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_tilted_paper_kernel_attitude:(x[31])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -3909,13 +5208,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_tilted_paper_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_attitude_checkout(void) {
@@ -3985,8 +5284,198 @@ int hexa_tilted_paper_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
+/* hexa_tilted_paper_kernel_attitude_jvp:(x[31],dx[31])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int hexa_tilted_paper_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_tilted_paper_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_tilted_paper_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void hexa_tilted_paper_kernel_attitude_jvp_release(int mem) {
+}
+
+void hexa_tilted_paper_kernel_attitude_jvp_incref(void) {
+}
+
+void hexa_tilted_paper_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int hexa_tilted_paper_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int hexa_tilted_paper_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real hexa_tilted_paper_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_tilted_paper_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* hexa_tilted_paper_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_tilted_paper_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_tilted_paper_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int hexa_tilted_paper_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_tilted_paper_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* hexa_tilted_paper_kernel_ground:(x[31])->(x_ground[31]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -4067,13 +5556,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_tilted_paper_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_ground_checkout(void) {
@@ -4144,7 +5633,7 @@ int hexa_tilted_paper_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* hexa_tilted_paper_kernel_mixer:(p[59])->(A[6x6],B[4x6]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4760,14 +6249,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_tilted_paper_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_mixer_checkout(void) {
@@ -4840,7 +6329,7 @@ int hexa_tilted_paper_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* hexa_tilted_paper_kernel_allocation:(wrench[4],p[59])->(F[6]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5724,14 +7213,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_tilted_paper_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_allocation_checkout(void) {
@@ -5804,7 +7293,7 @@ int hexa_tilted_paper_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* hexa_tilted_paper_kernel_hover_trim:(z,p[59])->(x[31],u[6]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6766,7 +8255,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_tilted_paper_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -6774,7 +8263,7 @@ int hexa_tilted_paper_kernel_hover_trim_unrolled(const casadi_real* z, const cas
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_hover_trim_checkout(void) {
@@ -6849,7 +8338,7 @@ int hexa_tilted_paper_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* hexa_tilted_paper_kernel_thrust_to_command:(F[6],p[59])->(u[6]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][0] : 0;
@@ -7109,14 +8598,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_tilted_paper_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_thrust_to_command_checkout(void) {
@@ -7189,7 +8678,7 @@ int hexa_tilted_paper_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* hexa_tilted_paper_kernel_actuators:(omega[6],i[6],U[6],u[6],air[18],height[6],air_c[3],battery[0],p[59])->(force[18],drag[6],shaft[6],di_dt[6],dU_dt[6],body_force[3],battery_rate[0]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[8]? arg[8][46] : 0;
@@ -7428,7 +8917,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_tilted_paper_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* i, const casadi_real* U, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* battery, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* shaft, casadi_real* di_dt, casadi_real* dU_dt, casadi_real* body_force, casadi_real* battery_rate, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -7448,7 +8937,7 @@ int hexa_tilted_paper_kernel_actuators_unrolled(const casadi_real* omega, const 
   res[4] = dU_dt;
   res[5] = body_force;
   res[6] = battery_rate;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_actuators_checkout(void) {
@@ -7547,7 +9036,7 @@ int hexa_tilted_paper_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* hexa_tilted_paper_kernel_dynamics_setup:(i0[59])->(o0[44]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[0]? arg[0][58] : 0;
@@ -7702,13 +9191,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_tilted_paper_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_dynamics_setup_checkout(void) {
@@ -7779,7 +9268,7 @@ int hexa_tilted_paper_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* hexa_tilted_paper_kernel_dynamics_fast:(i0[31],i1[6],i2[3],i3[59],i4[44])->(o0[31]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8566,7 +10055,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_tilted_paper_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -8576,7 +10065,7 @@ int hexa_tilted_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int hexa_tilted_paper_kernel_dynamics_fast_checkout(void) {

@@ -23,6 +23,8 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -3870,8 +3872,1162 @@ int hexa_x_full_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
   return 0;
 }
 
-/* hexa_x_full_kernel_attitude:(x[31])->(euler[3]) */
+/* hexa_x_full_kernel_dynamics_jvp:(x[31],u[6],d[3],p[41],dx[31],du[6],dd[3])->(dxdot[31]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110, a111, a112;
+  a000=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a000;
+  a000=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a000;
+  a000=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a000;
+  a000=arg[0]? arg[0][8] : 0;
+  a001=casadi_sq(a000);
+  a001=(2.*a001);
+  a002=-1.;
+  a003=arg[0]? arg[0][9] : 0;
+  a004=casadi_sq(a003);
+  a004=(2.*a004);
+  a002=(a002+a004);
+  a004=(a001+a002);
+  a005=arg[0]? arg[0][11] : 0;
+  a006=arg[3]? arg[3][26] : 0;
+  a007=arg[4]? arg[4][10] : 0;
+  a008=(a006*a007);
+  a009=arg[3]? arg[3][25] : 0;
+  a010=arg[4]? arg[4][11] : 0;
+  a011=(a009*a010);
+  a008=(a008-a011);
+  a011=(a005*a008);
+  a012=arg[0]? arg[0][10] : 0;
+  a013=(a006*a012);
+  a014=(a009*a005);
+  a013=(a013-a014);
+  a014=(a013*a010);
+  a011=(a011+a014);
+  a014=arg[3]? arg[3][2] : 0;
+  a015=arg[3]? arg[3][0] : 0;
+  a016=arg[3]? arg[3][27] : 0;
+  a017=casadi_sq(a016);
+  a018=casadi_sq(a009);
+  a019=(a017+a018);
+  a019=(a015*a019);
+  a014=(a014-a019);
+  a019=arg[3]? arg[3][1] : 0;
+  a020=casadi_sq(a006);
+  a017=(a017+a020);
+  a017=(a015*a017);
+  a019=(a019-a017);
+  a017=(a014*a019);
+  a021=arg[3]? arg[3][4] : 0;
+  a022=(a009*a015);
+  a023=(a022*a006);
+  a021=(a021+a023);
+  a023=casadi_sq(a021);
+  a017=(a017-a023);
+  a024=arg[3]? arg[3][29] : 0;
+  a025=arg[0]? arg[0][14] : 0;
+  a026=(2.*a025);
+  a027=arg[4]? arg[4][14] : 0;
+  a026=(a026*a027);
+  a028=(a024*a026);
+  a029=arg[0]? arg[0][16] : 0;
+  a030=(2.*a029);
+  a031=arg[4]? arg[4][16] : 0;
+  a030=(a030*a031);
+  a032=(a024*a030);
+  a033=(a028+a032);
+  a034=arg[0]? arg[0][18] : 0;
+  a035=(2.*a034);
+  a036=arg[4]? arg[4][18] : 0;
+  a035=(a035*a036);
+  a037=(a024*a035);
+  a033=(a033+a037);
+  a038=arg[0]? arg[0][13] : 0;
+  a039=(2.*a038);
+  a040=arg[4]? arg[4][13] : 0;
+  a039=(a039*a040);
+  a041=(a024*a039);
+  a033=(a033-a041);
+  a042=arg[0]? arg[0][15] : 0;
+  a043=(2.*a042);
+  a044=arg[4]? arg[4][15] : 0;
+  a043=(a043*a044);
+  a045=(a024*a043);
+  a033=(a033-a045);
+  a046=arg[0]? arg[0][17] : 0;
+  a047=(2.*a046);
+  a048=arg[4]? arg[4][17] : 0;
+  a047=(a047*a048);
+  a049=(a024*a047);
+  a033=(a033-a049);
+  a050=arg[3]? arg[3][5] : 0;
+  a022=(a022*a016);
+  a050=(a050+a022);
+  a022=arg[4]? arg[4][12] : 0;
+  a051=(a050*a022);
+  a052=(a019*a007);
+  a051=(a051+a052);
+  a052=(a021*a010);
+  a051=(a051+a052);
+  a052=(a005*a051);
+  a053=arg[0]? arg[0][12] : 0;
+  a054=(a050*a053);
+  a055=(a019*a012);
+  a054=(a054+a055);
+  a055=(a021*a005);
+  a054=(a054+a055);
+  a055=(a054*a010);
+  a052=(a052+a055);
+  a033=(a033+a052);
+  a052=(a014*a010);
+  a055=arg[3]? arg[3][6] : 0;
+  a056=(a006*a016);
+  a056=(a056*a015);
+  a055=(a055+a056);
+  a056=(a055*a022);
+  a052=(a052+a056);
+  a056=(a021*a007);
+  a052=(a052+a056);
+  a056=(a012*a052);
+  a057=(a014*a005);
+  a058=(a055*a053);
+  a057=(a057+a058);
+  a058=(a021*a012);
+  a057=(a057+a058);
+  a058=(a057*a007);
+  a056=(a056+a058);
+  a033=(a033-a056);
+  a056=(a017*a033);
+  a058=arg[3]? arg[3][35] : 0;
+  a059=(a058*a027);
+  a028=(a028+a059);
+  a059=arg[3]? arg[3][34] : 0;
+  a060=arg[4]? arg[4][20] : 0;
+  a061=(a059*a060);
+  a028=(a028-a061);
+  a061=arg[3]? arg[3][36] : 0;
+  a062=(a061*a027);
+  a063=arg[3]? arg[3][37] : 0;
+  a063=casadi_sq(a063);
+  a064=casadi_sq(a025);
+  a065=(a063+a064);
+  a065=sqrt(a065);
+  a062=(a062/a065);
+  a066=(a061*a025);
+  a066=(a066/a065);
+  a067=(a066/a065);
+  a065=(2.*a065);
+  a065=(a026/a065);
+  a067=(a067*a065);
+  a062=(a062-a067);
+  a028=(a028+a062);
+  a062=(a017*a028);
+  a067=(a058*a031);
+  a032=(a032+a067);
+  a067=arg[4]? arg[4][22] : 0;
+  a065=(a059*a067);
+  a032=(a032-a065);
+  a065=(a061*a031);
+  a068=casadi_sq(a029);
+  a069=(a063+a068);
+  a069=sqrt(a069);
+  a065=(a065/a069);
+  a070=(a061*a029);
+  a070=(a070/a069);
+  a071=(a070/a069);
+  a069=(2.*a069);
+  a069=(a030/a069);
+  a071=(a071*a069);
+  a065=(a065-a071);
+  a032=(a032+a065);
+  a065=(a017*a032);
+  a062=(a062+a065);
+  a065=(a058*a036);
+  a037=(a037+a065);
+  a065=arg[4]? arg[4][24] : 0;
+  a071=(a059*a065);
+  a037=(a037-a071);
+  a071=(a061*a036);
+  a069=casadi_sq(a034);
+  a072=(a063+a069);
+  a072=sqrt(a072);
+  a071=(a071/a072);
+  a073=(a061*a034);
+  a073=(a073/a072);
+  a074=(a073/a072);
+  a072=(2.*a072);
+  a072=(a035/a072);
+  a074=(a074*a072);
+  a071=(a071-a074);
+  a037=(a037+a071);
+  a071=(a017*a037);
+  a062=(a062+a071);
+  a056=(a056-a062);
+  a062=(a058*a040);
+  a041=(a041+a062);
+  a062=arg[4]? arg[4][19] : 0;
+  a071=(a059*a062);
+  a041=(a041-a071);
+  a071=(a061*a040);
+  a074=casadi_sq(a038);
+  a072=(a074+a063);
+  a072=sqrt(a072);
+  a071=(a071/a072);
+  a075=(a061*a038);
+  a075=(a075/a072);
+  a076=(a075/a072);
+  a072=(2.*a072);
+  a072=(a039/a072);
+  a076=(a076*a072);
+  a071=(a071-a076);
+  a041=(a041+a071);
+  a071=(a017*a041);
+  a056=(a056+a071);
+  a071=(a058*a044);
+  a045=(a045+a071);
+  a071=arg[4]? arg[4][21] : 0;
+  a076=(a059*a071);
+  a045=(a045-a076);
+  a076=(a061*a044);
+  a072=casadi_sq(a042);
+  a077=(a063+a072);
+  a077=sqrt(a077);
+  a076=(a076/a077);
+  a078=(a061*a042);
+  a078=(a078/a077);
+  a079=(a078/a077);
+  a077=(2.*a077);
+  a077=(a043/a077);
+  a079=(a079*a077);
+  a076=(a076-a079);
+  a045=(a045+a076);
+  a076=(a017*a045);
+  a056=(a056+a076);
+  a076=(a058*a048);
+  a049=(a049+a076);
+  a076=arg[4]? arg[4][23] : 0;
+  a079=(a059*a076);
+  a049=(a049-a079);
+  a079=(a061*a048);
+  a077=casadi_sq(a046);
+  a063=(a063+a077);
+  a063=sqrt(a063);
+  a079=(a079/a063);
+  a061=(a061*a046);
+  a061=(a061/a063);
+  a080=(a061/a063);
+  a063=(2.*a063);
+  a063=(a047/a063);
+  a080=(a080*a063);
+  a079=(a079-a080);
+  a049=(a049+a079);
+  a079=(a017*a049);
+  a056=(a056+a079);
+  a079=(a055*a019);
+  a080=(a050*a021);
+  a079=(a079-a080);
+  a080=(a050*a007);
+  a063=(a055*a010);
+  a080=(a080+a063);
+  a063=arg[3]? arg[3][3] : 0;
+  a018=(a018+a020);
+  a018=(a015*a018);
+  a063=(a063-a018);
+  a018=(a063*a022);
+  a080=(a080+a018);
+  a018=6.;
+  a020=arg[3]? arg[3][30] : 0;
+  a018=(a018*a020);
+  a081=(a018*a022);
+  a080=(a080+a081);
+  a081=(a012*a080);
+  a082=(a050*a012);
+  a083=(a055*a005);
+  a082=(a082+a083);
+  a083=(a063*a053);
+  a082=(a082+a083);
+  a018=(a018*a053);
+  a082=(a082+a018);
+  a018=(a082*a007);
+  a081=(a081+a018);
+  a018=(a020*a007);
+  a083=(a038*a018);
+  a084=(a020*a012);
+  a085=(a084*a040);
+  a083=(a083+a085);
+  a081=(a081+a083);
+  a083=(a042*a018);
+  a085=(a084*a044);
+  a083=(a083+a085);
+  a081=(a081+a083);
+  a083=(a046*a018);
+  a085=(a084*a048);
+  a083=(a083+a085);
+  a081=(a081+a083);
+  a051=(a053*a051);
+  a083=(a054*a022);
+  a051=(a051+a083);
+  a081=(a081-a051);
+  a051=(a025*a018);
+  a083=(a084*a027);
+  a051=(a051+a083);
+  a081=(a081-a051);
+  a051=(a029*a018);
+  a083=(a084*a031);
+  a051=(a051+a083);
+  a081=(a081-a051);
+  a018=(a034*a018);
+  a051=(a084*a036);
+  a018=(a018+a051);
+  a081=(a081-a018);
+  a018=arg[3]? arg[3][7] : 0;
+  a018=(a009-a018);
+  a051=arg[3]? arg[3][28] : 0;
+  a083=(a051*a039);
+  a085=(a018*a083);
+  a081=(a081+a085);
+  a085=arg[3]? arg[3][8] : 0;
+  a085=(a009-a085);
+  a086=(a051*a026);
+  a087=(a085*a086);
+  a081=(a081+a087);
+  a087=arg[3]? arg[3][9] : 0;
+  a087=(a009-a087);
+  a088=(a051*a043);
+  a089=(a087*a088);
+  a081=(a081+a089);
+  a089=arg[3]? arg[3][10] : 0;
+  a089=(a009-a089);
+  a090=(a051*a030);
+  a091=(a089*a090);
+  a081=(a081+a091);
+  a091=arg[3]? arg[3][11] : 0;
+  a091=(a009-a091);
+  a092=(a051*a047);
+  a093=(a091*a092);
+  a081=(a081+a093);
+  a093=arg[3]? arg[3][12] : 0;
+  a093=(a009-a093);
+  a094=(a051*a035);
+  a095=(a093*a094);
+  a081=(a081+a095);
+  a095=(a079*a081);
+  a056=(a056-a095);
+  a095=(a055*a021);
+  a096=(a050*a014);
+  a095=(a095-a096);
+  a052=(a053*a052);
+  a096=(a057*a022);
+  a052=(a052+a096);
+  a096=(a020*a010);
+  a097=(a025*a096);
+  a098=(a020*a005);
+  a099=(a098*a027);
+  a097=(a097+a099);
+  a052=(a052+a097);
+  a097=(a029*a096);
+  a099=(a098*a031);
+  a097=(a097+a099);
+  a052=(a052+a097);
+  a097=(a034*a096);
+  a099=(a098*a036);
+  a097=(a097+a099);
+  a052=(a052+a097);
+  a080=(a005*a080);
+  a097=(a082*a010);
+  a080=(a080+a097);
+  a052=(a052-a080);
+  a080=(a038*a096);
+  a097=(a098*a040);
+  a080=(a080+a097);
+  a052=(a052-a080);
+  a080=(a042*a096);
+  a097=(a098*a044);
+  a080=(a080+a097);
+  a052=(a052-a080);
+  a096=(a046*a096);
+  a080=(a098*a048);
+  a096=(a096+a080);
+  a052=(a052-a096);
+  a096=arg[3]? arg[3][13] : 0;
+  a096=(a096-a006);
+  a080=(a096*a083);
+  a052=(a052+a080);
+  a080=arg[3]? arg[3][14] : 0;
+  a080=(a080-a006);
+  a097=(a080*a086);
+  a052=(a052+a097);
+  a097=arg[3]? arg[3][15] : 0;
+  a097=(a097-a006);
+  a099=(a097*a088);
+  a052=(a052+a099);
+  a099=arg[3]? arg[3][16] : 0;
+  a099=(a099-a006);
+  a100=(a099*a090);
+  a052=(a052+a100);
+  a100=arg[3]? arg[3][17] : 0;
+  a100=(a100-a006);
+  a101=(a100*a092);
+  a052=(a052+a101);
+  a101=arg[3]? arg[3][18] : 0;
+  a101=(a101-a006);
+  a102=(a101*a094);
+  a052=(a052+a102);
+  a102=(a095*a052);
+  a056=(a056+a102);
+  a102=(a014*a019);
+  a102=(a102*a063);
+  a103=casadi_sq(a050);
+  a104=(a103*a014);
+  a105=casadi_sq(a055);
+  a106=(a105*a019);
+  a104=(a104+a106);
+  a023=(a023*a063);
+  a104=(a104+a023);
+  a102=(a102-a104);
+  a104=(2.*a050);
+  a104=(a104*a055);
+  a104=(a104*a021);
+  a102=(a102+a104);
+  a056=(a056/a102);
+  a104=(a006*a056);
+  a011=(a011-a104);
+  a104=(a009*a022);
+  a023=(a016*a007);
+  a104=(a104-a023);
+  a023=(a053*a104);
+  a106=(a009*a053);
+  a107=(a016*a012);
+  a106=(a106-a107);
+  a107=(a106*a022);
+  a023=(a023+a107);
+  a011=(a011-a023);
+  a023=(a079*a028);
+  a107=(a079*a041);
+  a108=(a079*a045);
+  a107=(a107+a108);
+  a108=(a079*a049);
+  a107=(a107+a108);
+  a023=(a023-a107);
+  a107=(a079*a032);
+  a023=(a023+a107);
+  a107=(a079*a037);
+  a023=(a023+a107);
+  a107=(a079*a033);
+  a023=(a023-a107);
+  a050=(a050*a055);
+  a021=(a021*a063);
+  a050=(a050-a021);
+  a021=(a050*a052);
+  a023=(a023+a021);
+  a019=(a019*a063);
+  a019=(a019-a103);
+  a103=(a019*a081);
+  a023=(a023+a103);
+  a103=(a023/a102);
+  a103=(a016*a103);
+  a011=(a011+a103);
+  a004=(a004*a011);
+  a103=(a013*a005);
+  a021=(a064*a024);
+  a055=(a068*a024);
+  a107=(a021+a055);
+  a108=(a069*a024);
+  a107=(a107+a108);
+  a109=(a074*a024);
+  a107=(a107-a109);
+  a110=(a072*a024);
+  a107=(a107-a110);
+  a024=(a077*a024);
+  a107=(a107-a024);
+  a111=(a054*a005);
+  a107=(a107+a111);
+  a111=(a057*a012);
+  a107=(a107-a111);
+  a111=(a017*a107);
+  a112=(a058*a025);
+  a021=(a021+a112);
+  a112=arg[0]? arg[0][20] : 0;
+  a112=(a112*a059);
+  a021=(a021-a112);
+  a021=(a021+a066);
+  a066=(a017*a021);
+  a112=(a058*a029);
+  a055=(a055+a112);
+  a112=arg[0]? arg[0][22] : 0;
+  a112=(a112*a059);
+  a055=(a055-a112);
+  a055=(a055+a070);
+  a070=(a017*a055);
+  a066=(a066+a070);
+  a070=(a058*a034);
+  a108=(a108+a070);
+  a070=arg[0]? arg[0][24] : 0;
+  a070=(a070*a059);
+  a108=(a108-a070);
+  a108=(a108+a073);
+  a073=(a017*a108);
+  a066=(a066+a073);
+  a111=(a111-a066);
+  a066=(a058*a038);
+  a109=(a109+a066);
+  a066=arg[0]? arg[0][19] : 0;
+  a066=(a066*a059);
+  a109=(a109-a066);
+  a109=(a109+a075);
+  a075=(a017*a109);
+  a111=(a111+a075);
+  a075=(a058*a042);
+  a110=(a110+a075);
+  a075=arg[0]? arg[0][21] : 0;
+  a075=(a075*a059);
+  a110=(a110-a075);
+  a110=(a110+a078);
+  a078=(a017*a110);
+  a111=(a111+a078);
+  a058=(a058*a046);
+  a024=(a024+a058);
+  a058=arg[0]? arg[0][23] : 0;
+  a058=(a058*a059);
+  a024=(a024-a058);
+  a024=(a024+a061);
+  a017=(a017*a024);
+  a111=(a111+a017);
+  a017=(a082*a012);
+  a061=(a084*a038);
+  a017=(a017+a061);
+  a061=(a084*a042);
+  a017=(a017+a061);
+  a061=(a084*a046);
+  a017=(a017+a061);
+  a054=(a054*a053);
+  a017=(a017-a054);
+  a054=(a084*a025);
+  a017=(a017-a054);
+  a054=(a084*a029);
+  a017=(a017-a054);
+  a084=(a084*a034);
+  a017=(a017-a084);
+  a084=(a074*a051);
+  a018=(a084*a018);
+  a017=(a017+a018);
+  a018=(a064*a051);
+  a085=(a018*a085);
+  a017=(a017+a085);
+  a085=(a072*a051);
+  a087=(a085*a087);
+  a017=(a017+a087);
+  a087=(a068*a051);
+  a089=(a087*a089);
+  a017=(a017+a089);
+  a089=(a077*a051);
+  a091=(a089*a091);
+  a017=(a017+a091);
+  a091=(a069*a051);
+  a093=(a091*a093);
+  a017=(a017+a093);
+  a093=(a079*a017);
+  a111=(a111-a093);
+  a057=(a057*a053);
+  a025=(a098*a025);
+  a057=(a057+a025);
+  a029=(a098*a029);
+  a057=(a057+a029);
+  a034=(a098*a034);
+  a057=(a057+a034);
+  a082=(a082*a005);
+  a057=(a057-a082);
+  a038=(a098*a038);
+  a057=(a057-a038);
+  a042=(a098*a042);
+  a057=(a057-a042);
+  a098=(a098*a046);
+  a057=(a057-a098);
+  a096=(a084*a096);
+  a057=(a057+a096);
+  a080=(a018*a080);
+  a057=(a057+a080);
+  a097=(a085*a097);
+  a057=(a057+a097);
+  a099=(a087*a099);
+  a057=(a057+a099);
+  a100=(a089*a100);
+  a057=(a057+a100);
+  a101=(a091*a101);
+  a057=(a057+a101);
+  a101=(a095*a057);
+  a111=(a111+a101);
+  a111=(a111/a102);
+  a101=(a111*a006);
+  a103=(a103-a101);
+  a101=(a106*a053);
+  a103=(a103-a101);
+  a101=(a021*a079);
+  a100=(a109*a079);
+  a099=(a110*a079);
+  a100=(a100+a099);
+  a099=(a024*a079);
+  a100=(a100+a099);
+  a101=(a101-a100);
+  a100=(a055*a079);
+  a101=(a101+a100);
+  a100=(a108*a079);
+  a101=(a101+a100);
+  a079=(a107*a079);
+  a101=(a101-a079);
+  a079=(a057*a050);
+  a101=(a101+a079);
+  a019=(a017*a019);
+  a101=(a101+a019);
+  a019=(a101/a102);
+  a019=(a019*a016);
+  a103=(a103+a019);
+  a019=(2.*a000);
+  a079=arg[4]? arg[4][8] : 0;
+  a019=(a019*a079);
+  a019=(2.*a019);
+  a100=(2.*a003);
+  a099=arg[4]? arg[4][9] : 0;
+  a100=(a100*a099);
+  a100=(2.*a100);
+  a097=(a019+a100);
+  a097=(a103*a097);
+  a004=(a004+a097);
+  a097=(a106*a012);
+  a080=(a016*a005);
+  a096=(a006*a053);
+  a080=(a080-a096);
+  a096=(a080*a005);
+  a097=(a097-a096);
+  a101=(a101/a102);
+  a101=(a101*a009);
+  a097=(a097-a101);
+  a109=(a109*a095);
+  a110=(a110*a095);
+  a109=(a109+a110);
+  a024=(a024*a095);
+  a109=(a109+a024);
+  a021=(a021*a095);
+  a109=(a109-a021);
+  a055=(a055*a095);
+  a109=(a109-a055);
+  a108=(a108*a095);
+  a109=(a109-a108);
+  a107=(a107*a095);
+  a109=(a109+a107);
+  a017=(a017*a050);
+  a109=(a109+a017);
+  a014=(a014*a063);
+  a014=(a014-a105);
+  a057=(a057*a014);
+  a109=(a109+a057);
+  a057=(a109/a102);
+  a057=(a057*a006);
+  a097=(a097+a057);
+  a057=arg[4]? arg[4][6] : 0;
+  a105=(2.*a057);
+  a063=(a000*a105);
+  a017=arg[0]? arg[0][6] : 0;
+  a107=(2.*a017);
+  a108=(a107*a079);
+  a063=(a063+a108);
+  a108=arg[4]? arg[4][7] : 0;
+  a055=(2.*a108);
+  a021=(a003*a055);
+  a024=arg[0]? arg[0][7] : 0;
+  a110=(2.*a024);
+  a101=(a110*a099);
+  a021=(a021+a101);
+  a021=(a063+a021);
+  a101=(a097*a021);
+  a096=(a107*a000);
+  a098=(a110*a003);
+  a098=(a096+a098);
+  a104=(a012*a104);
+  a106=(a106*a007);
+  a104=(a104+a106);
+  a106=(a016*a010);
+  a046=(a006*a022);
+  a106=(a106-a046);
+  a046=(a005*a106);
+  a042=(a080*a010);
+  a046=(a046+a042);
+  a104=(a104-a046);
+  a023=(a023/a102);
+  a046=(a009*a023);
+  a104=(a104-a046);
+  a046=(a095*a041);
+  a042=(a095*a045);
+  a046=(a046+a042);
+  a042=(a095*a049);
+  a046=(a046+a042);
+  a042=(a095*a028);
+  a046=(a046-a042);
+  a042=(a095*a032);
+  a046=(a046-a042);
+  a042=(a095*a037);
+  a046=(a046-a042);
+  a095=(a095*a033);
+  a046=(a046+a095);
+  a050=(a050*a081);
+  a046=(a046+a050);
+  a014=(a014*a052);
+  a046=(a046+a014);
+  a014=(a046/a102);
+  a006=(a006*a014);
+  a104=(a104+a006);
+  a006=(a098*a104);
+  a101=(a101+a006);
+  a004=(a004-a101);
+  a101=(2.*a024);
+  a006=(a101*a000);
+  a014=(a107*a003);
+  a006=(a006-a014);
+  a106=(a053*a106);
+  a052=(a080*a022);
+  a106=(a106+a052);
+  a052=(a009*a056);
+  a106=(a106+a052);
+  a008=(a012*a008);
+  a052=(a013*a007);
+  a008=(a008+a052);
+  a106=(a106-a008);
+  a046=(a046/a102);
+  a008=(a016*a046);
+  a106=(a106-a008);
+  a006=(a006*a106);
+  a080=(a080*a053);
+  a111=(a111*a009);
+  a080=(a080+a111);
+  a013=(a013*a012);
+  a080=(a080-a013);
+  a109=(a109/a102);
+  a109=(a109*a016);
+  a080=(a080-a109);
+  a109=(2.*a108);
+  a109=(a000*a109);
+  a101=(a101*a079);
+  a109=(a109+a101);
+  a101=(a003*a105);
+  a016=(a107*a099);
+  a101=(a101+a016);
+  a109=(a109-a101);
+  a109=(a080*a109);
+  a006=(a006+a109);
+  a004=(a004-a006);
+  a098=(a098*a051);
+  a039=(a098*a039);
+  a051=(a051*a021);
+  a074=(a074*a051);
+  a039=(a039+a074);
+  a043=(a098*a043);
+  a072=(a072*a051);
+  a043=(a043+a072);
+  a039=(a039+a043);
+  a047=(a098*a047);
+  a077=(a077*a051);
+  a047=(a047+a077);
+  a039=(a039+a047);
+  a026=(a098*a026);
+  a064=(a064*a051);
+  a026=(a026+a064);
+  a039=(a039+a026);
+  a030=(a098*a030);
+  a068=(a068*a051);
+  a030=(a030+a068);
+  a039=(a039+a030);
+  a098=(a098*a035);
+  a069=(a069*a051);
+  a098=(a098+a069);
+  a039=(a039+a098);
+  a039=(a039/a015);
+  a004=(a004+a039);
+  if (res[0]!=0) res[0][3]=a004;
+  a004=casadi_sq(a024);
+  a004=(2.*a004);
+  a002=(a002+a004);
+  a002=(a002*a106);
+  a039=(2.*a024);
+  a039=(a039*a108);
+  a039=(2.*a039);
+  a100=(a100+a039);
+  a100=(a080*a100);
+  a002=(a002+a100);
+  a100=(2.*a000);
+  a098=(a100*a003);
+  a069=(a107*a024);
+  a051=(a098-a069);
+  a035=(a051*a104);
+  a030=(2.*a079);
+  a030=(a003*a030);
+  a100=(a100*a099);
+  a030=(a030+a100);
+  a105=(a024*a105);
+  a107=(a107*a108);
+  a105=(a105+a107);
+  a107=(a030-a105);
+  a100=(a097*a107);
+  a035=(a035+a100);
+  a100=(a110*a000);
+  a014=(a014+a100);
+  a014=(a014*a011);
+  a055=(a000*a055);
+  a110=(a110*a079);
+  a055=(a055+a110);
+  a101=(a101+a055);
+  a101=(a103*a101);
+  a014=(a014+a101);
+  a035=(a035+a014);
+  a002=(a002-a035);
+  a035=(a051*a083);
+  a014=(a084*a107);
+  a035=(a035+a014);
+  a014=(a051*a086);
+  a101=(a018*a107);
+  a014=(a014+a101);
+  a035=(a035+a014);
+  a014=(a051*a088);
+  a101=(a085*a107);
+  a014=(a014+a101);
+  a035=(a035+a014);
+  a014=(a051*a090);
+  a101=(a087*a107);
+  a014=(a014+a101);
+  a035=(a035+a014);
+  a014=(a051*a092);
+  a101=(a089*a107);
+  a014=(a014+a101);
+  a035=(a035+a014);
+  a051=(a051*a094);
+  a107=(a091*a107);
+  a051=(a051+a107);
+  a035=(a035+a051);
+  a035=(a035/a015);
+  a002=(a002+a035);
+  if (res[0]!=0) res[0][4]=a002;
+  a002=1.;
+  a002=(a002-a001);
+  a002=(a002-a004);
+  a083=(a002*a083);
+  a019=(a019+a039);
+  a084=(a084*a019);
+  a083=(a083-a084);
+  a086=(a002*a086);
+  a018=(a018*a019);
+  a086=(a086-a018);
+  a083=(a083+a086);
+  a088=(a002*a088);
+  a085=(a085*a019);
+  a088=(a088-a085);
+  a083=(a083+a088);
+  a090=(a002*a090);
+  a087=(a087*a019);
+  a090=(a090-a087);
+  a083=(a083+a090);
+  a092=(a002*a092);
+  a089=(a089*a019);
+  a092=(a092-a089);
+  a083=(a083+a092);
+  a094=(a002*a094);
+  a091=(a091*a019);
+  a094=(a094-a091);
+  a083=(a083+a094);
+  a083=(a083/a015);
+  a002=(a002*a104);
+  a097=(a097*a019);
+  a002=(a002-a097);
+  a069=(a069+a098);
+  a069=(a069*a106);
+  a105=(a105+a030);
+  a080=(a080*a105);
+  a069=(a069+a080);
+  a002=(a002+a069);
+  a069=(2.*a024);
+  a080=(a069*a003);
+  a080=(a080-a096);
+  a080=(a080*a011);
+  a011=(2.*a108);
+  a011=(a003*a011);
+  a069=(a069*a099);
+  a011=(a011+a069);
+  a011=(a011-a063);
+  a103=(a103*a011);
+  a080=(a080+a103);
+  a002=(a002+a080);
+  a083=(a083-a002);
+  if (res[0]!=0) res[0][5]=a083;
+  a083=5.0000000000000000e-01;
+  a007=(a083*a007);
+  a002=(a024*a007);
+  a012=(a083*a012);
+  a080=(a012*a108);
+  a002=(a002+a080);
+  a080=(a083*a079);
+  a103=(a005*a080);
+  a011=(a083*a000);
+  a063=(a011*a010);
+  a103=(a103+a063);
+  a002=(a002+a103);
+  a103=(a083*a099);
+  a063=(a053*a103);
+  a069=(a083*a003);
+  a096=(a069*a022);
+  a063=(a063+a096);
+  a002=(a002+a063);
+  a002=(-a002);
+  if (res[0]!=0) res[0][6]=a002;
+  a002=(a017*a007);
+  a063=(a012*a057);
+  a002=(a002+a063);
+  a080=(a053*a080);
+  a011=(a011*a022);
+  a080=(a080+a011);
+  a002=(a002+a080);
+  a103=(a005*a103);
+  a069=(a069*a010);
+  a103=(a103+a069);
+  a002=(a002-a103);
+  if (res[0]!=0) res[0][7]=a002;
+  a003=(a003*a007);
+  a099=(a012*a099);
+  a003=(a003+a099);
+  a057=(a083*a057);
+  a099=(a005*a057);
+  a017=(a083*a017);
+  a002=(a017*a010);
+  a099=(a099+a002);
+  a003=(a003+a099);
+  a108=(a083*a108);
+  a099=(a053*a108);
+  a083=(a083*a024);
+  a024=(a083*a022);
+  a099=(a099+a024);
+  a003=(a003-a099);
+  if (res[0]!=0) res[0][8]=a003;
+  a053=(a053*a057);
+  a017=(a017*a022);
+  a053=(a053+a017);
+  a005=(a005*a108);
+  a083=(a083*a010);
+  a005=(a005+a083);
+  a053=(a053+a005);
+  a000=(a000*a007);
+  a012=(a012*a079);
+  a000=(a000+a012);
+  a053=(a053-a000);
+  if (res[0]!=0) res[0][9]=a053;
+  if (res[0]!=0) res[0][10]=a046;
+  if (res[0]!=0) res[0][11]=a023;
+  if (res[0]!=0) res[0][12]=a056;
+  a056=(a020*a056);
+  a041=(a041+a056);
+  a041=(a041/a020);
+  a041=(-a041);
+  if (res[0]!=0) res[0][13]=a041;
+  a028=(a056-a028);
+  a028=(a028/a020);
+  if (res[0]!=0) res[0][14]=a028;
+  a045=(a045+a056);
+  a045=(a045/a020);
+  a045=(-a045);
+  if (res[0]!=0) res[0][15]=a045;
+  a032=(a056-a032);
+  a032=(a032/a020);
+  if (res[0]!=0) res[0][16]=a032;
+  a049=(a049+a056);
+  a049=(a049/a020);
+  a049=(-a049);
+  if (res[0]!=0) res[0][17]=a049;
+  a056=(a056-a037);
+  a056=(a056/a020);
+  if (res[0]!=0) res[0][18]=a056;
+  a056=arg[4]? arg[4][25] : 0;
+  a020=arg[3]? arg[3][31] : 0;
+  a062=(a020*a062);
+  a062=(a056-a062);
+  a037=arg[3]? arg[3][33] : 0;
+  a040=(a037*a040);
+  a062=(a062-a040);
+  a040=arg[3]? arg[3][32] : 0;
+  a062=(a062/a040);
+  if (res[0]!=0) res[0][19]=a062;
+  a062=arg[4]? arg[4][26] : 0;
+  a060=(a020*a060);
+  a060=(a062-a060);
+  a027=(a037*a027);
+  a060=(a060-a027);
+  a060=(a060/a040);
+  if (res[0]!=0) res[0][20]=a060;
+  a060=arg[4]? arg[4][27] : 0;
+  a071=(a020*a071);
+  a071=(a060-a071);
+  a044=(a037*a044);
+  a071=(a071-a044);
+  a071=(a071/a040);
+  if (res[0]!=0) res[0][21]=a071;
+  a071=arg[4]? arg[4][28] : 0;
+  a067=(a020*a067);
+  a067=(a071-a067);
+  a031=(a037*a031);
+  a067=(a067-a031);
+  a067=(a067/a040);
+  if (res[0]!=0) res[0][22]=a067;
+  a067=arg[4]? arg[4][29] : 0;
+  a076=(a020*a076);
+  a076=(a067-a076);
+  a048=(a037*a048);
+  a076=(a076-a048);
+  a076=(a076/a040);
+  if (res[0]!=0) res[0][23]=a076;
+  a076=arg[4]? arg[4][30] : 0;
+  a020=(a020*a065);
+  a020=(a076-a020);
+  a037=(a037*a036);
+  a020=(a020-a037);
+  a020=(a020/a040);
+  if (res[0]!=0) res[0][24]=a020;
+  a020=arg[3]? arg[3][38] : 0;
+  a040=arg[5]? arg[5][0] : 0;
+  a040=(a020*a040);
+  a040=(a040-a056);
+  a056=arg[3]? arg[3][39] : 0;
+  a040=(a040/a056);
+  if (res[0]!=0) res[0][25]=a040;
+  a040=arg[5]? arg[5][1] : 0;
+  a040=(a020*a040);
+  a040=(a040-a062);
+  a040=(a040/a056);
+  if (res[0]!=0) res[0][26]=a040;
+  a040=arg[5]? arg[5][2] : 0;
+  a040=(a020*a040);
+  a040=(a040-a060);
+  a040=(a040/a056);
+  if (res[0]!=0) res[0][27]=a040;
+  a040=arg[5]? arg[5][3] : 0;
+  a040=(a020*a040);
+  a040=(a040-a071);
+  a040=(a040/a056);
+  if (res[0]!=0) res[0][28]=a040;
+  a040=arg[5]? arg[5][4] : 0;
+  a040=(a020*a040);
+  a040=(a040-a067);
+  a040=(a040/a056);
+  if (res[0]!=0) res[0][29]=a040;
+  a040=arg[5]? arg[5][5] : 0;
+  a020=(a020*a040);
+  a020=(a020-a076);
+  a020=(a020/a056);
+  if (res[0]!=0) res[0][30]=a020;
+  return 0;
+}
+
+int hexa_x_full_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_kernel_dynamics_jvp_release(int mem) {
+}
+
+void hexa_x_full_kernel_dynamics_jvp_incref(void) {
+}
+
+void hexa_x_full_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int hexa_x_full_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int hexa_x_full_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real hexa_x_full_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_full_kernel_attitude:(x[31])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -3913,13 +5069,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_full_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_attitude_checkout(void) {
@@ -3989,8 +5145,198 @@ int hexa_x_full_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
   return 0;
 }
 
+/* hexa_x_full_kernel_attitude_jvp:(x[31],dx[31])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int hexa_x_full_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_x_full_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void hexa_x_full_kernel_attitude_jvp_release(int mem) {
+}
+
+void hexa_x_full_kernel_attitude_jvp_incref(void) {
+}
+
+void hexa_x_full_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int hexa_x_full_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int hexa_x_full_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real hexa_x_full_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_full_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_full_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int hexa_x_full_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_full_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* hexa_x_full_kernel_ground:(x[31])->(x_ground[31]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -4071,13 +5417,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_full_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_ground_checkout(void) {
@@ -4148,7 +5494,7 @@ int hexa_x_full_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* hexa_x_full_kernel_mixer:(p[41])->(A[4x6],B[4x6]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][28] : 0;
@@ -4247,14 +5593,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_full_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_mixer_checkout(void) {
@@ -4327,7 +5673,7 @@ int hexa_x_full_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
 }
 
 /* hexa_x_full_kernel_allocation:(wrench[4],p[41])->(F[6]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4691,14 +6037,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_full_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_allocation_checkout(void) {
@@ -4771,7 +6117,7 @@ int hexa_x_full_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 }
 
 /* hexa_x_full_kernel_hover_trim:(z,p[41])->(x[31],u[6]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5327,7 +6673,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_full_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -5335,7 +6681,7 @@ int hexa_x_full_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_re
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_hover_trim_checkout(void) {
@@ -5410,7 +6756,7 @@ int hexa_x_full_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 }
 
 /* hexa_x_full_kernel_thrust_to_command:(F[6],p[41])->(u[6]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][0] : 0;
@@ -5571,14 +6917,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_full_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_thrust_to_command_checkout(void) {
@@ -5651,7 +6997,7 @@ int hexa_x_full_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, casadi_i
 }
 
 /* hexa_x_full_kernel_actuators:(omega[6],i[6],U[6],u[6],air[18],height[6],air_c[3],battery[0],p[41])->(force[18],drag[6],shaft[6],di_dt[6],dU_dt[6],body_force[3],battery_rate[0]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=0.;
@@ -5854,7 +7200,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_x_full_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* i, const casadi_real* U, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* battery, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* shaft, casadi_real* di_dt, casadi_real* dU_dt, casadi_real* body_force, casadi_real* battery_rate, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -5874,7 +7220,7 @@ int hexa_x_full_kernel_actuators_unrolled(const casadi_real* omega, const casadi
   res[4] = dU_dt;
   res[5] = body_force;
   res[6] = battery_rate;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_actuators_checkout(void) {
@@ -5973,7 +7319,7 @@ int hexa_x_full_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* hexa_x_full_kernel_dynamics_setup:(i0[41])->(o0[33]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13;
   a00=arg[0]? arg[0][5] : 0;
@@ -6111,13 +7457,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_x_full_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_dynamics_setup_checkout(void) {
@@ -6188,7 +7534,7 @@ int hexa_x_full_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* hexa_x_full_kernel_dynamics_fast:(i0[31],i1[6],i2[3],i3[41],i4[33])->(o0[31]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6727,7 +8073,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_x_full_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -6737,7 +8083,7 @@ int hexa_x_full_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casad
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int hexa_x_full_kernel_dynamics_fast_checkout(void) {

@@ -131,8 +131,12 @@ int hexa_x_paper_dynamics(const double *x, const double *u, const double *d, con
 int hexa_x_paper_jac_x(const double *x, const double *u, const double *d, const double *p, double *df_dx);
 /* ∂f/∂u, NX × NU, column-major */
 int hexa_x_paper_jac_u(const double *x, const double *u, const double *d, const double *p, double *df_du);
+/* ẋ's directional derivative (∂f/∂x)·dx + (∂f/∂u)·du + (∂f/∂d)·dd, by CasADi's forward mode */
+int hexa_x_paper_dynamics_jvp(const double *x, const double *u, const double *d, const double *p, const double *dx, const double *du, const double *dd, double *dxdot);
 /* Z-Y-X Euler angles φ, θ, ψ (rad) of the state's quaternion */
 int hexa_x_paper_attitude(const double *x, double *euler);
+/* the Euler angles' directional derivative (∂(φ, θ, ψ)/∂x)·dx */
+int hexa_x_paper_attitude_jvp(const double *x, const double *dx, double *deuler);
 /* the ground: below z = 0 the vehicle is put back on it, at rest horizontally and not sinking */
 int hexa_x_paper_ground(const double *x, double *x_ground);
 /* A with [F_z, M_x, M_y, M_z] = A·[Ω_i²] (eq. 20), 4 × NU; B with [F_B, M_x, M_y, M_z] = B·[F_i], F_B along the rotors' mean axis, 4 × NU (what the allocation inverts); both column-major */

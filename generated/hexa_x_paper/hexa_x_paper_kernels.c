@@ -23,6 +23,8 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -2794,8 +2796,766 @@ int hexa_x_paper_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
   return 0;
 }
 
-/* hexa_x_paper_kernel_attitude:(x[31])->(euler[3]) */
+/* hexa_x_paper_kernel_dynamics_jvp:(x[31],u[6],d[3],p[41],dx[31],du[6],dd[3])->(dxdot[31]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61;
+  a00=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[3]? arg[3][28] : 0;
+  a01=arg[0]? arg[0][6] : 0;
+  a02=(2.*a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=(a02*a03);
+  a05=arg[0]? arg[0][7] : 0;
+  a06=(2.*a05);
+  a07=arg[0]? arg[0][9] : 0;
+  a08=(a06*a07);
+  a04=(a04+a08);
+  a04=(a00*a04);
+  a08=arg[0]? arg[0][13] : 0;
+  a09=(2.*a08);
+  a10=arg[4]? arg[4][13] : 0;
+  a09=(a09*a10);
+  a11=(a04*a09);
+  a12=casadi_sq(a08);
+  a13=arg[4]? arg[4][6] : 0;
+  a14=(2.*a13);
+  a15=(a03*a14);
+  a16=arg[4]? arg[4][8] : 0;
+  a17=(a02*a16);
+  a15=(a15+a17);
+  a17=arg[4]? arg[4][7] : 0;
+  a18=(2.*a17);
+  a18=(a07*a18);
+  a19=arg[4]? arg[4][9] : 0;
+  a06=(a06*a19);
+  a18=(a18+a06);
+  a15=(a15+a18);
+  a15=(a00*a15);
+  a18=(a12*a15);
+  a11=(a11+a18);
+  a18=arg[0]? arg[0][14] : 0;
+  a06=casadi_sq(a18);
+  a20=(a06*a15);
+  a21=(2.*a18);
+  a22=arg[4]? arg[4][14] : 0;
+  a21=(a21*a22);
+  a23=(a04*a21);
+  a20=(a20+a23);
+  a11=(a11+a20);
+  a20=arg[0]? arg[0][15] : 0;
+  a23=casadi_sq(a20);
+  a24=(a23*a15);
+  a25=(2.*a20);
+  a26=arg[4]? arg[4][15] : 0;
+  a25=(a25*a26);
+  a27=(a04*a25);
+  a24=(a24+a27);
+  a11=(a11+a24);
+  a24=arg[0]? arg[0][16] : 0;
+  a27=casadi_sq(a24);
+  a28=(a27*a15);
+  a29=(2.*a24);
+  a30=arg[4]? arg[4][16] : 0;
+  a29=(a29*a30);
+  a31=(a04*a29);
+  a28=(a28+a31);
+  a11=(a11+a28);
+  a28=arg[0]? arg[0][17] : 0;
+  a31=casadi_sq(a28);
+  a32=(a31*a15);
+  a33=(2.*a28);
+  a34=arg[4]? arg[4][17] : 0;
+  a33=(a33*a34);
+  a35=(a04*a33);
+  a32=(a32+a35);
+  a11=(a11+a32);
+  a32=arg[0]? arg[0][18] : 0;
+  a35=casadi_sq(a32);
+  a15=(a35*a15);
+  a36=(2.*a32);
+  a37=arg[4]? arg[4][18] : 0;
+  a36=(a36*a37);
+  a04=(a04*a36);
+  a15=(a15+a04);
+  a11=(a11+a15);
+  a15=arg[3]? arg[3][0] : 0;
+  a11=(a11/a15);
+  if (res[0]!=0) res[0][3]=a11;
+  a11=(2.*a03);
+  a04=(a11*a07);
+  a38=(a02*a05);
+  a04=(a04-a38);
+  a04=(a00*a04);
+  a38=(a04*a09);
+  a39=(2.*a16);
+  a39=(a07*a39);
+  a11=(a11*a19);
+  a39=(a39+a11);
+  a14=(a05*a14);
+  a02=(a02*a17);
+  a14=(a14+a02);
+  a39=(a39-a14);
+  a39=(a00*a39);
+  a14=(a12*a39);
+  a38=(a38+a14);
+  a14=(a04*a21);
+  a02=(a06*a39);
+  a14=(a14+a02);
+  a38=(a38+a14);
+  a14=(a04*a25);
+  a02=(a23*a39);
+  a14=(a14+a02);
+  a38=(a38+a14);
+  a14=(a04*a29);
+  a02=(a27*a39);
+  a14=(a14+a02);
+  a38=(a38+a14);
+  a14=(a04*a33);
+  a02=(a31*a39);
+  a14=(a14+a02);
+  a38=(a38+a14);
+  a04=(a04*a36);
+  a39=(a35*a39);
+  a04=(a04+a39);
+  a38=(a38+a04);
+  a38=(a38/a15);
+  if (res[0]!=0) res[0][4]=a38;
+  a38=1.;
+  a04=-2.;
+  a39=casadi_sq(a05);
+  a39=(a04*a39);
+  a38=(a38+a39);
+  a39=casadi_sq(a03);
+  a39=(a04*a39);
+  a38=(a38+a39);
+  a38=(a00*a38);
+  a39=(a38*a09);
+  a14=(2.*a05);
+  a14=(a14*a17);
+  a14=(a04*a14);
+  a02=(2.*a03);
+  a02=(a02*a16);
+  a04=(a04*a02);
+  a14=(a14+a04);
+  a14=(a00*a14);
+  a04=(a12*a14);
+  a39=(a39+a04);
+  a04=(a06*a14);
+  a02=(a38*a21);
+  a04=(a04+a02);
+  a39=(a39+a04);
+  a04=(a23*a14);
+  a02=(a38*a25);
+  a04=(a04+a02);
+  a39=(a39+a04);
+  a04=(a27*a14);
+  a02=(a38*a29);
+  a04=(a04+a02);
+  a39=(a39+a04);
+  a04=(a31*a14);
+  a02=(a38*a33);
+  a04=(a04+a02);
+  a39=(a39+a04);
+  a14=(a35*a14);
+  a38=(a38*a36);
+  a14=(a14+a38);
+  a39=(a39+a14);
+  a39=(a39/a15);
+  if (res[0]!=0) res[0][5]=a39;
+  a39=5.0000000000000000e-01;
+  a15=arg[4]? arg[4][10] : 0;
+  a14=(a39*a15);
+  a38=(a05*a14);
+  a04=arg[0]? arg[0][10] : 0;
+  a02=(a39*a04);
+  a11=(a02*a17);
+  a38=(a38+a11);
+  a11=arg[0]? arg[0][11] : 0;
+  a40=(a39*a16);
+  a41=(a11*a40);
+  a42=(a39*a03);
+  a43=arg[4]? arg[4][11] : 0;
+  a44=(a42*a43);
+  a41=(a41+a44);
+  a38=(a38+a41);
+  a41=arg[0]? arg[0][12] : 0;
+  a44=(a39*a19);
+  a45=(a41*a44);
+  a46=(a39*a07);
+  a47=arg[4]? arg[4][12] : 0;
+  a48=(a46*a47);
+  a45=(a45+a48);
+  a38=(a38+a45);
+  a38=(-a38);
+  if (res[0]!=0) res[0][6]=a38;
+  a38=(a01*a14);
+  a45=(a02*a13);
+  a38=(a38+a45);
+  a40=(a41*a40);
+  a42=(a42*a47);
+  a40=(a40+a42);
+  a38=(a38+a40);
+  a44=(a11*a44);
+  a46=(a46*a43);
+  a44=(a44+a46);
+  a38=(a38-a44);
+  if (res[0]!=0) res[0][7]=a38;
+  a07=(a07*a14);
+  a19=(a02*a19);
+  a07=(a07+a19);
+  a13=(a39*a13);
+  a19=(a11*a13);
+  a01=(a39*a01);
+  a38=(a01*a43);
+  a19=(a19+a38);
+  a07=(a07+a19);
+  a17=(a39*a17);
+  a19=(a41*a17);
+  a39=(a39*a05);
+  a05=(a39*a47);
+  a19=(a19+a05);
+  a07=(a07-a19);
+  if (res[0]!=0) res[0][8]=a07;
+  a13=(a41*a13);
+  a01=(a01*a47);
+  a13=(a13+a01);
+  a17=(a11*a17);
+  a39=(a39*a43);
+  a17=(a17+a39);
+  a13=(a13+a17);
+  a03=(a03*a14);
+  a02=(a02*a16);
+  a03=(a03+a02);
+  a13=(a13-a03);
+  if (res[0]!=0) res[0][9]=a13;
+  a13=arg[3]? arg[3][4] : 0;
+  a03=arg[3]? arg[3][6] : 0;
+  a02=(a13*a03);
+  a16=arg[3]? arg[3][5] : 0;
+  a14=arg[3]? arg[3][2] : 0;
+  a17=(a16*a14);
+  a02=(a02-a17);
+  a17=arg[3]? arg[3][29] : 0;
+  a39=(a17*a21);
+  a01=(a17*a29);
+  a07=(a39+a01);
+  a19=(a17*a36);
+  a07=(a07+a19);
+  a05=(a17*a09);
+  a07=(a07-a05);
+  a38=(a17*a25);
+  a07=(a07-a38);
+  a17=(a17*a33);
+  a07=(a07-a17);
+  a44=arg[3]? arg[3][1] : 0;
+  a46=(a44*a15);
+  a40=(a13*a43);
+  a46=(a46+a40);
+  a40=(a16*a47);
+  a46=(a46+a40);
+  a40=(a11*a46);
+  a42=(a44*a04);
+  a45=(a13*a11);
+  a42=(a42+a45);
+  a45=(a16*a41);
+  a42=(a42+a45);
+  a45=(a42*a43);
+  a40=(a40+a45);
+  a07=(a07+a40);
+  a40=(a13*a15);
+  a45=(a14*a43);
+  a40=(a40+a45);
+  a45=(a03*a47);
+  a40=(a40+a45);
+  a45=(a04*a40);
+  a48=(a13*a04);
+  a49=(a14*a11);
+  a48=(a48+a49);
+  a49=(a03*a41);
+  a48=(a48+a49);
+  a49=(a48*a15);
+  a45=(a45+a49);
+  a07=(a07-a45);
+  a45=(a02*a07);
+  a49=(a16*a03);
+  a50=arg[3]? arg[3][3] : 0;
+  a51=(a13*a50);
+  a49=(a49-a51);
+  a51=(a16*a15);
+  a52=(a03*a43);
+  a51=(a51+a52);
+  a52=(a50*a47);
+  a51=(a51+a52);
+  a52=(a04*a51);
+  a53=(a16*a04);
+  a54=(a03*a11);
+  a53=(a53+a54);
+  a54=(a50*a41);
+  a53=(a53+a54);
+  a54=(a53*a15);
+  a52=(a52+a54);
+  a54=arg[3]? arg[3][7] : 0;
+  a55=(a00*a09);
+  a54=(a54*a55);
+  a52=(a52-a54);
+  a54=arg[3]? arg[3][8] : 0;
+  a56=(a00*a21);
+  a54=(a54*a56);
+  a52=(a52-a54);
+  a54=arg[3]? arg[3][9] : 0;
+  a57=(a00*a25);
+  a54=(a54*a57);
+  a52=(a52-a54);
+  a54=arg[3]? arg[3][10] : 0;
+  a58=(a00*a29);
+  a54=(a54*a58);
+  a52=(a52-a54);
+  a54=arg[3]? arg[3][11] : 0;
+  a59=(a00*a33);
+  a54=(a54*a59);
+  a52=(a52-a54);
+  a54=arg[3]? arg[3][12] : 0;
+  a00=(a00*a36);
+  a54=(a54*a00);
+  a52=(a52-a54);
+  a46=(a41*a46);
+  a42=(a42*a47);
+  a46=(a46+a42);
+  a52=(a52-a46);
+  a46=arg[3]? arg[3][30] : 0;
+  a42=(a46*a15);
+  a54=(a18*a42);
+  a60=(a46*a04);
+  a61=(a60*a22);
+  a54=(a54+a61);
+  a52=(a52-a54);
+  a54=(a24*a42);
+  a61=(a60*a30);
+  a54=(a54+a61);
+  a52=(a52-a54);
+  a42=(a32*a42);
+  a60=(a60*a37);
+  a42=(a42+a60);
+  a52=(a52-a42);
+  a42=(a46*a10);
+  a42=(a04*a42);
+  a60=(a46*a08);
+  a60=(a60*a15);
+  a42=(a42+a60);
+  a52=(a52+a42);
+  a42=(a46*a26);
+  a42=(a04*a42);
+  a60=(a46*a20);
+  a60=(a60*a15);
+  a42=(a42+a60);
+  a52=(a52+a42);
+  a42=(a46*a34);
+  a04=(a04*a42);
+  a42=(a46*a28);
+  a42=(a42*a15);
+  a04=(a04+a42);
+  a52=(a52+a04);
+  a04=(a49*a52);
+  a45=(a45+a04);
+  a04=(a14*a50);
+  a42=casadi_sq(a03);
+  a04=(a04-a42);
+  a41=(a41*a40);
+  a48=(a48*a47);
+  a41=(a41+a48);
+  a48=(a46*a43);
+  a47=(a18*a48);
+  a40=(a46*a11);
+  a15=(a40*a22);
+  a47=(a47+a15);
+  a41=(a41+a47);
+  a47=(a24*a48);
+  a15=(a40*a30);
+  a47=(a47+a15);
+  a41=(a41+a47);
+  a47=(a32*a48);
+  a15=(a40*a37);
+  a47=(a47+a15);
+  a41=(a41+a47);
+  a47=arg[3]? arg[3][13] : 0;
+  a47=(a47*a55);
+  a41=(a41+a47);
+  a47=arg[3]? arg[3][14] : 0;
+  a47=(a47*a56);
+  a41=(a41+a47);
+  a47=arg[3]? arg[3][15] : 0;
+  a47=(a47*a57);
+  a41=(a41+a47);
+  a47=arg[3]? arg[3][16] : 0;
+  a47=(a47*a58);
+  a41=(a41+a47);
+  a47=arg[3]? arg[3][17] : 0;
+  a47=(a47*a59);
+  a41=(a41+a47);
+  a47=arg[3]? arg[3][18] : 0;
+  a47=(a47*a00);
+  a41=(a41+a47);
+  a11=(a11*a51);
+  a53=(a53*a43);
+  a11=(a11+a53);
+  a41=(a41-a11);
+  a11=(a08*a48);
+  a53=(a40*a10);
+  a11=(a11+a53);
+  a41=(a41-a11);
+  a11=(a20*a48);
+  a53=(a40*a26);
+  a11=(a11+a53);
+  a41=(a41-a11);
+  a48=(a28*a48);
+  a40=(a40*a34);
+  a48=(a48+a40);
+  a41=(a41-a48);
+  a04=(a04*a41);
+  a45=(a45+a04);
+  a04=(a44*a14);
+  a04=(a04*a50);
+  a42=(a42*a44);
+  a48=casadi_sq(a16);
+  a40=(a48*a14);
+  a42=(a42+a40);
+  a40=casadi_sq(a13);
+  a11=(a40*a50);
+  a42=(a42+a11);
+  a04=(a04-a42);
+  a42=(2.*a13);
+  a42=(a42*a16);
+  a42=(a42*a03);
+  a04=(a04+a42);
+  a45=(a45/a04);
+  if (res[0]!=0) res[0][10]=a45;
+  a49=(a49*a41);
+  a13=(a13*a16);
+  a03=(a44*a03);
+  a13=(a13-a03);
+  a03=(a13*a07);
+  a49=(a49+a03);
+  a50=(a44*a50);
+  a50=(a50-a48);
+  a50=(a50*a52);
+  a49=(a49+a50);
+  a49=(a49/a04);
+  if (res[0]!=0) res[0][11]=a49;
+  a02=(a02*a41);
+  a13=(a13*a52);
+  a02=(a02+a13);
+  a44=(a44*a14);
+  a44=(a44-a40);
+  a44=(a44*a07);
+  a02=(a02+a44);
+  a02=(a02/a04);
+  if (res[0]!=0) res[0][12]=a02;
+  a02=arg[3]? arg[3][34] : 0;
+  a04=arg[4]? arg[4][19] : 0;
+  a44=(a02*a04);
+  a44=(a44-a05);
+  a05=arg[3]? arg[3][35] : 0;
+  a07=(a05*a10);
+  a44=(a44-a07);
+  a07=arg[3]? arg[3][36] : 0;
+  a40=(a07*a10);
+  a14=arg[3]? arg[3][37] : 0;
+  a14=casadi_sq(a14);
+  a12=(a12+a14);
+  a12=sqrt(a12);
+  a40=(a40/a12);
+  a08=(a07*a08);
+  a08=(a08/a12);
+  a08=(a08/a12);
+  a12=(2.*a12);
+  a09=(a09/a12);
+  a08=(a08*a09);
+  a40=(a40-a08);
+  a44=(a44-a40);
+  a44=(a44/a46);
+  if (res[0]!=0) res[0][13]=a44;
+  a44=arg[4]? arg[4][20] : 0;
+  a40=(a02*a44);
+  a40=(a40-a39);
+  a39=(a05*a22);
+  a40=(a40-a39);
+  a39=(a07*a22);
+  a06=(a06+a14);
+  a06=sqrt(a06);
+  a39=(a39/a06);
+  a18=(a07*a18);
+  a18=(a18/a06);
+  a18=(a18/a06);
+  a06=(2.*a06);
+  a21=(a21/a06);
+  a18=(a18*a21);
+  a39=(a39-a18);
+  a40=(a40-a39);
+  a40=(a40/a46);
+  if (res[0]!=0) res[0][14]=a40;
+  a40=arg[4]? arg[4][21] : 0;
+  a39=(a02*a40);
+  a39=(a39-a38);
+  a38=(a05*a26);
+  a39=(a39-a38);
+  a38=(a07*a26);
+  a23=(a14+a23);
+  a23=sqrt(a23);
+  a38=(a38/a23);
+  a20=(a07*a20);
+  a20=(a20/a23);
+  a20=(a20/a23);
+  a23=(2.*a23);
+  a25=(a25/a23);
+  a20=(a20*a25);
+  a38=(a38-a20);
+  a39=(a39-a38);
+  a39=(a39/a46);
+  if (res[0]!=0) res[0][15]=a39;
+  a39=arg[4]? arg[4][22] : 0;
+  a38=(a02*a39);
+  a38=(a38-a01);
+  a01=(a05*a30);
+  a38=(a38-a01);
+  a01=(a07*a30);
+  a27=(a14+a27);
+  a27=sqrt(a27);
+  a01=(a01/a27);
+  a24=(a07*a24);
+  a24=(a24/a27);
+  a24=(a24/a27);
+  a27=(2.*a27);
+  a29=(a29/a27);
+  a24=(a24*a29);
+  a01=(a01-a24);
+  a38=(a38-a01);
+  a38=(a38/a46);
+  if (res[0]!=0) res[0][16]=a38;
+  a38=arg[4]? arg[4][23] : 0;
+  a01=(a02*a38);
+  a01=(a01-a17);
+  a17=(a05*a34);
+  a01=(a01-a17);
+  a17=(a07*a34);
+  a31=(a14+a31);
+  a31=sqrt(a31);
+  a17=(a17/a31);
+  a28=(a07*a28);
+  a28=(a28/a31);
+  a28=(a28/a31);
+  a31=(2.*a31);
+  a33=(a33/a31);
+  a28=(a28*a33);
+  a17=(a17-a28);
+  a01=(a01-a17);
+  a01=(a01/a46);
+  if (res[0]!=0) res[0][17]=a01;
+  a01=arg[4]? arg[4][24] : 0;
+  a02=(a02*a01);
+  a02=(a02-a19);
+  a05=(a05*a37);
+  a02=(a02-a05);
+  a05=(a07*a37);
+  a14=(a14+a35);
+  a14=sqrt(a14);
+  a05=(a05/a14);
+  a07=(a07*a32);
+  a07=(a07/a14);
+  a07=(a07/a14);
+  a14=(2.*a14);
+  a36=(a36/a14);
+  a07=(a07*a36);
+  a05=(a05-a07);
+  a02=(a02-a05);
+  a02=(a02/a46);
+  if (res[0]!=0) res[0][18]=a02;
+  a02=arg[4]? arg[4][25] : 0;
+  a46=arg[3]? arg[3][31] : 0;
+  a04=(a46*a04);
+  a04=(a02-a04);
+  a05=arg[3]? arg[3][33] : 0;
+  a10=(a05*a10);
+  a04=(a04-a10);
+  a10=arg[3]? arg[3][32] : 0;
+  a04=(a04/a10);
+  if (res[0]!=0) res[0][19]=a04;
+  a04=arg[4]? arg[4][26] : 0;
+  a44=(a46*a44);
+  a44=(a04-a44);
+  a22=(a05*a22);
+  a44=(a44-a22);
+  a44=(a44/a10);
+  if (res[0]!=0) res[0][20]=a44;
+  a44=arg[4]? arg[4][27] : 0;
+  a40=(a46*a40);
+  a40=(a44-a40);
+  a26=(a05*a26);
+  a40=(a40-a26);
+  a40=(a40/a10);
+  if (res[0]!=0) res[0][21]=a40;
+  a40=arg[4]? arg[4][28] : 0;
+  a39=(a46*a39);
+  a39=(a40-a39);
+  a30=(a05*a30);
+  a39=(a39-a30);
+  a39=(a39/a10);
+  if (res[0]!=0) res[0][22]=a39;
+  a39=arg[4]? arg[4][29] : 0;
+  a38=(a46*a38);
+  a38=(a39-a38);
+  a34=(a05*a34);
+  a38=(a38-a34);
+  a38=(a38/a10);
+  if (res[0]!=0) res[0][23]=a38;
+  a38=arg[4]? arg[4][30] : 0;
+  a46=(a46*a01);
+  a46=(a38-a46);
+  a05=(a05*a37);
+  a46=(a46-a05);
+  a46=(a46/a10);
+  if (res[0]!=0) res[0][24]=a46;
+  a46=arg[3]? arg[3][38] : 0;
+  a10=arg[5]? arg[5][0] : 0;
+  a10=(a46*a10);
+  a10=(a10-a02);
+  a02=arg[3]? arg[3][39] : 0;
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][25]=a10;
+  a10=arg[5]? arg[5][1] : 0;
+  a10=(a46*a10);
+  a10=(a10-a04);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][26]=a10;
+  a10=arg[5]? arg[5][2] : 0;
+  a10=(a46*a10);
+  a10=(a10-a44);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][27]=a10;
+  a10=arg[5]? arg[5][3] : 0;
+  a10=(a46*a10);
+  a10=(a10-a40);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][28]=a10;
+  a10=arg[5]? arg[5][4] : 0;
+  a10=(a46*a10);
+  a10=(a10-a39);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][29]=a10;
+  a10=arg[5]? arg[5][5] : 0;
+  a46=(a46*a10);
+  a46=(a46-a38);
+  a46=(a46/a02);
+  if (res[0]!=0) res[0][30]=a46;
+  return 0;
+}
+
+int hexa_x_paper_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_x_paper_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int hexa_x_paper_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void hexa_x_paper_kernel_dynamics_jvp_release(int mem) {
+}
+
+void hexa_x_paper_kernel_dynamics_jvp_incref(void) {
+}
+
+void hexa_x_paper_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int hexa_x_paper_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int hexa_x_paper_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real hexa_x_paper_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_paper_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_paper_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_paper_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_paper_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int hexa_x_paper_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_paper_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* hexa_x_paper_kernel_attitude:(x[31])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -2837,13 +3597,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_attitude_checkout(void) {
@@ -2913,8 +3673,198 @@ int hexa_x_paper_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
   return 0;
 }
 
+/* hexa_x_paper_kernel_attitude_jvp:(x[31],dx[31])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int hexa_x_paper_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_x_paper_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int hexa_x_paper_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void hexa_x_paper_kernel_attitude_jvp_release(int mem) {
+}
+
+void hexa_x_paper_kernel_attitude_jvp_incref(void) {
+}
+
+void hexa_x_paper_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int hexa_x_paper_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int hexa_x_paper_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real hexa_x_paper_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* hexa_x_paper_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* hexa_x_paper_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_paper_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* hexa_x_paper_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int hexa_x_paper_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int hexa_x_paper_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* hexa_x_paper_kernel_ground:(x[31])->(x_ground[31]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -2995,13 +3945,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_ground_checkout(void) {
@@ -3072,7 +4022,7 @@ int hexa_x_paper_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 /* hexa_x_paper_kernel_mixer:(p[41])->(A[4x6],B[4x6]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][28] : 0;
@@ -3169,14 +4119,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_mixer_checkout(void) {
@@ -3249,7 +4199,7 @@ int hexa_x_paper_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* hexa_x_paper_kernel_allocation:(wrench[4],p[41])->(F[6]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3599,14 +4549,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_allocation_checkout(void) {
@@ -3679,7 +4629,7 @@ int hexa_x_paper_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* hexa_x_paper_kernel_hover_trim:(z,p[41])->(x[31],u[6]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4221,7 +5171,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -4229,7 +5179,7 @@ int hexa_x_paper_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_r
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_hover_trim_checkout(void) {
@@ -4304,7 +5254,7 @@ int hexa_x_paper_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* hexa_x_paper_kernel_thrust_to_command:(F[6],p[41])->(u[6]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][0] : 0;
@@ -4465,14 +5415,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int hexa_x_paper_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_thrust_to_command_checkout(void) {
@@ -4545,7 +5495,7 @@ int hexa_x_paper_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* hexa_x_paper_kernel_actuators:(omega[6],i[6],U[6],u[6],air[18],height[6],air_c[3],battery[0],p[41])->(force[18],drag[6],shaft[6],di_dt[6],dU_dt[6],body_force[3],battery_rate[0]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=0.;
@@ -4748,7 +5698,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_x_paper_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* i, const casadi_real* U, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* battery, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* shaft, casadi_real* di_dt, casadi_real* dU_dt, casadi_real* body_force, casadi_real* battery_rate, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -4768,7 +5718,7 @@ int hexa_x_paper_kernel_actuators_unrolled(const casadi_real* omega, const casad
   res[4] = dU_dt;
   res[5] = body_force;
   res[6] = battery_rate;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_actuators_checkout(void) {
@@ -4867,7 +5817,7 @@ int hexa_x_paper_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 }
 
 /* hexa_x_paper_kernel_dynamics_setup:(i0[41])->(o0[14]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][40] : 0;
   a01=arg[0]? arg[0][0] : 0;
@@ -4936,13 +5886,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_x_paper_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_dynamics_setup_checkout(void) {
@@ -5013,7 +5963,7 @@ int hexa_x_paper_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* hexa_x_paper_kernel_dynamics_fast:(i0[31],i1[6],i2[3],i3[41],i4[14])->(o0[31]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5438,7 +6388,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int hexa_x_paper_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -5448,7 +6398,7 @@ int hexa_x_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casa
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int hexa_x_paper_kernel_dynamics_fast_checkout(void) {

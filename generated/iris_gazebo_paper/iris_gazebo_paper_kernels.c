@@ -22,6 +22,8 @@
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
+#define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -4416,8 +4418,1206 @@ int iris_gazebo_paper_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz
   return 0;
 }
 
-/* iris_gazebo_paper_kernel_attitude:(x[17])->(euler[3]) */
+/* iris_gazebo_paper_kernel_dynamics_jvp:(x[17],u[4],d[3],p[36],dx[17],du[4],dd[3])->(dxdot[17]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104;
+  a000=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a000;
+  a001=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a001;
+  a002=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a002;
+  a003=arg[0]? arg[0][6] : 0;
+  a004=(2.*a003);
+  a005=arg[0]? arg[0][8] : 0;
+  a006=(a004*a005);
+  a007=arg[0]? arg[0][9] : 0;
+  a008=(2.*a007);
+  a009=arg[0]? arg[0][7] : 0;
+  a010=(a008*a009);
+  a010=(a006+a010);
+  a011=0.;
+  a012=1.;
+  a013=(a004*a009);
+  a014=-2.;
+  a015=(a014*a005);
+  a016=(a015*a007);
+  a016=(a013+a016);
+  a017=arg[0]? arg[0][4] : 0;
+  a018=arg[2]? arg[2][1] : 0;
+  a017=(a017-a018);
+  a018=(a016*a017);
+  a019=arg[0]? arg[0][3] : 0;
+  a020=arg[2]? arg[2][0] : 0;
+  a019=(a019-a020);
+  a020=(a010*a019);
+  a018=(a018-a020);
+  a021=arg[0]? arg[0][5] : 0;
+  a022=arg[2]? arg[2][2] : 0;
+  a021=(a021-a022);
+  a022=casadi_sq(a005);
+  a022=(2.*a022);
+  a023=-1.;
+  a024=casadi_sq(a009);
+  a024=(2.*a024);
+  a023=(a023+a024);
+  a024=(a022+a023);
+  a025=(a021*a024);
+  a018=(a018+a025);
+  a025=arg[3]? arg[3][7] : 0;
+  a026=arg[0]? arg[0][11] : 0;
+  a027=(a025*a026);
+  a028=(a018+a027);
+  a029=arg[3]? arg[3][11] : 0;
+  a030=arg[0]? arg[0][10] : 0;
+  a031=(a029*a030);
+  a028=(a028-a031);
+  a032=casadi_fabs(a028);
+  a033=arg[3]? arg[3][29] : 0;
+  a032=(a032/a033);
+  a032=(a012-a032);
+  a034=casadi_fmax(a011,a032);
+  a035=arg[3]? arg[3][22] : 0;
+  a036=arg[0]? arg[0][13] : 0;
+  a037=casadi_fabs(a036);
+  a038=arg[4]? arg[4][13] : 0;
+  a039=(a037*a038);
+  a040=casadi_sign(a036);
+  a040=(a040*a038);
+  a040=(a036*a040);
+  a039=(a039+a040);
+  a040=(a035*a039);
+  a040=(a034*a040);
+  a037=(a036*a037);
+  a037=(a037*a035);
+  a041=(a011<=a032);
+  a032=(a032<=a011);
+  a032=(a032+a041);
+  a041=(a041/a032);
+  a028=casadi_sign(a028);
+  a032=arg[4]? arg[4][6] : 0;
+  a042=(2.*a032);
+  a043=(a009*a042);
+  a044=arg[4]? arg[4][7] : 0;
+  a045=(a004*a044);
+  a043=(a043+a045);
+  a045=arg[4]? arg[4][8] : 0;
+  a014=(a014*a045);
+  a014=(a007*a014);
+  a046=arg[4]? arg[4][9] : 0;
+  a015=(a015*a046);
+  a014=(a014+a015);
+  a014=(a043+a014);
+  a015=(a017*a014);
+  a047=arg[6]? arg[6][1] : 0;
+  a001=(a001-a047);
+  a047=(a016*a001);
+  a015=(a015+a047);
+  a047=(a005*a042);
+  a048=(a004*a045);
+  a047=(a047+a048);
+  a048=(2.*a046);
+  a049=(a009*a048);
+  a050=(a008*a044);
+  a049=(a049+a050);
+  a049=(a047+a049);
+  a050=(a019*a049);
+  a051=arg[6]? arg[6][0] : 0;
+  a000=(a000-a051);
+  a051=(a010*a000);
+  a050=(a050+a051);
+  a015=(a015-a050);
+  a051=arg[6]? arg[6][2] : 0;
+  a002=(a002-a051);
+  a051=(a024*a002);
+  a052=(2.*a005);
+  a052=(a052*a045);
+  a052=(2.*a052);
+  a053=(2.*a009);
+  a053=(a053*a044);
+  a053=(2.*a053);
+  a054=(a052+a053);
+  a055=(a021*a054);
+  a051=(a051+a055);
+  a015=(a015+a051);
+  a051=arg[4]? arg[4][11] : 0;
+  a055=(a025*a051);
+  a056=(a015+a055);
+  a057=arg[4]? arg[4][10] : 0;
+  a058=(a029*a057);
+  a056=(a056-a058);
+  a028=(a028*a056);
+  a028=(a028/a033);
+  a041=(a041*a028);
+  a041=(a037*a041);
+  a040=(a040-a041);
+  a041=(a016*a017);
+  a020=(a020-a041);
+  a041=(a021*a024);
+  a020=(a020-a041);
+  a031=(a020+a031);
+  a031=(a031-a027);
+  a027=arg[3]? arg[3][32] : 0;
+  a041=(a027*a038);
+  a041=(a031*a041);
+  a028=(a027*a036);
+  a056=(a017*a014);
+  a059=(a016*a001);
+  a056=(a056+a059);
+  a050=(a050-a056);
+  a056=(a024*a002);
+  a059=(a021*a054);
+  a056=(a056+a059);
+  a050=(a050-a056);
+  a058=(a050+a058);
+  a058=(a058-a055);
+  a058=(a028*a058);
+  a041=(a041+a058);
+  a040=(a040-a041);
+  a041=(a010*a040);
+  a037=(a037*a034);
+  a028=(a028*a031);
+  a037=(a037-a028);
+  a028=(a037*a049);
+  a041=(a041+a028);
+  a028=arg[3]? arg[3][8] : 0;
+  a031=(a028*a026);
+  a034=(a018+a031);
+  a058=arg[3]? arg[3][12] : 0;
+  a055=(a058*a030);
+  a034=(a034-a055);
+  a056=casadi_fabs(a034);
+  a056=(a056/a033);
+  a056=(a012-a056);
+  a059=casadi_fmax(a011,a056);
+  a060=arg[0]? arg[0][14] : 0;
+  a061=casadi_fabs(a060);
+  a062=arg[4]? arg[4][14] : 0;
+  a063=(a061*a062);
+  a064=casadi_sign(a060);
+  a064=(a064*a062);
+  a064=(a060*a064);
+  a063=(a063+a064);
+  a064=(a035*a063);
+  a064=(a059*a064);
+  a061=(a060*a061);
+  a061=(a061*a035);
+  a065=(a011<=a056);
+  a056=(a056<=a011);
+  a056=(a056+a065);
+  a065=(a065/a056);
+  a034=casadi_sign(a034);
+  a056=(a028*a051);
+  a066=(a015+a056);
+  a067=(a058*a057);
+  a066=(a066-a067);
+  a034=(a034*a066);
+  a034=(a034/a033);
+  a065=(a065*a034);
+  a065=(a061*a065);
+  a064=(a064-a065);
+  a055=(a020+a055);
+  a055=(a055-a031);
+  a031=(a027*a062);
+  a031=(a055*a031);
+  a065=(a027*a060);
+  a067=(a050+a067);
+  a067=(a067-a056);
+  a067=(a065*a067);
+  a031=(a031+a067);
+  a064=(a064-a031);
+  a031=(a010*a064);
+  a061=(a061*a059);
+  a065=(a065*a055);
+  a061=(a061-a065);
+  a065=(a061*a049);
+  a031=(a031+a065);
+  a041=(a041+a031);
+  a031=arg[3]? arg[3][9] : 0;
+  a065=(a031*a026);
+  a055=(a018+a065);
+  a059=arg[3]? arg[3][13] : 0;
+  a067=(a059*a030);
+  a055=(a055-a067);
+  a056=casadi_fabs(a055);
+  a056=(a056/a033);
+  a056=(a012-a056);
+  a034=casadi_fmax(a011,a056);
+  a066=arg[0]? arg[0][15] : 0;
+  a068=casadi_sign(a066);
+  a069=arg[4]? arg[4][15] : 0;
+  a068=(a068*a069);
+  a070=(a035*a068);
+  a070=(a066*a070);
+  a071=casadi_fabs(a066);
+  a072=(a071*a035);
+  a073=(a072*a069);
+  a070=(a070+a073);
+  a070=(a034*a070);
+  a072=(a072*a066);
+  a073=(a011<=a056);
+  a056=(a056<=a011);
+  a056=(a056+a073);
+  a073=(a073/a056);
+  a055=casadi_sign(a055);
+  a056=(a031*a051);
+  a074=(a015+a056);
+  a075=(a059*a057);
+  a074=(a074-a075);
+  a055=(a055*a074);
+  a055=(a055/a033);
+  a073=(a073*a055);
+  a073=(a072*a073);
+  a070=(a070-a073);
+  a067=(a020+a067);
+  a067=(a067-a065);
+  a065=(a027*a069);
+  a065=(a067*a065);
+  a073=(a027*a066);
+  a075=(a050+a075);
+  a075=(a075-a056);
+  a075=(a073*a075);
+  a065=(a065+a075);
+  a070=(a070-a065);
+  a065=(a010*a070);
+  a072=(a072*a034);
+  a073=(a073*a067);
+  a072=(a072-a073);
+  a073=(a072*a049);
+  a065=(a065+a073);
+  a041=(a041+a065);
+  a065=arg[3]? arg[3][10] : 0;
+  a073=(a065*a026);
+  a018=(a018+a073);
+  a067=arg[3]? arg[3][14] : 0;
+  a034=(a067*a030);
+  a018=(a018-a034);
+  a075=casadi_fabs(a018);
+  a075=(a075/a033);
+  a075=(a012-a075);
+  a056=casadi_fmax(a011,a075);
+  a055=arg[0]? arg[0][16] : 0;
+  a074=casadi_sign(a055);
+  a076=arg[4]? arg[4][16] : 0;
+  a074=(a074*a076);
+  a077=(a035*a074);
+  a077=(a055*a077);
+  a078=casadi_fabs(a055);
+  a035=(a078*a035);
+  a079=(a035*a076);
+  a077=(a077+a079);
+  a077=(a056*a077);
+  a035=(a035*a055);
+  a079=(a011<=a075);
+  a075=(a075<=a011);
+  a075=(a075+a079);
+  a079=(a079/a075);
+  a018=casadi_sign(a018);
+  a075=(a065*a051);
+  a015=(a015+a075);
+  a080=(a067*a057);
+  a015=(a015-a080);
+  a018=(a018*a015);
+  a018=(a018/a033);
+  a079=(a079*a018);
+  a079=(a035*a079);
+  a077=(a077-a079);
+  a034=(a020+a034);
+  a034=(a034-a073);
+  a073=(a027*a076);
+  a073=(a034*a073);
+  a027=(a027*a055);
+  a080=(a050+a080);
+  a080=(a080-a075);
+  a080=(a027*a080);
+  a073=(a073+a080);
+  a077=(a077-a073);
+  a073=(a010*a077);
+  a035=(a035*a056);
+  a027=(a027*a034);
+  a035=(a035-a027);
+  a027=(a035*a049);
+  a073=(a073+a027);
+  a041=(a041+a073);
+  a012=(a012-a022);
+  a022=casadi_sq(a007);
+  a022=(2.*a022);
+  a012=(a012-a022);
+  a073=arg[3]? arg[3][33] : 0;
+  a027=1.0000000000000001e-18;
+  a034=casadi_sq(a020);
+  a027=(a027+a034);
+  a034=(a008*a005);
+  a013=(a013+a034);
+  a034=(a021*a013);
+  a056=(2.*a009);
+  a080=(a056*a005);
+  a075=(a004*a007);
+  a079=(a080-a075);
+  a018=(a079*a019);
+  a034=(a034+a018);
+  a023=(a023+a022);
+  a022=(a023*a017);
+  a034=(a034-a022);
+  a022=casadi_sq(a034);
+  a027=(a027+a022);
+  a022=(2.*a009);
+  a018=(a022*a007);
+  a018=(a018-a006);
+  a006=(a021*a018);
+  a033=(a012*a019);
+  a006=(a006+a033);
+  a075=(a075+a080);
+  a080=(a075*a017);
+  a006=(a006+a080);
+  a080=casadi_sq(a006);
+  a027=(a027+a080);
+  a027=sqrt(a027);
+  a080=(a018*a002);
+  a033=(2.*a044);
+  a033=(a007*a033);
+  a022=(a022*a046);
+  a033=(a033+a022);
+  a033=(a033-a047);
+  a047=(a021*a033);
+  a080=(a080+a047);
+  a047=(a012*a000);
+  a022=(2.*a007);
+  a022=(a022*a046);
+  a022=(2.*a022);
+  a052=(a052+a022);
+  a015=(a019*a052);
+  a047=(a047-a015);
+  a080=(a080+a047);
+  a042=(a007*a042);
+  a004=(a004*a046);
+  a042=(a042+a004);
+  a004=(2.*a044);
+  a004=(a005*a004);
+  a056=(a056*a045);
+  a004=(a004+a056);
+  a056=(a042+a004);
+  a047=(a017*a056);
+  a015=(a075*a001);
+  a047=(a047+a015);
+  a080=(a080+a047);
+  a047=(a027*a080);
+  a015=(2.*a020);
+  a015=(a015*a050);
+  a081=(2.*a034);
+  a002=(a013*a002);
+  a048=(a005*a048);
+  a008=(a008*a045);
+  a048=(a048+a008);
+  a043=(a043+a048);
+  a021=(a021*a043);
+  a002=(a002+a021);
+  a004=(a004-a042);
+  a019=(a019*a004);
+  a000=(a079*a000);
+  a019=(a019+a000);
+  a002=(a002+a019);
+  a053=(a053+a022);
+  a017=(a017*a053);
+  a001=(a023*a001);
+  a017=(a017+a001);
+  a002=(a002-a017);
+  a081=(a081*a002);
+  a015=(a015+a081);
+  a081=(2.*a006);
+  a081=(a081*a080);
+  a015=(a015+a081);
+  a081=(2.*a027);
+  a015=(a015/a081);
+  a081=(a006*a015);
+  a047=(a047+a081);
+  a047=(a073*a047);
+  a081=(a012*a047);
+  a017=(a006*a027);
+  a017=(a017*a073);
+  a073=(a017*a052);
+  a081=(a081-a073);
+  a041=(a041-a081);
+  a081=arg[3]? arg[3][15] : 0;
+  a073=(a081*a026);
+  a073=(a006+a073);
+  a001=arg[0]? arg[0][12] : 0;
+  a022=(a029*a001);
+  a073=(a073-a022);
+  a022=arg[3]? arg[3][31] : 0;
+  a019=(a022*a038);
+  a000=(a073*a019);
+  a042=(a022*a036);
+  a021=(a081*a051);
+  a021=(a080+a021);
+  a048=arg[4]? arg[4][12] : 0;
+  a008=(a029*a048);
+  a021=(a021-a008);
+  a008=(a042*a021);
+  a000=(a000+a008);
+  a008=(a012*a000);
+  a082=(a042*a073);
+  a083=(a082*a052);
+  a008=(a008-a083);
+  a041=(a041-a008);
+  a008=arg[3]? arg[3][16] : 0;
+  a083=(a008*a026);
+  a083=(a006+a083);
+  a084=(a058*a001);
+  a083=(a083-a084);
+  a084=(a022*a062);
+  a085=(a083*a084);
+  a086=(a022*a060);
+  a087=(a008*a051);
+  a087=(a080+a087);
+  a088=(a058*a048);
+  a087=(a087-a088);
+  a088=(a086*a087);
+  a085=(a085+a088);
+  a088=(a012*a085);
+  a089=(a086*a083);
+  a090=(a089*a052);
+  a088=(a088-a090);
+  a041=(a041-a088);
+  a088=arg[3]? arg[3][17] : 0;
+  a090=(a088*a026);
+  a090=(a006+a090);
+  a091=(a059*a001);
+  a090=(a090-a091);
+  a091=(a022*a069);
+  a092=(a090*a091);
+  a093=(a022*a066);
+  a094=(a088*a051);
+  a094=(a080+a094);
+  a095=(a059*a048);
+  a094=(a094-a095);
+  a095=(a093*a094);
+  a092=(a092+a095);
+  a095=(a012*a092);
+  a096=(a093*a090);
+  a097=(a096*a052);
+  a095=(a095-a097);
+  a041=(a041-a095);
+  a095=arg[3]? arg[3][18] : 0;
+  a097=(a095*a026);
+  a006=(a006+a097);
+  a097=(a067*a001);
+  a006=(a006-a097);
+  a097=(a022*a076);
+  a098=(a006*a097);
+  a099=(a022*a055);
+  a100=(a095*a051);
+  a080=(a080+a100);
+  a100=(a067*a048);
+  a080=(a080-a100);
+  a100=(a099*a080);
+  a098=(a098+a100);
+  a012=(a012*a098);
+  a100=(a099*a006);
+  a052=(a100*a052);
+  a012=(a012-a052);
+  a041=(a041-a012);
+  a012=(a034*a027);
+  a052=arg[3]? arg[3][34] : 0;
+  a012=(a012*a052);
+  a101=(a012*a004);
+  a102=(a027*a002);
+  a103=(a034*a015);
+  a102=(a102+a103);
+  a052=(a052*a102);
+  a102=(a079*a052);
+  a101=(a101+a102);
+  a041=(a041-a101);
+  a101=(a025*a001);
+  a101=(a034+a101);
+  a102=(a081*a030);
+  a101=(a101-a102);
+  a102=(a042*a101);
+  a103=(a102*a004);
+  a101=(a101*a019);
+  a019=(a025*a048);
+  a019=(a002+a019);
+  a104=(a081*a057);
+  a019=(a019-a104);
+  a042=(a042*a019);
+  a101=(a101+a042);
+  a042=(a079*a101);
+  a103=(a103+a042);
+  a041=(a041-a103);
+  a103=(a028*a001);
+  a103=(a034+a103);
+  a042=(a008*a030);
+  a103=(a103-a042);
+  a042=(a086*a103);
+  a019=(a042*a004);
+  a103=(a103*a084);
+  a084=(a028*a048);
+  a084=(a002+a084);
+  a104=(a008*a057);
+  a084=(a084-a104);
+  a086=(a086*a084);
+  a103=(a103+a086);
+  a086=(a079*a103);
+  a019=(a019+a086);
+  a041=(a041-a019);
+  a019=(a031*a001);
+  a019=(a034+a019);
+  a086=(a088*a030);
+  a019=(a019-a086);
+  a086=(a093*a019);
+  a084=(a086*a004);
+  a019=(a019*a091);
+  a091=(a031*a048);
+  a091=(a002+a091);
+  a104=(a088*a057);
+  a091=(a091-a104);
+  a093=(a093*a091);
+  a019=(a019+a093);
+  a093=(a079*a019);
+  a084=(a084+a093);
+  a041=(a041-a084);
+  a084=(a065*a001);
+  a034=(a034+a084);
+  a084=(a095*a030);
+  a034=(a034-a084);
+  a084=(a099*a034);
+  a004=(a084*a004);
+  a034=(a034*a097);
+  a097=(a065*a048);
+  a002=(a002+a097);
+  a097=(a095*a057);
+  a002=(a002-a097);
+  a099=(a099*a002);
+  a034=(a034+a099);
+  a079=(a079*a034);
+  a004=(a004+a079);
+  a041=(a041-a004);
+  a004=(a020*a027);
+  a079=arg[3]? arg[3][35] : 0;
+  a004=(a004*a079);
+  a049=(a004*a049);
+  a027=(a027*a050);
+  a020=(a020*a015);
+  a027=(a027+a020);
+  a079=(a079*a027);
+  a010=(a010*a079);
+  a049=(a049+a010);
+  a041=(a041-a049);
+  a049=arg[3]? arg[3][0] : 0;
+  a041=(a041/a049);
+  if (res[0]!=0) res[0][3]=a041;
+  a041=(a004*a014);
+  a010=(a016*a079);
+  a041=(a041+a010);
+  a010=(a037*a014);
+  a027=(a016*a040);
+  a010=(a010+a027);
+  a027=(a061*a014);
+  a020=(a016*a064);
+  a027=(a027+a020);
+  a010=(a010+a027);
+  a027=(a072*a014);
+  a020=(a016*a070);
+  a027=(a027+a020);
+  a010=(a010+a027);
+  a014=(a035*a014);
+  a016=(a016*a077);
+  a014=(a014+a016);
+  a010=(a010+a014);
+  a041=(a041-a010);
+  a010=(a012*a053);
+  a014=(a023*a052);
+  a010=(a010+a014);
+  a041=(a041+a010);
+  a010=(a102*a053);
+  a014=(a023*a101);
+  a010=(a010+a014);
+  a041=(a041+a010);
+  a010=(a042*a053);
+  a014=(a023*a103);
+  a010=(a010+a014);
+  a041=(a041+a010);
+  a010=(a086*a053);
+  a014=(a023*a019);
+  a010=(a010+a014);
+  a041=(a041+a010);
+  a053=(a084*a053);
+  a023=(a023*a034);
+  a053=(a053+a023);
+  a041=(a041+a053);
+  a053=(a017*a056);
+  a023=(a075*a047);
+  a053=(a053+a023);
+  a041=(a041-a053);
+  a053=(a082*a056);
+  a023=(a075*a000);
+  a053=(a053+a023);
+  a041=(a041-a053);
+  a053=(a089*a056);
+  a023=(a075*a085);
+  a053=(a053+a023);
+  a041=(a041-a053);
+  a053=(a096*a056);
+  a023=(a075*a092);
+  a053=(a053+a023);
+  a041=(a041-a053);
+  a056=(a100*a056);
+  a075=(a075*a098);
+  a056=(a056+a075);
+  a041=(a041-a056);
+  a041=(a041/a049);
+  if (res[0]!=0) res[0][4]=a041;
+  a004=(a004*a054);
+  a079=(a024*a079);
+  a004=(a004+a079);
+  a037=(a037*a054);
+  a079=(a024*a040);
+  a037=(a037+a079);
+  a061=(a061*a054);
+  a079=(a024*a064);
+  a061=(a061+a079);
+  a037=(a037+a061);
+  a072=(a072*a054);
+  a061=(a024*a070);
+  a072=(a072+a061);
+  a037=(a037+a072);
+  a035=(a035*a054);
+  a024=(a024*a077);
+  a035=(a035+a024);
+  a037=(a037+a035);
+  a004=(a004-a037);
+  a012=(a012*a043);
+  a052=(a013*a052);
+  a012=(a012+a052);
+  a004=(a004-a012);
+  a102=(a102*a043);
+  a012=(a013*a101);
+  a102=(a102+a012);
+  a004=(a004-a102);
+  a042=(a042*a043);
+  a102=(a013*a103);
+  a042=(a042+a102);
+  a004=(a004-a042);
+  a086=(a086*a043);
+  a042=(a013*a019);
+  a086=(a086+a042);
+  a004=(a004-a086);
+  a084=(a084*a043);
+  a013=(a013*a034);
+  a084=(a084+a013);
+  a004=(a004-a084);
+  a017=(a017*a033);
+  a047=(a018*a047);
+  a017=(a017+a047);
+  a004=(a004-a017);
+  a082=(a082*a033);
+  a017=(a018*a000);
+  a082=(a082+a017);
+  a004=(a004-a082);
+  a089=(a089*a033);
+  a082=(a018*a085);
+  a089=(a089+a082);
+  a004=(a004-a089);
+  a096=(a096*a033);
+  a089=(a018*a092);
+  a096=(a096+a089);
+  a004=(a004-a096);
+  a100=(a100*a033);
+  a018=(a018*a098);
+  a100=(a100+a018);
+  a004=(a004-a100);
+  a004=(a004/a049);
+  if (res[0]!=0) res[0][5]=a004;
+  a004=5.0000000000000000e-01;
+  a049=(a004*a057);
+  a100=(a009*a049);
+  a018=(a004*a030);
+  a033=(a018*a044);
+  a100=(a100+a033);
+  a033=(a004*a045);
+  a096=(a026*a033);
+  a089=(a004*a005);
+  a082=(a089*a051);
+  a096=(a096+a082);
+  a100=(a100+a096);
+  a096=(a004*a046);
+  a082=(a001*a096);
+  a017=(a004*a007);
+  a047=(a017*a048);
+  a082=(a082+a047);
+  a100=(a100+a082);
+  a100=(-a100);
+  if (res[0]!=0) res[0][6]=a100;
+  a100=(a003*a049);
+  a082=(a018*a032);
+  a100=(a100+a082);
+  a033=(a001*a033);
+  a089=(a089*a048);
+  a033=(a033+a089);
+  a100=(a100+a033);
+  a096=(a026*a096);
+  a017=(a017*a051);
+  a096=(a096+a017);
+  a100=(a100-a096);
+  if (res[0]!=0) res[0][7]=a100;
+  a007=(a007*a049);
+  a046=(a018*a046);
+  a007=(a007+a046);
+  a032=(a004*a032);
+  a046=(a026*a032);
+  a003=(a004*a003);
+  a100=(a003*a051);
+  a046=(a046+a100);
+  a007=(a007+a046);
+  a044=(a004*a044);
+  a046=(a001*a044);
+  a004=(a004*a009);
+  a009=(a004*a048);
+  a046=(a046+a009);
+  a007=(a007-a046);
+  if (res[0]!=0) res[0][8]=a007;
+  a032=(a001*a032);
+  a003=(a003*a048);
+  a032=(a032+a003);
+  a044=(a026*a044);
+  a004=(a004*a051);
+  a044=(a044+a004);
+  a032=(a032+a044);
+  a005=(a005*a049);
+  a018=(a018*a045);
+  a005=(a005+a018);
+  a032=(a032-a005);
+  if (res[0]!=0) res[0][9]=a032;
+  a032=arg[3]? arg[3][4] : 0;
+  a005=arg[3]? arg[3][6] : 0;
+  a018=(a032*a005);
+  a045=arg[3]? arg[3][5] : 0;
+  a049=arg[3]? arg[3][2] : 0;
+  a044=(a045*a049);
+  a018=(a018-a044);
+  a044=arg[3]? arg[3][1] : 0;
+  a004=(a044*a057);
+  a003=(a032*a051);
+  a004=(a004+a003);
+  a003=(a045*a048);
+  a004=(a004+a003);
+  a003=(a026*a004);
+  a007=(a044*a030);
+  a046=(a032*a026);
+  a007=(a007+a046);
+  a046=(a045*a001);
+  a007=(a007+a046);
+  a046=(a007*a051);
+  a003=(a003+a046);
+  a046=arg[3]? arg[3][23] : 0;
+  a039=(a046*a039);
+  a003=(a003-a039);
+  a063=(a046*a063);
+  a003=(a003-a063);
+  a063=(a025*a101);
+  a003=(a003-a063);
+  a063=(a028*a103);
+  a003=(a003-a063);
+  a063=(a031*a019);
+  a003=(a003-a063);
+  a063=(a065*a034);
+  a003=(a003-a063);
+  a063=(a032*a057);
+  a039=(a049*a051);
+  a063=(a063+a039);
+  a039=(a005*a048);
+  a063=(a063+a039);
+  a039=(a030*a063);
+  a009=(a032*a030);
+  a100=(a049*a026);
+  a009=(a009+a100);
+  a100=(a005*a001);
+  a009=(a009+a100);
+  a100=(a009*a057);
+  a039=(a039+a100);
+  a003=(a003-a039);
+  a068=(a046*a068);
+  a068=(a066*a068);
+  a071=(a071*a046);
+  a071=(a071*a069);
+  a068=(a068+a071);
+  a003=(a003+a068);
+  a074=(a046*a074);
+  a074=(a055*a074);
+  a078=(a078*a046);
+  a078=(a078*a076);
+  a074=(a074+a078);
+  a003=(a003+a074);
+  a021=(a022*a021);
+  a021=(a036*a021);
+  a073=(a073*a022);
+  a073=(a073*a038);
+  a021=(a021+a073);
+  a021=(a029*a021);
+  a003=(a003+a021);
+  a087=(a022*a087);
+  a087=(a060*a087);
+  a083=(a083*a022);
+  a083=(a083*a062);
+  a087=(a087+a083);
+  a087=(a058*a087);
+  a003=(a003+a087);
+  a094=(a022*a094);
+  a094=(a066*a094);
+  a090=(a090*a022);
+  a090=(a090*a069);
+  a094=(a094+a090);
+  a094=(a059*a094);
+  a003=(a003+a094);
+  a080=(a022*a080);
+  a080=(a055*a080);
+  a006=(a006*a022);
+  a006=(a006*a076);
+  a080=(a080+a006);
+  a080=(a067*a080);
+  a003=(a003+a080);
+  a080=(a018*a003);
+  a006=(a045*a005);
+  a022=arg[3]? arg[3][3] : 0;
+  a094=(a032*a022);
+  a006=(a006-a094);
+  a094=(a045*a057);
+  a090=(a005*a051);
+  a094=(a094+a090);
+  a090=(a022*a048);
+  a094=(a094+a090);
+  a090=(a030*a094);
+  a087=(a045*a030);
+  a083=(a005*a026);
+  a087=(a087+a083);
+  a083=(a022*a001);
+  a087=(a087+a083);
+  a083=(a087*a057);
+  a090=(a090+a083);
+  a025=(a025*a040);
+  a090=(a090-a025);
+  a028=(a028*a064);
+  a090=(a090-a028);
+  a031=(a031*a070);
+  a090=(a090-a031);
+  a065=(a065*a077);
+  a090=(a090-a065);
+  a000=(a081*a000);
+  a090=(a090-a000);
+  a085=(a008*a085);
+  a090=(a090-a085);
+  a092=(a088*a092);
+  a090=(a090-a092);
+  a098=(a095*a098);
+  a090=(a090-a098);
+  a004=(a001*a004);
+  a007=(a007*a048);
+  a004=(a004+a007);
+  a090=(a090-a004);
+  a004=arg[3]? arg[3][24] : 0;
+  a007=(a004*a057);
+  a098=(a066*a007);
+  a092=(a004*a030);
+  a085=(a092*a069);
+  a098=(a098+a085);
+  a090=(a090-a098);
+  a007=(a055*a007);
+  a092=(a092*a076);
+  a007=(a007+a092);
+  a090=(a090-a007);
+  a007=(a004*a038);
+  a007=(a030*a007);
+  a092=(a004*a036);
+  a092=(a092*a057);
+  a007=(a007+a092);
+  a090=(a090+a007);
+  a007=(a004*a062);
+  a030=(a030*a007);
+  a007=(a004*a060);
+  a007=(a007*a057);
+  a030=(a030+a007);
+  a090=(a090+a030);
+  a030=(a006*a090);
+  a080=(a080+a030);
+  a030=(a049*a022);
+  a007=casadi_sq(a005);
+  a030=(a030-a007);
+  a029=(a029*a040);
+  a058=(a058*a064);
+  a029=(a029+a058);
+  a059=(a059*a070);
+  a029=(a029+a059);
+  a067=(a067*a077);
+  a029=(a029+a067);
+  a081=(a081*a101);
+  a029=(a029+a081);
+  a008=(a008*a103);
+  a029=(a029+a008);
+  a088=(a088*a019);
+  a029=(a029+a088);
+  a095=(a095*a034);
+  a029=(a029+a095);
+  a001=(a001*a063);
+  a009=(a009*a048);
+  a001=(a001+a009);
+  a029=(a029+a001);
+  a001=(a004*a051);
+  a009=(a066*a001);
+  a004=(a004*a026);
+  a048=(a004*a069);
+  a009=(a009+a048);
+  a029=(a029+a009);
+  a009=(a055*a001);
+  a048=(a004*a076);
+  a009=(a009+a048);
+  a029=(a029+a009);
+  a026=(a026*a094);
+  a087=(a087*a051);
+  a026=(a026+a087);
+  a029=(a029-a026);
+  a026=(a036*a001);
+  a087=(a004*a038);
+  a026=(a026+a087);
+  a029=(a029-a026);
+  a001=(a060*a001);
+  a004=(a004*a062);
+  a001=(a001+a004);
+  a029=(a029-a001);
+  a030=(a030*a029);
+  a080=(a080+a030);
+  a030=(a044*a049);
+  a030=(a030*a022);
+  a007=(a007*a044);
+  a001=casadi_sq(a045);
+  a004=(a001*a049);
+  a007=(a007+a004);
+  a004=casadi_sq(a032);
+  a026=(a004*a022);
+  a007=(a007+a026);
+  a030=(a030-a007);
+  a007=(2.*a032);
+  a007=(a007*a045);
+  a007=(a007*a005);
+  a030=(a030+a007);
+  a080=(a080/a030);
+  if (res[0]!=0) res[0][10]=a080;
+  a006=(a006*a029);
+  a032=(a032*a045);
+  a005=(a044*a005);
+  a032=(a032-a005);
+  a005=(a032*a003);
+  a006=(a006+a005);
+  a022=(a044*a022);
+  a022=(a022-a001);
+  a022=(a022*a090);
+  a006=(a006+a022);
+  a006=(a006/a030);
+  if (res[0]!=0) res[0][11]=a006;
+  a018=(a018*a029);
+  a032=(a032*a090);
+  a018=(a018+a032);
+  a044=(a044*a049);
+  a044=(a044-a004);
+  a044=(a044*a003);
+  a018=(a018+a044);
+  a018=(a018/a030);
+  if (res[0]!=0) res[0][12]=a018;
+  a018=arg[3]? arg[3][26] : 0;
+  a036=(a018-a036);
+  a030=arg[3]? arg[3][25] : 0;
+  a044=arg[1]? arg[1][0] : 0;
+  a044=(a030*a044);
+  a036=(a036+a044);
+  a044=(a036<=a011);
+  a003=(a011<=a036);
+  a003=(a003+a044);
+  a044=(a044/a003);
+  a003=arg[5]? arg[5][0] : 0;
+  a003=(a030*a003);
+  a003=(a003-a038);
+  a044=(a044*a003);
+  a038=arg[3]? arg[3][28] : 0;
+  a044=(a044/a038);
+  a004=(a011<=a036);
+  a036=(a036<=a011);
+  a036=(a036+a004);
+  a004=(a004/a036);
+  a004=(a004*a003);
+  a003=arg[3]? arg[3][27] : 0;
+  a004=(a004/a003);
+  a044=(a044+a004);
+  if (res[0]!=0) res[0][13]=a044;
+  a060=(a018-a060);
+  a044=arg[1]? arg[1][1] : 0;
+  a044=(a030*a044);
+  a060=(a060+a044);
+  a044=(a060<=a011);
+  a004=(a011<=a060);
+  a004=(a004+a044);
+  a044=(a044/a004);
+  a004=arg[5]? arg[5][1] : 0;
+  a004=(a030*a004);
+  a004=(a004-a062);
+  a044=(a044*a004);
+  a044=(a044/a038);
+  a062=(a011<=a060);
+  a060=(a060<=a011);
+  a060=(a060+a062);
+  a062=(a062/a060);
+  a062=(a062*a004);
+  a062=(a062/a003);
+  a044=(a044+a062);
+  if (res[0]!=0) res[0][14]=a044;
+  a066=(a018-a066);
+  a044=arg[1]? arg[1][2] : 0;
+  a044=(a030*a044);
+  a066=(a066+a044);
+  a044=(a066<=a011);
+  a062=(a011<=a066);
+  a062=(a062+a044);
+  a044=(a044/a062);
+  a062=arg[5]? arg[5][2] : 0;
+  a062=(a030*a062);
+  a062=(a062-a069);
+  a044=(a044*a062);
+  a044=(a044/a038);
+  a069=(a011<=a066);
+  a066=(a066<=a011);
+  a066=(a066+a069);
+  a069=(a069/a066);
+  a069=(a069*a062);
+  a069=(a069/a003);
+  a044=(a044+a069);
+  if (res[0]!=0) res[0][15]=a044;
+  a018=(a018-a055);
+  a055=arg[1]? arg[1][3] : 0;
+  a055=(a030*a055);
+  a018=(a018+a055);
+  a055=(a018<=a011);
+  a044=(a011<=a018);
+  a044=(a044+a055);
+  a055=(a055/a044);
+  a044=arg[5]? arg[5][3] : 0;
+  a030=(a030*a044);
+  a030=(a030-a076);
+  a055=(a055*a030);
+  a055=(a055/a038);
+  a038=(a011<=a018);
+  a018=(a018<=a011);
+  a018=(a018+a038);
+  a038=(a038/a018);
+  a038=(a038*a030);
+  a038=(a038/a003);
+  a055=(a055+a038);
+  if (res[0]!=0) res[0][16]=a055;
+  return 0;
+}
+
+int iris_gazebo_paper_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_kernel_dynamics_jvp_release(int mem) {
+}
+
+void iris_gazebo_paper_kernel_dynamics_jvp_incref(void) {
+}
+
+void iris_gazebo_paper_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int iris_gazebo_paper_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_kernel_attitude:(x[17])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -4459,13 +5659,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int iris_gazebo_paper_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_attitude_checkout(void) {
@@ -4535,8 +5735,198 @@ int iris_gazebo_paper_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
+/* iris_gazebo_paper_kernel_attitude_jvp:(x[17],dx[17])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int iris_gazebo_paper_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_kernel_attitude_jvp_release(int mem) {
+}
+
+void iris_gazebo_paper_kernel_attitude_jvp_incref(void) {
+}
+
+void iris_gazebo_paper_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int iris_gazebo_paper_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real iris_gazebo_paper_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* iris_gazebo_paper_kernel_ground:(x[17])->(x_ground[17]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -4589,13 +5979,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int iris_gazebo_paper_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_ground_checkout(void) {
@@ -4666,7 +6056,7 @@ int iris_gazebo_paper_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* iris_gazebo_paper_kernel_mixer:(p[36])->(A[4x4],B[4x4]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][22] : 0;
   if (res[0]!=0) res[0][0]=a00;
@@ -4734,14 +6124,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int iris_gazebo_paper_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_mixer_checkout(void) {
@@ -4814,7 +6204,7 @@ int iris_gazebo_paper_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* iris_gazebo_paper_kernel_allocation:(wrench[4],p[36])->(F[4]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27;
@@ -5020,14 +6410,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int iris_gazebo_paper_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_allocation_checkout(void) {
@@ -5100,7 +6490,7 @@ int iris_gazebo_paper_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* iris_gazebo_paper_kernel_hover_trim:(z,p[36])->(x[17],u[4]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24;
@@ -5322,7 +6712,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int iris_gazebo_paper_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -5330,7 +6720,7 @@ int iris_gazebo_paper_kernel_hover_trim_unrolled(const casadi_real* z, const cas
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_hover_trim_checkout(void) {
@@ -5405,7 +6795,7 @@ int iris_gazebo_paper_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* iris_gazebo_paper_kernel_thrust_to_command:(F[4],p[36])->(u[4]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5;
   a0=arg[0]? arg[0][0] : 0;
   a1=0.;
@@ -5447,14 +6837,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int iris_gazebo_paper_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_thrust_to_command_checkout(void) {
@@ -5527,7 +6917,7 @@ int iris_gazebo_paper_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* iris_gazebo_paper_kernel_dynamics_setup:(i0[36])->(o0[13]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][30] : 0;
   a01=arg[0]? arg[0][0] : 0;
@@ -5593,13 +6983,13 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int iris_gazebo_paper_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_setup_checkout(void) {
@@ -5670,7 +7060,7 @@ int iris_gazebo_paper_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* iris_gazebo_paper_kernel_dynamics_fast:(i0[17],i1[4],i2[3],i3[36],i4[13])->(o0[17]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6219,7 +7609,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int iris_gazebo_paper_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -6229,7 +7619,7 @@ int iris_gazebo_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_fast_checkout(void) {

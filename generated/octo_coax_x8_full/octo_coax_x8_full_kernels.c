@@ -23,6 +23,8 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -4886,8 +4888,1359 @@ int octo_coax_x8_full_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz
   return 0;
 }
 
-/* octo_coax_x8_full_kernel_attitude:(x[37])->(euler[3]) */
+/* octo_coax_x8_full_kernel_dynamics_jvp:(x[37],u[8],d[3],p[47],dx[37],du[8],dd[3])->(dxdot[37]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110, a111, a112, a113, a114, a115, a116, a117, a118, a119;
+  casadi_real a120, a121, a122, a123, a124, a125, a126, a127, a128, a129, a130, a131;
+  casadi_real a132, a133, a134;
+  a000=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a000;
+  a000=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a000;
+  a000=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a000;
+  a000=arg[0]? arg[0][8] : 0;
+  a001=casadi_sq(a000);
+  a001=(2.*a001);
+  a002=-1.;
+  a003=arg[0]? arg[0][9] : 0;
+  a004=casadi_sq(a003);
+  a004=(2.*a004);
+  a002=(a002+a004);
+  a004=(a001+a002);
+  a005=arg[0]? arg[0][11] : 0;
+  a006=arg[3]? arg[3][32] : 0;
+  a007=arg[4]? arg[4][10] : 0;
+  a008=(a006*a007);
+  a009=arg[3]? arg[3][31] : 0;
+  a010=arg[4]? arg[4][11] : 0;
+  a011=(a009*a010);
+  a008=(a008-a011);
+  a011=(a005*a008);
+  a012=arg[0]? arg[0][10] : 0;
+  a013=(a006*a012);
+  a014=(a009*a005);
+  a013=(a013-a014);
+  a014=(a013*a010);
+  a011=(a011+a014);
+  a014=arg[3]? arg[3][2] : 0;
+  a015=arg[3]? arg[3][0] : 0;
+  a016=arg[3]? arg[3][33] : 0;
+  a017=casadi_sq(a016);
+  a018=casadi_sq(a009);
+  a019=(a017+a018);
+  a019=(a015*a019);
+  a014=(a014-a019);
+  a019=arg[3]? arg[3][1] : 0;
+  a020=casadi_sq(a006);
+  a017=(a017+a020);
+  a017=(a015*a017);
+  a019=(a019-a017);
+  a017=(a014*a019);
+  a021=arg[3]? arg[3][4] : 0;
+  a022=(a009*a015);
+  a023=(a022*a006);
+  a021=(a021+a023);
+  a023=casadi_sq(a021);
+  a017=(a017-a023);
+  a024=arg[3]? arg[3][35] : 0;
+  a025=arg[0]? arg[0][13] : 0;
+  a026=(2.*a025);
+  a027=arg[4]? arg[4][13] : 0;
+  a026=(a026*a027);
+  a028=(a024*a026);
+  a029=arg[0]? arg[0][16] : 0;
+  a030=(2.*a029);
+  a031=arg[4]? arg[4][16] : 0;
+  a030=(a030*a031);
+  a032=(a024*a030);
+  a033=(a028+a032);
+  a034=arg[0]? arg[0][17] : 0;
+  a035=(2.*a034);
+  a036=arg[4]? arg[4][17] : 0;
+  a035=(a035*a036);
+  a037=(a024*a035);
+  a033=(a033+a037);
+  a038=arg[0]? arg[0][20] : 0;
+  a039=(2.*a038);
+  a040=arg[4]? arg[4][20] : 0;
+  a039=(a039*a040);
+  a041=(a024*a039);
+  a033=(a033+a041);
+  a042=arg[0]? arg[0][14] : 0;
+  a043=(2.*a042);
+  a044=arg[4]? arg[4][14] : 0;
+  a043=(a043*a044);
+  a045=(a024*a043);
+  a033=(a033-a045);
+  a046=arg[0]? arg[0][15] : 0;
+  a047=(2.*a046);
+  a048=arg[4]? arg[4][15] : 0;
+  a047=(a047*a048);
+  a049=(a024*a047);
+  a033=(a033-a049);
+  a050=arg[0]? arg[0][18] : 0;
+  a051=(2.*a050);
+  a052=arg[4]? arg[4][18] : 0;
+  a051=(a051*a052);
+  a053=(a024*a051);
+  a033=(a033-a053);
+  a054=arg[0]? arg[0][19] : 0;
+  a055=(2.*a054);
+  a056=arg[4]? arg[4][19] : 0;
+  a055=(a055*a056);
+  a057=(a024*a055);
+  a033=(a033-a057);
+  a058=arg[3]? arg[3][5] : 0;
+  a022=(a022*a016);
+  a058=(a058+a022);
+  a022=arg[4]? arg[4][12] : 0;
+  a059=(a058*a022);
+  a060=(a019*a007);
+  a059=(a059+a060);
+  a060=(a021*a010);
+  a059=(a059+a060);
+  a060=(a005*a059);
+  a061=arg[0]? arg[0][12] : 0;
+  a062=(a058*a061);
+  a063=(a019*a012);
+  a062=(a062+a063);
+  a063=(a021*a005);
+  a062=(a062+a063);
+  a063=(a062*a010);
+  a060=(a060+a063);
+  a033=(a033+a060);
+  a060=(a014*a010);
+  a063=arg[3]? arg[3][6] : 0;
+  a064=(a006*a016);
+  a064=(a064*a015);
+  a063=(a063+a064);
+  a064=(a063*a022);
+  a060=(a060+a064);
+  a064=(a021*a007);
+  a060=(a060+a064);
+  a064=(a012*a060);
+  a065=(a014*a005);
+  a066=(a063*a061);
+  a065=(a065+a066);
+  a066=(a021*a012);
+  a065=(a065+a066);
+  a066=(a065*a007);
+  a064=(a064+a066);
+  a033=(a033-a064);
+  a064=(a017*a033);
+  a066=arg[3]? arg[3][41] : 0;
+  a067=(a066*a027);
+  a028=(a028+a067);
+  a067=arg[3]? arg[3][40] : 0;
+  a068=arg[4]? arg[4][21] : 0;
+  a069=(a067*a068);
+  a028=(a028-a069);
+  a069=arg[3]? arg[3][42] : 0;
+  a070=(a069*a027);
+  a071=arg[3]? arg[3][43] : 0;
+  a071=casadi_sq(a071);
+  a072=casadi_sq(a025);
+  a073=(a071+a072);
+  a073=sqrt(a073);
+  a070=(a070/a073);
+  a074=(a069*a025);
+  a074=(a074/a073);
+  a075=(a074/a073);
+  a073=(2.*a073);
+  a073=(a026/a073);
+  a075=(a075*a073);
+  a070=(a070-a075);
+  a028=(a028+a070);
+  a070=(a017*a028);
+  a075=(a066*a031);
+  a032=(a032+a075);
+  a075=arg[4]? arg[4][24] : 0;
+  a073=(a067*a075);
+  a032=(a032-a073);
+  a073=(a069*a031);
+  a076=casadi_sq(a029);
+  a077=(a071+a076);
+  a077=sqrt(a077);
+  a073=(a073/a077);
+  a078=(a069*a029);
+  a078=(a078/a077);
+  a079=(a078/a077);
+  a077=(2.*a077);
+  a077=(a030/a077);
+  a079=(a079*a077);
+  a073=(a073-a079);
+  a032=(a032+a073);
+  a073=(a017*a032);
+  a070=(a070+a073);
+  a073=(a066*a036);
+  a037=(a037+a073);
+  a073=arg[4]? arg[4][25] : 0;
+  a079=(a067*a073);
+  a037=(a037-a079);
+  a079=(a069*a036);
+  a077=casadi_sq(a034);
+  a080=(a071+a077);
+  a080=sqrt(a080);
+  a079=(a079/a080);
+  a081=(a069*a034);
+  a081=(a081/a080);
+  a082=(a081/a080);
+  a080=(2.*a080);
+  a080=(a035/a080);
+  a082=(a082*a080);
+  a079=(a079-a082);
+  a037=(a037+a079);
+  a079=(a017*a037);
+  a070=(a070+a079);
+  a079=(a066*a040);
+  a041=(a041+a079);
+  a079=arg[4]? arg[4][28] : 0;
+  a082=(a067*a079);
+  a041=(a041-a082);
+  a082=(a069*a040);
+  a080=casadi_sq(a038);
+  a083=(a071+a080);
+  a083=sqrt(a083);
+  a082=(a082/a083);
+  a084=(a069*a038);
+  a084=(a084/a083);
+  a085=(a084/a083);
+  a083=(2.*a083);
+  a083=(a039/a083);
+  a085=(a085*a083);
+  a082=(a082-a085);
+  a041=(a041+a082);
+  a082=(a017*a041);
+  a070=(a070+a082);
+  a064=(a064-a070);
+  a070=(a066*a044);
+  a045=(a045+a070);
+  a070=arg[4]? arg[4][22] : 0;
+  a082=(a067*a070);
+  a045=(a045-a082);
+  a082=(a069*a044);
+  a085=casadi_sq(a042);
+  a083=(a085+a071);
+  a083=sqrt(a083);
+  a082=(a082/a083);
+  a086=(a069*a042);
+  a086=(a086/a083);
+  a087=(a086/a083);
+  a083=(2.*a083);
+  a083=(a043/a083);
+  a087=(a087*a083);
+  a082=(a082-a087);
+  a045=(a045+a082);
+  a082=(a017*a045);
+  a064=(a064+a082);
+  a082=(a066*a048);
+  a049=(a049+a082);
+  a082=arg[4]? arg[4][23] : 0;
+  a087=(a067*a082);
+  a049=(a049-a087);
+  a087=(a069*a048);
+  a083=casadi_sq(a046);
+  a088=(a071+a083);
+  a088=sqrt(a088);
+  a087=(a087/a088);
+  a089=(a069*a046);
+  a089=(a089/a088);
+  a090=(a089/a088);
+  a088=(2.*a088);
+  a088=(a047/a088);
+  a090=(a090*a088);
+  a087=(a087-a090);
+  a049=(a049+a087);
+  a087=(a017*a049);
+  a064=(a064+a087);
+  a087=(a066*a052);
+  a053=(a053+a087);
+  a087=arg[4]? arg[4][26] : 0;
+  a090=(a067*a087);
+  a053=(a053-a090);
+  a090=(a069*a052);
+  a088=casadi_sq(a050);
+  a091=(a071+a088);
+  a091=sqrt(a091);
+  a090=(a090/a091);
+  a092=(a069*a050);
+  a092=(a092/a091);
+  a093=(a092/a091);
+  a091=(2.*a091);
+  a091=(a051/a091);
+  a093=(a093*a091);
+  a090=(a090-a093);
+  a053=(a053+a090);
+  a090=(a017*a053);
+  a064=(a064+a090);
+  a090=(a066*a056);
+  a057=(a057+a090);
+  a090=arg[4]? arg[4][27] : 0;
+  a093=(a067*a090);
+  a057=(a057-a093);
+  a093=(a069*a056);
+  a091=casadi_sq(a054);
+  a071=(a071+a091);
+  a071=sqrt(a071);
+  a093=(a093/a071);
+  a069=(a069*a054);
+  a069=(a069/a071);
+  a094=(a069/a071);
+  a071=(2.*a071);
+  a071=(a055/a071);
+  a094=(a094*a071);
+  a093=(a093-a094);
+  a057=(a057+a093);
+  a093=(a017*a057);
+  a064=(a064+a093);
+  a093=(a063*a019);
+  a094=(a058*a021);
+  a093=(a093-a094);
+  a094=(a058*a007);
+  a071=(a063*a010);
+  a094=(a094+a071);
+  a071=arg[3]? arg[3][3] : 0;
+  a018=(a018+a020);
+  a018=(a015*a018);
+  a071=(a071-a018);
+  a018=(a071*a022);
+  a094=(a094+a018);
+  a018=8.;
+  a020=arg[3]? arg[3][36] : 0;
+  a018=(a018*a020);
+  a095=(a018*a022);
+  a094=(a094+a095);
+  a095=(a012*a094);
+  a096=(a058*a012);
+  a097=(a063*a005);
+  a096=(a096+a097);
+  a097=(a071*a061);
+  a096=(a096+a097);
+  a018=(a018*a061);
+  a096=(a096+a018);
+  a018=(a096*a007);
+  a095=(a095+a018);
+  a018=(a020*a007);
+  a097=(a042*a018);
+  a098=(a020*a012);
+  a099=(a098*a044);
+  a097=(a097+a099);
+  a095=(a095+a097);
+  a097=(a046*a018);
+  a099=(a098*a048);
+  a097=(a097+a099);
+  a095=(a095+a097);
+  a097=(a050*a018);
+  a099=(a098*a052);
+  a097=(a097+a099);
+  a095=(a095+a097);
+  a097=(a054*a018);
+  a099=(a098*a056);
+  a097=(a097+a099);
+  a095=(a095+a097);
+  a059=(a061*a059);
+  a097=(a062*a022);
+  a059=(a059+a097);
+  a095=(a095-a059);
+  a059=(a025*a018);
+  a097=(a098*a027);
+  a059=(a059+a097);
+  a095=(a095-a059);
+  a059=(a029*a018);
+  a097=(a098*a031);
+  a059=(a059+a097);
+  a095=(a095-a059);
+  a059=(a034*a018);
+  a097=(a098*a036);
+  a059=(a059+a097);
+  a095=(a095-a059);
+  a018=(a038*a018);
+  a059=(a098*a040);
+  a018=(a018+a059);
+  a095=(a095-a018);
+  a018=arg[3]? arg[3][7] : 0;
+  a018=(a009-a018);
+  a059=arg[3]? arg[3][34] : 0;
+  a097=(a059*a026);
+  a099=(a018*a097);
+  a095=(a095+a099);
+  a099=arg[3]? arg[3][8] : 0;
+  a099=(a009-a099);
+  a100=(a059*a043);
+  a101=(a099*a100);
+  a095=(a095+a101);
+  a101=arg[3]? arg[3][9] : 0;
+  a101=(a009-a101);
+  a102=(a059*a047);
+  a103=(a101*a102);
+  a095=(a095+a103);
+  a103=arg[3]? arg[3][10] : 0;
+  a103=(a009-a103);
+  a104=(a059*a030);
+  a105=(a103*a104);
+  a095=(a095+a105);
+  a105=arg[3]? arg[3][11] : 0;
+  a105=(a009-a105);
+  a106=(a059*a035);
+  a107=(a105*a106);
+  a095=(a095+a107);
+  a107=arg[3]? arg[3][12] : 0;
+  a107=(a009-a107);
+  a108=(a059*a051);
+  a109=(a107*a108);
+  a095=(a095+a109);
+  a109=arg[3]? arg[3][13] : 0;
+  a109=(a009-a109);
+  a110=(a059*a055);
+  a111=(a109*a110);
+  a095=(a095+a111);
+  a111=arg[3]? arg[3][14] : 0;
+  a111=(a009-a111);
+  a112=(a059*a039);
+  a113=(a111*a112);
+  a095=(a095+a113);
+  a113=(a093*a095);
+  a064=(a064-a113);
+  a113=(a063*a021);
+  a114=(a058*a014);
+  a113=(a113-a114);
+  a060=(a061*a060);
+  a114=(a065*a022);
+  a060=(a060+a114);
+  a114=(a020*a010);
+  a115=(a025*a114);
+  a116=(a020*a005);
+  a117=(a116*a027);
+  a115=(a115+a117);
+  a060=(a060+a115);
+  a115=(a029*a114);
+  a117=(a116*a031);
+  a115=(a115+a117);
+  a060=(a060+a115);
+  a115=(a034*a114);
+  a117=(a116*a036);
+  a115=(a115+a117);
+  a060=(a060+a115);
+  a115=(a038*a114);
+  a117=(a116*a040);
+  a115=(a115+a117);
+  a060=(a060+a115);
+  a094=(a005*a094);
+  a115=(a096*a010);
+  a094=(a094+a115);
+  a060=(a060-a094);
+  a094=(a042*a114);
+  a115=(a116*a044);
+  a094=(a094+a115);
+  a060=(a060-a094);
+  a094=(a046*a114);
+  a115=(a116*a048);
+  a094=(a094+a115);
+  a060=(a060-a094);
+  a094=(a050*a114);
+  a115=(a116*a052);
+  a094=(a094+a115);
+  a060=(a060-a094);
+  a114=(a054*a114);
+  a094=(a116*a056);
+  a114=(a114+a094);
+  a060=(a060-a114);
+  a114=arg[3]? arg[3][15] : 0;
+  a114=(a114-a006);
+  a094=(a114*a097);
+  a060=(a060+a094);
+  a094=arg[3]? arg[3][16] : 0;
+  a094=(a094-a006);
+  a115=(a094*a100);
+  a060=(a060+a115);
+  a115=arg[3]? arg[3][17] : 0;
+  a115=(a115-a006);
+  a117=(a115*a102);
+  a060=(a060+a117);
+  a117=arg[3]? arg[3][18] : 0;
+  a117=(a117-a006);
+  a118=(a117*a104);
+  a060=(a060+a118);
+  a118=arg[3]? arg[3][19] : 0;
+  a118=(a118-a006);
+  a119=(a118*a106);
+  a060=(a060+a119);
+  a119=arg[3]? arg[3][20] : 0;
+  a119=(a119-a006);
+  a120=(a119*a108);
+  a060=(a060+a120);
+  a120=arg[3]? arg[3][21] : 0;
+  a120=(a120-a006);
+  a121=(a120*a110);
+  a060=(a060+a121);
+  a121=arg[3]? arg[3][22] : 0;
+  a121=(a121-a006);
+  a122=(a121*a112);
+  a060=(a060+a122);
+  a122=(a113*a060);
+  a064=(a064+a122);
+  a122=(a014*a019);
+  a122=(a122*a071);
+  a123=casadi_sq(a058);
+  a124=(a123*a014);
+  a125=casadi_sq(a063);
+  a126=(a125*a019);
+  a124=(a124+a126);
+  a023=(a023*a071);
+  a124=(a124+a023);
+  a122=(a122-a124);
+  a124=(2.*a058);
+  a124=(a124*a063);
+  a124=(a124*a021);
+  a122=(a122+a124);
+  a064=(a064/a122);
+  a124=(a006*a064);
+  a011=(a011-a124);
+  a124=(a009*a022);
+  a023=(a016*a007);
+  a124=(a124-a023);
+  a023=(a061*a124);
+  a126=(a009*a061);
+  a127=(a016*a012);
+  a126=(a126-a127);
+  a127=(a126*a022);
+  a023=(a023+a127);
+  a011=(a011-a023);
+  a023=(a093*a028);
+  a127=(a093*a045);
+  a128=(a093*a049);
+  a127=(a127+a128);
+  a128=(a093*a053);
+  a127=(a127+a128);
+  a128=(a093*a057);
+  a127=(a127+a128);
+  a023=(a023-a127);
+  a127=(a093*a032);
+  a023=(a023+a127);
+  a127=(a093*a037);
+  a023=(a023+a127);
+  a127=(a093*a041);
+  a023=(a023+a127);
+  a127=(a093*a033);
+  a023=(a023-a127);
+  a058=(a058*a063);
+  a021=(a021*a071);
+  a058=(a058-a021);
+  a021=(a058*a060);
+  a023=(a023+a021);
+  a019=(a019*a071);
+  a019=(a019-a123);
+  a123=(a019*a095);
+  a023=(a023+a123);
+  a123=(a023/a122);
+  a123=(a016*a123);
+  a011=(a011+a123);
+  a004=(a004*a011);
+  a123=(a013*a005);
+  a021=(a072*a024);
+  a063=(a076*a024);
+  a127=(a021+a063);
+  a128=(a077*a024);
+  a127=(a127+a128);
+  a129=(a080*a024);
+  a127=(a127+a129);
+  a130=(a085*a024);
+  a127=(a127-a130);
+  a131=(a083*a024);
+  a127=(a127-a131);
+  a132=(a088*a024);
+  a127=(a127-a132);
+  a024=(a091*a024);
+  a127=(a127-a024);
+  a133=(a062*a005);
+  a127=(a127+a133);
+  a133=(a065*a012);
+  a127=(a127-a133);
+  a133=(a017*a127);
+  a134=(a066*a025);
+  a021=(a021+a134);
+  a134=arg[0]? arg[0][21] : 0;
+  a134=(a134*a067);
+  a021=(a021-a134);
+  a021=(a021+a074);
+  a074=(a017*a021);
+  a134=(a066*a029);
+  a063=(a063+a134);
+  a134=arg[0]? arg[0][24] : 0;
+  a134=(a134*a067);
+  a063=(a063-a134);
+  a063=(a063+a078);
+  a078=(a017*a063);
+  a074=(a074+a078);
+  a078=(a066*a034);
+  a128=(a128+a078);
+  a078=arg[0]? arg[0][25] : 0;
+  a078=(a078*a067);
+  a128=(a128-a078);
+  a128=(a128+a081);
+  a081=(a017*a128);
+  a074=(a074+a081);
+  a081=(a066*a038);
+  a129=(a129+a081);
+  a081=arg[0]? arg[0][28] : 0;
+  a081=(a081*a067);
+  a129=(a129-a081);
+  a129=(a129+a084);
+  a084=(a017*a129);
+  a074=(a074+a084);
+  a133=(a133-a074);
+  a074=(a066*a042);
+  a130=(a130+a074);
+  a074=arg[0]? arg[0][22] : 0;
+  a074=(a074*a067);
+  a130=(a130-a074);
+  a130=(a130+a086);
+  a086=(a017*a130);
+  a133=(a133+a086);
+  a086=(a066*a046);
+  a131=(a131+a086);
+  a086=arg[0]? arg[0][23] : 0;
+  a086=(a086*a067);
+  a131=(a131-a086);
+  a131=(a131+a089);
+  a089=(a017*a131);
+  a133=(a133+a089);
+  a089=(a066*a050);
+  a132=(a132+a089);
+  a089=arg[0]? arg[0][26] : 0;
+  a089=(a089*a067);
+  a132=(a132-a089);
+  a132=(a132+a092);
+  a092=(a017*a132);
+  a133=(a133+a092);
+  a066=(a066*a054);
+  a024=(a024+a066);
+  a066=arg[0]? arg[0][27] : 0;
+  a066=(a066*a067);
+  a024=(a024-a066);
+  a024=(a024+a069);
+  a017=(a017*a024);
+  a133=(a133+a017);
+  a017=(a096*a012);
+  a069=(a098*a042);
+  a017=(a017+a069);
+  a069=(a098*a046);
+  a017=(a017+a069);
+  a069=(a098*a050);
+  a017=(a017+a069);
+  a069=(a098*a054);
+  a017=(a017+a069);
+  a062=(a062*a061);
+  a017=(a017-a062);
+  a062=(a098*a025);
+  a017=(a017-a062);
+  a062=(a098*a029);
+  a017=(a017-a062);
+  a062=(a098*a034);
+  a017=(a017-a062);
+  a098=(a098*a038);
+  a017=(a017-a098);
+  a098=(a072*a059);
+  a018=(a098*a018);
+  a017=(a017+a018);
+  a018=(a085*a059);
+  a099=(a018*a099);
+  a017=(a017+a099);
+  a099=(a083*a059);
+  a101=(a099*a101);
+  a017=(a017+a101);
+  a101=(a076*a059);
+  a103=(a101*a103);
+  a017=(a017+a103);
+  a103=(a077*a059);
+  a105=(a103*a105);
+  a017=(a017+a105);
+  a105=(a088*a059);
+  a107=(a105*a107);
+  a017=(a017+a107);
+  a107=(a091*a059);
+  a109=(a107*a109);
+  a017=(a017+a109);
+  a109=(a080*a059);
+  a111=(a109*a111);
+  a017=(a017+a111);
+  a111=(a093*a017);
+  a133=(a133-a111);
+  a065=(a065*a061);
+  a025=(a116*a025);
+  a065=(a065+a025);
+  a029=(a116*a029);
+  a065=(a065+a029);
+  a034=(a116*a034);
+  a065=(a065+a034);
+  a038=(a116*a038);
+  a065=(a065+a038);
+  a096=(a096*a005);
+  a065=(a065-a096);
+  a042=(a116*a042);
+  a065=(a065-a042);
+  a046=(a116*a046);
+  a065=(a065-a046);
+  a050=(a116*a050);
+  a065=(a065-a050);
+  a116=(a116*a054);
+  a065=(a065-a116);
+  a114=(a098*a114);
+  a065=(a065+a114);
+  a094=(a018*a094);
+  a065=(a065+a094);
+  a115=(a099*a115);
+  a065=(a065+a115);
+  a117=(a101*a117);
+  a065=(a065+a117);
+  a118=(a103*a118);
+  a065=(a065+a118);
+  a119=(a105*a119);
+  a065=(a065+a119);
+  a120=(a107*a120);
+  a065=(a065+a120);
+  a121=(a109*a121);
+  a065=(a065+a121);
+  a121=(a113*a065);
+  a133=(a133+a121);
+  a133=(a133/a122);
+  a121=(a133*a006);
+  a123=(a123-a121);
+  a121=(a126*a061);
+  a123=(a123-a121);
+  a121=(a021*a093);
+  a120=(a130*a093);
+  a119=(a131*a093);
+  a120=(a120+a119);
+  a119=(a132*a093);
+  a120=(a120+a119);
+  a119=(a024*a093);
+  a120=(a120+a119);
+  a121=(a121-a120);
+  a120=(a063*a093);
+  a121=(a121+a120);
+  a120=(a128*a093);
+  a121=(a121+a120);
+  a120=(a129*a093);
+  a121=(a121+a120);
+  a093=(a127*a093);
+  a121=(a121-a093);
+  a093=(a065*a058);
+  a121=(a121+a093);
+  a019=(a017*a019);
+  a121=(a121+a019);
+  a019=(a121/a122);
+  a019=(a019*a016);
+  a123=(a123+a019);
+  a019=(2.*a000);
+  a093=arg[4]? arg[4][8] : 0;
+  a019=(a019*a093);
+  a019=(2.*a019);
+  a120=(2.*a003);
+  a119=arg[4]? arg[4][9] : 0;
+  a120=(a120*a119);
+  a120=(2.*a120);
+  a118=(a019+a120);
+  a118=(a123*a118);
+  a004=(a004+a118);
+  a118=(a126*a012);
+  a117=(a016*a005);
+  a115=(a006*a061);
+  a117=(a117-a115);
+  a115=(a117*a005);
+  a118=(a118-a115);
+  a121=(a121/a122);
+  a121=(a121*a009);
+  a118=(a118-a121);
+  a130=(a130*a113);
+  a131=(a131*a113);
+  a130=(a130+a131);
+  a132=(a132*a113);
+  a130=(a130+a132);
+  a024=(a024*a113);
+  a130=(a130+a024);
+  a021=(a021*a113);
+  a130=(a130-a021);
+  a063=(a063*a113);
+  a130=(a130-a063);
+  a128=(a128*a113);
+  a130=(a130-a128);
+  a129=(a129*a113);
+  a130=(a130-a129);
+  a127=(a127*a113);
+  a130=(a130+a127);
+  a017=(a017*a058);
+  a130=(a130+a017);
+  a014=(a014*a071);
+  a014=(a014-a125);
+  a065=(a065*a014);
+  a130=(a130+a065);
+  a065=(a130/a122);
+  a065=(a065*a006);
+  a118=(a118+a065);
+  a065=arg[4]? arg[4][6] : 0;
+  a125=(2.*a065);
+  a071=(a000*a125);
+  a017=arg[0]? arg[0][6] : 0;
+  a127=(2.*a017);
+  a129=(a127*a093);
+  a071=(a071+a129);
+  a129=arg[4]? arg[4][7] : 0;
+  a128=(2.*a129);
+  a063=(a003*a128);
+  a021=arg[0]? arg[0][7] : 0;
+  a024=(2.*a021);
+  a132=(a024*a119);
+  a063=(a063+a132);
+  a063=(a071+a063);
+  a132=(a118*a063);
+  a131=(a127*a000);
+  a121=(a024*a003);
+  a121=(a131+a121);
+  a124=(a012*a124);
+  a126=(a126*a007);
+  a124=(a124+a126);
+  a126=(a016*a010);
+  a115=(a006*a022);
+  a126=(a126-a115);
+  a115=(a005*a126);
+  a094=(a117*a010);
+  a115=(a115+a094);
+  a124=(a124-a115);
+  a023=(a023/a122);
+  a115=(a009*a023);
+  a124=(a124-a115);
+  a115=(a113*a045);
+  a094=(a113*a049);
+  a115=(a115+a094);
+  a094=(a113*a053);
+  a115=(a115+a094);
+  a094=(a113*a057);
+  a115=(a115+a094);
+  a094=(a113*a028);
+  a115=(a115-a094);
+  a094=(a113*a032);
+  a115=(a115-a094);
+  a094=(a113*a037);
+  a115=(a115-a094);
+  a094=(a113*a041);
+  a115=(a115-a094);
+  a113=(a113*a033);
+  a115=(a115+a113);
+  a058=(a058*a095);
+  a115=(a115+a058);
+  a014=(a014*a060);
+  a115=(a115+a014);
+  a014=(a115/a122);
+  a006=(a006*a014);
+  a124=(a124+a006);
+  a006=(a121*a124);
+  a132=(a132+a006);
+  a004=(a004-a132);
+  a132=(2.*a021);
+  a006=(a132*a000);
+  a014=(a127*a003);
+  a006=(a006-a014);
+  a126=(a061*a126);
+  a060=(a117*a022);
+  a126=(a126+a060);
+  a060=(a009*a064);
+  a126=(a126+a060);
+  a008=(a012*a008);
+  a060=(a013*a007);
+  a008=(a008+a060);
+  a126=(a126-a008);
+  a115=(a115/a122);
+  a008=(a016*a115);
+  a126=(a126-a008);
+  a006=(a006*a126);
+  a117=(a117*a061);
+  a133=(a133*a009);
+  a117=(a117+a133);
+  a013=(a013*a012);
+  a117=(a117-a013);
+  a130=(a130/a122);
+  a130=(a130*a016);
+  a117=(a117-a130);
+  a130=(2.*a129);
+  a130=(a000*a130);
+  a132=(a132*a093);
+  a130=(a130+a132);
+  a132=(a003*a125);
+  a016=(a127*a119);
+  a132=(a132+a016);
+  a130=(a130-a132);
+  a130=(a117*a130);
+  a006=(a006+a130);
+  a004=(a004-a006);
+  a121=(a121*a059);
+  a043=(a121*a043);
+  a059=(a059*a063);
+  a085=(a085*a059);
+  a043=(a043+a085);
+  a047=(a121*a047);
+  a083=(a083*a059);
+  a047=(a047+a083);
+  a043=(a043+a047);
+  a051=(a121*a051);
+  a088=(a088*a059);
+  a051=(a051+a088);
+  a043=(a043+a051);
+  a055=(a121*a055);
+  a091=(a091*a059);
+  a055=(a055+a091);
+  a043=(a043+a055);
+  a026=(a121*a026);
+  a072=(a072*a059);
+  a026=(a026+a072);
+  a043=(a043+a026);
+  a030=(a121*a030);
+  a076=(a076*a059);
+  a030=(a030+a076);
+  a043=(a043+a030);
+  a035=(a121*a035);
+  a077=(a077*a059);
+  a035=(a035+a077);
+  a043=(a043+a035);
+  a121=(a121*a039);
+  a080=(a080*a059);
+  a121=(a121+a080);
+  a043=(a043+a121);
+  a043=(a043/a015);
+  a004=(a004+a043);
+  if (res[0]!=0) res[0][3]=a004;
+  a004=casadi_sq(a021);
+  a004=(2.*a004);
+  a002=(a002+a004);
+  a002=(a002*a126);
+  a043=(2.*a021);
+  a043=(a043*a129);
+  a043=(2.*a043);
+  a120=(a120+a043);
+  a120=(a117*a120);
+  a002=(a002+a120);
+  a120=(2.*a000);
+  a121=(a120*a003);
+  a080=(a127*a021);
+  a059=(a121-a080);
+  a039=(a059*a124);
+  a035=(2.*a093);
+  a035=(a003*a035);
+  a120=(a120*a119);
+  a035=(a035+a120);
+  a125=(a021*a125);
+  a127=(a127*a129);
+  a125=(a125+a127);
+  a127=(a035-a125);
+  a120=(a118*a127);
+  a039=(a039+a120);
+  a120=(a024*a000);
+  a014=(a014+a120);
+  a014=(a014*a011);
+  a128=(a000*a128);
+  a024=(a024*a093);
+  a128=(a128+a024);
+  a132=(a132+a128);
+  a132=(a123*a132);
+  a014=(a014+a132);
+  a039=(a039+a014);
+  a002=(a002-a039);
+  a039=(a059*a097);
+  a014=(a098*a127);
+  a039=(a039+a014);
+  a014=(a059*a100);
+  a132=(a018*a127);
+  a014=(a014+a132);
+  a039=(a039+a014);
+  a014=(a059*a102);
+  a132=(a099*a127);
+  a014=(a014+a132);
+  a039=(a039+a014);
+  a014=(a059*a104);
+  a132=(a101*a127);
+  a014=(a014+a132);
+  a039=(a039+a014);
+  a014=(a059*a106);
+  a132=(a103*a127);
+  a014=(a014+a132);
+  a039=(a039+a014);
+  a014=(a059*a108);
+  a132=(a105*a127);
+  a014=(a014+a132);
+  a039=(a039+a014);
+  a014=(a059*a110);
+  a132=(a107*a127);
+  a014=(a014+a132);
+  a039=(a039+a014);
+  a059=(a059*a112);
+  a127=(a109*a127);
+  a059=(a059+a127);
+  a039=(a039+a059);
+  a039=(a039/a015);
+  a002=(a002+a039);
+  if (res[0]!=0) res[0][4]=a002;
+  a002=1.;
+  a002=(a002-a001);
+  a002=(a002-a004);
+  a097=(a002*a097);
+  a019=(a019+a043);
+  a098=(a098*a019);
+  a097=(a097-a098);
+  a100=(a002*a100);
+  a018=(a018*a019);
+  a100=(a100-a018);
+  a097=(a097+a100);
+  a102=(a002*a102);
+  a099=(a099*a019);
+  a102=(a102-a099);
+  a097=(a097+a102);
+  a104=(a002*a104);
+  a101=(a101*a019);
+  a104=(a104-a101);
+  a097=(a097+a104);
+  a106=(a002*a106);
+  a103=(a103*a019);
+  a106=(a106-a103);
+  a097=(a097+a106);
+  a108=(a002*a108);
+  a105=(a105*a019);
+  a108=(a108-a105);
+  a097=(a097+a108);
+  a110=(a002*a110);
+  a107=(a107*a019);
+  a110=(a110-a107);
+  a097=(a097+a110);
+  a112=(a002*a112);
+  a109=(a109*a019);
+  a112=(a112-a109);
+  a097=(a097+a112);
+  a097=(a097/a015);
+  a002=(a002*a124);
+  a118=(a118*a019);
+  a002=(a002-a118);
+  a080=(a080+a121);
+  a080=(a080*a126);
+  a125=(a125+a035);
+  a117=(a117*a125);
+  a080=(a080+a117);
+  a002=(a002+a080);
+  a080=(2.*a021);
+  a117=(a080*a003);
+  a117=(a117-a131);
+  a117=(a117*a011);
+  a011=(2.*a129);
+  a011=(a003*a011);
+  a080=(a080*a119);
+  a011=(a011+a080);
+  a011=(a011-a071);
+  a123=(a123*a011);
+  a117=(a117+a123);
+  a002=(a002+a117);
+  a097=(a097-a002);
+  if (res[0]!=0) res[0][5]=a097;
+  a097=5.0000000000000000e-01;
+  a007=(a097*a007);
+  a002=(a021*a007);
+  a012=(a097*a012);
+  a117=(a012*a129);
+  a002=(a002+a117);
+  a117=(a097*a093);
+  a123=(a005*a117);
+  a011=(a097*a000);
+  a071=(a011*a010);
+  a123=(a123+a071);
+  a002=(a002+a123);
+  a123=(a097*a119);
+  a071=(a061*a123);
+  a080=(a097*a003);
+  a131=(a080*a022);
+  a071=(a071+a131);
+  a002=(a002+a071);
+  a002=(-a002);
+  if (res[0]!=0) res[0][6]=a002;
+  a002=(a017*a007);
+  a071=(a012*a065);
+  a002=(a002+a071);
+  a117=(a061*a117);
+  a011=(a011*a022);
+  a117=(a117+a011);
+  a002=(a002+a117);
+  a123=(a005*a123);
+  a080=(a080*a010);
+  a123=(a123+a080);
+  a002=(a002-a123);
+  if (res[0]!=0) res[0][7]=a002;
+  a003=(a003*a007);
+  a119=(a012*a119);
+  a003=(a003+a119);
+  a065=(a097*a065);
+  a119=(a005*a065);
+  a017=(a097*a017);
+  a002=(a017*a010);
+  a119=(a119+a002);
+  a003=(a003+a119);
+  a129=(a097*a129);
+  a119=(a061*a129);
+  a097=(a097*a021);
+  a021=(a097*a022);
+  a119=(a119+a021);
+  a003=(a003-a119);
+  if (res[0]!=0) res[0][8]=a003;
+  a061=(a061*a065);
+  a017=(a017*a022);
+  a061=(a061+a017);
+  a005=(a005*a129);
+  a097=(a097*a010);
+  a005=(a005+a097);
+  a061=(a061+a005);
+  a000=(a000*a007);
+  a012=(a012*a093);
+  a000=(a000+a012);
+  a061=(a061-a000);
+  if (res[0]!=0) res[0][9]=a061;
+  if (res[0]!=0) res[0][10]=a115;
+  if (res[0]!=0) res[0][11]=a023;
+  if (res[0]!=0) res[0][12]=a064;
+  a064=(a020*a064);
+  a028=(a064-a028);
+  a028=(a028/a020);
+  if (res[0]!=0) res[0][13]=a028;
+  a045=(a064+a045);
+  a045=(a045/a020);
+  a045=(-a045);
+  if (res[0]!=0) res[0][14]=a045;
+  a049=(a064+a049);
+  a049=(a049/a020);
+  a049=(-a049);
+  if (res[0]!=0) res[0][15]=a049;
+  a032=(a064-a032);
+  a032=(a032/a020);
+  if (res[0]!=0) res[0][16]=a032;
+  a037=(a064-a037);
+  a037=(a037/a020);
+  if (res[0]!=0) res[0][17]=a037;
+  a053=(a064+a053);
+  a053=(a053/a020);
+  a053=(-a053);
+  if (res[0]!=0) res[0][18]=a053;
+  a057=(a064+a057);
+  a057=(a057/a020);
+  a057=(-a057);
+  if (res[0]!=0) res[0][19]=a057;
+  a064=(a064-a041);
+  a064=(a064/a020);
+  if (res[0]!=0) res[0][20]=a064;
+  a064=arg[4]? arg[4][29] : 0;
+  a020=arg[3]? arg[3][37] : 0;
+  a068=(a020*a068);
+  a068=(a064-a068);
+  a041=arg[3]? arg[3][39] : 0;
+  a027=(a041*a027);
+  a068=(a068-a027);
+  a027=arg[3]? arg[3][38] : 0;
+  a068=(a068/a027);
+  if (res[0]!=0) res[0][21]=a068;
+  a068=arg[4]? arg[4][30] : 0;
+  a070=(a020*a070);
+  a070=(a068-a070);
+  a044=(a041*a044);
+  a070=(a070-a044);
+  a070=(a070/a027);
+  if (res[0]!=0) res[0][22]=a070;
+  a070=arg[4]? arg[4][31] : 0;
+  a082=(a020*a082);
+  a082=(a070-a082);
+  a048=(a041*a048);
+  a082=(a082-a048);
+  a082=(a082/a027);
+  if (res[0]!=0) res[0][23]=a082;
+  a082=arg[4]? arg[4][32] : 0;
+  a075=(a020*a075);
+  a075=(a082-a075);
+  a031=(a041*a031);
+  a075=(a075-a031);
+  a075=(a075/a027);
+  if (res[0]!=0) res[0][24]=a075;
+  a075=arg[4]? arg[4][33] : 0;
+  a073=(a020*a073);
+  a073=(a075-a073);
+  a036=(a041*a036);
+  a073=(a073-a036);
+  a073=(a073/a027);
+  if (res[0]!=0) res[0][25]=a073;
+  a073=arg[4]? arg[4][34] : 0;
+  a087=(a020*a087);
+  a087=(a073-a087);
+  a052=(a041*a052);
+  a087=(a087-a052);
+  a087=(a087/a027);
+  if (res[0]!=0) res[0][26]=a087;
+  a087=arg[4]? arg[4][35] : 0;
+  a090=(a020*a090);
+  a090=(a087-a090);
+  a056=(a041*a056);
+  a090=(a090-a056);
+  a090=(a090/a027);
+  if (res[0]!=0) res[0][27]=a090;
+  a090=arg[4]? arg[4][36] : 0;
+  a020=(a020*a079);
+  a020=(a090-a020);
+  a041=(a041*a040);
+  a020=(a020-a041);
+  a020=(a020/a027);
+  if (res[0]!=0) res[0][28]=a020;
+  a020=arg[3]? arg[3][44] : 0;
+  a027=arg[5]? arg[5][0] : 0;
+  a027=(a020*a027);
+  a027=(a027-a064);
+  a064=arg[3]? arg[3][45] : 0;
+  a027=(a027/a064);
+  if (res[0]!=0) res[0][29]=a027;
+  a027=arg[5]? arg[5][1] : 0;
+  a027=(a020*a027);
+  a027=(a027-a068);
+  a027=(a027/a064);
+  if (res[0]!=0) res[0][30]=a027;
+  a027=arg[5]? arg[5][2] : 0;
+  a027=(a020*a027);
+  a027=(a027-a070);
+  a027=(a027/a064);
+  if (res[0]!=0) res[0][31]=a027;
+  a027=arg[5]? arg[5][3] : 0;
+  a027=(a020*a027);
+  a027=(a027-a082);
+  a027=(a027/a064);
+  if (res[0]!=0) res[0][32]=a027;
+  a027=arg[5]? arg[5][4] : 0;
+  a027=(a020*a027);
+  a027=(a027-a075);
+  a027=(a027/a064);
+  if (res[0]!=0) res[0][33]=a027;
+  a027=arg[5]? arg[5][5] : 0;
+  a027=(a020*a027);
+  a027=(a027-a073);
+  a027=(a027/a064);
+  if (res[0]!=0) res[0][34]=a027;
+  a027=arg[5]? arg[5][6] : 0;
+  a027=(a020*a027);
+  a027=(a027-a087);
+  a027=(a027/a064);
+  if (res[0]!=0) res[0][35]=a027;
+  a027=arg[5]? arg[5][7] : 0;
+  a020=(a020*a027);
+  a020=(a020-a090);
+  a020=(a020/a064);
+  if (res[0]!=0) res[0][36]=a020;
+  return 0;
+}
+
+int octo_coax_x8_full_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_full_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_full_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void octo_coax_x8_full_kernel_dynamics_jvp_release(int mem) {
+}
+
+void octo_coax_x8_full_kernel_dynamics_jvp_incref(void) {
+}
+
+void octo_coax_x8_full_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int octo_coax_x8_full_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int octo_coax_x8_full_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real octo_coax_x8_full_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_full_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_full_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_full_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_full_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int octo_coax_x8_full_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int octo_coax_x8_full_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* octo_coax_x8_full_kernel_attitude:(x[37])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -4929,13 +6282,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_full_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_attitude_checkout(void) {
@@ -5005,8 +6358,198 @@ int octo_coax_x8_full_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
+/* octo_coax_x8_full_kernel_attitude_jvp:(x[37],dx[37])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int octo_coax_x8_full_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_full_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_full_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void octo_coax_x8_full_kernel_attitude_jvp_release(int mem) {
+}
+
+void octo_coax_x8_full_kernel_attitude_jvp_incref(void) {
+}
+
+void octo_coax_x8_full_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int octo_coax_x8_full_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int octo_coax_x8_full_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real octo_coax_x8_full_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_full_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_full_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_full_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_full_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int octo_coax_x8_full_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int octo_coax_x8_full_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* octo_coax_x8_full_kernel_ground:(x[37])->(x_ground[37]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -5099,13 +6642,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_full_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_ground_checkout(void) {
@@ -5176,7 +6719,7 @@ int octo_coax_x8_full_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* octo_coax_x8_full_kernel_mixer:(p[47])->(A[4x8],B[4x8]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][34] : 0;
@@ -5303,14 +6846,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_full_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_mixer_checkout(void) {
@@ -5383,7 +6926,7 @@ int octo_coax_x8_full_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* octo_coax_x8_full_kernel_allocation:(wrench[4],p[47])->(F[8]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5813,14 +7356,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_full_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_allocation_checkout(void) {
@@ -5893,7 +7436,7 @@ int octo_coax_x8_full_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* octo_coax_x8_full_kernel_hover_trim:(z,p[47])->(x[37],u[8]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6581,7 +8124,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_full_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -6589,7 +8132,7 @@ int octo_coax_x8_full_kernel_hover_trim_unrolled(const casadi_real* z, const cas
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_hover_trim_checkout(void) {
@@ -6664,7 +8207,7 @@ int octo_coax_x8_full_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* octo_coax_x8_full_kernel_thrust_to_command:(F[8],p[47])->(u[8]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][0] : 0;
@@ -6873,14 +8416,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_full_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_thrust_to_command_checkout(void) {
@@ -6953,7 +8496,7 @@ int octo_coax_x8_full_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* octo_coax_x8_full_kernel_actuators:(omega[8],i[8],U[8],u[8],air[24],height[8],air_c[3],battery[0],p[47])->(force[24],drag[8],shaft[8],di_dt[8],dU_dt[8],body_force[3],battery_rate[0]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   a00=0.;
@@ -7216,7 +8759,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int octo_coax_x8_full_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* i, const casadi_real* U, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* battery, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* shaft, casadi_real* di_dt, casadi_real* dU_dt, casadi_real* body_force, casadi_real* battery_rate, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -7236,7 +8779,7 @@ int octo_coax_x8_full_kernel_actuators_unrolled(const casadi_real* omega, const 
   res[4] = dU_dt;
   res[5] = body_force;
   res[6] = battery_rate;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_actuators_checkout(void) {
@@ -7335,7 +8878,7 @@ int octo_coax_x8_full_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* octo_coax_x8_full_kernel_dynamics_setup:(i0[47])->(o0[37]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13;
   a00=arg[0]? arg[0][5] : 0;
@@ -7485,13 +9028,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int octo_coax_x8_full_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_dynamics_setup_checkout(void) {
@@ -7562,7 +9105,7 @@ int octo_coax_x8_full_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* octo_coax_x8_full_kernel_dynamics_fast:(i0[37],i1[8],i2[3],i3[47],i4[37])->(o0[37]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8207,7 +9750,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int octo_coax_x8_full_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -8217,7 +9760,7 @@ int octo_coax_x8_full_kernel_dynamics_fast_unrolled(const casadi_real* i0, const
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_full_kernel_dynamics_fast_checkout(void) {

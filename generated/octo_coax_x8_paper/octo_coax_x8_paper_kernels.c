@@ -23,6 +23,8 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -3568,8 +3570,899 @@ int octo_coax_x8_paper_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* s
   return 0;
 }
 
-/* octo_coax_x8_paper_kernel_attitude:(x[37])->(euler[3]) */
+/* octo_coax_x8_paper_kernel_dynamics_jvp:(x[37],u[8],d[3],p[47],dx[37],du[8],dd[3])->(dxdot[37]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73;
+  a00=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[3]? arg[3][34] : 0;
+  a01=arg[0]? arg[0][6] : 0;
+  a02=(2.*a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=(a02*a03);
+  a05=arg[0]? arg[0][7] : 0;
+  a06=(2.*a05);
+  a07=arg[0]? arg[0][9] : 0;
+  a08=(a06*a07);
+  a04=(a04+a08);
+  a04=(a00*a04);
+  a08=arg[0]? arg[0][13] : 0;
+  a09=(2.*a08);
+  a10=arg[4]? arg[4][13] : 0;
+  a09=(a09*a10);
+  a11=(a04*a09);
+  a12=casadi_sq(a08);
+  a13=arg[4]? arg[4][6] : 0;
+  a14=(2.*a13);
+  a15=(a03*a14);
+  a16=arg[4]? arg[4][8] : 0;
+  a17=(a02*a16);
+  a15=(a15+a17);
+  a17=arg[4]? arg[4][7] : 0;
+  a18=(2.*a17);
+  a18=(a07*a18);
+  a19=arg[4]? arg[4][9] : 0;
+  a06=(a06*a19);
+  a18=(a18+a06);
+  a15=(a15+a18);
+  a15=(a00*a15);
+  a18=(a12*a15);
+  a11=(a11+a18);
+  a18=arg[0]? arg[0][20] : 0;
+  a06=(2.*a18);
+  a20=arg[4]? arg[4][20] : 0;
+  a06=(a06*a20);
+  a21=(a04*a06);
+  a22=casadi_sq(a18);
+  a23=(a22*a15);
+  a21=(a21+a23);
+  a11=(a11+a21);
+  a21=arg[0]? arg[0][14] : 0;
+  a23=casadi_sq(a21);
+  a24=(a23*a15);
+  a25=(2.*a21);
+  a26=arg[4]? arg[4][14] : 0;
+  a25=(a25*a26);
+  a27=(a04*a25);
+  a24=(a24+a27);
+  a11=(a11+a24);
+  a24=arg[0]? arg[0][15] : 0;
+  a27=casadi_sq(a24);
+  a28=(a27*a15);
+  a29=(2.*a24);
+  a30=arg[4]? arg[4][15] : 0;
+  a29=(a29*a30);
+  a31=(a04*a29);
+  a28=(a28+a31);
+  a11=(a11+a28);
+  a28=arg[0]? arg[0][16] : 0;
+  a31=casadi_sq(a28);
+  a32=(a31*a15);
+  a33=(2.*a28);
+  a34=arg[4]? arg[4][16] : 0;
+  a33=(a33*a34);
+  a35=(a04*a33);
+  a32=(a32+a35);
+  a11=(a11+a32);
+  a32=arg[0]? arg[0][17] : 0;
+  a35=casadi_sq(a32);
+  a36=(a35*a15);
+  a37=(2.*a32);
+  a38=arg[4]? arg[4][17] : 0;
+  a37=(a37*a38);
+  a39=(a04*a37);
+  a36=(a36+a39);
+  a11=(a11+a36);
+  a36=arg[0]? arg[0][18] : 0;
+  a39=casadi_sq(a36);
+  a40=(a39*a15);
+  a41=(2.*a36);
+  a42=arg[4]? arg[4][18] : 0;
+  a41=(a41*a42);
+  a43=(a04*a41);
+  a40=(a40+a43);
+  a11=(a11+a40);
+  a40=arg[0]? arg[0][19] : 0;
+  a43=casadi_sq(a40);
+  a15=(a43*a15);
+  a44=(2.*a40);
+  a45=arg[4]? arg[4][19] : 0;
+  a44=(a44*a45);
+  a04=(a04*a44);
+  a15=(a15+a04);
+  a11=(a11+a15);
+  a15=arg[3]? arg[3][0] : 0;
+  a11=(a11/a15);
+  if (res[0]!=0) res[0][3]=a11;
+  a11=(2.*a03);
+  a04=(a11*a07);
+  a46=(a02*a05);
+  a04=(a04-a46);
+  a04=(a00*a04);
+  a46=(a04*a09);
+  a47=(2.*a16);
+  a47=(a07*a47);
+  a11=(a11*a19);
+  a47=(a47+a11);
+  a14=(a05*a14);
+  a02=(a02*a17);
+  a14=(a14+a02);
+  a47=(a47-a14);
+  a47=(a00*a47);
+  a14=(a12*a47);
+  a46=(a46+a14);
+  a14=(a04*a06);
+  a02=(a22*a47);
+  a14=(a14+a02);
+  a46=(a46+a14);
+  a14=(a23*a47);
+  a02=(a04*a25);
+  a14=(a14+a02);
+  a46=(a46+a14);
+  a14=(a27*a47);
+  a02=(a04*a29);
+  a14=(a14+a02);
+  a46=(a46+a14);
+  a14=(a31*a47);
+  a02=(a04*a33);
+  a14=(a14+a02);
+  a46=(a46+a14);
+  a14=(a35*a47);
+  a02=(a04*a37);
+  a14=(a14+a02);
+  a46=(a46+a14);
+  a14=(a39*a47);
+  a02=(a04*a41);
+  a14=(a14+a02);
+  a46=(a46+a14);
+  a47=(a43*a47);
+  a04=(a04*a44);
+  a47=(a47+a04);
+  a46=(a46+a47);
+  a46=(a46/a15);
+  if (res[0]!=0) res[0][4]=a46;
+  a46=1.;
+  a47=-2.;
+  a04=casadi_sq(a05);
+  a04=(a47*a04);
+  a46=(a46+a04);
+  a04=casadi_sq(a03);
+  a04=(a47*a04);
+  a46=(a46+a04);
+  a46=(a00*a46);
+  a04=(a46*a09);
+  a14=(2.*a05);
+  a14=(a14*a17);
+  a14=(a47*a14);
+  a02=(2.*a03);
+  a02=(a02*a16);
+  a47=(a47*a02);
+  a14=(a14+a47);
+  a14=(a00*a14);
+  a47=(a12*a14);
+  a04=(a04+a47);
+  a47=(a46*a06);
+  a02=(a22*a14);
+  a47=(a47+a02);
+  a04=(a04+a47);
+  a47=(a23*a14);
+  a02=(a46*a25);
+  a47=(a47+a02);
+  a04=(a04+a47);
+  a47=(a27*a14);
+  a02=(a46*a29);
+  a47=(a47+a02);
+  a04=(a04+a47);
+  a47=(a31*a14);
+  a02=(a46*a33);
+  a47=(a47+a02);
+  a04=(a04+a47);
+  a47=(a35*a14);
+  a02=(a46*a37);
+  a47=(a47+a02);
+  a04=(a04+a47);
+  a47=(a39*a14);
+  a02=(a46*a41);
+  a47=(a47+a02);
+  a04=(a04+a47);
+  a14=(a43*a14);
+  a46=(a46*a44);
+  a14=(a14+a46);
+  a04=(a04+a14);
+  a04=(a04/a15);
+  if (res[0]!=0) res[0][5]=a04;
+  a04=5.0000000000000000e-01;
+  a15=arg[4]? arg[4][10] : 0;
+  a14=(a04*a15);
+  a46=(a05*a14);
+  a47=arg[0]? arg[0][10] : 0;
+  a02=(a04*a47);
+  a11=(a02*a17);
+  a46=(a46+a11);
+  a11=arg[0]? arg[0][11] : 0;
+  a48=(a04*a16);
+  a49=(a11*a48);
+  a50=(a04*a03);
+  a51=arg[4]? arg[4][11] : 0;
+  a52=(a50*a51);
+  a49=(a49+a52);
+  a46=(a46+a49);
+  a49=arg[0]? arg[0][12] : 0;
+  a52=(a04*a19);
+  a53=(a49*a52);
+  a54=(a04*a07);
+  a55=arg[4]? arg[4][12] : 0;
+  a56=(a54*a55);
+  a53=(a53+a56);
+  a46=(a46+a53);
+  a46=(-a46);
+  if (res[0]!=0) res[0][6]=a46;
+  a46=(a01*a14);
+  a53=(a02*a13);
+  a46=(a46+a53);
+  a48=(a49*a48);
+  a50=(a50*a55);
+  a48=(a48+a50);
+  a46=(a46+a48);
+  a52=(a11*a52);
+  a54=(a54*a51);
+  a52=(a52+a54);
+  a46=(a46-a52);
+  if (res[0]!=0) res[0][7]=a46;
+  a07=(a07*a14);
+  a19=(a02*a19);
+  a07=(a07+a19);
+  a13=(a04*a13);
+  a19=(a11*a13);
+  a01=(a04*a01);
+  a46=(a01*a51);
+  a19=(a19+a46);
+  a07=(a07+a19);
+  a17=(a04*a17);
+  a19=(a49*a17);
+  a04=(a04*a05);
+  a05=(a04*a55);
+  a19=(a19+a05);
+  a07=(a07-a19);
+  if (res[0]!=0) res[0][8]=a07;
+  a13=(a49*a13);
+  a01=(a01*a55);
+  a13=(a13+a01);
+  a17=(a11*a17);
+  a04=(a04*a51);
+  a17=(a17+a04);
+  a13=(a13+a17);
+  a03=(a03*a14);
+  a02=(a02*a16);
+  a03=(a03+a02);
+  a13=(a13-a03);
+  if (res[0]!=0) res[0][9]=a13;
+  a13=arg[3]? arg[3][4] : 0;
+  a03=arg[3]? arg[3][6] : 0;
+  a02=(a13*a03);
+  a16=arg[3]? arg[3][5] : 0;
+  a14=arg[3]? arg[3][2] : 0;
+  a17=(a16*a14);
+  a02=(a02-a17);
+  a17=arg[3]? arg[3][35] : 0;
+  a04=(a17*a09);
+  a01=(a17*a33);
+  a07=(a04+a01);
+  a19=(a17*a37);
+  a07=(a07+a19);
+  a05=(a17*a06);
+  a07=(a07+a05);
+  a46=(a17*a25);
+  a07=(a07-a46);
+  a52=(a17*a29);
+  a07=(a07-a52);
+  a54=(a17*a41);
+  a07=(a07-a54);
+  a17=(a17*a44);
+  a07=(a07-a17);
+  a48=arg[3]? arg[3][1] : 0;
+  a50=(a48*a15);
+  a53=(a13*a51);
+  a50=(a50+a53);
+  a53=(a16*a55);
+  a50=(a50+a53);
+  a53=(a11*a50);
+  a56=(a48*a47);
+  a57=(a13*a11);
+  a56=(a56+a57);
+  a57=(a16*a49);
+  a56=(a56+a57);
+  a57=(a56*a51);
+  a53=(a53+a57);
+  a07=(a07+a53);
+  a53=(a13*a15);
+  a57=(a14*a51);
+  a53=(a53+a57);
+  a57=(a03*a55);
+  a53=(a53+a57);
+  a57=(a47*a53);
+  a58=(a13*a47);
+  a59=(a14*a11);
+  a58=(a58+a59);
+  a59=(a03*a49);
+  a58=(a58+a59);
+  a59=(a58*a15);
+  a57=(a57+a59);
+  a07=(a07-a57);
+  a57=(a02*a07);
+  a59=(a16*a03);
+  a60=arg[3]? arg[3][3] : 0;
+  a61=(a13*a60);
+  a59=(a59-a61);
+  a61=(a16*a15);
+  a62=(a03*a51);
+  a61=(a61+a62);
+  a62=(a60*a55);
+  a61=(a61+a62);
+  a62=(a47*a61);
+  a63=(a16*a47);
+  a64=(a03*a11);
+  a63=(a63+a64);
+  a64=(a60*a49);
+  a63=(a63+a64);
+  a64=(a63*a15);
+  a62=(a62+a64);
+  a64=arg[3]? arg[3][7] : 0;
+  a65=(a00*a09);
+  a64=(a64*a65);
+  a62=(a62-a64);
+  a64=arg[3]? arg[3][8] : 0;
+  a66=(a00*a25);
+  a64=(a64*a66);
+  a62=(a62-a64);
+  a64=arg[3]? arg[3][9] : 0;
+  a67=(a00*a29);
+  a64=(a64*a67);
+  a62=(a62-a64);
+  a64=arg[3]? arg[3][10] : 0;
+  a68=(a00*a33);
+  a64=(a64*a68);
+  a62=(a62-a64);
+  a64=arg[3]? arg[3][11] : 0;
+  a69=(a00*a37);
+  a64=(a64*a69);
+  a62=(a62-a64);
+  a64=arg[3]? arg[3][12] : 0;
+  a70=(a00*a41);
+  a64=(a64*a70);
+  a62=(a62-a64);
+  a64=arg[3]? arg[3][13] : 0;
+  a71=(a00*a44);
+  a64=(a64*a71);
+  a62=(a62-a64);
+  a64=arg[3]? arg[3][14] : 0;
+  a00=(a00*a06);
+  a64=(a64*a00);
+  a62=(a62-a64);
+  a50=(a49*a50);
+  a56=(a56*a55);
+  a50=(a50+a56);
+  a62=(a62-a50);
+  a50=arg[3]? arg[3][36] : 0;
+  a56=(a50*a15);
+  a64=(a08*a56);
+  a72=(a50*a47);
+  a73=(a72*a10);
+  a64=(a64+a73);
+  a62=(a62-a64);
+  a64=(a28*a56);
+  a73=(a72*a34);
+  a64=(a64+a73);
+  a62=(a62-a64);
+  a64=(a32*a56);
+  a73=(a72*a38);
+  a64=(a64+a73);
+  a62=(a62-a64);
+  a56=(a18*a56);
+  a72=(a72*a20);
+  a56=(a56+a72);
+  a62=(a62-a56);
+  a56=(a50*a26);
+  a56=(a47*a56);
+  a72=(a50*a21);
+  a72=(a72*a15);
+  a56=(a56+a72);
+  a62=(a62+a56);
+  a56=(a50*a30);
+  a56=(a47*a56);
+  a72=(a50*a24);
+  a72=(a72*a15);
+  a56=(a56+a72);
+  a62=(a62+a56);
+  a56=(a50*a42);
+  a56=(a47*a56);
+  a72=(a50*a36);
+  a72=(a72*a15);
+  a56=(a56+a72);
+  a62=(a62+a56);
+  a56=(a50*a45);
+  a47=(a47*a56);
+  a56=(a50*a40);
+  a56=(a56*a15);
+  a47=(a47+a56);
+  a62=(a62+a47);
+  a47=(a59*a62);
+  a57=(a57+a47);
+  a47=(a14*a60);
+  a56=casadi_sq(a03);
+  a47=(a47-a56);
+  a49=(a49*a53);
+  a58=(a58*a55);
+  a49=(a49+a58);
+  a58=(a50*a51);
+  a55=(a08*a58);
+  a53=(a50*a11);
+  a15=(a53*a10);
+  a55=(a55+a15);
+  a49=(a49+a55);
+  a55=(a28*a58);
+  a15=(a53*a34);
+  a55=(a55+a15);
+  a49=(a49+a55);
+  a55=(a32*a58);
+  a15=(a53*a38);
+  a55=(a55+a15);
+  a49=(a49+a55);
+  a55=(a18*a58);
+  a15=(a53*a20);
+  a55=(a55+a15);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][15] : 0;
+  a55=(a55*a65);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][16] : 0;
+  a55=(a55*a66);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][17] : 0;
+  a55=(a55*a67);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][18] : 0;
+  a55=(a55*a68);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][19] : 0;
+  a55=(a55*a69);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][20] : 0;
+  a55=(a55*a70);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][21] : 0;
+  a55=(a55*a71);
+  a49=(a49+a55);
+  a55=arg[3]? arg[3][22] : 0;
+  a55=(a55*a00);
+  a49=(a49+a55);
+  a11=(a11*a61);
+  a63=(a63*a51);
+  a11=(a11+a63);
+  a49=(a49-a11);
+  a11=(a21*a58);
+  a63=(a53*a26);
+  a11=(a11+a63);
+  a49=(a49-a11);
+  a11=(a24*a58);
+  a63=(a53*a30);
+  a11=(a11+a63);
+  a49=(a49-a11);
+  a11=(a36*a58);
+  a63=(a53*a42);
+  a11=(a11+a63);
+  a49=(a49-a11);
+  a58=(a40*a58);
+  a53=(a53*a45);
+  a58=(a58+a53);
+  a49=(a49-a58);
+  a47=(a47*a49);
+  a57=(a57+a47);
+  a47=(a48*a14);
+  a47=(a47*a60);
+  a56=(a56*a48);
+  a58=casadi_sq(a16);
+  a53=(a58*a14);
+  a56=(a56+a53);
+  a53=casadi_sq(a13);
+  a11=(a53*a60);
+  a56=(a56+a11);
+  a47=(a47-a56);
+  a56=(2.*a13);
+  a56=(a56*a16);
+  a56=(a56*a03);
+  a47=(a47+a56);
+  a57=(a57/a47);
+  if (res[0]!=0) res[0][10]=a57;
+  a59=(a59*a49);
+  a13=(a13*a16);
+  a03=(a48*a03);
+  a13=(a13-a03);
+  a03=(a13*a07);
+  a59=(a59+a03);
+  a60=(a48*a60);
+  a60=(a60-a58);
+  a60=(a60*a62);
+  a59=(a59+a60);
+  a59=(a59/a47);
+  if (res[0]!=0) res[0][11]=a59;
+  a02=(a02*a49);
+  a13=(a13*a62);
+  a02=(a02+a13);
+  a48=(a48*a14);
+  a48=(a48-a53);
+  a48=(a48*a07);
+  a02=(a02+a48);
+  a02=(a02/a47);
+  if (res[0]!=0) res[0][12]=a02;
+  a02=arg[3]? arg[3][40] : 0;
+  a47=arg[4]? arg[4][21] : 0;
+  a48=(a02*a47);
+  a48=(a48-a04);
+  a04=arg[3]? arg[3][41] : 0;
+  a07=(a04*a10);
+  a48=(a48-a07);
+  a07=arg[3]? arg[3][42] : 0;
+  a53=(a07*a10);
+  a14=arg[3]? arg[3][43] : 0;
+  a14=casadi_sq(a14);
+  a12=(a12+a14);
+  a12=sqrt(a12);
+  a53=(a53/a12);
+  a08=(a07*a08);
+  a08=(a08/a12);
+  a08=(a08/a12);
+  a12=(2.*a12);
+  a09=(a09/a12);
+  a08=(a08*a09);
+  a53=(a53-a08);
+  a48=(a48-a53);
+  a48=(a48/a50);
+  if (res[0]!=0) res[0][13]=a48;
+  a48=arg[4]? arg[4][22] : 0;
+  a53=(a02*a48);
+  a53=(a53-a46);
+  a46=(a04*a26);
+  a53=(a53-a46);
+  a46=(a07*a26);
+  a23=(a23+a14);
+  a23=sqrt(a23);
+  a46=(a46/a23);
+  a21=(a07*a21);
+  a21=(a21/a23);
+  a21=(a21/a23);
+  a23=(2.*a23);
+  a25=(a25/a23);
+  a21=(a21*a25);
+  a46=(a46-a21);
+  a53=(a53-a46);
+  a53=(a53/a50);
+  if (res[0]!=0) res[0][14]=a53;
+  a53=arg[4]? arg[4][23] : 0;
+  a46=(a02*a53);
+  a46=(a46-a52);
+  a52=(a04*a30);
+  a46=(a46-a52);
+  a52=(a07*a30);
+  a27=(a27+a14);
+  a27=sqrt(a27);
+  a52=(a52/a27);
+  a24=(a07*a24);
+  a24=(a24/a27);
+  a24=(a24/a27);
+  a27=(2.*a27);
+  a29=(a29/a27);
+  a24=(a24*a29);
+  a52=(a52-a24);
+  a46=(a46-a52);
+  a46=(a46/a50);
+  if (res[0]!=0) res[0][15]=a46;
+  a46=arg[4]? arg[4][24] : 0;
+  a52=(a02*a46);
+  a52=(a52-a01);
+  a01=(a04*a34);
+  a52=(a52-a01);
+  a01=(a07*a34);
+  a31=(a14+a31);
+  a31=sqrt(a31);
+  a01=(a01/a31);
+  a28=(a07*a28);
+  a28=(a28/a31);
+  a28=(a28/a31);
+  a31=(2.*a31);
+  a33=(a33/a31);
+  a28=(a28*a33);
+  a01=(a01-a28);
+  a52=(a52-a01);
+  a52=(a52/a50);
+  if (res[0]!=0) res[0][16]=a52;
+  a52=arg[4]? arg[4][25] : 0;
+  a01=(a02*a52);
+  a01=(a01-a19);
+  a19=(a04*a38);
+  a01=(a01-a19);
+  a19=(a07*a38);
+  a35=(a14+a35);
+  a35=sqrt(a35);
+  a19=(a19/a35);
+  a32=(a07*a32);
+  a32=(a32/a35);
+  a32=(a32/a35);
+  a35=(2.*a35);
+  a37=(a37/a35);
+  a32=(a32*a37);
+  a19=(a19-a32);
+  a01=(a01-a19);
+  a01=(a01/a50);
+  if (res[0]!=0) res[0][17]=a01;
+  a01=arg[4]? arg[4][26] : 0;
+  a19=(a02*a01);
+  a19=(a19-a54);
+  a54=(a04*a42);
+  a19=(a19-a54);
+  a54=(a07*a42);
+  a39=(a14+a39);
+  a39=sqrt(a39);
+  a54=(a54/a39);
+  a36=(a07*a36);
+  a36=(a36/a39);
+  a36=(a36/a39);
+  a39=(2.*a39);
+  a41=(a41/a39);
+  a36=(a36*a41);
+  a54=(a54-a36);
+  a19=(a19-a54);
+  a19=(a19/a50);
+  if (res[0]!=0) res[0][18]=a19;
+  a19=arg[4]? arg[4][27] : 0;
+  a54=(a02*a19);
+  a54=(a54-a17);
+  a17=(a04*a45);
+  a54=(a54-a17);
+  a17=(a07*a45);
+  a43=(a14+a43);
+  a43=sqrt(a43);
+  a17=(a17/a43);
+  a40=(a07*a40);
+  a40=(a40/a43);
+  a40=(a40/a43);
+  a43=(2.*a43);
+  a44=(a44/a43);
+  a40=(a40*a44);
+  a17=(a17-a40);
+  a54=(a54-a17);
+  a54=(a54/a50);
+  if (res[0]!=0) res[0][19]=a54;
+  a54=arg[4]? arg[4][28] : 0;
+  a02=(a02*a54);
+  a02=(a02-a05);
+  a04=(a04*a20);
+  a02=(a02-a04);
+  a04=(a07*a20);
+  a22=(a22+a14);
+  a22=sqrt(a22);
+  a04=(a04/a22);
+  a07=(a07*a18);
+  a07=(a07/a22);
+  a07=(a07/a22);
+  a22=(2.*a22);
+  a06=(a06/a22);
+  a07=(a07*a06);
+  a04=(a04-a07);
+  a02=(a02-a04);
+  a02=(a02/a50);
+  if (res[0]!=0) res[0][20]=a02;
+  a02=arg[4]? arg[4][29] : 0;
+  a50=arg[3]? arg[3][37] : 0;
+  a47=(a50*a47);
+  a47=(a02-a47);
+  a04=arg[3]? arg[3][39] : 0;
+  a10=(a04*a10);
+  a47=(a47-a10);
+  a10=arg[3]? arg[3][38] : 0;
+  a47=(a47/a10);
+  if (res[0]!=0) res[0][21]=a47;
+  a47=arg[4]? arg[4][30] : 0;
+  a48=(a50*a48);
+  a48=(a47-a48);
+  a26=(a04*a26);
+  a48=(a48-a26);
+  a48=(a48/a10);
+  if (res[0]!=0) res[0][22]=a48;
+  a48=arg[4]? arg[4][31] : 0;
+  a53=(a50*a53);
+  a53=(a48-a53);
+  a30=(a04*a30);
+  a53=(a53-a30);
+  a53=(a53/a10);
+  if (res[0]!=0) res[0][23]=a53;
+  a53=arg[4]? arg[4][32] : 0;
+  a46=(a50*a46);
+  a46=(a53-a46);
+  a34=(a04*a34);
+  a46=(a46-a34);
+  a46=(a46/a10);
+  if (res[0]!=0) res[0][24]=a46;
+  a46=arg[4]? arg[4][33] : 0;
+  a52=(a50*a52);
+  a52=(a46-a52);
+  a38=(a04*a38);
+  a52=(a52-a38);
+  a52=(a52/a10);
+  if (res[0]!=0) res[0][25]=a52;
+  a52=arg[4]? arg[4][34] : 0;
+  a01=(a50*a01);
+  a01=(a52-a01);
+  a42=(a04*a42);
+  a01=(a01-a42);
+  a01=(a01/a10);
+  if (res[0]!=0) res[0][26]=a01;
+  a01=arg[4]? arg[4][35] : 0;
+  a19=(a50*a19);
+  a19=(a01-a19);
+  a45=(a04*a45);
+  a19=(a19-a45);
+  a19=(a19/a10);
+  if (res[0]!=0) res[0][27]=a19;
+  a19=arg[4]? arg[4][36] : 0;
+  a50=(a50*a54);
+  a50=(a19-a50);
+  a04=(a04*a20);
+  a50=(a50-a04);
+  a50=(a50/a10);
+  if (res[0]!=0) res[0][28]=a50;
+  a50=arg[3]? arg[3][44] : 0;
+  a10=arg[5]? arg[5][0] : 0;
+  a10=(a50*a10);
+  a10=(a10-a02);
+  a02=arg[3]? arg[3][45] : 0;
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][29]=a10;
+  a10=arg[5]? arg[5][1] : 0;
+  a10=(a50*a10);
+  a10=(a10-a47);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][30]=a10;
+  a10=arg[5]? arg[5][2] : 0;
+  a10=(a50*a10);
+  a10=(a10-a48);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][31]=a10;
+  a10=arg[5]? arg[5][3] : 0;
+  a10=(a50*a10);
+  a10=(a10-a53);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][32]=a10;
+  a10=arg[5]? arg[5][4] : 0;
+  a10=(a50*a10);
+  a10=(a10-a46);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][33]=a10;
+  a10=arg[5]? arg[5][5] : 0;
+  a10=(a50*a10);
+  a10=(a10-a52);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][34]=a10;
+  a10=arg[5]? arg[5][6] : 0;
+  a10=(a50*a10);
+  a10=(a10-a01);
+  a10=(a10/a02);
+  if (res[0]!=0) res[0][35]=a10;
+  a10=arg[5]? arg[5][7] : 0;
+  a50=(a50*a10);
+  a50=(a50-a19);
+  a50=(a50/a02);
+  if (res[0]!=0) res[0][36]=a50;
+  return 0;
+}
+
+int octo_coax_x8_paper_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_paper_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_paper_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void octo_coax_x8_paper_kernel_dynamics_jvp_release(int mem) {
+}
+
+void octo_coax_x8_paper_kernel_dynamics_jvp_incref(void) {
+}
+
+void octo_coax_x8_paper_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int octo_coax_x8_paper_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int octo_coax_x8_paper_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real octo_coax_x8_paper_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_paper_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_paper_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_paper_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_paper_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int octo_coax_x8_paper_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int octo_coax_x8_paper_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* octo_coax_x8_paper_kernel_attitude:(x[37])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -3611,13 +4504,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_paper_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_attitude_checkout(void) {
@@ -3687,8 +4580,198 @@ int octo_coax_x8_paper_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
+/* octo_coax_x8_paper_kernel_attitude_jvp:(x[37],dx[37])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int octo_coax_x8_paper_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_paper_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int octo_coax_x8_paper_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void octo_coax_x8_paper_kernel_attitude_jvp_release(int mem) {
+}
+
+void octo_coax_x8_paper_kernel_attitude_jvp_incref(void) {
+}
+
+void octo_coax_x8_paper_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int octo_coax_x8_paper_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int octo_coax_x8_paper_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real octo_coax_x8_paper_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_paper_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* octo_coax_x8_paper_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_paper_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* octo_coax_x8_paper_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int octo_coax_x8_paper_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int octo_coax_x8_paper_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* octo_coax_x8_paper_kernel_ground:(x[37])->(x_ground[37]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -3781,13 +4864,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_paper_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_ground_checkout(void) {
@@ -3858,7 +4941,7 @@ int octo_coax_x8_paper_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* octo_coax_x8_paper_kernel_mixer:(p[47])->(A[4x8],B[4x8]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[0]? arg[0][34] : 0;
@@ -3983,14 +5066,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_paper_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_mixer_checkout(void) {
@@ -4063,7 +5146,7 @@ int octo_coax_x8_paper_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* octo_coax_x8_paper_kernel_allocation:(wrench[4],p[47])->(F[8]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4475,14 +5558,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_paper_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_allocation_checkout(void) {
@@ -4555,7 +5638,7 @@ int octo_coax_x8_paper_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_i
 }
 
 /* octo_coax_x8_paper_kernel_hover_trim:(z,p[47])->(x[37],u[8]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5225,7 +6308,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_paper_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -5233,7 +6316,7 @@ int octo_coax_x8_paper_kernel_hover_trim_unrolled(const casadi_real* z, const ca
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_hover_trim_checkout(void) {
@@ -5308,7 +6391,7 @@ int octo_coax_x8_paper_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_i
 }
 
 /* octo_coax_x8_paper_kernel_thrust_to_command:(F[8],p[47])->(u[8]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][0] : 0;
@@ -5517,14 +6600,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int octo_coax_x8_paper_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_thrust_to_command_checkout(void) {
@@ -5597,7 +6680,7 @@ int octo_coax_x8_paper_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, c
 }
 
 /* octo_coax_x8_paper_kernel_actuators:(omega[8],i[8],U[8],u[8],air[24],height[8],air_c[3],battery[0],p[47])->(force[24],drag[8],shaft[8],di_dt[8],dU_dt[8],body_force[3],battery_rate[0]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   a00=0.;
@@ -5860,7 +6943,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int octo_coax_x8_paper_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* i, const casadi_real* U, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* battery, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* shaft, casadi_real* di_dt, casadi_real* dU_dt, casadi_real* body_force, casadi_real* battery_rate, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -5880,7 +6963,7 @@ int octo_coax_x8_paper_kernel_actuators_unrolled(const casadi_real* omega, const
   res[4] = dU_dt;
   res[5] = body_force;
   res[6] = battery_rate;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_actuators_checkout(void) {
@@ -5979,7 +7062,7 @@ int octo_coax_x8_paper_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* octo_coax_x8_paper_kernel_dynamics_setup:(i0[47])->(o0[14]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][46] : 0;
   a01=arg[0]? arg[0][0] : 0;
@@ -6048,13 +7131,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int octo_coax_x8_paper_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_dynamics_setup_checkout(void) {
@@ -6125,7 +7208,7 @@ int octo_coax_x8_paper_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casa
 }
 
 /* octo_coax_x8_paper_kernel_dynamics_fast:(i0[37],i1[8],i2[3],i3[47],i4[14])->(o0[37]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6641,7 +7724,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int octo_coax_x8_paper_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -6651,7 +7734,7 @@ int octo_coax_x8_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, cons
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int octo_coax_x8_paper_kernel_dynamics_fast_checkout(void) {

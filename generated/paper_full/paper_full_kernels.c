@@ -23,6 +23,8 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -2952,8 +2954,965 @@ int paper_full_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, c
   return 0;
 }
 
-/* paper_full_kernel_attitude:(x[25])->(euler[3]) */
+/* paper_full_kernel_dynamics_jvp:(x[25],u[4],d[3],p[35],dx[25],du[4],dd[3])->(dxdot[25]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
+  casadi_real a84, a85, a86, a87, a88, a89, a90;
+  a00=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[0]? arg[0][8] : 0;
+  a01=casadi_sq(a00);
+  a01=(2.*a01);
+  a02=-1.;
+  a03=arg[0]? arg[0][9] : 0;
+  a04=casadi_sq(a03);
+  a04=(2.*a04);
+  a02=(a02+a04);
+  a04=(a01+a02);
+  a05=arg[0]? arg[0][11] : 0;
+  a06=arg[3]? arg[3][20] : 0;
+  a07=arg[4]? arg[4][10] : 0;
+  a08=(a06*a07);
+  a09=arg[3]? arg[3][19] : 0;
+  a10=arg[4]? arg[4][11] : 0;
+  a11=(a09*a10);
+  a08=(a08-a11);
+  a11=(a05*a08);
+  a12=arg[0]? arg[0][10] : 0;
+  a13=(a06*a12);
+  a14=(a09*a05);
+  a13=(a13-a14);
+  a14=(a13*a10);
+  a11=(a11+a14);
+  a14=arg[3]? arg[3][2] : 0;
+  a15=arg[3]? arg[3][0] : 0;
+  a16=arg[3]? arg[3][21] : 0;
+  a17=casadi_sq(a16);
+  a18=casadi_sq(a09);
+  a19=(a17+a18);
+  a19=(a15*a19);
+  a14=(a14-a19);
+  a19=arg[3]? arg[3][1] : 0;
+  a20=casadi_sq(a06);
+  a17=(a17+a20);
+  a17=(a15*a17);
+  a19=(a19-a17);
+  a17=(a14*a19);
+  a21=arg[3]? arg[3][4] : 0;
+  a22=(a09*a15);
+  a23=(a22*a06);
+  a21=(a21+a23);
+  a23=casadi_sq(a21);
+  a17=(a17-a23);
+  a24=arg[3]? arg[3][23] : 0;
+  a25=arg[0]? arg[0][13] : 0;
+  a26=(2.*a25);
+  a27=arg[4]? arg[4][13] : 0;
+  a26=(a26*a27);
+  a28=(a24*a26);
+  a29=arg[0]? arg[0][15] : 0;
+  a30=(2.*a29);
+  a31=arg[4]? arg[4][15] : 0;
+  a30=(a30*a31);
+  a32=(a24*a30);
+  a33=(a28+a32);
+  a34=arg[0]? arg[0][14] : 0;
+  a35=(2.*a34);
+  a36=arg[4]? arg[4][14] : 0;
+  a35=(a35*a36);
+  a37=(a24*a35);
+  a33=(a33-a37);
+  a38=arg[0]? arg[0][16] : 0;
+  a39=(2.*a38);
+  a40=arg[4]? arg[4][16] : 0;
+  a39=(a39*a40);
+  a41=(a24*a39);
+  a33=(a33-a41);
+  a42=arg[3]? arg[3][5] : 0;
+  a22=(a22*a16);
+  a42=(a42+a22);
+  a22=arg[4]? arg[4][12] : 0;
+  a43=(a42*a22);
+  a44=(a19*a07);
+  a43=(a43+a44);
+  a44=(a21*a10);
+  a43=(a43+a44);
+  a44=(a05*a43);
+  a45=arg[0]? arg[0][12] : 0;
+  a46=(a42*a45);
+  a47=(a19*a12);
+  a46=(a46+a47);
+  a47=(a21*a05);
+  a46=(a46+a47);
+  a47=(a46*a10);
+  a44=(a44+a47);
+  a33=(a33+a44);
+  a44=(a14*a10);
+  a47=arg[3]? arg[3][6] : 0;
+  a48=(a06*a16);
+  a48=(a48*a15);
+  a47=(a47+a48);
+  a48=(a47*a22);
+  a44=(a44+a48);
+  a48=(a21*a07);
+  a44=(a44+a48);
+  a48=(a12*a44);
+  a49=(a14*a05);
+  a50=(a47*a45);
+  a49=(a49+a50);
+  a50=(a21*a12);
+  a49=(a49+a50);
+  a50=(a49*a07);
+  a48=(a48+a50);
+  a33=(a33-a48);
+  a48=(a17*a33);
+  a50=arg[3]? arg[3][29] : 0;
+  a51=(a50*a27);
+  a28=(a28+a51);
+  a51=arg[3]? arg[3][28] : 0;
+  a52=arg[4]? arg[4][17] : 0;
+  a53=(a51*a52);
+  a28=(a28-a53);
+  a53=arg[3]? arg[3][30] : 0;
+  a54=(a53*a27);
+  a55=arg[3]? arg[3][31] : 0;
+  a55=casadi_sq(a55);
+  a56=casadi_sq(a25);
+  a57=(a55+a56);
+  a57=sqrt(a57);
+  a54=(a54/a57);
+  a58=(a53*a25);
+  a58=(a58/a57);
+  a59=(a58/a57);
+  a57=(2.*a57);
+  a57=(a26/a57);
+  a59=(a59*a57);
+  a54=(a54-a59);
+  a28=(a28+a54);
+  a54=(a17*a28);
+  a59=(a50*a31);
+  a32=(a32+a59);
+  a59=arg[4]? arg[4][19] : 0;
+  a57=(a51*a59);
+  a32=(a32-a57);
+  a57=(a53*a31);
+  a60=casadi_sq(a29);
+  a61=(a55+a60);
+  a61=sqrt(a61);
+  a57=(a57/a61);
+  a62=(a53*a29);
+  a62=(a62/a61);
+  a63=(a62/a61);
+  a61=(2.*a61);
+  a61=(a30/a61);
+  a63=(a63*a61);
+  a57=(a57-a63);
+  a32=(a32+a57);
+  a57=(a17*a32);
+  a54=(a54+a57);
+  a48=(a48-a54);
+  a54=(a50*a36);
+  a37=(a37+a54);
+  a54=arg[4]? arg[4][18] : 0;
+  a57=(a51*a54);
+  a37=(a37-a57);
+  a57=(a53*a36);
+  a63=casadi_sq(a34);
+  a61=(a63+a55);
+  a61=sqrt(a61);
+  a57=(a57/a61);
+  a64=(a53*a34);
+  a64=(a64/a61);
+  a65=(a64/a61);
+  a61=(2.*a61);
+  a61=(a35/a61);
+  a65=(a65*a61);
+  a57=(a57-a65);
+  a37=(a37+a57);
+  a57=(a17*a37);
+  a48=(a48+a57);
+  a57=(a50*a40);
+  a41=(a41+a57);
+  a57=arg[4]? arg[4][20] : 0;
+  a65=(a51*a57);
+  a41=(a41-a65);
+  a65=(a53*a40);
+  a61=casadi_sq(a38);
+  a55=(a55+a61);
+  a55=sqrt(a55);
+  a65=(a65/a55);
+  a53=(a53*a38);
+  a53=(a53/a55);
+  a66=(a53/a55);
+  a55=(2.*a55);
+  a55=(a39/a55);
+  a66=(a66*a55);
+  a65=(a65-a66);
+  a41=(a41+a65);
+  a65=(a17*a41);
+  a48=(a48+a65);
+  a65=(a47*a19);
+  a66=(a42*a21);
+  a65=(a65-a66);
+  a66=(a42*a07);
+  a55=(a47*a10);
+  a66=(a66+a55);
+  a55=arg[3]? arg[3][3] : 0;
+  a18=(a18+a20);
+  a18=(a15*a18);
+  a55=(a55-a18);
+  a18=(a55*a22);
+  a66=(a66+a18);
+  a18=4.;
+  a20=arg[3]? arg[3][24] : 0;
+  a18=(a18*a20);
+  a67=(a18*a22);
+  a66=(a66+a67);
+  a67=(a12*a66);
+  a68=(a42*a12);
+  a69=(a47*a05);
+  a68=(a68+a69);
+  a69=(a55*a45);
+  a68=(a68+a69);
+  a18=(a18*a45);
+  a68=(a68+a18);
+  a18=(a68*a07);
+  a67=(a67+a18);
+  a18=(a20*a07);
+  a69=(a34*a18);
+  a70=(a20*a12);
+  a71=(a70*a36);
+  a69=(a69+a71);
+  a67=(a67+a69);
+  a69=(a38*a18);
+  a71=(a70*a40);
+  a69=(a69+a71);
+  a67=(a67+a69);
+  a43=(a45*a43);
+  a69=(a46*a22);
+  a43=(a43+a69);
+  a67=(a67-a43);
+  a43=(a25*a18);
+  a69=(a70*a27);
+  a43=(a43+a69);
+  a67=(a67-a43);
+  a18=(a29*a18);
+  a43=(a70*a31);
+  a18=(a18+a43);
+  a67=(a67-a18);
+  a18=arg[3]? arg[3][7] : 0;
+  a18=(a09-a18);
+  a43=arg[3]? arg[3][22] : 0;
+  a69=(a43*a26);
+  a71=(a18*a69);
+  a67=(a67+a71);
+  a71=arg[3]? arg[3][8] : 0;
+  a71=(a09-a71);
+  a72=(a43*a35);
+  a73=(a71*a72);
+  a67=(a67+a73);
+  a73=arg[3]? arg[3][9] : 0;
+  a73=(a09-a73);
+  a74=(a43*a30);
+  a75=(a73*a74);
+  a67=(a67+a75);
+  a75=arg[3]? arg[3][10] : 0;
+  a75=(a09-a75);
+  a76=(a43*a39);
+  a77=(a75*a76);
+  a67=(a67+a77);
+  a77=(a65*a67);
+  a48=(a48-a77);
+  a77=(a47*a21);
+  a78=(a42*a14);
+  a77=(a77-a78);
+  a44=(a45*a44);
+  a78=(a49*a22);
+  a44=(a44+a78);
+  a78=(a20*a10);
+  a79=(a25*a78);
+  a80=(a20*a05);
+  a81=(a80*a27);
+  a79=(a79+a81);
+  a44=(a44+a79);
+  a79=(a29*a78);
+  a81=(a80*a31);
+  a79=(a79+a81);
+  a44=(a44+a79);
+  a66=(a05*a66);
+  a79=(a68*a10);
+  a66=(a66+a79);
+  a44=(a44-a66);
+  a66=(a34*a78);
+  a79=(a80*a36);
+  a66=(a66+a79);
+  a44=(a44-a66);
+  a78=(a38*a78);
+  a66=(a80*a40);
+  a78=(a78+a66);
+  a44=(a44-a78);
+  a78=arg[3]? arg[3][11] : 0;
+  a78=(a78-a06);
+  a66=(a78*a69);
+  a44=(a44+a66);
+  a66=arg[3]? arg[3][12] : 0;
+  a66=(a66-a06);
+  a79=(a66*a72);
+  a44=(a44+a79);
+  a79=arg[3]? arg[3][13] : 0;
+  a79=(a79-a06);
+  a81=(a79*a74);
+  a44=(a44+a81);
+  a81=arg[3]? arg[3][14] : 0;
+  a81=(a81-a06);
+  a82=(a81*a76);
+  a44=(a44+a82);
+  a82=(a77*a44);
+  a48=(a48+a82);
+  a82=(a14*a19);
+  a82=(a82*a55);
+  a83=casadi_sq(a42);
+  a84=(a83*a14);
+  a85=casadi_sq(a47);
+  a86=(a85*a19);
+  a84=(a84+a86);
+  a23=(a23*a55);
+  a84=(a84+a23);
+  a82=(a82-a84);
+  a84=(2.*a42);
+  a84=(a84*a47);
+  a84=(a84*a21);
+  a82=(a82+a84);
+  a48=(a48/a82);
+  a84=(a06*a48);
+  a11=(a11-a84);
+  a84=(a09*a22);
+  a23=(a16*a07);
+  a84=(a84-a23);
+  a23=(a45*a84);
+  a86=(a09*a45);
+  a87=(a16*a12);
+  a86=(a86-a87);
+  a87=(a86*a22);
+  a23=(a23+a87);
+  a11=(a11-a23);
+  a23=(a65*a28);
+  a87=(a65*a37);
+  a88=(a65*a41);
+  a87=(a87+a88);
+  a23=(a23-a87);
+  a87=(a65*a32);
+  a23=(a23+a87);
+  a87=(a65*a33);
+  a23=(a23-a87);
+  a42=(a42*a47);
+  a21=(a21*a55);
+  a42=(a42-a21);
+  a21=(a42*a44);
+  a23=(a23+a21);
+  a19=(a19*a55);
+  a19=(a19-a83);
+  a83=(a19*a67);
+  a23=(a23+a83);
+  a83=(a23/a82);
+  a83=(a16*a83);
+  a11=(a11+a83);
+  a04=(a04*a11);
+  a83=(a13*a05);
+  a21=(a56*a24);
+  a47=(a60*a24);
+  a87=(a21+a47);
+  a88=(a63*a24);
+  a87=(a87-a88);
+  a24=(a61*a24);
+  a87=(a87-a24);
+  a89=(a46*a05);
+  a87=(a87+a89);
+  a89=(a49*a12);
+  a87=(a87-a89);
+  a89=(a17*a87);
+  a90=(a50*a25);
+  a21=(a21+a90);
+  a90=arg[0]? arg[0][17] : 0;
+  a90=(a90*a51);
+  a21=(a21-a90);
+  a21=(a21+a58);
+  a58=(a17*a21);
+  a90=(a50*a29);
+  a47=(a47+a90);
+  a90=arg[0]? arg[0][19] : 0;
+  a90=(a90*a51);
+  a47=(a47-a90);
+  a47=(a47+a62);
+  a62=(a17*a47);
+  a58=(a58+a62);
+  a89=(a89-a58);
+  a58=(a50*a34);
+  a88=(a88+a58);
+  a58=arg[0]? arg[0][18] : 0;
+  a58=(a58*a51);
+  a88=(a88-a58);
+  a88=(a88+a64);
+  a64=(a17*a88);
+  a89=(a89+a64);
+  a50=(a50*a38);
+  a24=(a24+a50);
+  a50=arg[0]? arg[0][20] : 0;
+  a50=(a50*a51);
+  a24=(a24-a50);
+  a24=(a24+a53);
+  a17=(a17*a24);
+  a89=(a89+a17);
+  a17=(a68*a12);
+  a53=(a70*a34);
+  a17=(a17+a53);
+  a53=(a70*a38);
+  a17=(a17+a53);
+  a46=(a46*a45);
+  a17=(a17-a46);
+  a46=(a70*a25);
+  a17=(a17-a46);
+  a70=(a70*a29);
+  a17=(a17-a70);
+  a70=(a56*a43);
+  a18=(a70*a18);
+  a17=(a17+a18);
+  a18=(a63*a43);
+  a71=(a18*a71);
+  a17=(a17+a71);
+  a71=(a60*a43);
+  a73=(a71*a73);
+  a17=(a17+a73);
+  a73=(a61*a43);
+  a75=(a73*a75);
+  a17=(a17+a75);
+  a75=(a65*a17);
+  a89=(a89-a75);
+  a49=(a49*a45);
+  a25=(a80*a25);
+  a49=(a49+a25);
+  a29=(a80*a29);
+  a49=(a49+a29);
+  a68=(a68*a05);
+  a49=(a49-a68);
+  a34=(a80*a34);
+  a49=(a49-a34);
+  a80=(a80*a38);
+  a49=(a49-a80);
+  a78=(a70*a78);
+  a49=(a49+a78);
+  a66=(a18*a66);
+  a49=(a49+a66);
+  a79=(a71*a79);
+  a49=(a49+a79);
+  a81=(a73*a81);
+  a49=(a49+a81);
+  a81=(a77*a49);
+  a89=(a89+a81);
+  a89=(a89/a82);
+  a81=(a89*a06);
+  a83=(a83-a81);
+  a81=(a86*a45);
+  a83=(a83-a81);
+  a81=(a21*a65);
+  a79=(a88*a65);
+  a66=(a24*a65);
+  a79=(a79+a66);
+  a81=(a81-a79);
+  a79=(a47*a65);
+  a81=(a81+a79);
+  a65=(a87*a65);
+  a81=(a81-a65);
+  a65=(a49*a42);
+  a81=(a81+a65);
+  a19=(a17*a19);
+  a81=(a81+a19);
+  a19=(a81/a82);
+  a19=(a19*a16);
+  a83=(a83+a19);
+  a19=(2.*a00);
+  a65=arg[4]? arg[4][8] : 0;
+  a19=(a19*a65);
+  a19=(2.*a19);
+  a79=(2.*a03);
+  a66=arg[4]? arg[4][9] : 0;
+  a79=(a79*a66);
+  a79=(2.*a79);
+  a78=(a19+a79);
+  a78=(a83*a78);
+  a04=(a04+a78);
+  a78=(a86*a12);
+  a80=(a16*a05);
+  a38=(a06*a45);
+  a80=(a80-a38);
+  a38=(a80*a05);
+  a78=(a78-a38);
+  a81=(a81/a82);
+  a81=(a81*a09);
+  a78=(a78-a81);
+  a88=(a88*a77);
+  a24=(a24*a77);
+  a88=(a88+a24);
+  a21=(a21*a77);
+  a88=(a88-a21);
+  a47=(a47*a77);
+  a88=(a88-a47);
+  a87=(a87*a77);
+  a88=(a88+a87);
+  a17=(a17*a42);
+  a88=(a88+a17);
+  a14=(a14*a55);
+  a14=(a14-a85);
+  a49=(a49*a14);
+  a88=(a88+a49);
+  a49=(a88/a82);
+  a49=(a49*a06);
+  a78=(a78+a49);
+  a49=arg[4]? arg[4][6] : 0;
+  a85=(2.*a49);
+  a55=(a00*a85);
+  a17=arg[0]? arg[0][6] : 0;
+  a87=(2.*a17);
+  a47=(a87*a65);
+  a55=(a55+a47);
+  a47=arg[4]? arg[4][7] : 0;
+  a21=(2.*a47);
+  a24=(a03*a21);
+  a81=arg[0]? arg[0][7] : 0;
+  a38=(2.*a81);
+  a34=(a38*a66);
+  a24=(a24+a34);
+  a24=(a55+a24);
+  a34=(a78*a24);
+  a68=(a87*a00);
+  a29=(a38*a03);
+  a29=(a68+a29);
+  a84=(a12*a84);
+  a86=(a86*a07);
+  a84=(a84+a86);
+  a86=(a16*a10);
+  a25=(a06*a22);
+  a86=(a86-a25);
+  a25=(a05*a86);
+  a75=(a80*a10);
+  a25=(a25+a75);
+  a84=(a84-a25);
+  a23=(a23/a82);
+  a25=(a09*a23);
+  a84=(a84-a25);
+  a25=(a77*a37);
+  a75=(a77*a41);
+  a25=(a25+a75);
+  a75=(a77*a28);
+  a25=(a25-a75);
+  a75=(a77*a32);
+  a25=(a25-a75);
+  a77=(a77*a33);
+  a25=(a25+a77);
+  a42=(a42*a67);
+  a25=(a25+a42);
+  a14=(a14*a44);
+  a25=(a25+a14);
+  a14=(a25/a82);
+  a06=(a06*a14);
+  a84=(a84+a06);
+  a06=(a29*a84);
+  a34=(a34+a06);
+  a04=(a04-a34);
+  a34=(2.*a81);
+  a06=(a34*a00);
+  a14=(a87*a03);
+  a06=(a06-a14);
+  a86=(a45*a86);
+  a44=(a80*a22);
+  a86=(a86+a44);
+  a44=(a09*a48);
+  a86=(a86+a44);
+  a08=(a12*a08);
+  a44=(a13*a07);
+  a08=(a08+a44);
+  a86=(a86-a08);
+  a25=(a25/a82);
+  a08=(a16*a25);
+  a86=(a86-a08);
+  a06=(a06*a86);
+  a80=(a80*a45);
+  a89=(a89*a09);
+  a80=(a80+a89);
+  a13=(a13*a12);
+  a80=(a80-a13);
+  a88=(a88/a82);
+  a88=(a88*a16);
+  a80=(a80-a88);
+  a88=(2.*a47);
+  a88=(a00*a88);
+  a34=(a34*a65);
+  a88=(a88+a34);
+  a34=(a03*a85);
+  a16=(a87*a66);
+  a34=(a34+a16);
+  a88=(a88-a34);
+  a88=(a80*a88);
+  a06=(a06+a88);
+  a04=(a04-a06);
+  a29=(a29*a43);
+  a35=(a29*a35);
+  a43=(a43*a24);
+  a63=(a63*a43);
+  a35=(a35+a63);
+  a39=(a29*a39);
+  a61=(a61*a43);
+  a39=(a39+a61);
+  a35=(a35+a39);
+  a26=(a29*a26);
+  a56=(a56*a43);
+  a26=(a26+a56);
+  a35=(a35+a26);
+  a29=(a29*a30);
+  a60=(a60*a43);
+  a29=(a29+a60);
+  a35=(a35+a29);
+  a35=(a35/a15);
+  a04=(a04+a35);
+  if (res[0]!=0) res[0][3]=a04;
+  a04=casadi_sq(a81);
+  a04=(2.*a04);
+  a02=(a02+a04);
+  a02=(a02*a86);
+  a35=(2.*a81);
+  a35=(a35*a47);
+  a35=(2.*a35);
+  a79=(a79+a35);
+  a79=(a80*a79);
+  a02=(a02+a79);
+  a79=(2.*a00);
+  a29=(a79*a03);
+  a60=(a87*a81);
+  a43=(a29-a60);
+  a30=(a43*a84);
+  a26=(2.*a65);
+  a26=(a03*a26);
+  a79=(a79*a66);
+  a26=(a26+a79);
+  a85=(a81*a85);
+  a87=(a87*a47);
+  a85=(a85+a87);
+  a87=(a26-a85);
+  a79=(a78*a87);
+  a30=(a30+a79);
+  a79=(a38*a00);
+  a14=(a14+a79);
+  a14=(a14*a11);
+  a21=(a00*a21);
+  a38=(a38*a65);
+  a21=(a21+a38);
+  a34=(a34+a21);
+  a34=(a83*a34);
+  a14=(a14+a34);
+  a30=(a30+a14);
+  a02=(a02-a30);
+  a30=(a43*a69);
+  a14=(a70*a87);
+  a30=(a30+a14);
+  a14=(a43*a72);
+  a34=(a18*a87);
+  a14=(a14+a34);
+  a30=(a30+a14);
+  a14=(a43*a74);
+  a34=(a71*a87);
+  a14=(a14+a34);
+  a30=(a30+a14);
+  a43=(a43*a76);
+  a87=(a73*a87);
+  a43=(a43+a87);
+  a30=(a30+a43);
+  a30=(a30/a15);
+  a02=(a02+a30);
+  if (res[0]!=0) res[0][4]=a02;
+  a02=1.;
+  a02=(a02-a01);
+  a02=(a02-a04);
+  a69=(a02*a69);
+  a19=(a19+a35);
+  a70=(a70*a19);
+  a69=(a69-a70);
+  a72=(a02*a72);
+  a18=(a18*a19);
+  a72=(a72-a18);
+  a69=(a69+a72);
+  a74=(a02*a74);
+  a71=(a71*a19);
+  a74=(a74-a71);
+  a69=(a69+a74);
+  a76=(a02*a76);
+  a73=(a73*a19);
+  a76=(a76-a73);
+  a69=(a69+a76);
+  a69=(a69/a15);
+  a02=(a02*a84);
+  a78=(a78*a19);
+  a02=(a02-a78);
+  a60=(a60+a29);
+  a60=(a60*a86);
+  a85=(a85+a26);
+  a80=(a80*a85);
+  a60=(a60+a80);
+  a02=(a02+a60);
+  a60=(2.*a81);
+  a80=(a60*a03);
+  a80=(a80-a68);
+  a80=(a80*a11);
+  a11=(2.*a47);
+  a11=(a03*a11);
+  a60=(a60*a66);
+  a11=(a11+a60);
+  a11=(a11-a55);
+  a83=(a83*a11);
+  a80=(a80+a83);
+  a02=(a02+a80);
+  a69=(a69-a02);
+  if (res[0]!=0) res[0][5]=a69;
+  a69=5.0000000000000000e-01;
+  a07=(a69*a07);
+  a02=(a81*a07);
+  a12=(a69*a12);
+  a80=(a12*a47);
+  a02=(a02+a80);
+  a80=(a69*a65);
+  a83=(a05*a80);
+  a11=(a69*a00);
+  a55=(a11*a10);
+  a83=(a83+a55);
+  a02=(a02+a83);
+  a83=(a69*a66);
+  a55=(a45*a83);
+  a60=(a69*a03);
+  a68=(a60*a22);
+  a55=(a55+a68);
+  a02=(a02+a55);
+  a02=(-a02);
+  if (res[0]!=0) res[0][6]=a02;
+  a02=(a17*a07);
+  a55=(a12*a49);
+  a02=(a02+a55);
+  a80=(a45*a80);
+  a11=(a11*a22);
+  a80=(a80+a11);
+  a02=(a02+a80);
+  a83=(a05*a83);
+  a60=(a60*a10);
+  a83=(a83+a60);
+  a02=(a02-a83);
+  if (res[0]!=0) res[0][7]=a02;
+  a03=(a03*a07);
+  a66=(a12*a66);
+  a03=(a03+a66);
+  a49=(a69*a49);
+  a66=(a05*a49);
+  a17=(a69*a17);
+  a02=(a17*a10);
+  a66=(a66+a02);
+  a03=(a03+a66);
+  a47=(a69*a47);
+  a66=(a45*a47);
+  a69=(a69*a81);
+  a81=(a69*a22);
+  a66=(a66+a81);
+  a03=(a03-a66);
+  if (res[0]!=0) res[0][8]=a03;
+  a45=(a45*a49);
+  a17=(a17*a22);
+  a45=(a45+a17);
+  a05=(a05*a47);
+  a69=(a69*a10);
+  a05=(a05+a69);
+  a45=(a45+a05);
+  a00=(a00*a07);
+  a12=(a12*a65);
+  a00=(a00+a12);
+  a45=(a45-a00);
+  if (res[0]!=0) res[0][9]=a45;
+  if (res[0]!=0) res[0][10]=a25;
+  if (res[0]!=0) res[0][11]=a23;
+  if (res[0]!=0) res[0][12]=a48;
+  a48=(a20*a48);
+  a28=(a48-a28);
+  a28=(a28/a20);
+  if (res[0]!=0) res[0][13]=a28;
+  a37=(a37+a48);
+  a37=(a37/a20);
+  a37=(-a37);
+  if (res[0]!=0) res[0][14]=a37;
+  a32=(a48-a32);
+  a32=(a32/a20);
+  if (res[0]!=0) res[0][15]=a32;
+  a41=(a41+a48);
+  a41=(a41/a20);
+  a41=(-a41);
+  if (res[0]!=0) res[0][16]=a41;
+  a41=arg[4]? arg[4][21] : 0;
+  a20=arg[3]? arg[3][25] : 0;
+  a52=(a20*a52);
+  a52=(a41-a52);
+  a48=arg[3]? arg[3][27] : 0;
+  a27=(a48*a27);
+  a52=(a52-a27);
+  a27=arg[3]? arg[3][26] : 0;
+  a52=(a52/a27);
+  if (res[0]!=0) res[0][17]=a52;
+  a52=arg[4]? arg[4][22] : 0;
+  a54=(a20*a54);
+  a54=(a52-a54);
+  a36=(a48*a36);
+  a54=(a54-a36);
+  a54=(a54/a27);
+  if (res[0]!=0) res[0][18]=a54;
+  a54=arg[4]? arg[4][23] : 0;
+  a59=(a20*a59);
+  a59=(a54-a59);
+  a31=(a48*a31);
+  a59=(a59-a31);
+  a59=(a59/a27);
+  if (res[0]!=0) res[0][19]=a59;
+  a59=arg[4]? arg[4][24] : 0;
+  a20=(a20*a57);
+  a20=(a59-a20);
+  a48=(a48*a40);
+  a20=(a20-a48);
+  a20=(a20/a27);
+  if (res[0]!=0) res[0][20]=a20;
+  a20=arg[3]? arg[3][32] : 0;
+  a27=arg[5]? arg[5][0] : 0;
+  a27=(a20*a27);
+  a27=(a27-a41);
+  a41=arg[3]? arg[3][33] : 0;
+  a27=(a27/a41);
+  if (res[0]!=0) res[0][21]=a27;
+  a27=arg[5]? arg[5][1] : 0;
+  a27=(a20*a27);
+  a27=(a27-a52);
+  a27=(a27/a41);
+  if (res[0]!=0) res[0][22]=a27;
+  a27=arg[5]? arg[5][2] : 0;
+  a27=(a20*a27);
+  a27=(a27-a54);
+  a27=(a27/a41);
+  if (res[0]!=0) res[0][23]=a27;
+  a27=arg[5]? arg[5][3] : 0;
+  a20=(a20*a27);
+  a20=(a20-a59);
+  a20=(a20/a41);
+  if (res[0]!=0) res[0][24]=a20;
+  return 0;
+}
+
+int paper_full_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int paper_full_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int paper_full_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void paper_full_kernel_dynamics_jvp_release(int mem) {
+}
+
+void paper_full_kernel_dynamics_jvp_incref(void) {
+}
+
+void paper_full_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int paper_full_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int paper_full_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real paper_full_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* paper_full_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* paper_full_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_full_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_full_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int paper_full_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int paper_full_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* paper_full_kernel_attitude:(x[25])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -2995,13 +3954,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_attitude_checkout(void) {
@@ -3071,8 +4030,198 @@ int paper_full_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
+/* paper_full_kernel_attitude_jvp:(x[25],dx[25])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int paper_full_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int paper_full_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int paper_full_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void paper_full_kernel_attitude_jvp_release(int mem) {
+}
+
+void paper_full_kernel_attitude_jvp_incref(void) {
+}
+
+void paper_full_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int paper_full_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int paper_full_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real paper_full_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* paper_full_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* paper_full_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_full_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_full_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int paper_full_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int paper_full_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* paper_full_kernel_ground:(x[25])->(x_ground[25]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -3141,13 +4290,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_ground_checkout(void) {
@@ -3218,7 +4367,7 @@ int paper_full_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
 }
 
 /* paper_full_kernel_mixer:(p[35])->(A[4x4],B[4x4]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][22] : 0;
   if (res[0]!=0) res[0][0]=a00;
@@ -3288,14 +4437,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_mixer_checkout(void) {
@@ -3368,7 +4517,7 @@ int paper_full_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, c
 }
 
 /* paper_full_kernel_allocation:(wrench[4],p[35])->(F[4]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27;
@@ -3584,14 +4733,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_allocation_checkout(void) {
@@ -3664,7 +4813,7 @@ int paper_full_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* paper_full_kernel_hover_trim:(z,p[35])->(x[25],u[4]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24;
@@ -3984,7 +5133,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -3992,7 +5141,7 @@ int paper_full_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_rea
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_hover_trim_checkout(void) {
@@ -4067,7 +5216,7 @@ int paper_full_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* paper_full_kernel_thrust_to_command:(F[4],p[35])->(u[4]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][0] : 0;
@@ -4180,14 +5329,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_full_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_thrust_to_command_checkout(void) {
@@ -4260,7 +5409,7 @@ int paper_full_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* paper_full_kernel_actuators:(omega[4],i[4],U[4],u[4],air[12],height[4],air_c[3],battery[0],p[35])->(force[12],drag[4],shaft[4],di_dt[4],dU_dt[4],body_force[3],battery_rate[0]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=0.;
@@ -4403,7 +5552,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int paper_full_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* i, const casadi_real* U, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* battery, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* shaft, casadi_real* di_dt, casadi_real* dU_dt, casadi_real* body_force, casadi_real* battery_rate, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -4423,7 +5572,7 @@ int paper_full_kernel_actuators_unrolled(const casadi_real* omega, const casadi_
   res[4] = dU_dt;
   res[5] = body_force;
   res[6] = battery_rate;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_actuators_checkout(void) {
@@ -4522,7 +5671,7 @@ int paper_full_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* paper_full_kernel_dynamics_setup:(i0[35])->(o0[29]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13;
   a00=arg[0]? arg[0][5] : 0;
@@ -4648,13 +5797,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int paper_full_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_dynamics_setup_checkout(void) {
@@ -4725,7 +5874,7 @@ int paper_full_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* paper_full_kernel_dynamics_fast:(i0[25],i1[4],i2[3],i3[35],i4[29])->(o0[25]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5158,7 +6307,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int paper_full_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -5168,7 +6317,7 @@ int paper_full_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int paper_full_kernel_dynamics_fast_checkout(void) {

@@ -23,6 +23,8 @@
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -2115,8 +2117,633 @@ int paper_paper_kernel_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
   return 0;
 }
 
-/* paper_paper_kernel_attitude:(x[25])->(euler[3]) */
+/* paper_paper_kernel_dynamics_jvp:(x[25],u[4],d[3],p[35],dx[25],du[4],dd[3])->(dxdot[25]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49;
+  a00=arg[4]? arg[4][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[4]? arg[4][4] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[4]? arg[4][5] : 0;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[3]? arg[3][22] : 0;
+  a01=arg[0]? arg[0][6] : 0;
+  a02=(2.*a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=(a02*a03);
+  a05=arg[0]? arg[0][7] : 0;
+  a06=(2.*a05);
+  a07=arg[0]? arg[0][9] : 0;
+  a08=(a06*a07);
+  a04=(a04+a08);
+  a04=(a00*a04);
+  a08=arg[0]? arg[0][13] : 0;
+  a09=(2.*a08);
+  a10=arg[4]? arg[4][13] : 0;
+  a09=(a09*a10);
+  a11=(a04*a09);
+  a12=casadi_sq(a08);
+  a13=arg[4]? arg[4][6] : 0;
+  a14=(2.*a13);
+  a15=(a03*a14);
+  a16=arg[4]? arg[4][8] : 0;
+  a17=(a02*a16);
+  a15=(a15+a17);
+  a17=arg[4]? arg[4][7] : 0;
+  a18=(2.*a17);
+  a18=(a07*a18);
+  a19=arg[4]? arg[4][9] : 0;
+  a06=(a06*a19);
+  a18=(a18+a06);
+  a15=(a15+a18);
+  a15=(a00*a15);
+  a18=(a12*a15);
+  a11=(a11+a18);
+  a18=arg[0]? arg[0][14] : 0;
+  a06=casadi_sq(a18);
+  a20=(a06*a15);
+  a21=(2.*a18);
+  a22=arg[4]? arg[4][14] : 0;
+  a21=(a21*a22);
+  a23=(a04*a21);
+  a20=(a20+a23);
+  a11=(a11+a20);
+  a20=arg[0]? arg[0][15] : 0;
+  a23=casadi_sq(a20);
+  a24=(a23*a15);
+  a25=(2.*a20);
+  a26=arg[4]? arg[4][15] : 0;
+  a25=(a25*a26);
+  a27=(a04*a25);
+  a24=(a24+a27);
+  a11=(a11+a24);
+  a24=arg[0]? arg[0][16] : 0;
+  a27=casadi_sq(a24);
+  a15=(a27*a15);
+  a28=(2.*a24);
+  a29=arg[4]? arg[4][16] : 0;
+  a28=(a28*a29);
+  a04=(a04*a28);
+  a15=(a15+a04);
+  a11=(a11+a15);
+  a15=arg[3]? arg[3][0] : 0;
+  a11=(a11/a15);
+  if (res[0]!=0) res[0][3]=a11;
+  a11=(2.*a03);
+  a04=(a11*a07);
+  a30=(a02*a05);
+  a04=(a04-a30);
+  a04=(a00*a04);
+  a30=(a04*a09);
+  a31=(2.*a16);
+  a31=(a07*a31);
+  a11=(a11*a19);
+  a31=(a31+a11);
+  a14=(a05*a14);
+  a02=(a02*a17);
+  a14=(a14+a02);
+  a31=(a31-a14);
+  a31=(a00*a31);
+  a14=(a12*a31);
+  a30=(a30+a14);
+  a14=(a04*a21);
+  a02=(a06*a31);
+  a14=(a14+a02);
+  a30=(a30+a14);
+  a14=(a04*a25);
+  a02=(a23*a31);
+  a14=(a14+a02);
+  a30=(a30+a14);
+  a04=(a04*a28);
+  a31=(a27*a31);
+  a04=(a04+a31);
+  a30=(a30+a04);
+  a30=(a30/a15);
+  if (res[0]!=0) res[0][4]=a30;
+  a30=1.;
+  a04=-2.;
+  a31=casadi_sq(a05);
+  a31=(a04*a31);
+  a30=(a30+a31);
+  a31=casadi_sq(a03);
+  a31=(a04*a31);
+  a30=(a30+a31);
+  a30=(a00*a30);
+  a31=(a30*a09);
+  a14=(2.*a05);
+  a14=(a14*a17);
+  a14=(a04*a14);
+  a02=(2.*a03);
+  a02=(a02*a16);
+  a04=(a04*a02);
+  a14=(a14+a04);
+  a14=(a00*a14);
+  a04=(a12*a14);
+  a31=(a31+a04);
+  a04=(a30*a21);
+  a02=(a06*a14);
+  a04=(a04+a02);
+  a31=(a31+a04);
+  a04=(a30*a25);
+  a02=(a23*a14);
+  a04=(a04+a02);
+  a31=(a31+a04);
+  a30=(a30*a28);
+  a14=(a27*a14);
+  a30=(a30+a14);
+  a31=(a31+a30);
+  a31=(a31/a15);
+  if (res[0]!=0) res[0][5]=a31;
+  a31=arg[0]? arg[0][11] : 0;
+  a15=5.0000000000000000e-01;
+  a30=(a15*a16);
+  a14=(a31*a30);
+  a04=(a15*a03);
+  a02=arg[4]? arg[4][11] : 0;
+  a11=(a04*a02);
+  a14=(a14+a11);
+  a11=arg[0]? arg[0][12] : 0;
+  a32=(a15*a19);
+  a33=(a11*a32);
+  a34=(a15*a07);
+  a35=arg[4]? arg[4][12] : 0;
+  a36=(a34*a35);
+  a33=(a33+a36);
+  a14=(a14+a33);
+  a33=arg[4]? arg[4][10] : 0;
+  a36=(a15*a33);
+  a37=(a05*a36);
+  a38=arg[0]? arg[0][10] : 0;
+  a39=(a15*a38);
+  a40=(a39*a17);
+  a37=(a37+a40);
+  a14=(a14+a37);
+  a14=(-a14);
+  if (res[0]!=0) res[0][6]=a14;
+  a30=(a11*a30);
+  a04=(a04*a35);
+  a30=(a30+a04);
+  a04=(a01*a36);
+  a14=(a39*a13);
+  a04=(a04+a14);
+  a30=(a30+a04);
+  a32=(a31*a32);
+  a34=(a34*a02);
+  a32=(a32+a34);
+  a30=(a30-a32);
+  if (res[0]!=0) res[0][7]=a30;
+  a13=(a15*a13);
+  a30=(a31*a13);
+  a01=(a15*a01);
+  a32=(a01*a02);
+  a30=(a30+a32);
+  a07=(a07*a36);
+  a19=(a39*a19);
+  a07=(a07+a19);
+  a30=(a30+a07);
+  a17=(a15*a17);
+  a07=(a11*a17);
+  a15=(a15*a05);
+  a05=(a15*a35);
+  a07=(a07+a05);
+  a30=(a30-a07);
+  if (res[0]!=0) res[0][8]=a30;
+  a13=(a11*a13);
+  a01=(a01*a35);
+  a13=(a13+a01);
+  a17=(a31*a17);
+  a15=(a15*a02);
+  a17=(a17+a15);
+  a13=(a13+a17);
+  a03=(a03*a36);
+  a39=(a39*a16);
+  a03=(a03+a39);
+  a13=(a13-a03);
+  if (res[0]!=0) res[0][9]=a13;
+  a13=arg[3]? arg[3][4] : 0;
+  a03=arg[3]? arg[3][6] : 0;
+  a39=(a13*a03);
+  a16=arg[3]? arg[3][5] : 0;
+  a36=arg[3]? arg[3][2] : 0;
+  a17=(a16*a36);
+  a39=(a39-a17);
+  a17=arg[3]? arg[3][23] : 0;
+  a15=(a17*a09);
+  a01=(a17*a25);
+  a30=(a15+a01);
+  a07=(a17*a21);
+  a30=(a30-a07);
+  a17=(a17*a28);
+  a30=(a30-a17);
+  a05=arg[3]? arg[3][1] : 0;
+  a19=(a05*a33);
+  a32=(a13*a02);
+  a19=(a19+a32);
+  a32=(a16*a35);
+  a19=(a19+a32);
+  a32=(a31*a19);
+  a34=(a05*a38);
+  a04=(a13*a31);
+  a34=(a34+a04);
+  a04=(a16*a11);
+  a34=(a34+a04);
+  a04=(a34*a02);
+  a32=(a32+a04);
+  a30=(a30+a32);
+  a32=(a13*a33);
+  a04=(a36*a02);
+  a32=(a32+a04);
+  a04=(a03*a35);
+  a32=(a32+a04);
+  a04=(a38*a32);
+  a14=(a13*a38);
+  a37=(a36*a31);
+  a14=(a14+a37);
+  a37=(a03*a11);
+  a14=(a14+a37);
+  a37=(a14*a33);
+  a04=(a04+a37);
+  a30=(a30-a04);
+  a04=(a39*a30);
+  a37=(a16*a03);
+  a40=arg[3]? arg[3][3] : 0;
+  a41=(a13*a40);
+  a37=(a37-a41);
+  a41=(a16*a33);
+  a42=(a03*a02);
+  a41=(a41+a42);
+  a42=(a40*a35);
+  a41=(a41+a42);
+  a42=(a38*a41);
+  a43=(a16*a38);
+  a44=(a03*a31);
+  a43=(a43+a44);
+  a44=(a40*a11);
+  a43=(a43+a44);
+  a44=(a43*a33);
+  a42=(a42+a44);
+  a44=arg[3]? arg[3][7] : 0;
+  a45=(a00*a09);
+  a44=(a44*a45);
+  a42=(a42-a44);
+  a44=arg[3]? arg[3][8] : 0;
+  a46=(a00*a21);
+  a44=(a44*a46);
+  a42=(a42-a44);
+  a44=arg[3]? arg[3][9] : 0;
+  a47=(a00*a25);
+  a44=(a44*a47);
+  a42=(a42-a44);
+  a44=arg[3]? arg[3][10] : 0;
+  a00=(a00*a28);
+  a44=(a44*a00);
+  a42=(a42-a44);
+  a19=(a11*a19);
+  a34=(a34*a35);
+  a19=(a19+a34);
+  a42=(a42-a19);
+  a19=arg[3]? arg[3][24] : 0;
+  a34=(a19*a33);
+  a44=(a08*a34);
+  a48=(a19*a38);
+  a49=(a48*a10);
+  a44=(a44+a49);
+  a42=(a42-a44);
+  a34=(a20*a34);
+  a48=(a48*a26);
+  a34=(a34+a48);
+  a42=(a42-a34);
+  a34=(a19*a22);
+  a34=(a38*a34);
+  a48=(a19*a18);
+  a48=(a48*a33);
+  a34=(a34+a48);
+  a42=(a42+a34);
+  a34=(a19*a29);
+  a38=(a38*a34);
+  a34=(a19*a24);
+  a34=(a34*a33);
+  a38=(a38+a34);
+  a42=(a42+a38);
+  a38=(a37*a42);
+  a04=(a04+a38);
+  a38=(a36*a40);
+  a34=casadi_sq(a03);
+  a38=(a38-a34);
+  a11=(a11*a32);
+  a14=(a14*a35);
+  a11=(a11+a14);
+  a14=(a19*a02);
+  a35=(a08*a14);
+  a32=(a19*a31);
+  a33=(a32*a10);
+  a35=(a35+a33);
+  a11=(a11+a35);
+  a35=(a20*a14);
+  a33=(a32*a26);
+  a35=(a35+a33);
+  a11=(a11+a35);
+  a35=arg[3]? arg[3][11] : 0;
+  a35=(a35*a45);
+  a11=(a11+a35);
+  a35=arg[3]? arg[3][12] : 0;
+  a35=(a35*a46);
+  a11=(a11+a35);
+  a35=arg[3]? arg[3][13] : 0;
+  a35=(a35*a47);
+  a11=(a11+a35);
+  a35=arg[3]? arg[3][14] : 0;
+  a35=(a35*a00);
+  a11=(a11+a35);
+  a31=(a31*a41);
+  a43=(a43*a02);
+  a31=(a31+a43);
+  a11=(a11-a31);
+  a31=(a18*a14);
+  a43=(a32*a22);
+  a31=(a31+a43);
+  a11=(a11-a31);
+  a14=(a24*a14);
+  a32=(a32*a29);
+  a14=(a14+a32);
+  a11=(a11-a14);
+  a38=(a38*a11);
+  a04=(a04+a38);
+  a38=(a05*a36);
+  a38=(a38*a40);
+  a34=(a34*a05);
+  a14=casadi_sq(a16);
+  a32=(a14*a36);
+  a34=(a34+a32);
+  a32=casadi_sq(a13);
+  a31=(a32*a40);
+  a34=(a34+a31);
+  a38=(a38-a34);
+  a34=(2.*a13);
+  a34=(a34*a16);
+  a34=(a34*a03);
+  a38=(a38+a34);
+  a04=(a04/a38);
+  if (res[0]!=0) res[0][10]=a04;
+  a37=(a37*a11);
+  a13=(a13*a16);
+  a03=(a05*a03);
+  a13=(a13-a03);
+  a03=(a13*a30);
+  a37=(a37+a03);
+  a40=(a05*a40);
+  a40=(a40-a14);
+  a40=(a40*a42);
+  a37=(a37+a40);
+  a37=(a37/a38);
+  if (res[0]!=0) res[0][11]=a37;
+  a39=(a39*a11);
+  a13=(a13*a42);
+  a39=(a39+a13);
+  a05=(a05*a36);
+  a05=(a05-a32);
+  a05=(a05*a30);
+  a39=(a39+a05);
+  a39=(a39/a38);
+  if (res[0]!=0) res[0][12]=a39;
+  a39=arg[3]? arg[3][28] : 0;
+  a38=arg[4]? arg[4][17] : 0;
+  a05=(a39*a38);
+  a05=(a05-a15);
+  a15=arg[3]? arg[3][29] : 0;
+  a30=(a15*a10);
+  a05=(a05-a30);
+  a30=arg[3]? arg[3][30] : 0;
+  a32=(a30*a10);
+  a36=arg[3]? arg[3][31] : 0;
+  a36=casadi_sq(a36);
+  a12=(a12+a36);
+  a12=sqrt(a12);
+  a32=(a32/a12);
+  a08=(a30*a08);
+  a08=(a08/a12);
+  a08=(a08/a12);
+  a12=(2.*a12);
+  a09=(a09/a12);
+  a08=(a08*a09);
+  a32=(a32-a08);
+  a05=(a05-a32);
+  a05=(a05/a19);
+  if (res[0]!=0) res[0][13]=a05;
+  a05=arg[4]? arg[4][18] : 0;
+  a32=(a39*a05);
+  a32=(a32-a07);
+  a07=(a15*a22);
+  a32=(a32-a07);
+  a07=(a30*a22);
+  a06=(a36+a06);
+  a06=sqrt(a06);
+  a07=(a07/a06);
+  a18=(a30*a18);
+  a18=(a18/a06);
+  a18=(a18/a06);
+  a06=(2.*a06);
+  a21=(a21/a06);
+  a18=(a18*a21);
+  a07=(a07-a18);
+  a32=(a32-a07);
+  a32=(a32/a19);
+  if (res[0]!=0) res[0][14]=a32;
+  a32=arg[4]? arg[4][19] : 0;
+  a07=(a39*a32);
+  a07=(a07-a01);
+  a01=(a15*a26);
+  a07=(a07-a01);
+  a01=(a30*a26);
+  a23=(a36+a23);
+  a23=sqrt(a23);
+  a01=(a01/a23);
+  a20=(a30*a20);
+  a20=(a20/a23);
+  a20=(a20/a23);
+  a23=(2.*a23);
+  a25=(a25/a23);
+  a20=(a20*a25);
+  a01=(a01-a20);
+  a07=(a07-a01);
+  a07=(a07/a19);
+  if (res[0]!=0) res[0][15]=a07;
+  a07=arg[4]? arg[4][20] : 0;
+  a39=(a39*a07);
+  a39=(a39-a17);
+  a15=(a15*a29);
+  a39=(a39-a15);
+  a15=(a30*a29);
+  a36=(a36+a27);
+  a36=sqrt(a36);
+  a15=(a15/a36);
+  a30=(a30*a24);
+  a30=(a30/a36);
+  a30=(a30/a36);
+  a36=(2.*a36);
+  a28=(a28/a36);
+  a30=(a30*a28);
+  a15=(a15-a30);
+  a39=(a39-a15);
+  a39=(a39/a19);
+  if (res[0]!=0) res[0][16]=a39;
+  a39=arg[4]? arg[4][21] : 0;
+  a19=arg[3]? arg[3][25] : 0;
+  a38=(a19*a38);
+  a38=(a39-a38);
+  a15=arg[3]? arg[3][27] : 0;
+  a10=(a15*a10);
+  a38=(a38-a10);
+  a10=arg[3]? arg[3][26] : 0;
+  a38=(a38/a10);
+  if (res[0]!=0) res[0][17]=a38;
+  a38=arg[4]? arg[4][22] : 0;
+  a05=(a19*a05);
+  a05=(a38-a05);
+  a22=(a15*a22);
+  a05=(a05-a22);
+  a05=(a05/a10);
+  if (res[0]!=0) res[0][18]=a05;
+  a05=arg[4]? arg[4][23] : 0;
+  a32=(a19*a32);
+  a32=(a05-a32);
+  a26=(a15*a26);
+  a32=(a32-a26);
+  a32=(a32/a10);
+  if (res[0]!=0) res[0][19]=a32;
+  a32=arg[4]? arg[4][24] : 0;
+  a19=(a19*a07);
+  a19=(a32-a19);
+  a15=(a15*a29);
+  a19=(a19-a15);
+  a19=(a19/a10);
+  if (res[0]!=0) res[0][20]=a19;
+  a19=arg[3]? arg[3][32] : 0;
+  a10=arg[5]? arg[5][0] : 0;
+  a10=(a19*a10);
+  a10=(a10-a39);
+  a39=arg[3]? arg[3][33] : 0;
+  a10=(a10/a39);
+  if (res[0]!=0) res[0][21]=a10;
+  a10=arg[5]? arg[5][1] : 0;
+  a10=(a19*a10);
+  a10=(a10-a38);
+  a10=(a10/a39);
+  if (res[0]!=0) res[0][22]=a10;
+  a10=arg[5]? arg[5][2] : 0;
+  a10=(a19*a10);
+  a10=(a10-a05);
+  a10=(a10/a39);
+  if (res[0]!=0) res[0][23]=a10;
+  a10=arg[5]? arg[5][3] : 0;
+  a19=(a19*a10);
+  a19=(a19-a32);
+  a19=(a19/a39);
+  if (res[0]!=0) res[0][24]=a19;
+  return 0;
+}
+
+int paper_paper_kernel_dynamics_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int paper_paper_kernel_dynamics_jvp_unrolled(const casadi_real* x, const casadi_real* u, const casadi_real* d, const casadi_real* p, const casadi_real* dx, const casadi_real* du, const casadi_real* dd, casadi_real* dxdot, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = u;
+  arg[2] = d;
+  arg[3] = p;
+  arg[4] = dx;
+  arg[5] = du;
+  arg[6] = dd;
+  res[0] = dxdot;
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+int paper_paper_kernel_dynamics_jvp_checkout(void) {
+  return 0;
+}
+
+void paper_paper_kernel_dynamics_jvp_release(int mem) {
+}
+
+void paper_paper_kernel_dynamics_jvp_incref(void) {
+}
+
+void paper_paper_kernel_dynamics_jvp_decref(void) {
+}
+
+casadi_int paper_paper_kernel_dynamics_jvp_n_in(void) { return 7;}
+
+casadi_int paper_paper_kernel_dynamics_jvp_n_out(void) { return 1;}
+
+casadi_real paper_paper_kernel_dynamics_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* paper_paper_kernel_dynamics_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "d";
+    case 3: return "p";
+    case 4: return "dx";
+    case 5: return "du";
+    case 6: return "dd";
+    default: return 0;
+  }
+}
+
+const char* paper_paper_kernel_dynamics_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_paper_kernel_dynamics_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s3;
+    case 4: return casadi_s0;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_paper_kernel_dynamics_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+int paper_paper_kernel_dynamics_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int paper_paper_kernel_dynamics_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* paper_paper_kernel_attitude:(x[25])->(euler[3]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][8] : 0;
   a1=arg[0]? arg[0][9] : 0;
@@ -2158,13 +2785,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_paper_kernel_attitude(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_attitude_unrolled(const casadi_real* x, casadi_real* euler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = euler;
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_attitude_checkout(void) {
@@ -2234,8 +2861,198 @@ int paper_paper_kernel_attitude_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
   return 0;
 }
 
+/* paper_paper_kernel_attitude_jvp:(x[25],dx[25])->(deuler[3]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=1.;
+  a01=arg[0]? arg[0][7] : 0;
+  a02=casadi_sq(a01);
+  a03=arg[0]? arg[0][8] : 0;
+  a04=casadi_sq(a03);
+  a02=(a02+a04);
+  a02=(2.*a02);
+  a02=(a00-a02);
+  a04=arg[0]? arg[0][9] : 0;
+  a05=(a03*a04);
+  a06=arg[0]? arg[0][6] : 0;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a05=(2.*a05);
+  a07=casadi_sq(a05);
+  a08=casadi_sq(a02);
+  a07=(a07+a08);
+  a02=(a02/a07);
+  a08=arg[1]? arg[1][8] : 0;
+  a09=(a04*a08);
+  a10=arg[1]? arg[1][9] : 0;
+  a11=(a03*a10);
+  a09=(a09+a11);
+  a11=arg[1]? arg[1][6] : 0;
+  a12=(a01*a11);
+  a13=arg[1]? arg[1][7] : 0;
+  a14=(a06*a13);
+  a12=(a12+a14);
+  a09=(a09+a12);
+  a09=(2.*a09);
+  a02=(a02*a09);
+  a05=(a05/a07);
+  a07=(2.*a01);
+  a07=(a07*a13);
+  a09=(2.*a03);
+  a09=(a09*a08);
+  a07=(a07+a09);
+  a07=(2.*a07);
+  a05=(a05*a07);
+  a02=(a02+a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=(a06*a03);
+  a05=(a01*a04);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a05=-1.;
+  a07=casadi_fmax(a02,a05);
+  a09=(a07<=a00);
+  a12=(a00<=a07);
+  a12=(a09+a12);
+  a09=(a09/a12);
+  a12=(a05<=a02);
+  a02=(a02<=a05);
+  a02=(a12+a02);
+  a12=(a12/a02);
+  a02=(a03*a11);
+  a05=(a06*a08);
+  a02=(a02+a05);
+  a05=(a04*a13);
+  a14=(a01*a10);
+  a05=(a05+a14);
+  a02=(a02-a05);
+  a02=(2.*a02);
+  a12=(a12*a02);
+  a09=(a09*a12);
+  a07=casadi_fmin(a07,a00);
+  a07=casadi_sq(a07);
+  a07=(a00-a07);
+  a07=sqrt(a07);
+  a09=(a09/a07);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=casadi_sq(a03);
+  a07=casadi_sq(a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a00=(a00-a09);
+  a09=(a01*a03);
+  a07=(a06*a04);
+  a09=(a09+a07);
+  a09=(2.*a09);
+  a07=casadi_sq(a09);
+  a12=casadi_sq(a00);
+  a07=(a07+a12);
+  a00=(a00/a07);
+  a13=(a03*a13);
+  a01=(a01*a08);
+  a13=(a13+a01);
+  a11=(a04*a11);
+  a06=(a06*a10);
+  a11=(a11+a06);
+  a13=(a13+a11);
+  a13=(2.*a13);
+  a00=(a00*a13);
+  a09=(a09/a07);
+  a03=(2.*a03);
+  a03=(a03*a08);
+  a04=(2.*a04);
+  a04=(a04*a10);
+  a03=(a03+a04);
+  a03=(2.*a03);
+  a09=(a09*a03);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][2]=a00;
+  return 0;
+}
+
+int paper_paper_kernel_attitude_jvp(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int paper_paper_kernel_attitude_jvp_unrolled(const casadi_real* x, const casadi_real* dx, casadi_real* deuler, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = x;
+  arg[1] = dx;
+  res[0] = deuler;
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+int paper_paper_kernel_attitude_jvp_checkout(void) {
+  return 0;
+}
+
+void paper_paper_kernel_attitude_jvp_release(int mem) {
+}
+
+void paper_paper_kernel_attitude_jvp_incref(void) {
+}
+
+void paper_paper_kernel_attitude_jvp_decref(void) {
+}
+
+casadi_int paper_paper_kernel_attitude_jvp_n_in(void) { return 2;}
+
+casadi_int paper_paper_kernel_attitude_jvp_n_out(void) { return 1;}
+
+casadi_real paper_paper_kernel_attitude_jvp_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* paper_paper_kernel_attitude_jvp_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "dx";
+    default: return 0;
+  }
+}
+
+const char* paper_paper_kernel_attitude_jvp_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "deuler";
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_paper_kernel_attitude_jvp_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_paper_kernel_attitude_jvp_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int paper_paper_kernel_attitude_jvp_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int paper_paper_kernel_attitude_jvp_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* paper_paper_kernel_ground:(x[25])->(x_ground[25]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
@@ -2304,13 +3121,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_paper_kernel_ground(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_ground_unrolled(const casadi_real* x, casadi_real* x_ground, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = x;
   res[0] = x_ground;
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_ground_checkout(void) {
@@ -2381,7 +3198,7 @@ int paper_paper_kernel_ground_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* paper_paper_kernel_mixer:(p[35])->(A[4x4],B[4x4]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][22] : 0;
   if (res[0]!=0) res[0][0]=a00;
@@ -2449,14 +3266,14 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_paper_kernel_mixer(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_mixer_unrolled(const casadi_real* p, casadi_real* A, casadi_real* B, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = p;
   res[0] = A;
   res[1] = B;
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_mixer_checkout(void) {
@@ -2529,7 +3346,7 @@ int paper_paper_kernel_mixer_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
 }
 
 /* paper_paper_kernel_allocation:(wrench[4],p[35])->(F[4]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27;
@@ -2735,14 +3552,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_paper_kernel_allocation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_allocation_unrolled(const casadi_real* wrench, const casadi_real* p, casadi_real* F, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = wrench;
   arg[1] = p;
   res[0] = F;
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_allocation_checkout(void) {
@@ -2815,7 +3632,7 @@ int paper_paper_kernel_allocation_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 }
 
 /* paper_paper_kernel_hover_trim:(z,p[35])->(x[25],u[4]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24;
@@ -3125,7 +3942,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_paper_kernel_hover_trim(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_real* p, casadi_real* x, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -3133,7 +3950,7 @@ int paper_paper_kernel_hover_trim_unrolled(const casadi_real* z, const casadi_re
   arg[1] = p;
   res[0] = x;
   res[1] = u;
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_hover_trim_checkout(void) {
@@ -3208,7 +4025,7 @@ int paper_paper_kernel_hover_trim_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 }
 
 /* paper_paper_kernel_thrust_to_command:(F[4],p[35])->(u[4]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][0] : 0;
@@ -3321,14 +4138,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 int paper_paper_kernel_thrust_to_command(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_thrust_to_command_unrolled(const casadi_real* F, const casadi_real* p, casadi_real* u, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = F;
   arg[1] = p;
   res[0] = u;
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_thrust_to_command_checkout(void) {
@@ -3401,7 +4218,7 @@ int paper_paper_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, casadi_i
 }
 
 /* paper_paper_kernel_actuators:(omega[4],i[4],U[4],u[4],air[12],height[4],air_c[3],battery[0],p[35])->(force[12],drag[4],shaft[4],di_dt[4],dU_dt[4],body_force[3],battery_rate[0]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=0.;
@@ -3544,7 +4361,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int paper_paper_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* i, const casadi_real* U, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* battery, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* shaft, casadi_real* di_dt, casadi_real* dU_dt, casadi_real* body_force, casadi_real* battery_rate, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -3564,7 +4381,7 @@ int paper_paper_kernel_actuators_unrolled(const casadi_real* omega, const casadi
   res[4] = dU_dt;
   res[5] = body_force;
   res[6] = battery_rate;
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_actuators_checkout(void) {
@@ -3663,7 +4480,7 @@ int paper_paper_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* paper_paper_kernel_dynamics_setup:(i0[35])->(o0[14]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][34] : 0;
   a01=arg[0]? arg[0][0] : 0;
@@ -3732,13 +4549,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int paper_paper_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_dynamics_setup_checkout(void) {
@@ -3809,7 +4626,7 @@ int paper_paper_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* paper_paper_kernel_dynamics_fast:(i0[25],i1[4],i2[3],i3[35],i4[14])->(o0[25]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28;
@@ -4142,7 +4959,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int paper_paper_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -4152,7 +4969,7 @@ int paper_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casad
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int paper_paper_kernel_dynamics_fast_checkout(void) {

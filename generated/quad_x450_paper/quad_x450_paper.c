@@ -101,6 +101,15 @@ int quad_x450_paper_jac_u(const double *x, const double *u, const double *d, con
   return !(quad_x450_paper_finite(df_du, 100));
 }
 
+int quad_x450_paper_dynamics_jvp(const double *x, const double *u, const double *d, const double *p, const double *dx, const double *du, const double *dd, double *dxdot) {
+  const casadi_real *arg[7];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real work[50];
+  if (quad_x450_paper_kernel_dynamics_jvp_unrolled(x, u, d, p, dx, du, dd, dxdot, arg, res, iw, work, 0)) return 2;
+  return !(quad_x450_paper_finite(dxdot, 25));
+}
+
 int quad_x450_paper_attitude(const double *x, double *euler) {
   const casadi_real *arg[1];
   casadi_real *res[1];
@@ -108,6 +117,15 @@ int quad_x450_paper_attitude(const double *x, double *euler) {
   casadi_real work[8];
   if (quad_x450_paper_kernel_attitude_unrolled(x, euler, arg, res, iw, work, 0)) return 2;
   return !(quad_x450_paper_finite(euler, 3));
+}
+
+int quad_x450_paper_attitude_jvp(const double *x, const double *dx, double *deuler) {
+  const casadi_real *arg[2];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real work[15];
+  if (quad_x450_paper_kernel_attitude_jvp_unrolled(x, dx, deuler, arg, res, iw, work, 0)) return 2;
+  return !(quad_x450_paper_finite(deuler, 3));
 }
 
 int quad_x450_paper_ground(const double *x, double *x_ground) {
