@@ -195,6 +195,28 @@ def closed_loop_difference(single: Build, double: Build, t_final: float | None =
     return attitude, position, len(xs_f) - 1
 
 
+STACK_GOAL = 2048  # bytes, for dynamics and step each
+
+
+def deepest_stack(callgraph: Path, root: str) -> int:
+    """The largest stack a call of `root` can use: its frame and its deepest callee's, down the call graph of
+    gcc's -fcallgraph-info=su (libm's own frames, outside the object, not counted)."""
+    import re
+
+    frames, calls = {}, {}
+    for line in callgraph.read_text().splitlines():
+        if node := re.match(r'node: \{ title: "([^"]+)" label: "[^"]*\\n(\d+) bytes', line):
+            frames[node[1]] = int(node[2])
+        elif edge := re.match(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', line):
+            calls.setdefault(edge[1], []).append(edge[2])
+
+    def depth(name: str, seen: frozenset[str] = frozenset()) -> int:
+        below = [depth(c, seen | {name}) for c in calls.get(name, []) if c not in seen]
+        return frames.get(name, 0) + max(below, default=0)
+
+    return depth(root)
+
+
 def cortex_m4f(model: Path) -> list[str] | None:
     """text, data, bss of the float objects built for a Cortex-M4F (-Os), the largest stack frames from
     -fstack-usage, and any double-precision routine (__aeabi_d*) or allocator they call; None without the
@@ -204,7 +226,7 @@ def cortex_m4f(model: Path) -> list[str] | None:
     lines = []
     for source in sources(model):
         obj = source.with_suffix(".m4f.o")
-        flags = [*STRICT_FLAGS, *FLOAT_FLAGS, *M4F_FLAGS, "-fstack-usage"]
+        flags = [*STRICT_FLAGS, *FLOAT_FLAGS, *M4F_FLAGS, "-fstack-usage", "-fcallgraph-info=su"]
         subprocess.run([ARM_CC, *flags, "-I", str(source.parent), "-c", str(source), "-o", str(obj)], check=True)
         size = subprocess.run([ARM_SIZE, str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()
         lines.append(f"  {source.name}: {size[1].split()[0]} B text, {size[1].split()[1]} B data (arm-none-eabi-size)")
@@ -212,10 +234,106 @@ def cortex_m4f(model: Path) -> list[str] | None:
         api = [(int(n), where.rsplit(":", 1)[-1]) for where, n, _ in usage if not where.endswith("_casadi_f0")]
         top = sorted(api, reverse=True)[:4]
         lines.append(f"    largest stack frames: {', '.join(f'{name} {n} B' for n, name in top)}")
+        if source.name == f"{PREFIX}.c":
+            deepest = {f: deepest_stack(obj.with_suffix(".ci"), f"{PREFIX}_{f}") for f in ("dynamics", "step")}
+            verdict = "met" if max(deepest.values()) <= STACK_GOAL else "not met"
+            lines.append(f"    deepest stack: dynamics {deepest['dynamics']} B, step {deepest['step']} B"
+                         f" (goal ≤ {STACK_GOAL} B each: {verdict})")  # fmt: skip
         symbols = subprocess.run(["arm-none-eabi-nm", "-u", str(obj)], capture_output=True, text=True).stdout
         bad = sorted({s.split()[-1] for s in symbols.splitlines() if "__aeabi_d" in s or "malloc" in s})
         lines.append(f"    double routines or allocators called: {', '.join(bad) or 'none'}")
     return lines
+
+
+QEMU = "qemu-arm"
+HARNESS = Path(__file__).with_name("m4f_harness.c")
+EMULATED_SECONDS = 2.0  # of the paper scenario: 2,000 periods, a few seconds under the emulator
+
+
+def emulation_missing() -> str | None:
+    """What the emulated run lacks here (a tool and its Debian package), or None."""
+    if shutil.which(ARM_CC) is None:
+        return f"{ARM_CC} not installed (apt-get install gcc-arm-none-eabi)"
+    found = subprocess.run([ARM_CC, *M4F_FLAGS, "-print-file-name=libm.a"], capture_output=True, text=True).stdout
+    if not Path(found.strip()).is_absolute():
+        return "newlib for arm-none-eabi not installed (apt-get install libnewlib-arm-none-eabi)"
+    return None if shutil.which(QEMU) else f"{QEMU} not installed (apt-get install qemu-user)"
+
+
+def m4f_executable(model: Path, target: Path) -> Path:
+    """benchmarks/m4f_harness.c with the float model and paper law, for a Cortex-M4F (its -Os build), static, with
+    no C library start-up: what qemu-arm's user mode runs."""
+    flags = [*M4F_FLAGS, "-nostartfiles", "--specs=nosys.specs", "-static", f"-I{model}", f"-I{model / LAW}"]
+    subprocess.run([ARM_CC, *flags, str(HARNESS), *map(str, sources(model)), "-lm", "-o", str(target)], check=True)
+    return target
+
+
+def _f32(*arrays: np.ndarray | float) -> bytes:
+    return b"".join(np.asarray(a, dtype="<f4").tobytes() for a in arrays)
+
+
+def _i32(*values: int) -> bytes:
+    return np.asarray(values, dtype="<i4").tobytes()
+
+
+def emulated(exe: Path, cases: list[tuple[np.ndarray, np.ndarray, np.ndarray]], t_final: float) -> tuple[np.ndarray,
+             np.ndarray]:  # fmt: skip
+    """On qemu-arm: `dynamics` at each case (x, u, d), and the paper scenario's first t_final seconds flown as
+    closed_loop flies it; the float results as doubles. Debian 12's qemu-arm cannot load an M-profile binary in
+    user mode (an assertion in page_set_flags), so its default ARMv7-A core runs it: the same Thumb-2 and
+    single-precision VFP instructions."""
+    from quadsym.runtime.flight.plan import plan
+    from quadsym.runtime.vehicle.vehicle import Vehicle
+
+    flight = plan(Vehicle.load(), load_scenario(), t_final)
+    data = _i32(len(cases)) + b"".join(_f32(*case) for case in cases)
+    data += _i32(flight.n_periods, flight.substeps, int(flight.ground)) + _f32(flight.period, flight.x0, flight.xc0)
+    data += _f32(flight.k) + _f32(np.hstack([flight.refs[: flight.n_periods], flight.winds[: flight.n_periods]]))
+    out = subprocess.run([QEMU, str(exe)], input=data, capture_output=True, timeout=300, check=True).stdout
+    values = np.frombuffer(out, dtype="<f4").astype(np.float64)
+    nx = len(flight.x0)
+    xdots = values[: len(cases) * nx].reshape(len(cases), nx)
+    xs = np.vstack([flight.x0.astype(np.float32), values[len(cases) * nx :].reshape(flight.n_periods, nx)])
+    return xdots, xs
+
+
+def emulated_difference(model: Path, single: Build, folder: Path) -> tuple[float, float, float]:
+    """The emulated build against the host's float build of the same C: the largest relative difference of
+    `dynamics` over hover and 20 random states (as dynamics_errors measures), and of the first EMULATED_SECONDS
+    of the paper scenario the largest attitude (degrees) and position (m) difference."""
+    _, _, p = hover()
+    x_h, u_h, _ = hover()
+    cases = [(x_h, u_h, np.zeros(3)), *random_states(20)]
+    cases = [tuple(a.astype(np.float32).astype(np.float64) for a in case) for case in cases]
+    xdots, xs = emulated(m4f_executable(model, folder / "m4f_harness.elf"), cases, EMULATED_SECONDS)
+    p32 = p.astype(np.float32).astype(np.float64)
+    host = np.array([dynamics(single, x, u, d, p32) for x, u, d in cases])
+    scale = np.sqrt(np.mean(host**2, axis=0))
+    relative = float((np.abs(xdots - host) / (np.abs(host) + scale)).max())
+    xs_host, e_host = closed_loop(single, EMULATED_SECONDS)
+    from quadsym.runtime.vehicle.vehicle import Vehicle
+
+    euler = np.zeros((len(xs), 3))
+    Vehicle.load().library["attitudes"](np.ascontiguousarray(xs), len(xs), euler)
+    attitude = float(np.degrees(np.abs(np.unwrap(euler, axis=0) - e_host)).max())
+    position = float(np.linalg.norm(xs[:, 0:3] - xs_host[:, 0:3], axis=1).max())
+    return relative, attitude, position
+
+
+def dynamics_ns(float_model: Path) -> tuple[float, float]:
+    """ns per `dynamics` call of the committed double build and of the float one, each built as the runtime builds
+    the library (host flags), side by side."""
+    from benchmarks.calls import FLAGS, c_ns
+
+    nx, nu = 25, 4
+    double = GENERATED / PREFIX / f"{PREFIX}.c"
+    symbols = (f"{PREFIX}_dynamics", f"{PREFIX}_p_default")
+    runs = [
+        (c_ns([double], *symbols, nx, nu), c_ns([float_model / f"{PREFIX}.c"], *symbols, nx, nu, flags=[*FLAGS,
+         "-DREAL=float"]))
+        for _ in range(3)
+    ]  # fmt: skip
+    return min(r[0] for r in runs), min(r[1] for r in runs)
 
 
 def report() -> list[str]:
@@ -235,8 +353,21 @@ def report() -> list[str]:
         lines.append(f"paper scenario, {n} periods at 1 kHz (float controller + float RK4 step against double):")
         lines.append(f"  largest attitude difference {attitude:.3e} deg   largest position difference {position:.3e} m")
         lines.append(f"  ({time.perf_counter() - start:.1f} s)")
-        m4f = cortex_m4f(write_float_c(folder / "m4f"))
+        double_ns, float_ns = dynamics_ns(write_float_c(folder / "timed", ()))
+        lines.append(
+            f"dynamics on this machine (host flags): double {double_ns:.1f} ns, float {float_ns:.1f} ns per call"
+            f" (float/double {float_ns / double_ns:.2f}×)"
+        )
+        m4f_model = write_float_c(folder / "m4f")
+        m4f = cortex_m4f(m4f_model)
         lines += ["Cortex-M4F (-Os):", *m4f] if m4f is not None else [f"Cortex-M4F: {ARM_CC} not installed"]
+        missing = emulation_missing()
+        if missing is None:
+            relative, attitude, position = emulated_difference(m4f_model, single, folder)
+            lines.append(f"  on {QEMU} against the host's float build: dynamics {relative:.2e} relative; the paper"
+                         f" scenario's first {EMULATED_SECONDS:g} s {attitude:.2e} deg, {position:.2e} m")  # fmt: skip
+        else:
+            lines.append(f"  not run on an emulated core: {missing}")
     return lines
 
 

@@ -78,3 +78,18 @@ def test_cortex_m4f(law_c: Path) -> None:
     assert lines is not None
     print("\n".join(lines))
     assert all("called: none" in line for line in lines if "called:" in line), lines
+    assert any("deepest stack" in line and line.endswith("met)") for line in lines), lines  # 264 B and 928 B
+
+
+@pytest.mark.slow
+def test_the_m4f_build_runs_on_an_emulated_arm_core(law_c: Path, tmp_path: Path) -> None:
+    """The Cortex-M4F objects, linked into a harness with no C library start-up, run on qemu-arm and give the host
+    float build's dynamics and flight to within the float round-off the accuracy study measures."""
+    missing = float_c.emulation_missing()
+    if missing:
+        pytest.skip(missing)
+    single = float_c.float_library(tmp_path)
+    relative, attitude, position = float_c.emulated_difference(law_c, single, tmp_path)
+    print(f"qemu-arm against host float: dynamics {relative:.2e}, 2 s flight {attitude:.2e} deg, {position:.2e} m")
+    assert relative <= DYNAMICS_RTOL  # measured 2.8e-7: other libm, other contraction, same float arithmetic
+    assert attitude <= 1e-2 and position <= 1e-3  # measured 2e-4 deg, 1.3e-5 m; float against double 6e-3 deg
