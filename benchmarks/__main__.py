@@ -1,10 +1,10 @@
-"""python -m benchmarks [calls|scenario|single_flight|laws|float_c|batch|work_precision|all]"""
+"""python -m benchmarks [calls|scenario|single_flight|laws|float_c|fmu|batch|work_precision|all]"""
 
 from __future__ import annotations
 
 import sys
 
-from benchmarks import batch, calls, float_c, laws, machine, scenario, single_flight, work_precision
+from benchmarks import batch, calls, float_c, fmu, laws, machine, scenario, single_flight, work_precision
 
 
 def main(argv: list[str]) -> int:
@@ -15,6 +15,7 @@ def main(argv: list[str]) -> int:
         "single_flight": single_flight.report,
         "laws": laws.report,
         "float_c": float_c.report,
+        "fmu": fmu.report,
         "batch": batch.report,
         "work_precision": work_precision.report,
     }
