@@ -15,7 +15,7 @@ from quadsym.runtime.spec.frame import FRAMES, PAPER_FRAME, load_frame
 from quadsym.runtime.spec.reader import bundled_or_path
 
 __all__ = ["ColumnMap", "Estimate", "StandData", "StandFit", "column_map", "fit_flight", "fit_stand", "read_stand"]
-FLIGHT_FORMATS = ("ddd",)  # the data-driven-dynamics CSV (ethz-asl); ULog and column maps are not read yet
+FLIGHT_FORMATS = ("ddd", "ulog")  # the data-driven-dynamics CSV (ethz-asl), PX4's ULog (pyulog)
 
 
 def column_map(data: str | Path, format: str | None = None, columns: str | Path | None = None) -> ColumnMap:
@@ -67,6 +67,17 @@ def fit_stand(
     return fit
 
 
+def read_flight(log: str | Path, format: str, n_rotors: int):  # noqa: ANN201
+    """The log in quadsym's conventions: a data-driven-dynamics CSV, or a ULog through pyulog."""
+    from quadsym.runtime.fit import flight
+
+    if format == "ulog":
+        from quadsym.runtime.fit.ulog import read_ulog
+
+        return read_ulog(log, n_rotors)
+    return flight.read_ddd(log)
+
+
 def fit_flight(
     log: str | Path,
     out: str | Path,
@@ -91,7 +102,7 @@ def fit_flight(
     frame_path = bundled_or_path(frame, FRAMES)
     check_outputs({"--out": out, "--report": report}, {"the log": log, "the frame": frame_path})
     vehicle = Vehicle.load(frame_path)
-    fit = flight.fit_flight(flight.read_ddd(log), vehicle, free)
+    fit = flight.fit_flight(read_flight(log, format, vehicle.n_rotors), vehicle, free)
     text = flight.fitted_frame_text(fit, Path(frame_path), out)
     body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
     atomic_write_all(
