@@ -38,6 +38,24 @@ def test_k_f_and_k_m_against_the_gazebo_truth(fitted: tuple) -> None:
     assert 0 < k_f.std < 0.01 * k_f.value and 0 < k_m.std < 0.05 * k_m.value
 
 
+def test_the_k_m_excess_is_the_rotor_drags_yaw_damping() -> None:
+    """Why k_m comes out high (docs/fitting.md): the log's yaw alone gives k_m at the truth; the yaw damping that
+    the hub-velocity rotor drag implies (−k_d·Σ|Ω_i|·r_i²·ω_z), which the derived model has, moves it by 7 %."""
+    data, frame = read_ddd(LOG), load_frame("iris_gazebo")
+    rotors = np.array([r.position for r in frame.rotors])
+    spin = np.array([r.spin for r in frame.rotors])
+    omega = 1000.0 * data.command + 100.0  # the SDF's ω_ref, no lag
+    i_xx, i_yy, i_zz = 0.03007, 0.03065, 0.05760
+    w = data.rates
+    torque = i_zz * data.angular[:, 2] - (i_xx - i_yy) * w[:, 0] * w[:, 1]
+    drive = -(spin * omega**2).sum(axis=1)
+    damping = -1.75e-4 * (omega * (rotors[:, :2] ** 2).sum(axis=1)).sum(axis=1) * w[:, 2]
+    plain = drive @ torque / (drive @ drive)
+    damped = drive @ (torque - damping) / (drive @ drive)
+    assert abs(plain / K_M - 1) < 0.01  # measured −0.15 %
+    assert 0.05 < damped / K_M - 1 < 0.10  # measured +7.3 %: what the model's fit (+8.8 %) absorbs
+
+
 def test_the_report_and_the_frame(fitted: tuple) -> None:
     fit, report, frame = fitted
     assert set(report) >= {"parameters", "correlation", "channels", "data"}
