@@ -20,12 +20,12 @@ from quadsym.runtime.bridge.ardupilot import (
     MAGIC_32,
     JsonPhysics,
     Server,
-    attitude_ned,
     parse_servo,
     servo_packet,
 )
 from quadsym.runtime.bridge.motors import motor_order
 from quadsym.runtime.cli import main
+from quadsym.runtime.spec.axes import attitude
 from quadsym.runtime.spec.frame import load_frame
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
@@ -148,7 +148,7 @@ def test_the_attitude_conversion_is_the_change_of_axes() -> None:
     for _ in range(20):
         q = rng.normal(size=4)
         q /= np.linalg.norm(q)
-        np.testing.assert_allclose(_matrix(np.array(attitude_ned(q))), t @ _matrix(q) @ b, atol=1e-12)
+        np.testing.assert_allclose(_matrix(attitude(q)), t @ _matrix(q) @ b, atol=1e-12)
 
 
 def test_each_motor_drives_its_rotor() -> None:

@@ -13,7 +13,8 @@ import pytest
 from quadsym.runtime import Vehicle
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.fit import fit_flight
-from quadsym.runtime.fit.flight import ned_frd_to_enu_flu, read_ddd, rotation
+from quadsym.runtime.fit.flight import read_ddd
+from quadsym.runtime.spec.axes import attitude, rotation
 from quadsym.runtime.spec.frame import load_frame
 
 LOG = Path(__file__).parent / "data" / "sysid" / "iris_sitl_flight.csv"
@@ -75,9 +76,9 @@ def test_the_hover_command_from_the_fit_is_the_truths_within_2_percent(fitted: t
 
 def test_ned_frd_becomes_enu_flu() -> None:
     """Heading east, level, in NED (yaw 90°) is yaw 0 in ENU; FRD → NED identity is FLU → ENU with x and y swapped."""
-    east = ned_frd_to_enu_flu(np.array([[np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]]))
+    east = attitude(np.array([[np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]]))
     assert np.allclose(rotation(east)[0], np.eye(3), atol=1e-12)
-    north = rotation(ned_frd_to_enu_flu(np.array([[1.0, 0, 0, 0]])))[0]
+    north = rotation(attitude(np.array([[1.0, 0, 0, 0]])))[0]
     assert np.allclose(north @ [1, 0, 0], [0, 1, 0]) and np.allclose(north @ [0, 0, 1], [0, 0, 1])
 
 

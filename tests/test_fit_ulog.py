@@ -13,8 +13,8 @@ pytest.importorskip("pyulog")
 from pyulog import ULog  # noqa: E402
 
 from quadsym.runtime.cli import main  # noqa: E402
-from quadsym.runtime.fit.flight import rotation  # noqa: E402
 from quadsym.runtime.fit.ulog import RATE, read_ulog  # noqa: E402
+from quadsym.runtime.spec.axes import rotation  # noqa: E402
 
 LOG = Path(__file__).parent / "data" / "sysid" / "sample_px4_events.ulg"
 

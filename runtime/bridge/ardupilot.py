@@ -16,7 +16,6 @@ import math
 import socket
 import struct
 import time
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -25,6 +24,7 @@ from quadsym.runtime.bridge.motors import MotorOrder
 from quadsym.runtime.errors import InputError, SimulationError
 from quadsym.runtime.flight.plan import stable_substeps
 from quadsym.runtime.flight.results import Flight, battery_outputs, euler_angles
+from quadsym.runtime.spec import axes
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 MAGIC_16, MAGIC_32 = 18458, 29569
@@ -33,38 +33,6 @@ CHANNELS = {MAGIC_16: 16, MAGIC_32: 32}
 PWM_LOW, PWM_HIGH = 1000.0, 2000.0  # µs: ESC command 0 and 1
 RK4 = 0  # the compiled loops' method index for classical RK4
 SLICES = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"), "w": ("wx", "wy", "wz")}
-
-# ENU → NED swaps x and y and negates z; FLU → FRD negates y and z. As quaternions (w, x, y, z): a half turn
-# about (1, 1, 0)/√2 and a half turn about x.
-Q_NED_ENU = (0.0, math.sqrt(0.5), math.sqrt(0.5), 0.0)
-Q_FLU_FRD = (0.0, 1.0, 0.0, 0.0)
-
-
-def quaternion_product(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float, float]:
-    """Hamilton product a ⊗ b, scalar first."""
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    )
-
-
-def enu_to_ned(v: Sequence[float]) -> list[float]:
-    return [v[1], v[0], -v[2]]
-
-
-def flu_to_frd(v: Sequence[float]) -> list[float]:
-    return [v[0], -v[1], -v[2]]
-
-
-def attitude_ned(q_enu_flu: Sequence[float]) -> list[float]:
-    """quadsym's body FLU → world ENU quaternion as ArduPilot's body FRD → NED one, scalar first, w ≥ 0."""
-    q = quaternion_product(quaternion_product(Q_NED_ENU, [float(v) for v in q_enu_flu]), Q_FLU_FRD)
-    norm = math.sqrt(sum(v * v for v in q)) * (1.0 if q[0] >= 0 else -1.0)
-    return [v / norm for v in q]
 
 
 def _json(value: object) -> str:
@@ -183,16 +151,14 @@ class JsonPhysics:
 
     def state(self) -> dict[str, object]:
         x, ix = self.x.tolist(), self.ix
-        q = [x[i] for i in ix["q"]]
-        r = _rotation(q)  # body FLU → world ENU; its transpose takes world to body
-        a = self.accel.tolist()
-        body = [r[0][k] * a[0] + r[1][k] * a[1] + r[2][k] * a[2] for k in range(3)]
+        q = self.x[ix["q"]]
+        body = self.accel @ axes.rotation(q / np.linalg.norm(q))  # world ENU → body FLU: Rᵀ·a
         out: dict[str, object] = {
             "timestamp": self.t,
-            "imu": {"gyro": flu_to_frd([x[i] for i in ix["w"]]), "accel_body": flu_to_frd(body)},
-            "position": enu_to_ned([x[i] for i in ix["p"]]),
-            "velocity": enu_to_ned([x[i] for i in ix["v"]]),
-            "quaternion": attitude_ned(q),
+            "imu": {"gyro": axes.body(self.x[ix["w"]]).tolist(), "accel_body": axes.body(body).tolist()},
+            "position": axes.world(self.x[ix["p"]]).tolist(),
+            "velocity": axes.world(self.x[ix["v"]]).tolist(),
+            "quaternion": axes.attitude(q).tolist(),
         }
         if self.omega:
             speeds = [x[i] for i in self.omega]
@@ -238,17 +204,6 @@ class JsonPhysics:
             meta,
             battery_outputs(v, xs, us),
         )
-
-
-def _rotation(q: Sequence[float]) -> list[list[float]]:
-    """The rotation matrix of a quaternion (scalar first), normalised first."""
-    n = math.sqrt(sum(v * v for v in q))
-    w, x, y, z = (v / n for v in q)
-    return [
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ]
 
 
 @dataclass

@@ -20,6 +20,7 @@ import numpy as np
 
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.fit.stand import Estimate
+from quadsym.runtime.spec import axes
 
 DDD_COLUMNS = (
     "timestamp", "u0", "u1", "u2", "u3", "vx", "vy", "vz", "q0", "q1", "q2", "q3",
@@ -27,8 +28,6 @@ DDD_COLUMNS = (
 )  # fmt: skip
 CHANNELS = ("f_x", "f_y", "f_z", "dw_x", "dw_y", "dw_z")  # body specific force (m/s²) and ω̇ (rad/s²), FLU
 MIN_ROWS = 50
-NED_TO_ENU = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
-FRD_TO_FLU = np.diag([1.0, -1.0, -1.0])
 SEPARABLE = 0.995  # |correlation| above this: the data cannot tell the two apart
 WEAK = 0.3  # relative standard error above this: weakly identified
 
@@ -50,48 +49,6 @@ class FlightData:
     @property
     def duration(self) -> float:
         return float(self.time[-1] - self.time[0]) if self.rows else 0.0
-
-
-def _matrix_to_quaternion(r: np.ndarray) -> np.ndarray:
-    """Unit quaternions (scalar first) of rotation matrices n × 3 × 3 (Shepperd's method, the largest pivot)."""
-    out = np.empty((len(r), 4))
-    for k, m in enumerate(r):
-        t = np.trace(m)
-        candidates = [t, m[0, 0], m[1, 1], m[2, 2]]
-        i = int(np.argmax(candidates))
-        if i == 0:
-            s = math.sqrt(1 + t) * 2
-            q = [s / 4, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s]
-        elif i == 1:
-            s = math.sqrt(1 + 2 * m[0, 0] - t) * 2
-            q = [(m[2, 1] - m[1, 2]) / s, s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s]
-        elif i == 2:
-            s = math.sqrt(1 + 2 * m[1, 1] - t) * 2
-            q = [(m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s]
-        else:
-            s = math.sqrt(1 + 2 * m[2, 2] - t) * 2
-            q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4]
-        out[k] = q if q[0] >= 0 else np.negative(q)
-    return out
-
-
-def rotation(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices of quaternions n × 4 (scalar first)."""
-    w, x, y, z = (q[:, k] for k in range(4))
-    return np.stack(
-        [
-            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-        ],
-        -2,
-    )
-
-
-def ned_frd_to_enu_flu(q_ned_frd: np.ndarray) -> np.ndarray:
-    """R_ENU←FLU = T·R_NED←FRD·B (T swaps north and east and flips down, B flips y and z)."""
-    norm = np.linalg.norm(q_ned_frd, axis=1, keepdims=True)
-    return _matrix_to_quaternion(NED_TO_ENU @ rotation(q_ned_frd / norm) @ FRD_TO_FLU)
 
 
 def read_ddd(path: str | Path) -> FlightData:
@@ -144,11 +101,11 @@ def read_ddd(path: str | Path) -> FlightData:
         dropped,
         time,
         np.clip(command, 0.0, 1.0),
-        np.column_stack([col["vx"], col["vy"], col["vz"]]) @ NED_TO_ENU.T,
-        ned_frd_to_enu_flu(np.column_stack([col[f"q{k}"] for k in range(4)])),
-        vector("ang_vel") @ FRD_TO_FLU.T,
-        vector("acc_b") @ FRD_TO_FLU.T,
-        vector("ang_acc_b") @ FRD_TO_FLU.T,
+        axes.world(np.column_stack([col["vx"], col["vy"], col["vz"]])),
+        axes.attitude(np.column_stack([col[f"q{k}"] for k in range(4)])),
+        axes.body(vector("ang_vel")),
+        axes.body(vector("acc_b")),
+        axes.body(vector("ang_acc_b")),
     )
 
 
@@ -205,7 +162,7 @@ def fit_flight(data: FlightData, vehicle, free: list[str], iterations: int = 20)
     x[:, states.indices(("wx", "wy", "wz"))] = data.rates
     x[:, states.family("omega")] = omega
     x[:, states.index("z")] = 100.0  # out of any ground effect
-    rot = rotation(data.quaternion)
+    rot = axes.rotation(data.quaternion)
     # one symbolic sample: the six predicted channels and their Jacobian in the free parameters
     f = vehicle.casadi["dynamics"]
     xs, us, ps = ca.SX.sym("x", len(states)), ca.SX.sym("u", data.command.shape[1]), ca.SX.sym("p", len(p0))

@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 
 from quadsym.runtime.errors import InputError
-from quadsym.runtime.fit.flight import FRD_TO_FLU, MIN_ROWS, NED_TO_ENU, FlightData, ned_frd_to_enu_flu
+from quadsym.runtime.fit.flight import MIN_ROWS, FlightData
+from quadsym.runtime.spec import axes
 
 RATE = 100.0  # Hz, as the data-driven-dynamics CSV is resampled
 COMMANDS = (("actuator_motors", "control[{}]", 0.0, 1.0), ("actuator_outputs", "output[{}]", 1000.0, 1000.0))
@@ -136,9 +137,9 @@ def read_ulog(path: str | Path, n_rotors: int) -> FlightData:
         dropped,
         (grid[keep] - grid[keep][0]) * 1e-6,
         np.clip(v["command"], 0.0, 1.0),
-        v["velocity"] @ NED_TO_ENU.T,
-        ned_frd_to_enu_flu(v["quaternion"]),
-        v["rates"] @ FRD_TO_FLU.T,
-        v["force"] @ FRD_TO_FLU.T,
-        v["angular"] @ FRD_TO_FLU.T,
+        axes.world(v["velocity"]),
+        axes.attitude(v["quaternion"]),
+        axes.body(v["rates"]),
+        axes.body(v["force"]),
+        axes.body(v["angular"]),
     )

@@ -1,0 +1,63 @@
+"""quadsym's axes (world ENU, body FLU) and the aerospace ones autopilots and their logs use (world NED, body FRD):
+one place for both directions, for the flight-log fit and the autopilot bridges alike.
+
+ENU ↔ NED swaps x and y and negates z: the half turn about (1, 1, 0)/√2. FLU ↔ FRD negates y and z: the half turn
+about x. Each is its own inverse, so one function converts each kind of quantity either way; an attitude (body →
+world) takes a half turn on each side: q' = q_world ⊗ q ⊗ q_body, scalar first, returned with w ≥ 0."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+WORLD = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])  # ENU ↔ NED
+BODY = np.diag([1.0, -1.0, -1.0])  # FLU ↔ FRD
+Q_WORLD = np.array([0.0, math.sqrt(0.5), math.sqrt(0.5), 0.0])
+Q_BODY = np.array([0.0, 1.0, 0.0, 0.0])
+
+
+def world(v: np.ndarray) -> np.ndarray:
+    """World vectors (…, 3) ENU ↔ NED."""
+    return np.asarray(v, dtype=float) @ WORLD.T
+
+
+def body(v: np.ndarray) -> np.ndarray:
+    """Body vectors (…, 3) FLU ↔ FRD."""
+    return np.asarray(v, dtype=float) @ BODY.T
+
+
+def product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Hamilton products a ⊗ b of quaternions (…, 4), scalar first."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    w1, x1, y1, z1 = np.moveaxis(a, -1, 0)
+    w2, x2, y2, z2 = np.moveaxis(b, -1, 0)
+    return np.stack(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        axis=-1,
+    )
+
+
+def attitude(q: np.ndarray) -> np.ndarray:
+    """Unit attitude quaternions (…, 4), body FLU → world ENU ↔ body FRD → world NED (normalised, w ≥ 0)."""
+    q = np.asarray(q, dtype=float)
+    out = product(product(Q_WORLD, q / np.linalg.norm(q, axis=-1, keepdims=True)), Q_BODY)
+    return np.where(out[..., :1] < 0, -out, out)
+
+
+def rotation(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices (…, 3, 3) of quaternions (…, 4), scalar first."""
+    w, x, y, z = np.moveaxis(np.asarray(q, dtype=float), -1, 0)
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        -2,
+    )
