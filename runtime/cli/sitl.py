@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 
 from quadsym.runtime.errors import InputError
@@ -32,8 +31,10 @@ def arguments(cmd: argparse.ArgumentParser) -> None:
 
 
 def _positive(value: float | None, flag: str) -> None:
-    if value is not None and (not math.isfinite(value) or value <= 0):
-        raise InputError(f"argument {flag}", flag, f"must be a positive number of seconds (got {value})")
+    from quadsym.runtime.flight.plan import positive
+
+    if value is not None:
+        positive(value, flag)
 
 
 def run(args: argparse.Namespace) -> int:
