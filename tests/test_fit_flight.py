@@ -13,7 +13,7 @@ import pytest
 from quadsym.runtime import Vehicle
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.fit import fit_flight
-from quadsym.runtime.fit.flight import read_ddd
+from quadsym.runtime.fit.flight_map import read_ddd
 from quadsym.runtime.spec.axes import attitude, rotation
 from quadsym.runtime.spec.frame import load_frame
 
@@ -122,3 +122,93 @@ def test_the_unknown_parameter_is_named() -> None:
 
     with pytest.raises(InputError, match="k_Q"):
         fit_data(read_ddd(LOG), Vehicle.load("iris_gazebo"), ["k_Q"])
+
+
+ENU_FLU_MAP = """
+[time]
+columns = ["t_ms"]
+unit = "ms"
+[command]
+columns = ["m1", "m2", "m3", "m4"]
+range = [0, 100]
+[velocity]
+columns = ["ve", "vn", "vu"]
+unit = "km/h"
+frame = "ENU"
+[attitude]
+columns = ["qw", "qx", "qy", "qz"]
+unit = "1"
+frame = "FLU-ENU"
+[rates]
+columns = ["p", "q", "r"]
+unit = "deg/s"
+frame = "FLU"
+[force]
+columns = ["fx", "fy", "fz"]
+unit = "g"
+frame = "FLU"
+"""
+
+
+def _enu_flu_log(tmp_path: Path) -> Path:
+    """The iris log rewritten by hand in quadsym's own axes and other units, without angular acceleration: east =
+    NED y, north = NED x, up = −NED z; FLU = (x, −y, −z) of FRD; q_ENU←FLU = q_T ⊗ q_NED←FRD ⊗ q_B."""
+    import csv
+
+    rows = list(csv.DictReader(LOG.open()))
+    c = lambda k: np.array([float(r[k]) for r in rows])  # noqa: E731
+    s = np.sqrt(0.5)
+    q = np.column_stack([c(f"q{k}") for k in range(4)])
+    t_q = np.array([0.0, s, s, 0.0])
+    w1, x1, y1, z1 = t_q
+    w2, x2, y2, z2 = q.T
+    tq = np.column_stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                          w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])  # fmt: skip
+    w, x, y, z = tq.T  # ⊗ (0, 1, 0, 0)
+    q_enu = np.column_stack([-x, w, z, -y])
+    columns = {
+        "t_ms": (c("timestamp") - c("timestamp")[0]) / 1e3,
+        **{f"m{k + 1}": (c(f"u{k}") - 1000) / 10 for k in range(4)},
+        "ve": c("vy") * 3.6, "vn": c("vx") * 3.6, "vu": -c("vz") * 3.6,
+        "qw": q_enu[:, 0], "qx": q_enu[:, 1], "qy": q_enu[:, 2], "qz": q_enu[:, 3],
+        "p": np.degrees(c("ang_vel_x")), "q": -np.degrees(c("ang_vel_y")), "r": -np.degrees(c("ang_vel_z")),
+        "fx": c("acc_b_x") / 9.80665, "fy": -c("acc_b_y") / 9.80665, "fz": -c("acc_b_z") / 9.80665,
+    }  # fmt: skip
+    path = tmp_path / "enu.csv"
+    with path.open("w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(columns)
+        writer.writerows(np.column_stack(list(columns.values())).tolist())
+    return path
+
+
+def test_a_column_map_in_other_axes_and_units_reads_the_same_flight(tmp_path: Path) -> None:
+    """The same log in ENU/FLU, km/h, deg/s, g and ms, through a user's map: the same signals as the bundled ddd
+    map's (ω̇ from the rates' differences, as the map gives none)."""
+    (tmp_path / "map.toml").write_text(ENU_FLU_MAP)
+    from quadsym.runtime.fit.flight_map import read_flight_map, read_mapped
+
+    mine = read_mapped(_enu_flu_log(tmp_path), read_flight_map(tmp_path / "map.toml"))
+    ddd = read_ddd(LOG)
+    for name in ("time", "command", "velocity", "quaternion", "rates", "force"):
+        np.testing.assert_allclose(getattr(mine, name), getattr(ddd, name), rtol=1e-9, atol=1e-9, err_msg=name)
+    differenced = np.gradient(ddd.rates, ddd.time, axis=0)
+    np.testing.assert_allclose(mine.angular, differenced, atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("edit", "key"),
+    [
+        (lambda m: m.replace('unit = "deg/s"\n', ""), "rates.unit"),
+        (lambda m: m.replace('frame = "ENU"\n', ""), "velocity.frame"),
+        (lambda m: m.replace('unit = "g"', 'unit = "N"'), "force.unit"),
+        (lambda m: m.replace('columns = ["p", "q", "r"]', 'columns = ["p", "q"]'), "rates.columns"),
+    ],
+)
+def test_a_map_without_units_or_axes_is_one_line_exit_2(tmp_path: Path, edit, key: str) -> None:  # noqa: ANN001
+    (tmp_path / "map.toml").write_text(edit(ENU_FLU_MAP))
+    args = ["fit", "flight", str(LOG), "--columns", str(tmp_path / "map.toml"), "--frame", "iris_gazebo"]
+    args += ["--free", "k_F", "--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
+    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    assert run.returncode == 2 and key in run.stderr and len(run.stderr.strip().splitlines()) == 1, run.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["map.toml"]

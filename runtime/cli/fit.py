@@ -32,9 +32,9 @@ def arguments(parser: argparse.ArgumentParser) -> None:
         description="Equation error on the derived dynamics at the logged states and commands (docs/fitting.md).",
     )
     flight.add_argument("log", metavar="LOG", help="the flight log: a data-driven-dynamics CSV or a PX4 ULog")
-    flight.add_argument(
-        "--format", default=None, metavar="NAME", help="ddd or ulog (default: ulog for a .ulg file, else ddd)"
-    )
+    given = flight.add_mutually_exclusive_group()
+    given.add_argument("--format", metavar="NAME", help="ulog or ddd (default: ulog for a .ulg file, else ddd)")
+    given.add_argument("--columns", metavar="MAP.toml", help="a flight column map: each signal's columns, unit, axes")
     flight.add_argument("--frame", required=True, help="the frame fitted: a file or a bundled name")
     flight.add_argument("--free", required=True, help="the parameters to fit, comma-separated (manifest.json's names)")
     flight.add_argument("--out", required=True, metavar="FRAME.toml", help="the fitted frame")
@@ -63,8 +63,9 @@ def run_flight(args: argparse.Namespace) -> int:
 
     start = time.perf_counter()
     free = [name.strip() for name in args.free.split(",") if name.strip()]
-    fmt = args.format or ("ulog" if Path(args.log).suffix.lower() == ".ulg" else "ddd")
-    fit = fit_flight(args.log, args.out, args.report, frame=args.frame, free=free, format=fmt)
+    fit = fit_flight(
+        args.log, args.out, args.report, frame=args.frame, free=free, format=args.format, columns=args.columns
+    )
     print(f"{Path(args.log).name}: {fit.data.rows} rows ({fit.data.dropped} dropped), {fit.data.duration:.1f} s")
     for name, e in fit.parameters.items():
         lo, hi = e.ci95

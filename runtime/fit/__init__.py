@@ -15,7 +15,6 @@ from quadsym.runtime.spec.frame import FRAMES, PAPER_FRAME, load_frame
 from quadsym.runtime.spec.reader import bundled_or_path
 
 __all__ = ["ColumnMap", "Estimate", "StandData", "StandFit", "column_map", "fit_flight", "fit_stand", "read_stand"]
-FLIGHT_FORMATS = ("ddd", "ulog")  # the data-driven-dynamics CSV (ethz-asl), PX4's ULog (pyulog)
 
 
 def column_map(data: str | Path, format: str | None = None, columns: str | Path | None = None) -> ColumnMap:
@@ -67,15 +66,18 @@ def fit_stand(
     return fit
 
 
-def read_flight(log: str | Path, format: str, n_rotors: int):  # noqa: ANN201
-    """The log in quadsym's conventions: a data-driven-dynamics CSV, or a ULog through pyulog."""
-    from quadsym.runtime.fit import flight
+def read_flight(log: str | Path, format: str, n_rotors: int, columns: str | Path | None = None):  # noqa: ANN201
+    """The log in quadsym's conventions: a CSV through a column map (--columns, or a bundled one such as the
+    data-driven-dynamics CSV's), or a ULog through pyulog."""
+    from quadsym.runtime.fit.flight_map import flight_format, read_flight_map, read_mapped
 
+    if columns is not None:
+        return read_mapped(log, read_flight_map(columns))
     if format == "ulog":
         from quadsym.runtime.fit.ulog import read_ulog
 
         return read_ulog(log, n_rotors)
-    return flight.read_ddd(log)
+    return read_mapped(log, flight_format(format))
 
 
 def fit_flight(
@@ -85,24 +87,31 @@ def fit_flight(
     *,
     frame: str | Path,
     free: list[str],
-    format: str = "ddd",
+    format: str | None = None,
+    columns: str | Path | None = None,
 ):  # noqa: ANN201
-    """Fit the free parameters of `frame` from a flight log; write the fitted frame and the JSON report."""
+    """Fit the free parameters of `frame` from a flight log (`format`: ulog, ddd or another bundled map; default
+    ulog for a .ulg file, else ddd; or `columns`, a flight column map); write the fitted frame and the report."""
     import json
 
     from quadsym.runtime.fit import flight
+    from quadsym.runtime.fit.flight_map import flight_format, read_flight_map
     from quadsym.runtime.vehicle.vehicle import Vehicle
 
-    if format not in FLIGHT_FORMATS:
-        raise InputError(
-            f"argument --format {format}", "--format", f"unknown flight format (known: {', '.join(FLIGHT_FORMATS)})"
-        )
+    if format is not None and columns is not None:
+        raise InputError("arguments --format and --columns", "--columns", "give one of them, not both")
+    format = format or ("ulog" if Path(log).suffix.lower() == ".ulg" else "ddd")
+    if columns is not None:
+        read_flight_map(columns)  # its problems before any work
+    elif format != "ulog":
+        flight_format(format)
     out = check_output(out, "--out", (".toml",))
     report = check_output(report, "--report", (".json",))
     frame_path = bundled_or_path(frame, FRAMES)
-    check_outputs({"--out": out, "--report": report}, {"the log": log, "the frame": frame_path})
+    inputs = {"the log": log, "the frame": frame_path, "the column map": columns}
+    check_outputs({"--out": out, "--report": report}, inputs)
     vehicle = Vehicle.load(frame_path)
-    fit = flight.fit_flight(read_flight(log, format, vehicle.n_rotors), vehicle, free)
+    fit = flight.fit_flight(read_flight(log, format, vehicle.n_rotors, columns), vehicle, free)
     text = flight.fitted_frame_text(fit, Path(frame_path), out)
     body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
     atomic_write_all(

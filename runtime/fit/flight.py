@@ -9,9 +9,6 @@ Conventions: the log's NED world and FRD body are turned into quadsym's ENU and 
 
 from __future__ import annotations
 
-import csv
-import hashlib
-import io
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,10 +19,6 @@ from quadsym.runtime.errors import InputError
 from quadsym.runtime.fit.stand import Estimate
 from quadsym.runtime.spec import axes
 
-DDD_COLUMNS = (
-    "timestamp", "u0", "u1", "u2", "u3", "vx", "vy", "vz", "q0", "q1", "q2", "q3",
-    "ang_vel_x", "ang_vel_y", "ang_vel_z", "acc_b_x", "acc_b_y", "acc_b_z", "ang_acc_b_x", "ang_acc_b_y", "ang_acc_b_z",
-)  # fmt: skip
 CHANNELS = ("f_x", "f_y", "f_z", "dw_x", "dw_y", "dw_z")  # body specific force (m/s²) and ω̇ (rad/s²), FLU
 MIN_ROWS = 50
 SEPARABLE = 0.995  # |correlation| above this: the data cannot tell the two apart
@@ -49,64 +42,6 @@ class FlightData:
     @property
     def duration(self) -> float:
         return float(self.time[-1] - self.time[0]) if self.rows else 0.0
-
-
-def read_ddd(path: str | Path) -> FlightData:
-    """The data-driven-dynamics CSV (ethz-asl): PWM µs (1000 → u = 0, 2000 → 1), NED velocities, FRD → NED attitude,
-    FRD rates, specific force and angular acceleration; rows with a NaN are dropped and counted."""
-    path = Path(path)
-    source = str(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise InputError(source, "", f"cannot read the file ({exc.strerror})") from None
-    try:
-        table = list(csv.reader(io.StringIO(raw.decode("utf-8-sig"))))
-    except UnicodeDecodeError:
-        raise InputError(source, "", "not a UTF-8 text file") from None
-    if not table:
-        raise InputError(source, "", "empty: a header line of column names is needed")
-    header = [h.strip() for h in table[0]]
-    missing = [c for c in DDD_COLUMNS if c not in header]
-    if missing:
-        raise InputError(source, missing[0], f"missing column{'s' * (len(missing) > 1)} {', '.join(missing)}")
-    index = [header.index(c) for c in DDD_COLUMNS]
-    values = np.empty((len(table) - 1, len(DDD_COLUMNS)))
-    for row_number, row in enumerate(table[1:], 2):
-        if len(row) != len(header):
-            raise InputError(source, "", f"line {row_number} has {len(row)} fields, the header {len(header)}")
-        for k, i in enumerate(index):
-            try:
-                values[row_number - 2, k] = float(row[i]) if row[i].strip() else math.nan
-            except ValueError:
-                raise InputError(
-                    source, DDD_COLUMNS[k], f"line {row_number}: {row[i][:40]!r} is not a number"
-                ) from None
-    keep = np.all(np.isfinite(values), axis=1)
-    dropped, values = int((~keep).sum()), values[keep]
-    if len(values) < MIN_ROWS:
-        raise InputError(source, "", f"too few samples: {len(values)} complete rows, at least {MIN_ROWS} needed")
-    col = {c: values[:, k] for k, c in enumerate(DDD_COLUMNS)}
-    time = (col["timestamp"] - col["timestamp"][0]) * 1e-6
-    steps = np.diff(time)
-    if np.any(steps <= 0):
-        bad = int(np.argmax(steps <= 0)) + 3
-        raise InputError(source, "timestamp", f"row {bad}: time does not increase (repeated or going back)")
-    command = np.column_stack([(col[f"u{k}"] - 1000.0) / 1000.0 for k in range(4)])
-    vector = lambda name: np.column_stack([col[f"{name}_{a}"] for a in "xyz"])  # noqa: E731
-    return FlightData(
-        source,
-        hashlib.sha256(raw).hexdigest(),
-        len(values),
-        dropped,
-        time,
-        np.clip(command, 0.0, 1.0),
-        axes.world(np.column_stack([col["vx"], col["vy"], col["vz"]])),
-        axes.attitude(np.column_stack([col[f"q{k}"] for k in range(4)])),
-        axes.body(vector("ang_vel")),
-        axes.body(vector("acc_b")),
-        axes.body(vector("ang_acc_b")),
-    )
 
 
 @dataclass

@@ -43,11 +43,16 @@ def product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     )
 
 
+def unit(q: np.ndarray) -> np.ndarray:
+    """Quaternions (…, 4) normalised, with w ≥ 0 (q and −q are one attitude)."""
+    q = np.asarray(q, dtype=float)
+    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    return np.where(q[..., :1] < 0, -q, q)
+
+
 def attitude(q: np.ndarray) -> np.ndarray:
     """Unit attitude quaternions (…, 4), body FLU → world ENU ↔ body FRD → world NED (normalised, w ≥ 0)."""
-    q = np.asarray(q, dtype=float)
-    out = product(product(Q_WORLD, q / np.linalg.norm(q, axis=-1, keepdims=True)), Q_BODY)
-    return np.where(out[..., :1] < 0, -out, out)
+    return unit(product(product(Q_WORLD, unit(q)), Q_BODY))
 
 
 def rotation(q: np.ndarray) -> np.ndarray:
