@@ -182,6 +182,28 @@ def test_each_run_draws_from_its_own_spawned_child(study_file: Path) -> None:
         assert d.values["body.mass"] == (mass,) and d.values["motor.R"] == (resistance,) and d.turbulence_seed == seed
 
 
+def test_a_chunk_draws_what_its_runs_draw_alone(study_file: Path) -> None:
+    """draws(runs) maps every truncated normal of a chunk in one scipy call: each run's numbers are still exactly
+    those it draws alone, and a truncated normal is scipy's inverse CDF of that run's own uniform number."""
+    from scipy.stats import truncnorm
+
+    text = study_file.read_text() + '[[vary]]\nkey = "motor.k_t"\ndist = "truncnormal"\nstd = 2e-4\n'
+    study_file.write_text(text + "low = 0.0098\nhigh = 0.0102\n")
+    study = load_study(study_file)
+    runs = [0, 3, 7, 8, 41]
+    chunk = sampling.draws(study, runs)
+    for d in chunk:
+        alone = sampling.draw(study, d.run)
+        assert d.values == alone.values and d.turbulence_seed == alone.turbulence_seed
+        rng = np.random.default_rng(np.random.SeedSequence(study.seed, spawn_key=(d.run,)))
+        rng.normal(size=1), rng.uniform(size=1)  # body.mass, motor.R
+        mean = study.frame.value("motor.k_t")
+        a, b = (0.0098 - mean) / 2e-4, (0.0102 - mean) / 2e-4
+        expected = truncnorm.ppf(rng.random(1)[0], a, b, loc=mean, scale=2e-4)
+        assert d.values["motor.k_t"][0] == pytest.approx(expected, rel=1e-14)
+    assert len({d.values["motor.k_t"] for d in chunk}) == len(runs)
+
+
 def test_a_grid_sweeps_every_point_runs_times(tmp_path: Path) -> None:
     (tmp_path / "short.toml").write_text(SHORT_SCENARIO)
     path = tmp_path / "grid.toml"
@@ -221,6 +243,38 @@ def test_crash_and_altitude_metrics_of_hand_made_traces() -> None:
     tilted = _trace(t, np.full_like(t, 2.0), np.where(t >= 3.0, 95.0, 0.0))
     assert metrics.crash(tilted)["crash_time"] == 3.0
     assert metrics.crash(_trace(t, np.zeros_like(t), np.zeros_like(t)))["crashed"] == 0.0  # never took off
+
+
+def test_the_metrics_of_a_chunk_are_each_runs_own() -> None:
+    """run_metrics over runs × samples (one call for a chunk) gives each run what it gives that run alone: runs
+    that settle, overshoot, never settle, saturate, crash on the ground or tilt over, side by side."""
+    rng = np.random.default_rng(5)
+    t = np.linspace(0.0, 10.0, 1001)
+    commands = np.column_stack([np.where(t >= 2.0, 30.0, 0.0), np.where(t >= 6.0, 10.0, 0.0), np.zeros_like(t)])
+    z_cmd = np.where(t >= 1.0, 2.0, 0.0)
+    singles = []
+    for k in range(6):
+        lag = 0.2 + 0.3 * k
+        angles = commands * (1 - np.exp(-np.maximum(t - 2.0, 0) / lag))[:, None] + rng.normal(0, 0.05, (len(t), 3))
+        z = z_cmd * (1 - np.exp(-t / lag)) * (1 + 0.1 * np.sin(k * t))
+        if k == 4:
+            z = np.where(t > 7.0, 0.0, z)  # back on the ground
+        if k == 5:
+            angles[t > 8.0, 1] = 120.0  # rolled over
+        u = np.clip(0.5 + rng.normal(0, 0.3, (len(t), 4)), 0, 1)
+        omega = 500 + 100 * rng.random((len(t), 4))
+        singles.append(metrics.Trace(t, angles, commands, z, z_cmd, omega, u, None, None))
+    stack = lambda name: np.stack([getattr(s, name) for s in singles])  # noqa: E731
+    chunk = metrics.Trace(t, stack("angles"), commands, stack("z"), z_cmd, stack("omega"), stack("u"), None, None)
+    chosen = ("table2", "altitude", "settling", "rotors", "battery", "crash")
+    together = metrics.run_metrics(chunk, ((2.0, 6.0), (6.0, 10.0)), chosen)
+    for k, single in enumerate(singles):
+        alone = metrics.run_metrics(single, ((2.0, 6.0), (6.0, 10.0)), chosen)
+        assert alone.keys() == together.keys()
+        for name, value in alone.items():
+            assert value == together[name][k] or (np.isnan(value) and np.isnan(together[name][k])), (k, name)
+    assert together["crashed"].tolist() == [0, 0, 0, 0, 1, 1] and together["crash_time"][4] == pytest.approx(7.01)
+    assert np.isfinite(together["yaw_settling_time"]).sum() >= 3  # some settle, and not all the same
 
 
 def test_study_table2_matches_verify_table2_of_the_same_flight(tmp_path: Path) -> None:
@@ -356,8 +410,11 @@ def test_ctrl_c_keeps_the_chunks_written_and_a_rerun_finishes(study_file: Path, 
     run.send_signal(signal.SIGINT)
     _, err = run.communicate(timeout=60)
     assert run.returncode == 130 and "Traceback" not in err
-    written = {p: p.stat().st_mtime_ns for p in (out / "chunks").glob("*.parquet")}
-    assert 2 <= len(written) < 40 and not list(out.rglob("*.part")) and not (out / "runs.parquet").exists()
+    # a chunk is done once its sha256 record is written, after its files: one whose record the signal
+    # preceded is flown again, so only the recorded ones must be kept
+    recorded = [p for p in (out / "chunks").glob("*.parquet") if p.with_suffix(".sha256.json").exists()]
+    written = {p: p.stat().st_mtime_ns for p in recorded}
+    assert 1 <= len(written) < 40 and not list(out.rglob("*.part")) and not (out / "runs.parquet").exists()
     assert all(pq.read_metadata(p).num_rows == 50 for p in written)
     assert main(["sweep", str(study_file), "--out", str(out)]) == 0
     assert {p: p.stat().st_mtime_ns for p in written} == written  # kept, not flown again

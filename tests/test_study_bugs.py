@@ -84,9 +84,9 @@ def test_sweep_with_a_metric_constant_to_round_off_finishes_with_its_report(
     """The whole sweep, each run's omega_max set an ulp apart (as lanes of the batch kernel can give)."""
     real = study_runs.run_metrics
 
-    def ulps(trace, windows, which):  # noqa: ANN001, ANN202
+    def ulps(trace, windows, which):  # noqa: ANN001, ANN202 - a chunk's metrics, one value per run
         row = real(trace, windows, which)
-        row["omega_max"] = float(np.nextafter(700.0, 800.0)) if trace.z[-1] > 1.99 else 700.0
+        row["omega_max"] = np.where(trace.z[:, -1] > 1.99, np.nextafter(700.0, 800.0), 700.0)
         return row
 
     monkeypatch.setattr(study_runs, "run_metrics", ulps)

@@ -16,13 +16,13 @@ import numpy as np
 
 from quadsym.runtime.flight.loop import compiled_batch
 from quadsym.runtime.flight.plan import Plan, initial_state, plan
-from quadsym.runtime.flight.results import battery_outputs, euler_angles
+from quadsym.runtime.flight.results import battery_outputs
 from quadsym.runtime.flight.wind import wind_series
 from quadsym.runtime.spec.mass import parameter_vector
 from quadsym.runtime.spec.scenario import Scenario
 from quadsym.runtime.spec.study import Study
 from quadsym.runtime.study.metrics import Trace, run_metrics
-from quadsym.runtime.study.sampling import draw, run_frame, run_scenario
+from quadsym.runtime.study.sampling import draws, run_frame, run_scenario
 from quadsym.runtime.vehicle.vehicle import Vehicle
 from quadsym.runtime.verify import paper_order
 
@@ -76,8 +76,7 @@ def fly(study: Study, runs: Sequence[int]) -> Batch:
     x0s, ps = np.zeros((n, m.size("x"))), np.zeros((n, m.size("p")))
     winds: list[np.ndarray | None] = []  # a run's own series, or None for the study's
     varied: list[dict[str, Any]] = []
-    for row, run in enumerate(runs):
-        d = draw(study, run)
+    for row, d in enumerate(draws(study, list(runs))):
         frame = run_frame(study, d)
         ps[row] = parameter_vector(frame, vehicle.group("p")) if frame is not study.frame else vehicle.p
         own = run_scenario(study, d)
@@ -110,6 +109,16 @@ def _inputs(study: Study, values: dict[str, tuple[float, ...]], seed: int | None
     return out
 
 
+def chunk_euler(vehicle: Vehicle, xs: np.ndarray) -> np.ndarray:
+    """φ, θ, ψ of every sample of every run (runs × samples × 3) in one call of the generated `attitudes`, each
+    run unwrapped over its samples: what euler_angles gives run by run."""
+    if not len(xs):
+        return np.zeros((0, xs.shape[1], 3))
+    out = np.zeros((xs.shape[0] * xs.shape[1], 3))
+    vehicle.library["attitudes"](np.ascontiguousarray(xs.reshape(-1, xs.shape[2])), len(out), out)
+    return np.unwrap(out.reshape(xs.shape[0], xs.shape[1], 3), axis=1)
+
+
 def _reduce(
     study: Study,
     vehicle: Vehicle,
@@ -133,23 +142,29 @@ def _reduce(
     commands = paper_order(refs[:, ref.indices(angle_refs)] if has_angles else np.zeros((len(refs), 3)))
     altitude = ref.index("altitude_cmd" if "altitude_cmd" in ref else "z_cmd") if ref is not None else 0
     omega = [s.index(f"omega_{k + 1}") for k in range(vehicle.n_rotors)]
+    flown = np.flatnonzero(status[: len(runs)] == 0)
+    x = xs[: len(runs)] if len(flown) == len(runs) else xs[flown]  # no copy where every run flew
+    u = us[: len(runs)] if len(flown) == len(runs) else us[flown]
+    euler = np.degrees(chunk_euler(vehicle, x))
+    angles = np.stack([euler[..., 2], euler[..., 0], -euler[..., 1]], axis=-1)  # paper_order, for every run
+    packs = [battery_outputs(dataclasses.replace(vehicle, p=ps[j]), xs[j], us[j]) for j in flown]
+    z = x[:, :, s.index("z")]
+    tr = Trace(
+        t, angles, commands, z, refs[:, altitude], x[:, :, omega], u,
+        np.array([pack[:, 0] for pack in packs]) if packs and packs[0] is not None else None,
+        x[:, :, s.index("soc")] if "soc" in s else None,
+    )  # fmt: skip
+    metrics = run_metrics(tr, study.windows, study.metrics) if len(flown) else {}
+    where = {int(j): k for k, j in enumerate(flown)}
     for j, run in enumerate(runs):
         row: dict[str, float] = {"run": float(run), **varied[j]}
         failed = int(status[j])
         row["nonfinite_time"] = failed * base.period if failed else float("nan")
-        if failed:
-            rows.append(row)
-            continue
-        angles = paper_order(euler_angles(vehicle, xs[j]))
-        own = dataclasses.replace(vehicle, p=ps[j])
-        pack = battery_outputs(own, xs[j], us[j])
-        tr = Trace(
-            t, angles, commands, xs[j][:, s.index("z")], refs[:, altitude], xs[j][:, omega], us[j],
-            pack[:, 0] if pack is not None else None, xs[j][:, s.index("soc")] if "soc" in s else None,
-        )  # fmt: skip
-        row |= run_metrics(tr, study.windows, study.metrics)
+        if not failed:
+            k = where[j]
+            row |= {name: float(values[k]) for name, values in metrics.items()}
+            envelopes[j] = np.column_stack([angles[k, ::every], z[k, ::every], tr.omega[k, ::every]])
+            if run in study.keep.runs:
+                kept[run] = np.column_stack([t, xs[j], us[j], angles[k]])
         rows.append(row)
-        envelopes[j] = np.column_stack([angles, tr.z, tr.omega])[::every]
-        if run in study.keep.runs:
-            kept[run] = np.column_stack([t, xs[j], us[j], angles])
     return Batch(runs, rows, envelopes, kept)

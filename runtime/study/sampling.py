@@ -35,13 +35,8 @@ def _draw(v: Vary, rng: np.random.Generator) -> tuple[float, ...]:
     n, k = v.size, v.numbers
     if v.dist == "normal":
         return tuple(rng.normal(k.get("mean", v.nominal), k["std"], n))
-    if v.dist == "truncnormal":  # by the inverse CDF of the normal over [low, high]: scipy's, exact in the tails
-        mean, std = np.array(k.get("mean", v.nominal)), np.array(k["std"])
-        low, high = np.array(k["low"]), np.array(k["high"])
-        safe = np.where(std > 0, std, 1.0)
-        u = rng.random(n)
-        drawn = np.clip(truncnorm.ppf(u, (low - mean) / safe, (high - mean) / safe, loc=mean, scale=safe), low, high)
-        return tuple(np.where(std > 0, drawn, np.clip(mean, low, high)))
+    if v.dist == "truncnormal":  # its uniform numbers; truncnormal() maps them, for many runs at once
+        return tuple(rng.random(n))
     if v.dist == "uniform":
         return tuple(rng.uniform(k["low"], k["high"], n))
     if v.dist == "lognormal":
@@ -49,6 +44,17 @@ def _draw(v: Vary, rng: np.random.Generator) -> tuple[float, ...]:
     if v.dist == "choice":
         return tuple(k["values"][int(rng.integers(len(k["values"])))])
     raise ValueError(v.dist)
+
+
+def truncnormal(v: Vary, u: np.ndarray) -> np.ndarray:
+    """Uniform numbers (runs × size) through the inverse CDF of the normal over [low, high]: scipy's, exact in the
+    tails; one call for every run of a chunk (scipy's per-call cost is most of a run's draw)."""
+    k = v.numbers
+    mean, std = np.array(k.get("mean", v.nominal)), np.array(k["std"])
+    low, high = np.array(k["low"]), np.array(k["high"])
+    safe = np.where(std > 0, std, 1.0)
+    drawn = np.clip(truncnorm.ppf(u, (low - mean) / safe, (high - mean) / safe, loc=mean, scale=safe), low, high)
+    return np.where(std > 0, drawn, np.clip(mean, low, high))
 
 
 def grid_values(study: Study, run: int) -> dict[str, tuple[float, ...]]:
@@ -60,14 +66,28 @@ def grid_values(study: Study, run: int) -> dict[str, tuple[float, ...]]:
     return {v.key: tuple(v.numbers["values"][j]) for v, j in zip(grid, point, strict=True)}
 
 
-def draw(study: Study, run: int) -> Draw:
-    rng = generator(study, run)
-    values = grid_values(study, run)
+def draws(study: Study, runs: list[int]) -> list[Draw]:
+    """The draws of the runs: each run's numbers from its own generator, in the order of the [[vary]] tables;
+    the truncated normals mapped from their uniform numbers for all the runs together."""
+    out = []
+    for run in runs:
+        rng = generator(study, run)
+        values = grid_values(study, run)
+        for v in study.varies:
+            if v.dist != "grid":
+                values[v.key] = _draw(v, rng)
+        seed = int(rng.integers(0, 2**63 - 1)) if study.scenario.turbulence is not None else None
+        out.append(Draw(run, values, seed))
     for v in study.varies:
-        if v.dist != "grid":
-            values[v.key] = _draw(v, rng)
-    seed = int(rng.integers(0, 2**63 - 1)) if study.scenario.turbulence is not None else None
-    return Draw(run, values, seed)
+        if v.dist == "truncnormal" and out:
+            mapped = truncnormal(v, np.array([d.values[v.key] for d in out]))
+            for d, row in zip(out, mapped, strict=True):
+                d.values[v.key] = tuple(row)
+    return out
+
+
+def draw(study: Study, run: int) -> Draw:
+    return draws(study, [run])[0]
 
 
 def _apply(data: dict[str, Any], varies: list[Vary], values: dict[str, tuple[float, ...]]) -> dict[str, Any]:
