@@ -212,3 +212,29 @@ def test_a_map_without_units_or_axes_is_one_line_exit_2(tmp_path: Path, edit, ke
     run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
     assert run.returncode == 2 and key in run.stderr and len(run.stderr.strip().splitlines()) == 1, run.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["map.toml"]
+
+
+def test_the_study_out_flies_the_fitted_frame_drawn_from_its_uncertainty(tmp_path: Path) -> None:
+    """--study-out: a study of the fitted frame whose draws have the fit's values and 1σ (truncated at ±4σ)."""
+    from quadsym.runtime.spec.study import load_study
+    from quadsym.runtime.study.sampling import draws
+
+    fit = fit_flight(LOG, tmp_path / "iris.toml", tmp_path / "iris.json", frame="iris_gazebo", free=["k_F", "k_m"],
+                     study_out=tmp_path / "study.toml")  # fmt: skip
+    study = load_study(tmp_path / "study.toml")
+    assert Path(study.frame.source).name == "iris.toml"
+    assert [v.key for v in study.varies] == ["propeller.k_F", "propeller.k_m"]
+    drawn = draws(study, list(range(4000)))
+    for v in study.varies:
+        e = fit.parameters[v.key.split(".")[1]]
+        values = np.array([d.values[v.key][0] for d in drawn])
+        assert abs(values.mean() - e.value) < 4 * e.std / np.sqrt(len(values))
+        assert values.std() == pytest.approx(e.std, rel=0.05)  # a normal cut at ±4σ keeps 99.9 % of its σ
+        assert values.min() >= e.value - 4 * e.std and values.max() <= e.value + 4 * e.std
+
+
+def test_a_study_out_that_would_replace_an_input_is_refused(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="--study-out"):
+        fit_flight(LOG, tmp_path / "a.toml", tmp_path / "a.json", frame="iris_gazebo", free=["k_F"],
+                   study_out=tmp_path / "a.toml")  # fmt: skip
+    assert not list(tmp_path.iterdir())

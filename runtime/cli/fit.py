@@ -39,6 +39,9 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     flight.add_argument("--free", required=True, help="the parameters to fit, comma-separated (manifest.json's names)")
     flight.add_argument("--out", required=True, metavar="FRAME.toml", help="the fitted frame")
     flight.add_argument("--report", required=True, metavar="REPORT.json", help="every fitted number with its 1σ")
+    flight.add_argument(
+        "--study-out", metavar="STUDY.toml", help="a study flying the fitted frame, its numbers drawn from their 1σ"
+    )
     flight.set_defaults(handler=run_flight)
 
 
@@ -64,13 +67,17 @@ def run_flight(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     free = [name.strip() for name in args.free.split(",") if name.strip()]
     fit = fit_flight(
-        args.log, args.out, args.report, frame=args.frame, free=free, format=args.format, columns=args.columns
-    )
+        args.log, args.out, args.report, frame=args.frame, free=free, format=args.format, columns=args.columns,
+        study_out=args.study_out,
+    )  # fmt: skip
     print(f"{Path(args.log).name}: {fit.data.rows} rows ({fit.data.dropped} dropped), {fit.data.duration:.1f} s")
     for name, e in fit.parameters.items():
         lo, hi = e.ci95
         print(f"  {name:<16} {e.value:.5g} ± {e.std:.2g} {e.unit}  (95 %: {lo:.5g} … {hi:.5g})")
     for note in fit.notes:
         print(f"  note: {note}")
-    print(f"frame:  {args.out}\nreport: {args.report}\nfitted in {time.perf_counter() - start:.1f} s")
+    print(f"frame:  {args.out}\nreport: {args.report}")
+    if args.study_out:
+        print(f"study:  {args.study_out} (quadsym sweep {args.study_out} --out RESULTS)")
+    print(f"fitted in {time.perf_counter() - start:.1f} s")
     return 0

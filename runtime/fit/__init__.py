@@ -89,9 +89,11 @@ def fit_flight(
     free: list[str],
     format: str | None = None,
     columns: str | Path | None = None,
+    study_out: str | Path | None = None,
 ):  # noqa: ANN201
     """Fit the free parameters of `frame` from a flight log (`format`: ulog, ddd or another bundled map; default
-    ulog for a .ulg file, else ddd; or `columns`, a flight column map); write the fitted frame and the report."""
+    ulog for a .ulg file, else ddd; or `columns`, a flight column map); write the fitted frame and the report,
+    and (`study_out`) a study that flies the fitted frame with its numbers drawn from their uncertainty."""
     import json
 
     from quadsym.runtime.fit import flight
@@ -107,17 +109,25 @@ def fit_flight(
         flight_format(format)
     out = check_output(out, "--out", (".toml",))
     report = check_output(report, "--report", (".json",))
+    outputs = {"--out": out, "--report": report}
+    if study_out is not None:
+        outputs["--study-out"] = check_output(study_out, "--study-out", (".toml",))
     frame_path = bundled_or_path(frame, FRAMES)
     inputs = {"the log": log, "the frame": frame_path, "the column map": columns}
-    check_outputs({"--out": out, "--report": report}, inputs)
+    check_outputs(outputs, inputs)
     vehicle = Vehicle.load(frame_path)
     fit = flight.fit_flight(read_flight(log, format, vehicle.n_rotors, columns), vehicle, free)
     text = flight.fitted_frame_text(fit, Path(frame_path), out)
     body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
-    atomic_write_all(
-        {
-            out: lambda tmp: tmp.write_text(text, encoding="utf-8"),
-            report: lambda tmp: tmp.write_text(body, encoding="utf-8"),
-        }
-    )
+    writes = {
+        out: lambda tmp: tmp.write_text(text, encoding="utf-8"),
+        report: lambda tmp: tmp.write_text(body, encoding="utf-8"),
+    }
+    if study_out is not None:
+        from quadsym.runtime.spec.scenario import default_scenario
+
+        scenario = default_scenario(vehicle.frame).stem
+        study = flight.dispersion_text(fit, out, outputs["--study-out"], scenario)
+        writes[outputs["--study-out"]] = lambda tmp: tmp.write_text(study, encoding="utf-8")
+    atomic_write_all(writes)
     return fit

@@ -215,3 +215,41 @@ def fitted_frame_text(fit: FlightFit, frame_path: Path, out: Path) -> str:
     text = replace_values(original, str(frame_path), values, notes)
     parse_frame(check_rewrite(original, text, str(frame_path), values), str(out))
     return text
+
+
+DISPERSION_SIGMAS = 4.0  # the truncation of each drawn number: its value ± this many σ (and above 0)
+
+
+def dispersion_text(fit: FlightFit, frame_out: Path, study_out: Path, scenario: str, runs: int = 100) -> str:
+    """A study file that flies the fitted frame with each fitted number drawn about its value with its 1σ."""
+    from quadsym.runtime.fit.output import environment
+
+    varies = []
+    for name, e in fit.parameters.items():
+        key = FLIGHT_KEYS.get(name)
+        if key is None or not (e.std > 0 and math.isfinite(e.std)):
+            continue
+        low = max(e.value - DISPERSION_SIGMAS * e.std, e.value * 1e-3)
+        varies.append({"key": key, "name": name, "value": repr(e.value), "std": repr(e.std), "unit": e.unit,
+                       "low": repr(low), "high": repr(e.value + DISPERSION_SIGMAS * e.std)})  # fmt: skip
+    names = list(fit.parameters)
+    correlation = [
+        f"{a:>14} " + " ".join(f"{fit.correlation[i][j]:+.3f}" for j in range(len(names))) for i, a in enumerate(names)
+    ]
+    return (
+        environment()
+        .get_template("dispersion.toml.j2")
+        .render(
+            data=Path(fit.data.source).name,
+            rows=fit.data.rows,
+            sigmas=f"{DISPERSION_SIGMAS:g}",
+            correlation=[f"{'correlation':>14} " + " ".join(f"{n:>6}" for n in names), *correlation],
+            self_name=study_out.name,
+            out_name=f"{study_out.stem}_results",
+            name=study_out.stem,
+            frame=frame_out.name if frame_out.parent == study_out.parent else str(frame_out.resolve()),
+            scenario=scenario,
+            runs=runs,
+            varies=varies,
+        )
+    )
