@@ -65,6 +65,10 @@ def test_the_report_and_the_frame(fitted: tuple) -> None:
     assert report["channels"]["f_z"]["r2"] > 0.9 and report["channels"]["dw_z"]["r2"] > 0.9
     assert load_frame(frame).value("propeller.k_F") == pytest.approx(fit.parameters["k_F"].value, rel=1e-3)
     assert "fitted: ±" in frame.read_text()
+    figure = frame.with_name("iris.png").read_bytes()  # REPORT.png beside REPORT.json
+    assert figure.startswith(b"\x89PNG") and len(figure) > 50_000
+    residual = fit.measured - fit.predicted  # what the figure draws: the RMSE the report gives
+    assert np.sqrt(np.mean(residual[:, 5] ** 2)) == pytest.approx(report["channels"]["dw_z"]["rmse"], rel=1e-12)
 
 
 def test_the_hover_command_from_the_fit_is_the_truths_within_2_percent(fitted: tuple) -> None:

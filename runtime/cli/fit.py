@@ -76,7 +76,7 @@ def run_flight(args: argparse.Namespace) -> int:
         print(f"  {name:<16} {e.value:.5g} ± {e.std:.2g} {e.unit}  (95 %: {lo:.5g} … {hi:.5g})")
     for note in fit.notes:
         print(f"  note: {note}")
-    print(f"frame:  {args.out}\nreport: {args.report}")
+    print(f"frame:  {args.out}\nreport: {args.report} and {Path(args.report).with_suffix('.png').name}")
     if args.study_out:
         print(f"study:  {args.study_out} (quadsym sweep {args.study_out} --out RESULTS)")
     print(f"fitted in {time.perf_counter() - start:.1f} s")

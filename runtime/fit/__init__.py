@@ -109,7 +109,7 @@ def fit_flight(
         flight_format(format)
     out = check_output(out, "--out", (".toml",))
     report = check_output(report, "--report", (".json",))
-    outputs = {"--out": out, "--report": report}
+    outputs = {"--out": out, "--report": report, "the report's figure": report.with_suffix(".png")}
     if study_out is not None:
         outputs["--study-out"] = check_output(study_out, "--study-out", (".toml",))
     frame_path = bundled_or_path(frame, FRAMES)
@@ -119,9 +119,14 @@ def fit_flight(
     fit = flight.fit_flight(read_flight(log, format, vehicle.n_rotors, columns), vehicle, free)
     text = flight.fitted_frame_text(fit, Path(frame_path), out)
     body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
+    from quadsym.runtime.plots.fit import fit_figure
+    from quadsym.runtime.study.store import png_bytes
+
+    figure = png_bytes(fit_figure(fit))
     writes = {
         out: lambda tmp: tmp.write_text(text, encoding="utf-8"),
         report: lambda tmp: tmp.write_text(body, encoding="utf-8"),
+        report.with_suffix(".png"): lambda tmp: tmp.write_bytes(figure),
     }
     if study_out is not None:
         from quadsym.runtime.spec.scenario import default_scenario

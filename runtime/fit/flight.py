@@ -54,6 +54,8 @@ class FlightFit:
     iterations: int
     notes: list[str] = field(default_factory=list)
     time_offset: float = 0.0  # s; not estimated yet
+    measured: np.ndarray | None = None  # rows × CHANNELS
+    predicted: np.ndarray | None = None  # the fitted model's, rows × CHANNELS
 
 
 def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, float]) -> np.ndarray:
@@ -167,7 +169,7 @@ def fit_flight(data: FlightData, vehicle, free: list[str], iterations: int = 20)
         var = float(np.var(measured[:, c]))
         channel_stats[name] = {"rmse": rmse, "r2": 1.0 - rmse**2 / var if var > 0 else math.nan}
     initial = {name: float(p0[k[i]]) for i, name in enumerate(free)}
-    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, step, notes)
+    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, step, notes, 0.0, measured, pred)
 
 
 FLIGHT_KEYS = {"k_F": "propeller.k_F", "k_m": "propeller.k_m", "I_rot": "propeller.I_rot", "g": "environment.g"}
