@@ -60,7 +60,8 @@ def test_the_k_m_excess_is_the_rotor_drags_yaw_damping() -> None:
 def test_the_report_and_the_frame(fitted: tuple) -> None:
     fit, report, frame = fitted
     assert set(report) >= {"parameters", "correlation", "channels", "data"}
-    assert report["data"]["rows"] == 5564 and report["data"]["dropped"] == 0
+    offset_rows = round(report["data"]["time_offset"] / 0.01)  # the log's 100 Hz rows
+    assert 0 <= offset_rows <= 5 and report["data"]["rows"] == 5564 - offset_rows and report["data"]["dropped"] == 0
     assert report["parameters"]["k_F"]["initial"] == K_F
     assert report["channels"]["f_z"]["r2"] > 0.9 and report["channels"]["dw_z"]["r2"] > 0.9
     assert load_frame(frame).value("propeller.k_F") == pytest.approx(fit.parameters["k_F"].value, rel=1e-3)
@@ -241,4 +242,25 @@ def test_a_study_out_that_would_replace_an_input_is_refused(tmp_path: Path) -> N
     with pytest.raises(InputError, match="--study-out"):
         fit_flight(LOG, tmp_path / "a.toml", tmp_path / "a.json", frame="iris_gazebo", free=["k_F"],
                    study_out=tmp_path / "a.toml")  # fmt: skip
+    assert not list(tmp_path.iterdir())
+
+
+def test_the_time_offset_follows_a_known_shift_of_the_commands() -> None:
+    """The commands moved 5 rows later in the file: the estimated offset moves 5 rows (50 ms) the other way, and a
+    given offset is used as given."""
+    from quadsym.runtime.fit.flight import FlightData
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    data, vehicle = read_ddd(LOG), Vehicle.load("iris_gazebo")
+    own = fit_data(data, vehicle, ["k_F"]).time_offset
+    late = FlightData(**{**data.__dict__, "command": np.vstack([np.repeat(data.command[:1], 5, 0), data.command[:-5]])})
+    assert fit_data(late, vehicle, ["k_F"]).time_offset == pytest.approx(own - 0.05, abs=1e-9)
+    assert fit_data(data, vehicle, ["k_F"], offset=-3).time_offset == pytest.approx(-0.03, abs=1e-9)
+
+
+def test_a_time_offset_out_of_range_is_one_line_exit_2(tmp_path: Path) -> None:
+    args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F", "--time-offset", "0.5"]
+    args += ["--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
+    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    assert run.returncode == 2 and "--time-offset" in run.stderr and len(run.stderr.strip().splitlines()) == 1
     assert not list(tmp_path.iterdir())

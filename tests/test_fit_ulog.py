@@ -55,7 +55,8 @@ def test_the_cli_reads_a_ulg_and_writes_the_report(tmp_path: Path, capsys: pytes
     args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F", "--out", str(out)]
     assert main([*args, "--report", str(report)]) == 0  # the format from the .ulg suffix
     data = json.loads(report.read_text())["data"]
-    assert data["rows"] > 1000 and data["duration"] == pytest.approx(11.38, abs=0.05)
+    late = abs(data["time_offset"])  # the rows paired after the estimated offset
+    assert data["rows"] > 1000 and data["duration"] == pytest.approx(11.38 - late, abs=0.02)
     assert "weakly identified" in capsys.readouterr().out  # a hover-only jMAVSim log: k_F of another vehicle
 
 

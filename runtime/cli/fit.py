@@ -6,6 +6,8 @@ import argparse
 import time
 from pathlib import Path
 
+from quadsym.runtime.errors import InputError
+
 
 def arguments(parser: argparse.ArgumentParser) -> None:
     kinds = parser.add_subparsers(dest="kind", required=True, metavar="KIND")
@@ -42,6 +44,9 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     flight.add_argument(
         "--study-out", metavar="STUDY.toml", help="a study flying the fitted frame, its numbers drawn from their 1σ"
     )
+    flight.add_argument(
+        "--time-offset", default="auto", metavar="auto|S", help="s the response lags the commands (default: estimated)"
+    )
     flight.set_defaults(handler=run_flight)
 
 
@@ -61,6 +66,15 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _offset(text: str) -> float | None:
+    if text == "auto":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise InputError(f"argument --time-offset {text}", "--time-offset", "must be auto or seconds") from None
+
+
 def run_flight(args: argparse.Namespace) -> int:
     from quadsym.runtime.fit import fit_flight
 
@@ -68,12 +82,13 @@ def run_flight(args: argparse.Namespace) -> int:
     free = [name.strip() for name in args.free.split(",") if name.strip()]
     fit = fit_flight(
         args.log, args.out, args.report, frame=args.frame, free=free, format=args.format, columns=args.columns,
-        study_out=args.study_out,
+        study_out=args.study_out, time_offset=_offset(args.time_offset),
     )  # fmt: skip
     print(f"{Path(args.log).name}: {fit.data.rows} rows ({fit.data.dropped} dropped), {fit.data.duration:.1f} s")
     for name, e in fit.parameters.items():
         lo, hi = e.ci95
         print(f"  {name:<16} {e.value:.5g} ± {e.std:.2g} {e.unit}  (95 %: {lo:.5g} … {hi:.5g})")
+    print(f"  time offset: the response {fit.time_offset * 1e3:+.0f} ms after the commands")
     for note in fit.notes:
         print(f"  note: {note}")
     print(f"frame:  {args.out}\nreport: {args.report} and {Path(args.report).with_suffix('.png').name}")

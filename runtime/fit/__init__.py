@@ -90,10 +90,12 @@ def fit_flight(
     format: str | None = None,
     columns: str | Path | None = None,
     study_out: str | Path | None = None,
+    time_offset: float | None = None,
 ):  # noqa: ANN201
     """Fit the free parameters of `frame` from a flight log (`format`: ulog, ddd or another bundled map; default
     ulog for a .ulg file, else ddd; or `columns`, a flight column map); write the fitted frame and the report,
-    and (`study_out`) a study that flies the fitted frame with its numbers drawn from their uncertainty."""
+    and (`study_out`) a study that flies the fitted frame with its numbers drawn from their uncertainty.
+    `time_offset` (s): how much later the response comes than the logged commands; None estimates it."""
     import json
 
     from quadsym.runtime.fit import flight
@@ -116,7 +118,8 @@ def fit_flight(
     inputs = {"the log": log, "the frame": frame_path, "the column map": columns}
     check_outputs(outputs, inputs)
     vehicle = Vehicle.load(frame_path)
-    fit = flight.fit_flight(read_flight(log, format, vehicle.n_rotors, columns), vehicle, free)
+    data = read_flight(log, format, vehicle.n_rotors, columns)
+    fit = flight.fit_flight(data, vehicle, free, offset=flight.offset_rows(data, time_offset))
     text = flight.fitted_frame_text(fit, Path(frame_path), out)
     body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
     from quadsym.runtime.plots.fit import fit_figure

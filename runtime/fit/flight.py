@@ -9,15 +9,18 @@ Conventions: the log's NED world and FRD body are turned into quadsym's ENU and 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.fit.stand import Estimate
 from quadsym.runtime.spec import axes
+from quadsym.runtime.spec.quantities import Group
 
 CHANNELS = ("f_x", "f_y", "f_z", "dw_x", "dw_y", "dw_z")  # body specific force (m/s²) and ω̇ (rad/s²), FLU
 MIN_ROWS = 50
@@ -53,7 +56,7 @@ class FlightFit:
     channels: dict[str, dict[str, float]]
     iterations: int
     notes: list[str] = field(default_factory=list)
-    time_offset: float = 0.0  # s; not estimated yet
+    time_offset: float = 0.0  # s: the commands paired with the response this much later
     measured: np.ndarray | None = None  # rows × CHANNELS
     predicted: np.ndarray | None = None  # the fitted model's, rows × CHANNELS
 
@@ -71,8 +74,77 @@ def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, float]) -> 
     return out
 
 
-def fit_flight(data: FlightData, vehicle, free: list[str], iterations: int = 20) -> FlightFit:  # noqa: ANN001
-    """Gauss–Newton on the equation error of the six channels over every sample."""
+MAX_OFFSET = 10  # samples: the commands may lead or lag the measured response by up to this many rows
+
+
+def _rows(n: int, samples: int) -> tuple[slice, slice]:
+    """The measured rows and the command rows paired when the commands are `samples` rows earlier."""
+    k = abs(samples)
+    return (slice(k, n), slice(0, n - k)) if samples >= 0 else (slice(0, n - k), slice(k, n))
+
+
+def shifted(data: FlightData, samples: int) -> FlightData:
+    """The log with its commands `samples` rows earlier than the measured signals they are paired with (> 0: the
+    vehicle answers a logged command that many rows late); the rows left without a partner are dropped."""
+    measured, commands = _rows(data.rows, samples)
+    return dataclasses.replace(data, rows=data.rows - abs(samples), time=data.time[measured] - data.time[measured][0],
+                               command=data.command[commands], velocity=data.velocity[measured],
+                               quaternion=data.quaternion[measured], rates=data.rates[measured],
+                               force=data.force[measured], angular=data.angular[measured])  # fmt: skip
+
+
+def _samples(data: FlightData, states: Group, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The model's state at every row (its rotor speeds given), the attitude as CasADi's column-major 3 × 3, and
+    the measured channels."""
+    n = data.rows
+    x = np.zeros((n, len(states)))
+    x[:, states.indices(("vx", "vy", "vz"))] = data.velocity
+    x[:, states.indices(("qw", "qx", "qy", "qz"))] = data.quaternion
+    x[:, states.indices(("wx", "wy", "wz"))] = data.rates
+    x[:, states.family("omega")] = omega
+    x[:, states.index("z")] = 100.0  # out of any ground effect
+    r_cols = axes.rotation(data.quaternion).transpose(0, 2, 1).reshape(n, 9).T
+    return x, r_cols, np.column_stack([data.force, data.angular])
+
+
+def offset_rows(data: FlightData, seconds: float | None) -> int | None:
+    """A given time offset in rows of the log (None: to be estimated), within ±MAX_OFFSET rows."""
+    if seconds is None:
+        return None
+    step = float(np.median(np.diff(data.time)))
+    rows = round(seconds / step)
+    if not math.isfinite(seconds) or abs(rows) > MAX_OFFSET:
+        raise InputError(
+            f"argument --time-offset {seconds:g}", "--time-offset",
+            f"must be within ±{MAX_OFFSET * step:.3g} s ({MAX_OFFSET} rows of {step:.3g} s), or auto",
+        )  # fmt: skip
+    return rows
+
+
+def best_offset(data: FlightData, predict: Any, p0: np.ndarray, states: Group, omega: np.ndarray) -> int:
+    """The shift of the commands (rows) within ±MAX_OFFSET at which the frame's own numbers predict the six
+    channels best (each weighted by its scatter at no shift)."""
+    costs, weights = {}, None
+    every = 4  # of the rows: enough to tell the shifts apart, a quarter of the work
+    for s in [0, *(k for k in range(-MAX_OFFSET, MAX_OFFSET + 1) if k)]:
+        d = shifted(data, s)
+        x, r_cols, measured = _samples(d, states, omega[_rows(data.rows, s)[1]])
+        x, r_cols, measured, u = x[::every], r_cols[:, ::every], measured[::every], d.command[::every]
+        residual = measured - np.array(predict.map(len(x))(x.T, u.T, np.tile(p0, (len(x), 1)).T, r_cols)).T
+        weights = 1.0 / np.maximum(residual.std(axis=0), 1e-12) if weights is None else weights
+        costs[s] = float(np.mean((residual * weights) ** 2))
+    return min(costs, key=costs.__getitem__)
+
+
+def fit_flight(
+    data: FlightData,
+    vehicle,
+    free: list[str],
+    iterations: int = 20,
+    offset: int | None = None,  # noqa: ANN001
+) -> FlightFit:
+    """Gauss–Newton on the equation error of the six channels over every sample, the commands shifted by `offset`
+    rows against the response (None: the best within ±MAX_OFFSET, by best_offset)."""
     import casadi as ca
 
     p_group = vehicle.group("p")
@@ -87,19 +159,11 @@ def fit_flight(data: FlightData, vehicle, free: list[str], iterations: int = 20)
             "m,k_F",
             "flight data fix only k_F/m (thrust over mass): weigh the vehicle, or measure k_F on a stand",
         )
-    states, n = vehicle.states, data.rows
+    states = vehicle.states
     if "i_1" in states:
         raise InputError(str(vehicle.frame.source), "rotor_model.kind", 'fit flight needs kind = "first_order" for now')
     p0 = np.array(vehicle.p, dtype=float)
     values = dict(zip(p_group.names, p0.tolist(), strict=True))
-    omega = rotor_speeds(data.time, data.command, values)
-    x = np.zeros((n, len(states)))
-    x[:, states.indices(("vx", "vy", "vz"))] = data.velocity
-    x[:, states.indices(("qw", "qx", "qy", "qz"))] = data.quaternion
-    x[:, states.indices(("wx", "wy", "wz"))] = data.rates
-    x[:, states.family("omega")] = omega
-    x[:, states.index("z")] = 100.0  # out of any ground effect
-    rot = axes.rotation(data.quaternion)
     # one symbolic sample: the six predicted channels and their Jacobian in the free parameters
     f = vehicle.casadi["dynamics"]
     xs, us, ps = ca.SX.sym("x", len(states)), ca.SX.sym("u", data.command.shape[1]), ca.SX.sym("p", len(p0))
@@ -111,10 +175,14 @@ def fit_flight(data: FlightData, vehicle, free: list[str], iterations: int = 20)
     channels = ca.vertcat(rs.T @ (ca.vertcat(v_dot[0], v_dot[1], v_dot[2]) + ca.vertcat(0, 0, g)),
                           xdot[states.indices(("wx", "wy", "wz"))])  # fmt: skip
     k = p_group.indices(free)
+    omega = rotor_speeds(data.time, data.command, values)  # the frame's lag of the whole log's commands
+    if offset is None:
+        offset = best_offset(data, ca.Function("predict", [xs, us, ps, r9], [channels]), p0, states, omega)
+    x, r_cols, measured = _samples(shifted(data, offset), states, omega[_rows(data.rows, offset)[1]])
+    data = shifted(data, offset)
+    n = data.rows
     one = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]])
     many = one.map(n)
-    measured = np.column_stack([data.force, data.angular])
-    r_cols = rot.transpose(0, 2, 1).reshape(n, 9).T  # column-major 3 × 3 per sample, as CasADi stacks it
     p = p0.copy()
     weights = np.ones(6)
     for step in range(1, iterations + 1):
@@ -169,7 +237,8 @@ def fit_flight(data: FlightData, vehicle, free: list[str], iterations: int = 20)
         var = float(np.var(measured[:, c]))
         channel_stats[name] = {"rmse": rmse, "r2": 1.0 - rmse**2 / var if var > 0 else math.nan}
     initial = {name: float(p0[k[i]]) for i, name in enumerate(free)}
-    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, step, notes, 0.0, measured, pred)
+    time_offset = offset * float(np.median(np.diff(data.time)))
+    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, step, notes, time_offset, measured, pred)
 
 
 FLIGHT_KEYS = {"k_F": "propeller.k_F", "k_m": "propeller.k_m", "I_rot": "propeller.I_rot", "g": "environment.g"}
