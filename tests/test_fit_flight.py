@@ -264,3 +264,61 @@ def test_a_time_offset_out_of_range_is_one_line_exit_2(tmp_path: Path) -> None:
     run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
     assert run.returncode == 2 and "--time-offset" in run.stderr and len(run.stderr.strip().splitlines()) == 1
     assert not list(tmp_path.iterdir())
+
+
+def _synthetic_log(delay: int) -> tuple[object, np.ndarray]:
+    """iris_gazebo flown by the px4 law through a position step and a 90° yaw, at 1 kHz, its commands logged
+    `delay` rows ahead of the response, its exact specific force and angular acceleration (the model's own
+    dynamics at each row), noise-free: the rows of the step (0.5–3 s) and of the yaw (5.8–8.5 s)."""
+    from quadsym.runtime import load_scenario, simulate, with_law
+    from quadsym.runtime.fit.flight import FlightData
+
+    vehicle = Vehicle.load("iris_gazebo")
+    flight = simulate(vehicle, with_law(load_scenario("position_step"), "px4"), sample=0.001)
+    rows = np.r_[500:3000, 5800:8500]
+    x, u, logged = flight.x[rows], flight.u[rows], flight.u[rows + delay]  # the log shows each `delay` rows early
+    s = vehicle.states
+    f = vehicle.casadi["dynamics"].map(len(rows))
+    xdot = np.array(f(x.T, u.T, np.zeros((3, len(rows))), np.tile(vehicle.p, (len(rows), 1)).T)).T
+    q = x[:, s.indices(["qw", "qx", "qy", "qz"])]
+    v_dot = xdot[:, s.indices(["vx", "vy", "vz"])] + [0.0, 0.0, vehicle.parameter("g")]
+    data = FlightData("synthetic", "", len(rows), 0, flight.t[rows] - flight.t[rows[0]], logged,
+                      x[:, s.indices(["vx", "vy", "vz"])], q, x[:, s.indices(["wx", "wy", "wz"])],
+                      np.einsum("nji,nj->ni", rotation(q), v_dot), xdot[:, s.indices(["wx", "wy", "wz"])])  # fmt: skip
+    return vehicle, data
+
+
+@pytest.mark.slow
+def test_flights_of_known_numbers_are_fitted_back_with_honest_intervals() -> None:
+    """quadsym's own flights with known k_F and k_m, a 3 ms command delay and sensor noise: the offset is found,
+    and over 50 seeded noise draws each fit lands within 1 % of the truth and its 95 % interval covers the truth
+    in at least 90 % of them (measured 98 % and 94 %); its 1σ covers it in 60 % and 50 %, about the two thirds of an
+    honest interval, a little narrow for k_m."""
+    import dataclasses
+
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    vehicle, clean = _synthetic_log(delay=3)
+    truth = {"k_F": vehicle.parameter("k_F"), "k_m": vehicle.parameter("k_m")}
+
+    def noisy(seed: int) -> object:
+        rng = np.random.default_rng(seed)
+        return dataclasses.replace(clean, force=clean.force + rng.normal(0, 0.05, clean.force.shape),
+                                   angular=clean.angular + rng.normal(0, 0.3, clean.angular.shape),
+                                   rates=clean.rates + rng.normal(0, 0.002, clean.rates.shape))  # fmt: skip
+
+    first = fit_data(noisy(0), vehicle, ["k_F", "k_m"])
+    assert first.time_offset == pytest.approx(0.003, abs=1e-9)  # the delay, found
+    inside95, inside1 = {n: 0 for n in truth}, {n: 0 for n in truth}
+    trials = 50
+    for seed in range(trials):
+        fit = first if seed == 0 else fit_data(noisy(seed), vehicle, ["k_F", "k_m"], offset=3)
+        for name, value in truth.items():
+            e = fit.parameters[name]
+            assert abs(e.value / value - 1) < 0.01, (seed, name, e.value)
+            low, high = e.ci95
+            inside95[name] += low <= value <= high
+            inside1[name] += abs(e.value - value) <= e.std
+    print({n: (inside95[n] / trials, inside1[n] / trials) for n in truth})
+    assert all(inside95[n] >= 0.9 * trials for n in truth), inside95
+    assert all(0.4 * trials <= inside1[n] <= 0.9 * trials for n in truth), inside1  # measured 0.60 and 0.50

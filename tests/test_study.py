@@ -398,7 +398,7 @@ def test_ctrl_c_keeps_the_chunks_written_and_a_rerun_finishes(study_file: Path, 
     import sys
     import time
 
-    study_file.write_text(study_file.read_text().replace("runs = 60", "runs = 2000"))
+    study_file.write_text(study_file.read_text().replace("runs = 60", "runs = 600"))  # 12 chunks: time to stop it
     out = tmp_path / "out"
     cmd = [Path(sys.executable).with_name("quadsym"), "sweep", str(study_file), "--out", str(out)]
     run = subprocess.Popen(
@@ -414,11 +414,11 @@ def test_ctrl_c_keeps_the_chunks_written_and_a_rerun_finishes(study_file: Path, 
     # preceded is flown again, so only the recorded ones must be kept
     recorded = [p for p in (out / "chunks").glob("*.parquet") if p.with_suffix(".sha256.json").exists()]
     written = {p: p.stat().st_mtime_ns for p in recorded}
-    assert 1 <= len(written) < 40 and not list(out.rglob("*.part")) and not (out / "runs.parquet").exists()
+    assert 1 <= len(written) < 12 and not list(out.rglob("*.part")) and not (out / "runs.parquet").exists()
     assert all(pq.read_metadata(p).num_rows == 50 for p in written)
     assert main(["sweep", str(study_file), "--out", str(out)]) == 0
     assert {p: p.stat().st_mtime_ns for p in written} == written  # kept, not flown again
-    assert pq.read_table(out / "runs.parquet").column("run").to_pylist() == list(range(2000))
+    assert pq.read_table(out / "runs.parquet").column("run").to_pylist() == list(range(600))
 
 
 def test_a_run_is_the_flight_its_recorded_inputs_give(study_file: Path, tmp_path: Path) -> None:
