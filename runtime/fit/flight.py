@@ -138,10 +138,10 @@ def best_offset(data: FlightData, predict: Any, p0: np.ndarray, states: Group, o
 
 def fit_flight(
     data: FlightData,
-    vehicle,
+    vehicle,  # noqa: ANN001 - a Vehicle, unannotated to keep the vehicle out of this module's imports
     free: list[str],
     iterations: int = 20,
-    offset: int | None = None,  # noqa: ANN001
+    offset: int | None = None,
 ) -> FlightFit:
     """Gauss–Newton on the equation error of the six channels over every sample, the commands shifted by `offset`
     rows against the response (None: the best within ±MAX_OFFSET, by best_offset)."""
@@ -178,8 +178,9 @@ def fit_flight(
     omega = rotor_speeds(data.time, data.command, values)  # the frame's lag of the whole log's commands
     if offset is None:
         offset = best_offset(data, ca.Function("predict", [xs, us, ps, r9], [channels]), p0, states, omega)
-    x, r_cols, measured = _samples(shifted(data, offset), states, omega[_rows(data.rows, offset)[1]])
+    commands = _rows(data.rows, offset)[1]
     data = shifted(data, offset)
+    x, r_cols, measured = _samples(data, states, omega[commands])
     n = data.rows
     one = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]])
     many = one.map(n)
