@@ -81,9 +81,13 @@ def test_units() -> None:
     assert per_second(parse_unit("rad/s")).name == "rad/s2" and per_second(parse_unit("1")).name == "1/s"
 
 
-def test_co_simulation_with_the_paper_law_flies_as_quadsym(vehicle: Vehicle, cs_law: Path) -> None:
-    """The paper scenario's first 6 s (the climb, and the yaw command at 5 s) with the references as inputs."""
-    scenario, t_final = load_scenario(), 6.0
+def _co_simulated(vehicle: Vehicle, fmu: Path, t_final: float) -> tuple[object, dict, np.ndarray, np.ndarray]:
+    """The paper scenario's first t_final seconds (with the gains it gives this frame: the paper's own, or its rules'
+    for another frame) through the co-simulation FMU (its references as inputs, the plan's initial state and
+    gains as start values) and through quadsym, sampled every period."""
+    from quadsym.runtime.spec.scenario import default_scenario
+
+    scenario = load_scenario(default_scenario(vehicle.frame))
     flight = simulate(vehicle, scenario, t_final=t_final, sample=0.001)
     pl = plan(vehicle, scenario, t_final, 0.001)
     law = vehicle.controller("paper")
@@ -92,11 +96,17 @@ def test_co_simulation_with_the_paper_law_flies_as_quadsym(vehicle: Vehicle, cs_
     start |= dict(zip(law.group("k").names, pl.k.tolist(), strict=True))
     start |= {"substeps": pl.substeps, "ground": pl.ground, "period": pl.period}
     names = vehicle.states.names
-    result = simulate_fmu(str(cs_law), stop_time=t_final, output_interval=pl.period, input=refs,
+    result = simulate_fmu(str(fmu), stop_time=t_final, output_interval=pl.period, input=refs,
                           start_values=start, output=[*names, "phi", "theta", "psi", "u_1"])  # fmt: skip
     x = np.column_stack([result[n] for n in names])
     euler = np.column_stack([result[n] for n in ("phi", "theta", "psi")])
     assert np.array_equal(result["time"], flight.t)
+    return flight, result, x, euler
+
+
+def test_co_simulation_with_the_paper_law_flies_as_quadsym(vehicle: Vehicle, cs_law: Path) -> None:
+    """The paper scenario's first 6 s (the climb, and the yaw command at 5 s) with the references as inputs."""
+    flight, result, x, euler = _co_simulated(vehicle, cs_law, 6.0)
     assert np.abs(x - flight.x).max() < 1e-9  # every state, rotor speeds of 700 rad/s included (measured 4e-12)
     assert np.abs(x[:, :3] - flight.x[:, :3]).max() < 1e-9
     assert np.degrees(np.abs(euler - flight.euler)).max() < 1e-9
@@ -267,3 +277,6 @@ def test_hexa_tilted_both_variants(model: str, tmp_path: Path) -> None:
     assert np.abs(x[:, :3] - flight.x[at, :3]).max() < 1e-6
     assert np.degrees(np.abs(euler - flight.euler[at])).max() < 1e-5
     assert np.degrees(np.abs(flight.euler)).max() > 1
+    closed, _, x, euler = _co_simulated(hexa, cs_fmu, 2.0)  # the paper law inside, on the climb
+    assert np.abs(x - closed.x).max() < 1e-9 and np.degrees(np.abs(euler - closed.euler)).max() < 1e-9
+    assert closed.x[-1, 2] > 1.0  # it climbed
