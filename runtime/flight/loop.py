@@ -147,7 +147,8 @@ Command = Callable[[int, np.ndarray], np.ndarray]  # (period j, state at its sta
 def run(vehicle: Vehicle, plant: Plant, plan: Plan, command: Command, label: str = "") -> Periods:
     """The loop in Python: each period's commands from `command`, its motion from `plant` (its parameters changed
     at each event), then the ground."""
-    ground = vehicle.library["ground"]
+    ground = vehicle.library.hot("ground")
+    above, below = ground.inputs[0], ground.outputs[0]
     events = dict(plan.events)
     xs = np.zeros((plan.n_samples + 1, len(plan.x0)))
     us = np.zeros((plan.n_samples + 1, vehicle.manifest.size("u")))
@@ -164,7 +165,9 @@ def run(vehicle: Vehicle, plant: Plant, plan: Plan, command: Command, label: str
             us[j // plan.stride] = u
         x = plant.advance(x, u, plan.winds[j])
         if plan.ground:
-            ground(x.copy(), x)
+            above[:] = x
+            ground.call()
+            x = below.copy()
         if not np.all(np.isfinite(x)):
             raise non_finite(vehicle, x, (j + 1) * plan.period)
         if (j + 1) % plan.stride == 0:
@@ -176,19 +179,20 @@ def run(vehicle: Vehicle, plant: Plant, plan: Plan, command: Command, label: str
 
 def closed_loop(vehicle: Vehicle, plant: Plant, plan: Plan, label: str = "") -> Periods:
     """The same closed loop as compiled_closed_loop, the period's motion left to `plant`."""
-    controller = _controller(plan).library["controller"]
-    xc, xc_next = plan.xc0.copy(), np.zeros(len(plan.xc0))
-    dt = np.array([plan.period])
+    call = _controller(plan).library.hot("controller")  # its arrays bound once: a period costs the C call
+    x_in, xc, ref_in, p_in, k_in, dt_in = call.inputs
+    u_out, xc_next = call.outputs
+    xc[:], p_in[:], k_in[:], dt_in[:] = plan.xc0, vehicle.p, plan.k, plan.period
 
     def command(j: int, x: np.ndarray) -> np.ndarray:
-        u = np.zeros(vehicle.manifest.size("u"))
-        if controller(x, xc, plan.refs[j], vehicle.p, plan.k, dt, u, xc_next):
+        x_in[:], ref_in[:] = x, plan.refs[j]
+        if call.call():
             raise SimulationError(f"the controller's output is not finite at t = {j * plan.period:.4f} s")
         xc[:] = xc_next
-        return u
+        return u_out.copy()
 
     periods = run(vehicle, plant, plan, command, label)
-    periods.xc = xc
+    periods.xc = xc.copy()
     return periods
 
 

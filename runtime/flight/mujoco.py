@@ -89,6 +89,7 @@ class MujocoPlant:
         self.split = mass_split(vehicle.p, m.groups["p"], self.radius)
         self._apply(self.split)
         self.actuators = vehicle.library.hot("actuators")
+        self._ix = self._state_indices()
         self._passive, self._act_dyn, self._fresh = self.callbacks()
         self.wall_s = 0.0
 
@@ -113,31 +114,39 @@ class MujocoPlant:
 
     # ---- the state, both ways -------------------------------------------------------------------------------
 
+    def _state_indices(self) -> dict[str, np.ndarray]:
+        """Where each part of MuJoCo's state sits in the model's state vector (looked up once)."""
+        s = self.states
+        named = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"), "w": ("wx", "wy", "wz")}
+        out = {k: np.array(s.indices(v), dtype=int) for k, v in named.items()}
+        out |= {k: np.array(s.family(k), dtype=int) for k in ("omega", "i", "U")}
+        return out | {"battery": np.array(s.indices(self.battery_names), dtype=int)}
+
     def set_state(self, x: np.ndarray) -> None:
-        d, s = self.data, self.states
+        d, ix = self.data, self._ix
         qp, dv = self.root_qpos, self.root_dof
-        q = x[s.indices(("qw", "qx", "qy", "qz"))]
-        d.qpos[qp : qp + 3] = x[s.indices(("x", "y", "z"))]
+        q = x[ix["q"]]
+        d.qpos[qp : qp + 3] = x[ix["p"]]
         d.qpos[qp + 3 : qp + 7] = q / np.linalg.norm(q)
-        d.qvel[dv : dv + 3] = x[s.indices(("vx", "vy", "vz"))]
-        d.qvel[dv + 3 : dv + 6] = x[s.indices(("wx", "wy", "wz"))]
-        d.qvel[self.hinge_dofs] = self.spins * x[s.family("omega")]
-        d.act[self.current_act] = x[s.family("i")]
-        d.act[self.voltage_act] = x[s.family("U")]
-        d.act[self.battery_act] = x[s.indices(self.battery_names)]
+        d.qvel[dv : dv + 3] = x[ix["v"]]
+        d.qvel[dv + 3 : dv + 6] = x[ix["w"]]
+        d.qvel[self.hinge_dofs] = self.spins * x[ix["omega"]]
+        d.act[self.current_act] = x[ix["i"]]
+        d.act[self.voltage_act] = x[ix["U"]]
+        d.act[self.battery_act] = x[ix["battery"]]
 
     def state(self) -> np.ndarray:
-        d, s = self.data, self.states
+        d, ix = self.data, self._ix
         qp, dv = self.root_qpos, self.root_dof
-        x = np.empty(len(s))
-        x[s.indices(("x", "y", "z"))] = d.qpos[qp : qp + 3]
-        x[s.indices(("vx", "vy", "vz"))] = d.qvel[dv : dv + 3]  # world frame
-        x[s.indices(("qw", "qx", "qy", "qz"))] = d.qpos[qp + 3 : qp + 7]  # w x y z, body → world
-        x[s.indices(("wx", "wy", "wz"))] = d.qvel[dv + 3 : dv + 6]  # body frame
-        x[s.family("omega")] = self.spins * d.qvel[self.hinge_dofs]
-        x[s.family("i")] = d.act[self.current_act]
-        x[s.family("U")] = d.act[self.voltage_act]
-        x[s.indices(self.battery_names)] = d.act[self.battery_act]
+        x = np.empty(len(self.states))
+        x[ix["p"]] = d.qpos[qp : qp + 3]
+        x[ix["v"]] = d.qvel[dv : dv + 3]  # world frame
+        x[ix["q"]] = d.qpos[qp + 3 : qp + 7]  # w x y z, body → world
+        x[ix["w"]] = d.qvel[dv + 3 : dv + 6]  # body frame
+        x[ix["omega"]] = self.spins * d.qvel[self.hinge_dofs]
+        x[ix["i"]] = d.act[self.current_act]
+        x[ix["U"]] = d.act[self.voltage_act]
+        x[ix["battery"]] = d.act[self.battery_act]
         return x
 
     # ---- the callbacks -------------------------------------------------------------------------------------------
