@@ -115,3 +115,15 @@ def test_control_design_notebook() -> None:
     for law, _, err, peak, saturated in rows:
         assert float(err) < 1.0 and 0.0 <= float(saturated) < 0.1 and 600 < float(peak) < 800, law
     assert 45.0 <= number(out, r"phase margin ([\d.]+)°") < 180.0  # an LQR loop keeps a wide phase margin
+
+
+@pytest.mark.slow
+def test_identification_notebook() -> None:
+    out = run("07_identification")
+    assert abs(number(out, r"stand: k_F = ([\d.e-]+)") / 2.02e-8 - 1) < 0.03  # the published per-motor value
+    assert abs(number(out, r"k_F: ([\d.e-]+) ±") / 5.84e-6 - 1) < 0.03  # the SDF's, from 40 s of flight
+    assert abs(number(out, r"k_m: ([\d.e-]+) ±") / 3.504e-7 - 1) < 0.10  # +9 %: docs/fitting.md says why
+    for channel in ("f_x", "f_z", "dw_z"):  # on the 15 s the fit never saw, no worse than twice its own
+        fitted = number(out, channel + r"\s+RMSE fitted ([\d.]+)")
+        assert number(out, channel + r"\s+RMSE fitted [\d.]+\s+held out ([\d.]+)") < 2 * fitted + 0.05
+    assert "16 runs flown, 0 crashed" in out

@@ -144,7 +144,8 @@ def fit_flight(
     offset: int | None = None,
 ) -> FlightFit:
     """Gauss–Newton on the equation error of the six channels over every sample, the commands shifted by `offset`
-    rows against the response (None: the best within ±MAX_OFFSET, by best_offset)."""
+    rows against the response (None: the best within ±MAX_OFFSET, by best_offset); with no iterations, the
+    vehicle's own numbers judged on the data (a check on data the fit did not see)."""
     import casadi as ca
 
     p_group = vehicle.group("p")
@@ -185,12 +186,13 @@ def fit_flight(
     one = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]])
     many = one.map(n)
     p = p0.copy()
-    weights = np.ones(6)
-    for step in range(1, iterations + 1):
+    weights, done = None, 0
+    while done < iterations:
+        done += 1
         pred, jac = many(x.T, data.command.T, np.tile(p, (n, 1)).T, r_cols)
         pred, jac = np.array(pred).T, np.array(jac).reshape(6, n, len(k)).transpose(1, 0, 2)
         residual = measured - pred
-        if step == 1:
+        if weights is None:
             weights = 1.0 / np.maximum(residual.std(axis=0), 1e-12)  # each channel by its own scatter
         a = (jac * weights[None, :, None]).reshape(-1, len(k))
         b = (residual * weights).reshape(-1)
@@ -202,6 +204,8 @@ def fit_flight(
     pred, jac = many(x.T, data.command.T, np.tile(p, (n, 1)).T, r_cols)
     pred, jac = np.array(pred).T, np.array(jac).reshape(6, n, len(k)).transpose(1, 0, 2)
     residual = measured - pred
+    if weights is None:  # no iteration: the frame's numbers as they are, weighted as a first step would be
+        weights = 1.0 / np.maximum(residual.std(axis=0), 1e-12)
     a = (jac * weights[None, :, None]).reshape(-1, len(k))
     wr = residual * weights
     dof = max(wr.size - len(k), 1)
@@ -239,7 +243,7 @@ def fit_flight(
         channel_stats[name] = {"rmse": rmse, "r2": 1.0 - rmse**2 / var if var > 0 else math.nan}
     initial = {name: float(p0[k[i]]) for i, name in enumerate(free)}
     time_offset = offset * float(np.median(np.diff(data.time)))
-    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, step, notes, time_offset, measured, pred)
+    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, done, notes, time_offset, measured, pred)
 
 
 FLIGHT_KEYS = {"k_F": "propeller.k_F", "k_m": "propeller.k_m", "I_rot": "propeller.I_rot", "g": "environment.g"}
