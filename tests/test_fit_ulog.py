@@ -68,3 +68,16 @@ def test_a_truncated_ulog_is_one_line_exit_2(tmp_path: Path, capsys: pytest.Capt
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "cut.ulg" in err and "Traceback" not in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["cut.ulg"]  # nothing written
+
+
+def test_quaternion_signs_are_made_continuous_before_interpolation() -> None:
+    """A log may give q or −q from one row to the next: halfway between them must still be the same attitude."""
+    from quadsym.runtime.fit.ulog import continuous
+
+    angle = np.linspace(0.0, 1.0, 6)
+    q = np.column_stack([np.cos(angle / 2), np.zeros(6), np.zeros(6), np.sin(angle / 2)])
+    flipped = q * np.array([1, -1, -1, 1, -1, 1])[:, None]
+    fixed = continuous(flipped)
+    assert np.allclose(fixed, q) or np.allclose(fixed, -q)
+    halfway = (fixed[:-1] + fixed[1:]) / 2
+    assert np.all(np.linalg.norm(halfway, axis=1) > 0.99)  # without it, some halfway points are near zero

@@ -70,6 +70,13 @@ def _commands(log: Any, source: str, n_rotors: int) -> tuple[np.ndarray, np.ndar
     )
 
 
+def continuous(q: np.ndarray) -> np.ndarray:
+    """Quaternions (rows) with each one's sign chosen nearest the one before (q and −q are one attitude): what
+    component-wise interpolation between rows needs."""
+    flips = np.concatenate([[1.0], np.where(np.sum(q[1:] * q[:-1], axis=1) < 0, -1.0, 1.0)])
+    return q * np.cumprod(flips)[:, None]
+
+
 def _on(grid: np.ndarray, t: np.ndarray, values: np.ndarray) -> np.ndarray:
     return np.column_stack([np.interp(grid, t, values[:, k]) for k in range(values.shape[1])])
 
@@ -117,7 +124,7 @@ def read_ulog(path: str | Path, n_rotors: int) -> FlightData:
     values = {
         "command": _on(grid, t_cmd, command),
         "velocity": _on(grid, position["timestamp"], np.column_stack([position[k] for k in ("vx", "vy", "vz")])),
-        "quaternion": _on(grid, attitude["timestamp"], _fields(attitude, "q[{}]", 4)),
+        "quaternion": _on(grid, attitude["timestamp"], continuous(_fields(attitude, "q[{}]", 4))),
         "rates": omega,
         "force": _on(grid, force_t, force),
         "angular": _angular_acceleration(log, rates, grid, omega),
