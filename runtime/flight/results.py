@@ -121,10 +121,13 @@ class Flight:
 
 
 def euler_angles(vehicle: Vehicle, xs: np.ndarray) -> np.ndarray:
-    """φ, θ, ψ of each row's quaternion by the generated `attitude` function, unwrapped over the rows."""
-    out = np.zeros((len(xs), 3))
-    vehicle.library["attitudes"](xs, len(xs), out)
-    return np.unwrap(out, axis=0)
+    """φ, θ, ψ of each row's quaternion by the generated `attitude` function, unwrapped over the rows; of many
+    runs at once (runs × rows × states) in one call, each run unwrapped over its own rows."""
+    rows = xs.reshape(-1, xs.shape[-1])
+    out = np.zeros((len(rows), 3))
+    if len(rows):
+        vehicle.library["attitudes"](np.ascontiguousarray(rows), len(rows), out)
+    return np.unwrap(out.reshape(*xs.shape[:-1], 3), axis=-2)
 
 
 def flight(vehicle: Vehicle, plan: Plan, periods: Periods, with_refs: bool, meta: dict[str, str]) -> Flight:

@@ -16,7 +16,7 @@ import numpy as np
 
 from quadsym.runtime.flight.loop import compiled_batch
 from quadsym.runtime.flight.plan import Plan, initial_state, plan
-from quadsym.runtime.flight.results import battery_outputs
+from quadsym.runtime.flight.results import battery_outputs, euler_angles
 from quadsym.runtime.flight.wind import wind_series
 from quadsym.runtime.spec.mass import parameter_vector
 from quadsym.runtime.spec.scenario import Scenario
@@ -109,16 +109,6 @@ def _inputs(study: Study, values: dict[str, tuple[float, ...]], seed: int | None
     return out
 
 
-def chunk_euler(vehicle: Vehicle, xs: np.ndarray) -> np.ndarray:
-    """φ, θ, ψ of every sample of every run (runs × samples × 3) in one call of the generated `attitudes`, each
-    run unwrapped over its samples: what euler_angles gives run by run."""
-    if not len(xs):
-        return np.zeros((0, xs.shape[1], 3))
-    out = np.zeros((xs.shape[0] * xs.shape[1], 3))
-    vehicle.library["attitudes"](np.ascontiguousarray(xs.reshape(-1, xs.shape[2])), len(out), out)
-    return np.unwrap(out.reshape(xs.shape[0], xs.shape[1], 3), axis=1)
-
-
 def _reduce(
     study: Study,
     vehicle: Vehicle,
@@ -145,7 +135,7 @@ def _reduce(
     flown = np.flatnonzero(status[: len(runs)] == 0)
     x = xs[: len(runs)] if len(flown) == len(runs) else xs[flown]  # no copy where every run flew
     u = us[: len(runs)] if len(flown) == len(runs) else us[flown]
-    euler = np.degrees(chunk_euler(vehicle, x))
+    euler = np.degrees(euler_angles(vehicle, x))
     angles = np.stack([euler[..., 2], euler[..., 0], -euler[..., 1]], axis=-1)  # paper_order, for every run
     packs = [battery_outputs(dataclasses.replace(vehicle, p=ps[j]), xs[j], us[j]) for j in flown]
     z = x[:, :, s.index("z")]
