@@ -119,7 +119,7 @@ def _entry(source: str, name: str, quantity: Quantity, table: Any) -> tuple[tupl
             raise InputError(source, f"{name}.{key}", f"unknown key (allowed: {', '.join(MAP_KEYS)})")
     columns = _columns(source, name, quantity, table)
     if name == "command":
-        return columns, *_command_scale(source, table)
+        return columns, *command_scale(source, table)
     if "range" in table:
         raise InputError(source, f"{name}.range", "only [command] takes a range")
     unit = table.get("unit")
@@ -146,7 +146,7 @@ def _columns(source: str, name: str, quantity: Quantity, table: dict[str, Any]) 
     return tuple(columns)
 
 
-def _command_scale(source: str, table: dict[str, Any]) -> tuple[float, float]:
+def command_scale(source: str, table: dict[str, Any]) -> tuple[float, float]:
     """u = (value − lo)/(hi − lo): a range maps the raw command to [0, 1]; unit = "1" takes it as it is."""
     if "range" not in table:
         if table.get("unit") == "1":
@@ -167,15 +167,15 @@ def _units(quantity: Quantity) -> str:
     return ", ".join(quantity.units)
 
 
-def read_stand(path: str | Path, columns: ColumnMap) -> StandData:
-    """Read the CSV through the map: every mapped column present, every value a finite number."""
-    path = Path(path)
+def read_table(path: Path, largest: int | None = LARGEST_DATA) -> tuple[bytes, list[str], list[list[str]]]:
+    """A CSV's bytes, its header (names stripped) and its rows, each as long as the header: read and decoded (a
+    BOM allowed), trailing blank lines dropped; an InputError naming the file otherwise."""
     source = str(path)
     try:
         raw = path.read_bytes()
     except OSError as exc:
         raise InputError(source, "", f"cannot read the file ({exc.strerror})") from None
-    if len(raw) > LARGEST_DATA:
+    if largest is not None and len(raw) > largest:
         raise InputError(source, "", f"the file is too large ({len(raw)} bytes)")
     try:
         text = raw.decode("utf-8-sig")
@@ -187,7 +187,17 @@ def read_stand(path: str | Path, columns: ColumnMap) -> StandData:
     if not table:
         raise InputError(source, "", "empty: a header line of column names is needed")
     header = [h.strip() for h in table[0]]
-    body = table[1:]
+    for row_number, row in enumerate(table[1:], 2):
+        if len(row) != len(header):
+            raise InputError(source, "", f"line {row_number} has {len(row)} fields, the header {len(header)}")
+    return raw, header, table[1:]
+
+
+def read_stand(path: str | Path, columns: ColumnMap) -> StandData:
+    """Read the CSV through the map: every mapped column present, every value a finite number."""
+    path = Path(path)
+    source = str(path)
+    raw, header, body = read_table(path)
     wanted = {c for quantity in columns.quantities.values() for c in quantity[0]}
     for name in sorted(wanted):
         if name not in header:
@@ -196,8 +206,6 @@ def read_stand(path: str | Path, columns: ColumnMap) -> StandData:
     index = {name: header.index(name) for name in wanted}
     values = {name: np.empty(len(body)) for name in wanted}
     for row_number, row in enumerate(body, 2):
-        if len(row) != len(header):
-            raise InputError(source, "", f"line {row_number} has {len(row)} fields, the header {len(header)}")
         for name in wanted:
             cell = row[index[name]].strip()
             try:

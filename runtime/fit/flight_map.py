@@ -4,9 +4,7 @@ rates, the specific force and (optionally) the angular acceleration, each with i
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
 import math
 from dataclasses import dataclass
 from importlib import resources
@@ -16,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from quadsym.runtime.errors import InputError
+from quadsym.runtime.fit.columns import command_scale, read_table
 from quadsym.runtime.fit.flight import MIN_ROWS, FlightData
 from quadsym.runtime.spec import axes
 from quadsym.runtime.spec.reader import read_toml
@@ -108,8 +107,8 @@ def _column(source: str, name: str, signal: Signal, table: Any) -> Column:
         raise InputError(source, f"{name}.columns", "must be a list of column names")
     if signal.size is not None and len(names) != signal.size:
         raise InputError(source, f"{name}.columns", f"needs {signal.size} columns, has {len(names)}")
-    if name == "command":
-        return Column(tuple(names), *_range(source, table))
+    if name == "command":  # the stand maps' rule for a range, [0, 1] where none is given
+        return Column(tuple(names), *(command_scale(source, table) if "range" in table else (1.0, 0.0)))
     unit = table.get("unit")
     if unit not in signal.units:
         what = "missing" if unit is None else f"{unit!r} is not one of"
@@ -121,31 +120,15 @@ def _column(source: str, name: str, signal: Signal, table: Any) -> Column:
     return Column(tuple(names), signal.units[unit], 0.0, frame)
 
 
-def _range(source: str, table: dict[str, Any]) -> tuple[float, float]:
-    span = table.get("range", [0.0, 1.0])
-    ok = isinstance(span, list) and len(span) == 2 and all(isinstance(v, (int, float)) for v in span)
-    if not ok or span[1] == span[0]:
-        raise InputError(source, "command.range", "must be [value at u = 0, value at u = 1], two different numbers")
-    return 1.0 / (span[1] - span[0]), -span[0] / (span[1] - span[0])
-
-
-def _table(path: Path, raw: bytes, wanted: list[str]) -> np.ndarray:
+def _values(path: Path, header: list[str], rows: list[list[str]], wanted: list[str]) -> np.ndarray:
+    """The wanted columns as numbers, rows × columns; an empty cell is NaN (its row dropped later)."""
     source = str(path)
-    try:
-        rows = list(csv.reader(io.StringIO(raw.decode("utf-8-sig"))))
-    except UnicodeDecodeError:
-        raise InputError(source, "", "not a UTF-8 text file") from None
-    if not rows:
-        raise InputError(source, "", "empty: a header line of column names is needed")
-    header = [h.strip() for h in rows[0]]
     missing = [c for c in wanted if c not in header]
     if missing:
         raise InputError(source, missing[0], f"missing column{'s' * (len(missing) > 1)} {', '.join(missing)}")
     index = [header.index(c) for c in wanted]
-    values = np.empty((len(rows) - 1, len(wanted)))
-    for line, row in enumerate(rows[1:], 2):
-        if len(row) != len(header):
-            raise InputError(source, "", f"line {line} has {len(row)} fields, the header {len(header)}")
+    values = np.empty((len(rows), len(wanted)))
+    for line, row in enumerate(rows, 2):
         for k, i in enumerate(index):
             try:
                 values[line - 2, k] = float(row[i]) if row[i].strip() else math.nan
@@ -168,11 +151,8 @@ def _own_axes(name: str, column: Column, values: np.ndarray) -> np.ndarray:
 def read_mapped(path: str | Path, flight_map: FlightMap) -> FlightData:
     """A CSV flight log through its map; rows with a NaN are dropped and counted."""
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise InputError(str(path), "", f"cannot read the file ({exc.strerror})") from None
-    values = _table(path, raw, flight_map.columns())
+    raw, header, rows = read_table(path, largest=None)  # a flight log may be long
+    values = _values(path, header, rows, flight_map.columns())
     keep = np.all(np.isfinite(values), axis=1)
     dropped, values = int((~keep).sum()), values[keep]
     if len(values) < MIN_ROWS:
