@@ -66,18 +66,29 @@ def fit_stand(
     return fit
 
 
-def read_flight(log: str | Path, format: str, n_rotors: int, columns: str | Path | None = None):  # noqa: ANN201
-    """The log in quadsym's conventions: a CSV through a column map (--columns, or a bundled one such as the
-    data-driven-dynamics CSV's), or a ULog through pyulog."""
-    from quadsym.runtime.fit.flight_map import flight_format, read_flight_map, read_mapped
+def flight_source(format: str, columns: str | Path | None = None):  # noqa: ANN201
+    """What reads a flight log: a column map (--columns, or a bundled one such as the data-driven-dynamics
+    CSV's, by --format), or None for a ULog; checked before any work."""
+    from quadsym.runtime.fit.flight_map import flight_format, read_flight_map
 
     if columns is not None:
-        return read_mapped(log, read_flight_map(columns))
-    if format == "ulog":
+        return read_flight_map(columns)
+    return None if format == "ulog" else flight_format(format)
+
+
+def read_flight(log: str | Path, format: str, n_rotors: int, columns: str | Path | None = None):  # noqa: ANN201
+    """The log in quadsym's conventions: a CSV through a column map, or a ULog through pyulog."""
+    return _read(log, flight_source(format, columns), n_rotors)
+
+
+def _read(log: str | Path, source: object, n_rotors: int):  # noqa: ANN202
+    from quadsym.runtime.fit.flight_map import read_mapped
+
+    if source is None:
         from quadsym.runtime.fit.ulog import read_ulog
 
         return read_ulog(log, n_rotors)
-    return read_mapped(log, flight_format(format))
+    return read_mapped(log, source)
 
 
 def fit_flight(
@@ -99,16 +110,11 @@ def fit_flight(
     import json
 
     from quadsym.runtime.fit import flight
-    from quadsym.runtime.fit.flight_map import flight_format, read_flight_map
     from quadsym.runtime.vehicle.vehicle import Vehicle
 
     if format is not None and columns is not None:
         raise InputError("arguments --format and --columns", "--columns", "give one of them, not both")
-    format = format or ("ulog" if Path(log).suffix.lower() == ".ulg" else "ddd")
-    if columns is not None:
-        read_flight_map(columns)  # its problems before any work
-    elif format != "ulog":
-        flight_format(format)
+    source = flight_source(format or ("ulog" if Path(log).suffix.lower() == ".ulg" else "ddd"), columns)
     out = check_output(out, "--out", (".toml",))
     report = check_output(report, "--report", (".json",))
     outputs = {"--out": out, "--report": report, "the report's figure": report.with_suffix(".png")}
@@ -118,12 +124,12 @@ def fit_flight(
     inputs = {"the log": log, "the frame": frame_path, "the column map": columns}
     check_outputs(outputs, inputs)
     vehicle = Vehicle.load(frame_path)
-    data = read_flight(log, format, vehicle.n_rotors, columns)
+    data = _read(log, source, vehicle.n_rotors)
     fit = flight.fit_flight(data, vehicle, free, offset=flight.offset_rows(data, time_offset))
     text = flight.fitted_frame_text(fit, Path(frame_path), out)
     body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
+    from quadsym.runtime.plots import png_bytes
     from quadsym.runtime.plots.fit import fit_figure
-    from quadsym.runtime.study.store import png_bytes
 
     figure = png_bytes(fit_figure(fit))
     writes = {

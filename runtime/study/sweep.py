@@ -20,7 +20,7 @@ from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.progress import progress
 from quadsym.runtime.spec.study import Study
 from quadsym.runtime.study.runs import Batch, channel_names, envelope_step, fly, nominal
-from quadsym.runtime.study.store import Store, png_bytes
+from quadsym.runtime.study.store import Store
 from quadsym.runtime.verify import paper_angles
 
 MAX_WORKERS = 1024
@@ -101,13 +101,10 @@ def report_png(
     study: Study, runs: pa.Table, times: np.ndarray, bands: np.ndarray, nominal: np.ndarray, names: list[str]
 ) -> bytes:
     """report.png's bytes: the figure drawn and closed."""
+    from quadsym.runtime.plots import png_bytes
     from quadsym.runtime.plots import study as report
 
-    figure = report.figure(study, runs, times, bands, nominal, names)
-    try:
-        return png_bytes(figure)
-    finally:
-        report.plt.close(figure)
+    return png_bytes(report.figure(study, runs, times, bands, nominal, names))
 
 
 PIECE = 8  # runs per task: the batch kernel's block of lanes, so the bar moves every 8 runs at no cost in speed
