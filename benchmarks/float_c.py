@@ -157,6 +157,7 @@ def closed_loop(build: Build, t_final: float | None = None) -> tuple[np.ndarray,
     commands held (and the ground where the scenario has it). The states and Euler angles (double `attitude`)
     of every period."""
     from quadsym.runtime.flight.plan import plan
+    from quadsym.runtime.flight.results import euler_angles
     from quadsym.runtime.vehicle.vehicle import Vehicle
 
     vehicle = Vehicle.load()
@@ -180,9 +181,7 @@ def closed_loop(build: Build, t_final: float | None = None) -> tuple[np.ndarray,
             above[:] = x
             build.call(f"{PREFIX}_{LAW}_ground", above, x)
         xs[j + 1] = x
-    euler = np.zeros((len(xs), 3))
-    vehicle.library["attitudes"](np.ascontiguousarray(xs), len(xs), euler)
-    return xs, np.unwrap(euler, axis=0)
+    return xs, euler_angles(vehicle, xs)
 
 
 def closed_loop_difference(single: Build, double: Build, t_final: float | None = None) -> tuple[float, float, int]:
@@ -301,8 +300,7 @@ def emulated_difference(model: Path, single: Build, folder: Path) -> tuple[float
     """The emulated build against the host's float build of the same C: the largest relative difference of
     `dynamics` over hover and 20 random states (as dynamics_errors measures), and of the first EMULATED_SECONDS
     of the paper scenario the largest attitude (degrees) and position (m) difference."""
-    _, _, p = hover()
-    x_h, u_h, _ = hover()
+    x_h, u_h, p = hover()
     cases = [(x_h, u_h, np.zeros(3)), *random_states(20)]
     cases = [tuple(a.astype(np.float32).astype(np.float64) for a in case) for case in cases]
     xdots, xs = emulated(m4f_executable(model, folder / "m4f_harness.elf"), cases, EMULATED_SECONDS)
@@ -311,11 +309,10 @@ def emulated_difference(model: Path, single: Build, folder: Path) -> tuple[float
     scale = np.sqrt(np.mean(host**2, axis=0))
     relative = float((np.abs(xdots - host) / (np.abs(host) + scale)).max())
     xs_host, e_host = closed_loop(single, EMULATED_SECONDS)
+    from quadsym.runtime.flight.results import euler_angles
     from quadsym.runtime.vehicle.vehicle import Vehicle
 
-    euler = np.zeros((len(xs), 3))
-    Vehicle.load().library["attitudes"](np.ascontiguousarray(xs), len(xs), euler)
-    attitude = float(np.degrees(np.abs(np.unwrap(euler, axis=0) - e_host)).max())
+    attitude = float(np.degrees(np.abs(euler_angles(Vehicle.load(), xs) - e_host)).max())
     position = float(np.linalg.norm(xs[:, 0:3] - xs_host[:, 0:3], axis=1).max())
     return relative, attitude, position
 
