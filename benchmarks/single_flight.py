@@ -15,6 +15,7 @@ from scipy.integrate import solve_ivp
 
 from benchmarks.scenario import lambdified_rhs
 from quadsym.runtime.flight.plan import plan
+from quadsym.runtime.flight.results import euler_angles
 from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.spec.scenario import RK_METHODS, load_scenario
 from quadsym.runtime.vehicle.vehicle import Vehicle
@@ -62,9 +63,7 @@ def continuous_loop(
     start = time.perf_counter()
     sol = solve_ivp(f, (0.0, t_final), y0, method=method, rtol=rtol, atol=atol, t_eval=t_eval)
     wall = time.perf_counter() - start
-    euler = np.zeros((len(t_eval), 3))
-    vehicle.library["attitudes"](np.ascontiguousarray(sol.y[:nx].T), len(t_eval), euler)
-    return np.unwrap(euler, axis=0), wall, sol.nfev
+    return euler_angles(vehicle, sol.y[:nx].T), wall, sol.nfev
 
 
 def quadsym_flights(vehicle: Vehicle) -> list[tuple[str, float, float]]:
