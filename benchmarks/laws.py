@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.calls import FLAGS
 from quadsym.runtime.control.laws import BUNDLED
 from quadsym.runtime.flight.loop import compiled_batch
 from quadsym.runtime.flight.plan import plan
@@ -26,10 +27,6 @@ HERE = Path(__file__).parent
 DRIVER = HERE / "controller_driver.c"
 BEFORE = "fab533e"  # the last commit with the fused paper controller
 GOALS = {"paper": None, "px4": 150.0, "geometric": 150.0, "lqr": 60.0}  # ns per call
-
-
-def _flags(manifest_c: dict) -> list[str]:
-    return [f for f in manifest_c["flags"] if f != "-fPIC"] + list(manifest_c["host_flags"])
 
 
 def controller_ns(
@@ -73,7 +70,7 @@ def before_ns(vehicle: Vehicle, x: np.ndarray) -> float | None:
             if out.returncode:
                 return None
             (folder / name).write_bytes(out.stdout)
-        flags = _flags(vehicle.manifest.c)
+        flags = FLAGS
         stdin = _stdin(x, 1, 4, {0: float(x[2])})
         return controller_ns(folder / "paper_full.c", "paper_full", flags, stdin, ("-DPERIOD_IN_K",))
 
@@ -122,8 +119,8 @@ def report() -> list[str]:
         stdin = _stdin(x, m.size("xc"), m.size("ref"), {ref_names.index(altitude): float(x[2])})
         source = controller.library.folder / m.c["source"]
         results[law] = (
-            controller_ns(source, m.prefix, _flags(m.c), stdin, fast=True),
-            controller_ns(source, m.prefix, _flags(m.c), stdin),
+            controller_ns(source, m.prefix, FLAGS, stdin, fast=True),
+            controller_ns(source, m.prefix, FLAGS, stdin),
         )
     before = before_ns(vehicle, x)
     lines.append("  ns per period in the loops (set-up once a flight) | the C API's controller call, which redoes it")
