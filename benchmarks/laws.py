@@ -59,7 +59,7 @@ def _stdin(x: np.ndarray, nxc: int, nref: int, ref: dict[int, float]) -> str:
     return " ".join([str(len(x)), str(nxc), str(nref), *map(repr, x.tolist()), *map(repr, refs.tolist())])
 
 
-def before_ns(vehicle: Vehicle, x: np.ndarray) -> float | None:
+def before_ns(x: np.ndarray) -> float | None:
     """The fused paper controller of commit BEFORE, from its committed C (None outside a git checkout)."""
     root = HERE.parent
     with tempfile.TemporaryDirectory() as tmp:
@@ -70,9 +70,8 @@ def before_ns(vehicle: Vehicle, x: np.ndarray) -> float | None:
             if out.returncode:
                 return None
             (folder / name).write_bytes(out.stdout)
-        flags = FLAGS
         stdin = _stdin(x, 1, 4, {0: float(x[2])})
-        return controller_ns(folder / "paper_full.c", "paper_full", flags, stdin, ("-DPERIOD_IN_K",))
+        return controller_ns(folder / "paper_full.c", "paper_full", FLAGS, stdin, ("-DPERIOD_IN_K",))
 
 
 def scenario_for(law: str):
@@ -122,7 +121,7 @@ def report() -> list[str]:
             controller_ns(source, m.prefix, FLAGS, stdin, fast=True),
             controller_ns(source, m.prefix, FLAGS, stdin),
         )
-    before = before_ns(vehicle, x)
+    before = before_ns(x)
     lines.append("  ns per period in the loops (set-up once a flight) | the C API's controller call, which redoes it")
     for law, (fast, api) in results.items():
         goal = GOALS.get(law)
