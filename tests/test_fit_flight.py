@@ -322,3 +322,67 @@ def test_flights_of_known_numbers_are_fitted_back_with_honest_intervals() -> Non
     print({n: (inside95[n] / trials, inside1[n] / trials) for n in truth})
     assert all(inside95[n] >= 0.9 * trials for n in truth), inside95
     assert all(0.4 * trials <= inside1[n] <= 0.9 * trials for n in truth), inside1  # measured 0.60 and 0.50
+
+
+def test_output_error_flies_the_model_back_to_known_numbers() -> None:
+    """Output error (the model flown over 0.5 s windows from each window's logged state) on quadsym's own noise-free
+    flight, started 5 % off in k_F and k_m: both come back within 0.1 % (measured 0.05 % and 0.002 %)."""
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    vehicle, clean = _synthetic_log(delay=0)
+    truth = {"k_F": vehicle.parameter("k_F"), "k_m": vehicle.parameter("k_m")}
+    start = vehicle.with_parameters(k_F=1.05 * truth["k_F"], k_m=0.95 * truth["k_m"])
+    fit = fit_data(clean, start, ["k_F", "k_m"], method="output", offset=0)
+    assert fit.channel_names == ("v_x", "v_y", "v_z", "att_x", "att_y", "att_z", "w_x", "w_y", "w_z")
+    for name, value in truth.items():
+        assert abs(fit.parameters[name].value / value - 1) < 1e-3, (name, fit.parameters[name].value)
+        assert fit.parameters[name].model.startswith("output error")
+    assert fit.channels["w_z"]["r2"] > 0.999 and fit.channels["att_z"]["r2"] > 0.999
+
+
+def test_huber_loss_is_not_pulled_by_outliers() -> None:
+    """2 % of the rows' vertical specific force off by +5 m/s² (100σ of the noise): least squares moves k_F by
+    1.1 %, Huber's loss keeps it within 0.05 % (measured 0.015 %)."""
+    import dataclasses
+
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    vehicle, clean = _synthetic_log(delay=0)
+    k_f = vehicle.parameter("k_F")
+    rng = np.random.default_rng(1)
+    force = clean.force + rng.normal(0, 0.05, clean.force.shape)
+    force[rng.random(len(force)) < 0.02, 2] += 5.0
+    data = dataclasses.replace(clean, force=force, angular=clean.angular + rng.normal(0, 0.3, clean.angular.shape))
+    start = vehicle.with_parameters(k_F=1.05 * k_f)
+    plain = fit_data(data, start, ["k_F", "k_m"], offset=0).parameters["k_F"].value / k_f - 1
+    robust = fit_data(data, start, ["k_F", "k_m"], offset=0, loss="huber").parameters["k_F"].value / k_f - 1
+    assert plain > 0.005 and abs(robust) < 5e-4, (plain, robust)
+
+
+def test_output_error_with_huber_on_the_iris_log(tmp_path: Path) -> None:
+    """From the command line: output error with Huber's loss on the SITL log gives k_F within 1 % of the truth
+    (measured +0.32 %) and k_m within 10 % (+8.7 %), as equation error does (−0.5 % and +9.2 %): the k_m excess is
+    the model's yaw damping (above), not the method. The report names the method and the nine channels, and
+    REPORT.png is written."""
+    args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F,k_m", "--method", "output"]
+    args += ["--loss", "huber", "--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
+    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    report = json.loads((tmp_path / "o.json").read_text())
+    assert abs(report["parameters"]["k_F"]["value"] / K_F - 1) < 0.01
+    assert abs(report["parameters"]["k_m"]["value"] / K_M - 1) < 0.10
+    assert "output error" in report["method"] and "Huber" in report["method"]
+    assert list(report["channels"]) == ["v_x", "v_y", "v_z", "att_x", "att_y", "att_z", "w_x", "w_y", "w_z"]
+    # the velocity and the yaw follow over each window (R² ≥ 0.99); the roll rate's is 0.15: the log's small,
+    # noisy roll rates, driven by PWM interpolated from a lower rate, are not the model's to predict
+    assert all(report["channels"][n]["r2"] > 0.99 for n in ("v_x", "v_y", "v_z", "att_z", "w_z")), report["channels"]
+    assert (tmp_path / "o.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(("flag", "value"), [("--method", "shooting"), ("--loss", "cauchy")])
+def test_an_unknown_method_or_loss_is_one_line_exit_2(tmp_path: Path, flag: str, value: str) -> None:
+    args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F", flag, value]
+    args += ["--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
+    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    assert run.returncode == 2 and flag in run.stderr and value in run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1 and not list(tmp_path.iterdir())

@@ -7,6 +7,7 @@ import importlib
 import sys
 import warnings
 from dataclasses import dataclass
+from typing import NoReturn
 
 from quadsym.runtime import __version__
 from quadsym.runtime.errors import QuadsymError
@@ -93,9 +94,17 @@ COMMANDS = {
 }
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse's parser whose errors are one line (the command and what is wrong) and exit 2, as every other bad
+    input's; --help still prints the usage."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: {' '.join(message.split())} (see {self.prog} --help)\n")
+
+
 def parser(chosen: str | None = None) -> argparse.ArgumentParser:
     """The parser, with the arguments of the chosen subcommand only (the others list their help line)."""
-    top = argparse.ArgumentParser(prog="quadsym", description=DESCRIPTION)
+    top = Parser(prog="quadsym", description=DESCRIPTION)
     top.add_argument("--version", action="version", version=f"quadsym {__version__}")
     sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, command in COMMANDS.items():

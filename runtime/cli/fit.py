@@ -31,7 +31,11 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     flight = kinds.add_parser(
         "flight",
         help="the free parameters (k_F, k_m, ...) from a flight log, by least squares on the derived model",
-        description="Equation error on the derived dynamics at the logged states and commands (docs/fitting.md).",
+        description=(
+            "Equation error on the derived dynamics at the logged states and commands, or output error: the model "
+            "flown over short windows from the log's states, compared with the logged velocity, attitude and rates "
+            "(docs/fitting.md)."
+        ),
     )
     flight.add_argument("log", metavar="LOG", help="the flight log: a data-driven-dynamics CSV or a PX4 ULog")
     given = flight.add_mutually_exclusive_group()
@@ -46,6 +50,13 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     )
     flight.add_argument(
         "--time-offset", default="auto", metavar="auto|S", help="s the response lags the commands (default: estimated)"
+    )
+    flight.add_argument(
+        "--method", choices=("equation", "output"), default="equation",
+        help="equation error (default; fast) or output error over 0.5 s windows (a few seconds more)",
+    )  # fmt: skip
+    flight.add_argument(
+        "--loss", choices=("l2", "huber"), default="l2", help="least squares (default) or Huber's, robust to outliers"
     )
     flight.set_defaults(handler=run_flight)
 
@@ -82,7 +93,7 @@ def run_flight(args: argparse.Namespace) -> int:
     free = [name.strip() for name in args.free.split(",") if name.strip()]
     fit = fit_flight(
         args.log, args.out, args.report, frame=args.frame, free=free, format=args.format, columns=args.columns,
-        study_out=args.study_out, time_offset=_offset(args.time_offset),
+        study_out=args.study_out, time_offset=_offset(args.time_offset), method=args.method, loss=args.loss,
     )  # fmt: skip
     print(f"{Path(args.log).name}: {fit.data.rows} rows ({fit.data.dropped} dropped), {fit.data.duration:.1f} s")
     for name, e in fit.parameters.items():

@@ -102,11 +102,14 @@ def fit_flight(
     columns: str | Path | None = None,
     study_out: str | Path | None = None,
     time_offset: float | None = None,
+    method: str = "equation",
+    loss: str = "l2",
 ):  # noqa: ANN201
     """Fit the free parameters of `frame` from a flight log (`format`: ulog, ddd or another bundled map; default
     ulog for a .ulg file, else ddd; or `columns`, a flight column map); write the fitted frame and the report,
     and (`study_out`) a study that flies the fitted frame with its numbers drawn from their uncertainty.
-    `time_offset` (s): how much later the response comes than the logged commands; None estimates it."""
+    `time_offset` (s): how much later the response comes than the logged commands; None estimates it. `method`:
+    "equation" (equation error) or "output" (output error over short windows); `loss`: "l2" or "huber"."""
     import json
 
     from quadsym.runtime.fit import flight
@@ -114,6 +117,10 @@ def fit_flight(
 
     if format is not None and columns is not None:
         raise InputError("arguments --format and --columns", "--columns", "give one of them, not both")
+    if method not in flight.METHODS or loss not in flight.LOSSES:
+        key, value = ("--method", method) if method not in flight.METHODS else ("--loss", loss)
+        known = flight.METHODS if key == "--method" else flight.LOSSES
+        raise InputError(f"argument {key} {value}", key, f"must be one of {', '.join(known)}")
     source = flight_source(format or ("ulog" if Path(log).suffix.lower() == ".ulg" else "ddd"), columns)
     out = check_output(out, "--out", (".toml",))
     report = check_output(report, "--report", (".json",))
@@ -125,7 +132,7 @@ def fit_flight(
     check_outputs(outputs, inputs)
     vehicle = Vehicle.load(frame_path)
     data = _read(log, source, vehicle.n_rotors)
-    fit = flight.fit_flight(data, vehicle, free, offset=flight.offset_rows(data, time_offset))
+    fit = flight.fit_flight(data, vehicle, free, offset=flight.offset_rows(data, time_offset), method=method, loss=loss)
     text = flight.fitted_frame_text(fit, Path(frame_path), out)
     body = json.dumps(flight.report(fit), indent=2, ensure_ascii=False) + "\n"
     from quadsym.runtime.plots import png_bytes

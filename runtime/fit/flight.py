@@ -1,4 +1,5 @@
-"""`quadsym fit flight`: a flight log → the free parameters by least squares on the derived model (equation error).
+"""`quadsym fit flight`: a flight log → the free parameters by least squares on the derived model: equation error
+(below) or output error over short windows (output_error.py), with least squares or Huber's loss.
 
 Each sample's logged state (velocity, attitude, body rates; the rotor speeds from the logged commands through the
 frame's own first-order lag, or held at ω_ref(u) for a BLDC frame's steady speed) and commands go through the
@@ -57,8 +58,12 @@ class FlightFit:
     iterations: int
     notes: list[str] = field(default_factory=list)
     time_offset: float = 0.0  # s: the commands paired with the response this much later
-    measured: np.ndarray | None = None  # rows × CHANNELS
-    predicted: np.ndarray | None = None  # the fitted model's, rows × CHANNELS
+    measured: np.ndarray | None = None  # rows × channel_names
+    predicted: np.ndarray | None = None  # the fitted model's, rows × channel_names
+    method: str = "equation"  # a key of METHODS
+    loss: str = "l2"  # a member of LOSSES
+    channel_names: tuple[str, ...] = CHANNELS
+    sample_time: np.ndarray | None = None  # s, of each row of measured
 
 
 def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, float]) -> np.ndarray:
@@ -136,33 +141,33 @@ def best_offset(data: FlightData, predict: Any, p0: np.ndarray, states: Group, o
     return min(costs, key=costs.__getitem__)
 
 
+METHODS = {
+    "equation": "equation error: body specific force and angular acceleration",
+    "output": "output error over 0.5 s windows: velocity, attitude and body rates flown from each window's start",
+}
+LOSSES = ("l2", "huber")
+TOLERANCE = 1e-7  # relative step of every free number at which Gauss–Newton stops
+HUBER = 1.345  # × the residuals' robust scatter: Huber's threshold (95 % efficiency for Gaussian residuals)
+
+
 def fit_flight(
     data: FlightData,
     vehicle,  # noqa: ANN001 - a Vehicle, unannotated to keep the vehicle out of this module's imports
     free: list[str],
     iterations: int = 20,
     offset: int | None = None,
+    method: str = "equation",
+    loss: str = "l2",
 ) -> FlightFit:
-    """Gauss–Newton on the equation error of the six channels over every sample, the commands shifted by `offset`
-    rows against the response (None: the best within ±MAX_OFFSET, by best_offset); with no iterations, the
+    """Gauss–Newton on the equation error of the six channels over every sample (`method="output"`: on the output
+    error of short windows, output_error.py), the commands shifted by `offset` rows against the response (None:
+    the best within ±MAX_OFFSET, by best_offset); `loss="huber"` weighs down outliers. With no iterations, the
     vehicle's own numbers judged on the data (a check on data the fit did not see)."""
     import casadi as ca
 
     p_group = vehicle.group("p")
-    unknown = [n for n in free if n not in p_group.names]
-    if unknown:
-        raise InputError("--free", unknown[0], f"not a parameter of this model (it has {', '.join(p_group.names)})")
-    if not free:
-        raise InputError("--free", "", "name at least one parameter to fit")
-    if {"m", "k_F"} <= set(free):
-        raise InputError(
-            "--free",
-            "m,k_F",
-            "flight data fix only k_F/m (thrust over mass): weigh the vehicle, or measure k_F on a stand",
-        )
+    _check_free(vehicle, free)
     states = vehicle.states
-    if "i_1" in states:
-        raise InputError(str(vehicle.frame.source), "rotor_model.kind", 'fit flight needs kind = "first_order" for now')
     p0 = np.array(vehicle.p, dtype=float)
     values = dict(zip(p_group.names, p0.tolist(), strict=True))
     # one symbolic sample: the six predicted channels and their Jacobian in the free parameters
@@ -181,37 +186,121 @@ def fit_flight(
         offset = best_offset(data, ca.Function("predict", [xs, us, ps, r9], [channels]), p0, states, omega)
     commands = _rows(data.rows, offset)[1]
     data = shifted(data, offset)
-    x, r_cols, measured = _samples(data, states, omega[commands])
-    n = data.rows
-    one = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]])
-    many = one.map(n)
+    if method == "output":
+        from quadsym.runtime.fit import output_error
+
+        def speeds(p: np.ndarray) -> np.ndarray:
+            return rotor_speeds(data.time, data.command, dict(zip(p_group.names, p.tolist(), strict=True)))
+
+        problem = output_error.problem(data, vehicle, k, speeds)
+        evaluate = problem.evaluate
+        names = output_error.CHANNELS
+    else:
+        x, r_cols, measured = _samples(data, states, omega[commands])
+        many = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]]).map(data.rows)
+
+        def evaluate(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, None]:
+            pred, jac = many(x.T, data.command.T, np.tile(p, (data.rows, 1)).T, r_cols)
+            jac = np.array(jac).reshape(6, data.rows, len(k)).transpose(1, 0, 2).reshape(-1, len(k))
+            return measured - np.array(pred).T, jac, None
+
+        names = CHANNELS
+    p, done, residual, jac, extra, weights, robust = gauss_newton(evaluate, p0, k, iterations, loss)
+    residual = residual.reshape(-1, len(names))
+    if method == "output":
+        measured, pred = output_error.channels_of(problem, residual.reshape(problem.measured.shape), extra, vehicle)
+        sample_time = data.time[output_error.sample_rows(problem)]
+    else:
+        pred, sample_time = measured - residual, data.time
+    fit = _summary(data, vehicle, free, p0, p, residual, jac, weights, robust, method)
+    fit.iterations, fit.time_offset = done, offset * float(np.median(np.diff(data.time)))
+    fit.measured, fit.predicted, fit.channel_names, fit.sample_time = measured, pred, names, sample_time
+    fit.loss = loss
+    fit.channels = _channel_stats(names, measured, pred)
+    return fit
+
+
+def _check_free(vehicle, free: list[str]) -> None:  # noqa: ANN001
+    p_group = vehicle.group("p")
+    unknown = [n for n in free if n not in p_group.names]
+    if unknown:
+        raise InputError("--free", unknown[0], f"not a parameter of this model (it has {', '.join(p_group.names)})")
+    if not free:
+        raise InputError("--free", "", "name at least one parameter to fit")
+    if {"m", "k_F"} <= set(free):
+        raise InputError(
+            "--free",
+            "m,k_F",
+            "flight data fix only k_F/m (thrust over mass): weigh the vehicle, or measure k_F on a stand",
+        )
+    if "i_1" in vehicle.states:
+        raise InputError(str(vehicle.frame.source), "rotor_model.kind", 'fit flight needs kind = "first_order" for now')
+
+
+def huber_weights(wr: np.ndarray) -> np.ndarray:
+    """Huber's IRLS weights min(1, c/|r|) of scaled residuals (rows × channels), c = HUBER × each channel's
+    robust scatter (1.4826 × its median absolute deviation)."""
+    mad = np.median(np.abs(wr - np.median(wr, axis=0)), axis=0)
+    c = HUBER * np.maximum(1.4826 * mad, 1e-12)
+    return np.minimum(1.0, c / np.maximum(np.abs(wr), 1e-300))
+
+
+def _objective(wr: np.ndarray, loss: str, c: np.ndarray | None) -> float:
+    if loss == "l2" or c is None:
+        return float(np.sum(wr**2))
+    a = np.abs(wr)
+    return float(np.sum(np.where(a <= c, a**2, 2 * c * a - c**2)))  # Huber's ρ, doubled
+
+
+def gauss_newton(evaluate: Any, p0: np.ndarray, k: list[int], iterations: int, loss: str) -> tuple:
+    """Iterations of Gauss–Newton (iteratively reweighted for Huber's loss), each step halved until the loss
+    falls; every channel weighted by its own scatter at the first evaluation. → (p, iterations done, residual,
+    Jacobian, evaluate's third output, channel weights, robust weights of the last residual)."""
     p = p0.copy()
-    weights, done = None, 0
+    residual, jac, extra = evaluate(p)
+    n_ch = residual.shape[-1]
+    weights = 1.0 / np.maximum(residual.reshape(-1, n_ch).std(axis=0), 1e-12)  # each channel by its own scatter
+    done = 0
     while done < iterations:
         done += 1
-        pred, jac = many(x.T, data.command.T, np.tile(p, (n, 1)).T, r_cols)
-        pred, jac = np.array(pred).T, np.array(jac).reshape(6, n, len(k)).transpose(1, 0, 2)
-        residual = measured - pred
-        if weights is None:
-            weights = 1.0 / np.maximum(residual.std(axis=0), 1e-12)  # each channel by its own scatter
-        a = (jac * weights[None, :, None]).reshape(-1, len(k))
-        b = (residual * weights).reshape(-1)
+        wr = residual.reshape(-1, n_ch) * weights
+        robust = huber_weights(wr) if loss == "huber" else np.ones_like(wr)
+        c = HUBER * np.maximum(1.4826 * np.median(np.abs(wr - np.median(wr, axis=0)), axis=0), 1e-12)
+        root = np.sqrt(robust * weights**2).reshape(-1)
+        a, b = jac * root[:, None], residual.reshape(-1) * root
         scale = np.maximum(np.abs(p[k]), 1e-30)
         delta = np.linalg.lstsq(a * scale, b, rcond=None)[0] * scale
-        p[k] += delta
-        if np.all(np.abs(delta) <= 1e-10 * scale):
+        before, step = _objective(wr, loss, c), 1.0
+        while step >= 1 / 64:
+            trial = p.copy()
+            trial[k] += step * delta
+            t_res, t_jac, t_extra = evaluate(trial)
+            if _objective(t_res.reshape(-1, n_ch) * weights, loss, c) <= before:
+                break
+            step /= 2
+        if step < 1 / 64:
+            break  # no step lowers the loss: at its minimum to round-off
+        p, residual, jac, extra = trial, t_res, t_jac, t_extra
+        if np.all(np.abs(step * delta) <= TOLERANCE * scale):
             break
-    pred, jac = many(x.T, data.command.T, np.tile(p, (n, 1)).T, r_cols)
-    pred, jac = np.array(pred).T, np.array(jac).reshape(6, n, len(k)).transpose(1, 0, 2)
-    residual = measured - pred
-    if weights is None:  # no iteration: the frame's numbers as they are, weighted as a first step would be
-        weights = 1.0 / np.maximum(residual.std(axis=0), 1e-12)
-    a = (jac * weights[None, :, None]).reshape(-1, len(k))
-    wr = residual * weights
+    wr = residual.reshape(-1, n_ch) * weights
+    robust = huber_weights(wr) if loss == "huber" else np.ones_like(wr)
+    return p, done, residual, jac, extra, weights, robust
+
+
+def _summary(data: FlightData, vehicle, free: list[str], p0: np.ndarray, p: np.ndarray, residual: np.ndarray,  # noqa: ANN001
+             jac: np.ndarray, weights: np.ndarray, robust: np.ndarray, method: str) -> FlightFit:  # fmt: skip
+    """Each number's 1σ from (JᵀWJ)⁻¹, inflated for the residuals' autocorrelation; the identifiability checks."""
+    p_group = vehicle.group("p")
+    k = p_group.indices(free)
+    n_ch = residual.shape[1]
+    root = np.sqrt(robust * weights**2).reshape(-1)
+    a = jac * root[:, None]
+    wr = residual * weights * np.sqrt(robust)
     dof = max(wr.size - len(k), 1)
     sigma2 = float((wr**2).sum()) / dof
     # residuals at 100 Hz are correlated (the PWM interpolated from a lower rate): inflate by (1 + ρ)/(1 − ρ)
-    rho = np.array([np.corrcoef(wr[:-1, c], wr[1:, c])[0, 1] for c in range(6)])
+    rho = np.array([np.corrcoef(wr[:-1, c], wr[1:, c])[0, 1] for c in range(n_ch)])
     inflation = float(np.clip(np.mean((1 + rho) / (1 - rho)), 1.0, 1e6))
     covariance = np.linalg.pinv(a.T @ a) * sigma2 * inflation
     std = np.sqrt(np.diag(covariance))
@@ -232,18 +321,21 @@ def fit_flight(
         if note:
             notes.append(f"{name} is weakly identified (1σ {std[i] / abs(value):.0%} of it)")
         unit = p_group.quantity(name).unit
-        estimates[name] = Estimate(value, unit, float(std[i]), effective, n, float(np.sqrt(sigma2)), "1 (weighted)",
-                                   "equation error: body specific force and angular acceleration", note)  # fmt: skip
-    if "k_m" in free and np.std(data.angular[:, 2]) < 0.05:
+        estimates[name] = Estimate(value, unit, float(std[i]), effective, data.rows, float(np.sqrt(sigma2)),
+                                   "1 (weighted)", METHODS[method], note)  # fmt: skip
+    if "k_m" in free and np.std(data.angular[:, 2]) < 0.05 and np.std(data.rates[:, 2]) < 0.05:
         notes.append("k_m is weakly identified: the log has little yaw excitation")
-    channel_stats = {}
-    for c, name in enumerate(CHANNELS):
-        rmse = float(np.sqrt(np.mean(residual[:, c] ** 2)))
-        var = float(np.var(measured[:, c]))
-        channel_stats[name] = {"rmse": rmse, "r2": 1.0 - rmse**2 / var if var > 0 else math.nan}
     initial = {name: float(p0[k[i]]) for i, name in enumerate(free)}
-    time_offset = offset * float(np.median(np.diff(data.time)))
-    return FlightFit(data, estimates, initial, corr.tolist(), channel_stats, done, notes, time_offset, measured, pred)
+    return FlightFit(data, estimates, initial, corr.tolist(), {}, 0, notes, method=method)
+
+
+def _channel_stats(names: tuple[str, ...], measured: np.ndarray, predicted: np.ndarray) -> dict[str, dict]:
+    out = {}
+    for c, name in enumerate(names):
+        rmse = float(np.sqrt(np.mean((measured[:, c] - predicted[:, c]) ** 2)))
+        var = float(np.var(measured[:, c]))
+        out[name] = {"rmse": rmse, "r2": 1.0 - rmse**2 / var if var > 0 else math.nan}
+    return out
 
 
 FLIGHT_KEYS = {"k_F": "propeller.k_F", "k_m": "propeller.k_m", "I_rot": "propeller.I_rot", "g": "environment.g"}
@@ -269,7 +361,8 @@ def report(fit: FlightFit) -> dict[str, object]:
             "duration": fit.data.duration,
             "time_offset": fit.time_offset,
         },
-        "method": "equation error, Gauss-Newton with CasADi's exact Jacobian",
+        "method": f"{METHODS[fit.method]}; Gauss-Newton with CasADi's exact Jacobian"
+        + (", Huber's loss (iteratively reweighted)" if fit.loss == "huber" else ""),
         "iterations": fit.iterations,
         "notes": fit.notes,
     }

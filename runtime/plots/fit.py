@@ -12,15 +12,20 @@ from quadsym.runtime.plots import plt
 LABELS = {
     "f_x": "specific force x, m/s²", "f_y": "specific force y, m/s²", "f_z": "specific force z, m/s²",
     "dw_x": "ω̇ x, rad/s²", "dw_y": "ω̇ y, rad/s²", "dw_z": "ω̇ z, rad/s²",
+    "v_x": "velocity x (ENU), m/s", "v_y": "velocity y (ENU), m/s", "v_z": "velocity z (ENU), m/s",
+    "att_x": "roll φ, rad", "att_y": "pitch θ, rad", "att_z": "yaw ψ, rad",
+    "w_x": "body rate x, rad/s", "w_y": "body rate y, rad/s", "w_z": "body rate z, rad/s",
 }  # fmt: skip
 
 
 def fit_figure(fit: Any) -> Any:
     """Measured and predicted per channel (body FLU), the residual histograms, and the correlation matrix."""
-    names = list(LABELS)
-    fig = plt.figure(figsize=(19, 10))
-    grid = fig.add_gridspec(3, 7, left=0.04, right=0.98, bottom=0.05, top=0.92, wspace=0.45, hspace=0.4)
-    t = fit.data.time
+    names = list(fit.channel_names)
+    rows = (len(names) + 2) // 3
+    fig = plt.figure(figsize=(19, 3.3 * (rows + 1)))
+    grid = fig.add_gridspec(rows + 1, 7, left=0.04, right=0.98, bottom=0.05, top=0.92, wspace=0.45, hspace=0.45)
+    hists = grid[rows, 0:6].subgridspec(1, len(names), wspace=0.5)
+    t = fit.sample_time if fit.sample_time is not None else fit.data.time
     for c, name in enumerate(names):
         ax = fig.add_subplot(grid[c // 3, (c % 3) * 2 : (c % 3) * 2 + 2])
         ax.plot(t, fit.measured[:, c], lw=0.6, color="0.4", label="measured")
@@ -30,10 +35,10 @@ def fit_figure(fit: Any) -> Any:
         ax.set_xlabel("t, s", fontsize=8)
         if c == 0:
             ax.legend(fontsize=8, loc="upper right")
-        hist = fig.add_subplot(grid[2, c])
+        hist = fig.add_subplot(hists[0, c])
         hist.hist(fit.measured[:, c] - fit.predicted[:, c], bins=60, color="C0")
-        hist.set_title(f"residual {LABELS[name].split(',')[0]}", fontsize=8)
-    ax = fig.add_subplot(grid[0:2, 6])
+        hist.set_title(f"residual {LABELS[name].split(',')[0]}", fontsize=7)
+    ax = fig.add_subplot(grid[0:rows, 6])
     corr = np.asarray(fit.correlation)
     ax.imshow(corr, vmin=-1, vmax=1, cmap="RdBu_r")
     labels = list(fit.parameters)
