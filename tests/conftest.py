@@ -122,3 +122,19 @@ def generated_root() -> Path:
 @pytest.fixture(scope="session")
 def c_models(generated_root: Path, c_cache: Path) -> dict[str, Library]:
     return {v: Library(generated_root / f"paper_{v}") for v in VARIANTS}
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Where slow tests run, Betaflight's SITL is built (once, cached) in the background from the start, so that its
+    download and build overlap the other tests instead of adding to the session (tests/test_betaflight.py)."""
+    if hasattr(config, "workerinput") or "not slow" in (config.getoption("markexpr") or ""):
+        return
+    import subprocess
+    import sys
+
+    subprocess.Popen(
+        [sys.executable, "-m", "quadsym.runtime.bridge.firmware"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )

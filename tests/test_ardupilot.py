@@ -269,5 +269,5 @@ def test_the_cli_refuses_a_port_in_use_and_an_unknown_autopilot(
         assert len(err.splitlines()) == 1 and "in use" in err and not out.exists(), err
     finally:
         taken.close()
-    assert main(["sitl", "betaflight"]) == 2
+    assert main(["sitl", "px4"]) == 2
     assert "unknown" in capsys.readouterr().err

@@ -10,20 +10,18 @@ and velocity (m, m/s, NED), quaternion (body FRD → NED, scalar first). quadsym
 
 from __future__ import annotations
 
-import ctypes
 import errno
 import math
 import socket
 import struct
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from quadsym.runtime.bridge.motors import MotorOrder
+from quadsym.runtime.bridge.plant import Plant
 from quadsym.runtime.errors import InputError, SimulationError
-from quadsym.runtime.flight.plan import stable_substeps
-from quadsym.runtime.flight.results import Flight, battery_outputs, euler_angles
 from quadsym.runtime.spec import axes
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
@@ -31,8 +29,6 @@ MAGIC_16, MAGIC_32 = 18458, 29569
 HEADER = struct.Struct("<HHI")
 CHANNELS = {MAGIC_16: 16, MAGIC_32: 32}
 PWM_LOW, PWM_HIGH = 1000.0, 2000.0  # µs: ESC command 0 and 1
-RK4 = 0  # the compiled loops' method index for classical RK4
-SLICES = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"), "w": ("wx", "wy", "wz")}
 
 
 def _json(value: object) -> str:
@@ -73,55 +69,19 @@ def parse_servo(data: bytes) -> ServoPacket | None:
     return ServoPacket(magic, rate, count, struct.unpack_from(f"<{channels}H", data, HEADER.size))
 
 
-@dataclass
-class Recording:
-    """The states at the sample times and the commands held from them (as in every results CSV), for the CSV."""
-
-    sample: float
-    t: list[float] = field(default_factory=list)
-    xs: list[np.ndarray] = field(default_factory=list)
-    us: list[np.ndarray] = field(default_factory=list)
-
-    def add(self, t: float, x: np.ndarray, u: np.ndarray) -> None:
-        if not self.t or t >= self.t[-1] + self.sample * (1 - 1e-9):
-            self.t.append(t)
-            self.xs.append(x.copy())
-            self.us.append(u.copy())
-
-
-class JsonPhysics:
+class JsonPhysics(Plant):
     """The protocol's state machine without the socket: handle(packet bytes) → the reply line, or None."""
 
     def __init__(self, vehicle: Vehicle, order: MotorOrder, x0: np.ndarray | None = None, sample: float = 0.01) -> None:
-        self.vehicle = vehicle
         self.order = order
-        self.x0 = vehicle.at_rest() if x0 is None else np.array(x0, dtype=float)
-        self.sample = sample
-        self.g = vehicle.parameter("g")
-        self._advance = vehicle.library["advance"]  # checked once here, then called raw each frame (hot path)
-        self._ground = vehicle.library.hot("ground")
-        self._substeps: dict[int, int] = {}
-        names = vehicle.states
-        self.ix = {k: [names.index(n) for n in v] for k, v in SLICES.items()}
-        self.omega = [names.index(n) for n in names.names if n.startswith("omega_")]
         self.frames = self.repeated = self.ignored = self.resets = self.lost = 0
-        self.reset()
+        super().__init__(vehicle, x0, sample)
 
     def reset(self) -> None:
         """A new flight from x0 (ArduPilot restarted: its frame count went down)."""
-        nx, nu = self.vehicle.manifest.size("x"), self.vehicle.manifest.size("u")
-        self.x = self.x0.copy()
-        self.u = np.zeros(nu)
-        self.d = np.zeros(self.vehicle.manifest.size("d"))
-        self.p = np.ascontiguousarray(self.vehicle.p, dtype=float)
-        self._advance(self.x.copy(), self.u, self.d, self.p, 1e-3, 1, RK4)  # the arguments' checks, once
-        self._pointers = [a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) for a in (self.x, self.u, self.d, self.p)]
-        self.t = 0.0
-        self.accel = np.array([0.0, 0.0, self.g])  # world ENU specific force at rest on the ground
+        super().reset()
         self.last_count: int | None = None
         self.last_reply: bytes | None = None
-        self.recording = Recording(self.sample)
-        assert len(self.x) == nx
 
     def commands(self, pwm: tuple[int, ...]) -> np.ndarray:
         """Each rotor's ESC command from its motor's PWM: 1000–2000 µs → 0–1, clipped (0 µs: no output → 0)."""
@@ -130,29 +90,10 @@ class JsonPhysics:
             u[rotor] = min(max((pwm[motor] - PWM_LOW) / (PWM_HIGH - PWM_LOW), 0.0), 1.0)
         return u
 
-    def substeps(self, rate: int) -> int:
-        """RK4 steps per frame: the fewest that keep the vehicle's fastest modes stable (the motors' L/R)."""
-        if rate not in self._substeps:
-            self._substeps[rate] = max(1, stable_substeps(self.vehicle.poles(), "rk4", 1.0 / rate))
-        return self._substeps[rate]
-
-    def step(self, dt: float, substeps: int) -> None:
-        v_before = self.x[self.ix["v"]]
-        status = self._advance._fn(*self._pointers, dt, substeps, RK4)
-        ground_in, ground_out = self._ground.inputs[0], self._ground.outputs[0]
-        ground_in[:] = self.x
-        self._ground.call()
-        self.x[:] = ground_out
-        if status or not np.isfinite(self.x).all():
-            raise SimulationError(f"the state is not finite at t = {self.t + dt:.4f} s (frame {self.last_count})")
-        self.t += dt
-        # the IMU's specific force: the mean acceleration over the frame less gravity (at rest on the ground: +g up)
-        self.accel = (self.x[self.ix["v"]] - v_before) / dt + np.array([0.0, 0.0, self.g])
-
     def state(self) -> dict[str, object]:
         x, ix = self.x.tolist(), self.ix
         q = self.x[ix["q"]]
-        body = self.accel @ axes.rotation(q / np.linalg.norm(q))  # world ENU → body FLU: Rᵀ·a
+        body = self.specific_force()
         out: dict[str, object] = {
             "timestamp": self.t,
             "imu": {"gyro": axes.body(self.x[ix["w"]]).tolist(), "accel_body": axes.body(body).tolist()},
@@ -182,28 +123,10 @@ class JsonPhysics:
         self.last_count = packet.frame_count
         self.u[:] = self.commands(packet.pwm)
         self.recording.add(self.t, self.x, self.u)  # the state at the frame's start and the command held over it
-        self.step(1.0 / packet.frame_rate, self.substeps(packet.frame_rate))
+        self.step(1.0 / packet.frame_rate, self.substeps(packet.frame_rate), f"frame {self.last_count}")
         self.frames += 1
         self.last_reply = ("\n" + _json(self.state()) + "\n").encode()
         return self.last_reply
-
-    def flight(self, meta: dict[str, str]) -> Flight:
-        """The recorded flight as results (the ESC commands from ArduPilot's PWM as the inputs)."""
-        v = self.vehicle
-        xs, us = np.array(self.recording.xs), np.array(self.recording.us)
-        groups = {s: v.group(s) for s in ("x", "u", "euler", "d", "pack") if s in v.manifest.groups}
-        return Flight(
-            np.array(self.recording.t),
-            xs,
-            us,
-            groups,
-            euler_angles(v, np.ascontiguousarray(xs)),
-            None,
-            np.zeros((len(xs), v.manifest.size("d"))),
-            v.label,
-            meta,
-            battery_outputs(v, xs, us),
-        )
 
 
 @dataclass

@@ -89,7 +89,7 @@ COMMANDS = {
         "quadsym.runtime.cli.sitl",
         "arguments",
         "run",
-        "let an autopilot fly the model over its simulator protocol: ArduPilot's JSON physics backend (UDP 9002)",
+        "let an autopilot fly the model over its simulator protocol: ArduPilot's JSON backend, Betaflight's SITL",
     ),
 }
 

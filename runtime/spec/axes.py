@@ -50,19 +50,23 @@ def unit(q: np.ndarray) -> np.ndarray:
     return np.where(q[..., :1] < 0, -q, q)
 
 
+# q ↦ Q_WORLD ⊗ q ⊗ Q_BODY is linear in q: its matrix, column by column
+ATTITUDE = np.column_stack([product(product(Q_WORLD, e), Q_BODY) for e in np.eye(4)])
+
+
 def attitude(q: np.ndarray) -> np.ndarray:
     """Unit attitude quaternions (…, 4), body FLU → world ENU ↔ body FRD → world NED (normalised, w ≥ 0)."""
-    return unit(product(product(Q_WORLD, unit(q)), Q_BODY))
+    return unit(unit(q) @ ATTITUDE.T)
 
 
 def rotation(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices (…, 3, 3) of quaternions (…, 4), scalar first."""
-    w, x, y, z = np.moveaxis(np.asarray(q, dtype=float), -1, 0)
-    return np.stack(
-        [
-            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-        ],
-        -2,
-    )
+    """Rotation matrices (…, 3, 3) of quaternions (…, 4), scalar first (one quaternion in plain floats: a bridge's
+    hot path, where numpy's stacking of scalars would cost more than the arithmetic)."""
+    q = np.asarray(q, dtype=float)
+    w, x, y, z = q.tolist() if q.ndim == 1 else np.moveaxis(q, -1, 0)
+    rows = [
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ]
+    return np.array(rows) if q.ndim == 1 else np.stack([np.stack(r, -1) for r in rows], -2)
