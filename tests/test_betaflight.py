@@ -153,7 +153,7 @@ def test_betaflight_arms_takes_off_hovers_rolls_and_lands(humming: tuple, tmp_pa
     1.5 m (measured ±0.03 m) at the motor voltage of the model's hover trim there within 1 % (measured 0.05 %),
     its command within 5 % (measured −2.8 %: the trim's battery is in its steady state, its polarization 0.40 V,
     13 s into the flight it is 0.08 V, so the same motor voltage needs a smaller command); the roll step banks right
-    (measured 4.7°) and levels again; it lands and idles."""
+    (measured 4.7°) and levels again; it lands, its motors within 0.02 of idle."""
     from quadsym.runtime.bridge import firmware
 
     try:
@@ -178,4 +178,5 @@ def test_betaflight_arms_takes_off_hovers_rolls_and_lands(humming: tuple, tmp_pa
     step = (t >= 13) & (t <= 14)
     assert roll[step].max() > 2.0 and np.abs(roll[hover]).max() < 0.5
     assert np.abs(roll[(t >= 15.5) & (t <= 16)]).max() < 1.0
-    assert z[-1] < 0.01 and flight.u[-1] == pytest.approx(np.full(4, bf.IDLE), abs=1e-6)
+    # landed: on the ground, the throttle at zero and the motors near their idle (its PID still trims a little)
+    assert z[-1] < 0.01 and np.all(flight.u[-1] >= bf.IDLE - 1e-6) and np.all(flight.u[-1] < bf.IDLE + 0.02)

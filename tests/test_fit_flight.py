@@ -326,7 +326,9 @@ def test_flights_of_known_numbers_are_fitted_back_with_honest_intervals() -> Non
 
 def test_output_error_flies_the_model_back_to_known_numbers() -> None:
     """Output error (the model flown over 0.5 s windows from each window's logged state) on quadsym's own noise-free
-    flight, started 5 % off in k_F and k_m: both come back within 0.1 % (measured 0.05 % and 0.002 %)."""
+    flight, started 5 % off in k_F and k_m: both come back within 0.1 % (measured 0.05 % and 0.002 %). Each logged
+    command is held over its row, as the flight held it: the 1 kHz log is used whole (every fifth row of it, a 200
+    Hz log of a 1 kHz controller, biases k_F by 0.9 %)."""
     from quadsym.runtime.fit.flight import fit_flight as fit_data
 
     vehicle, clean = _synthetic_log(delay=0)

@@ -224,3 +224,64 @@ def test_the_page_renders_in_a_headless_browser(results: Path, tmp_path: Path) -
         q = [float(np.interp(t, cols["t"], cols[k])) for k in ("qx", "qy", "qz", "qw")]
         q = np.array(q) / math.sqrt(sum(v * v for v in q))
         assert abs(float(np.dot(q, state["quaternion"]))) == pytest.approx(1.0, abs=1e-6)
+
+
+def _ghost(tmp_path: Path) -> Path:
+    """The test flight one metre further east and turned 0.3 rad more in yaw."""
+    cols = _flight()
+    cols["x"] = cols["x"] + 1.0
+    half = 0.15
+    w, x, y, z = cols["qw"], cols["qx"], cols["qy"], cols["qz"]  # q ⊗ (cos h, 0, 0, sin h): a yaw about body z
+    cols["qw"], cols["qx"], cols["qy"], cols["qz"] = (
+        w * math.cos(half) - z * math.sin(half), x * math.cos(half) + y * math.sin(half),
+        y * math.cos(half) - x * math.sin(half), z * math.cos(half) + w * math.sin(half),
+    )  # fmt: skip
+    return _write(tmp_path / "ghost.csv", cols)
+
+
+def test_a_ghost_flight_is_held_beside_the_main_one(results: Path, tmp_path: Path) -> None:
+    """--ghost: the page holds the other flight's rows (thinned as the main one's) with its label."""
+    out = tmp_path / "both.html"
+    ghost = _ghost(tmp_path)
+    assert main(["replay3d", str(results), "--ghost", str(ghost), "--out", str(out)]) == 0
+    data = _embedded(out.read_text(encoding="utf-8"), "flight-data")
+    (other,) = data["others"]
+    assert other["label"] == "ghost" and data["label"] == "flight"
+    rows = kept_rows(_flight()["t"], html.FPS)
+    np.testing.assert_allclose(other["columns"]["x"], _flight()["x"][rows] + 1.0, rtol=1e-7)
+
+
+def test_a_ghost_of_another_frame_is_one_line(results: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    cols = _flight()
+    cols |= {f"omega_{i}": cols["omega_1"] for i in range(5, 7)}  # six rotors: not the paper frame's four
+    ghost = _write(tmp_path / "hexa.csv", cols)
+    out = tmp_path / "both.html"
+    one_line_failure(capsys, ["replay3d", str(results), "--ghost", str(ghost), "--out", str(out)], [out])
+
+
+def test_the_ghost_rides_beside_the_vehicle_in_a_headless_browser(results: Path, tmp_path: Path) -> None:
+    """In chromium: at a scrubbed time the ghost is where its CSV puts it, 1 m east of the vehicle and turned
+    0.3 rad (17.19°) from it, as the readout says."""
+    browser = _chromium()
+    if browser is None:
+        pytest.skip("no chromium here: `apt-get install -y chromium` to run the browser check")
+    out = tmp_path / "both.html"
+    assert main(["replay3d", str(results), "--ghost", str(_ghost(tmp_path)), "--out", str(out)]) == 0
+    command = [
+        browser, "--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+        "--window-size=900,700", "--host-resolver-rules=MAP * ~NOTFOUND", "--virtual-time-budget=3000",
+        f"--user-data-dir={tmp_path / 'profile'}", "--dump-dom", out.as_uri() + "#probe=1.0",
+    ]  # fmt: skip
+    env = os.environ | {"HOME": str(tmp_path)}
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120, env=env)
+    match = re.search(r'<pre id="quadsym-probe"[^>]*>(.*?)</pre>', done.stdout, re.S)
+    assert match and match.group(1), f"the page wrote no probe (exit {done.returncode}): {done.stderr[-2000:]}"
+    probe = json.loads(match.group(1).replace("&quot;", '"').replace("&amp;", "&"))
+    assert probe["errors"] == [], probe["errors"]
+    (state,) = probe["states"]
+    (other,) = state["others"]
+    assert other["ghost"] and other["label"] == "ghost"
+    np.testing.assert_allclose(other["position"], np.add(state["position"], [1.0, 0.0, 0.0]), atol=1e-6)
+    turn = 2 * math.acos(min(1.0, abs(float(np.dot(other["quaternion"], state["quaternion"])))))
+    assert turn == pytest.approx(0.3, abs=1e-6)
+    assert re.search(r"ghost:\s+1\.000 m,\s+17\.189° away", done.stdout), done.stdout[-3000:]

@@ -4,6 +4,8 @@ traces and Table 2, resuming, one worker against two and against a Dask LocalClu
 from __future__ import annotations
 
 import dataclasses
+import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -462,3 +464,31 @@ def test_worker_counts_out_of_bounds(
     err = capsys.readouterr().err
     assert f"'{argument[-2]}'" in err and "must lie in [1, 1024]" in err
     assert not out.exists()
+
+
+def test_sweep_html_replays_the_kept_runs_as_a_fan(tmp_path: Path) -> None:
+    """--html: the first kept run as the vehicle, the other kept runs beside it, each its own trajectory's rows."""
+    from quadsym.runtime.replay.html import FPS
+    from quadsym.runtime.replay.results import kept_rows
+
+    (tmp_path / "short.toml").write_text(SHORT_SCENARIO)
+    path = tmp_path / "fan.toml"
+    path.write_text(STUDY.format(runs=6).replace("runs = [1]", "runs = [1, 3, 4]"))
+    out, page = tmp_path / "out", tmp_path / "fan.html"
+    assert main(["sweep", str(path), "--out", str(out), "--html", str(page)]) == 0
+    text = page.read_text(encoding="utf-8")
+    data = json.loads(re.search(r'id="flight-data">(.*?)</script>', text, re.S)[1])
+    assert data["label"] == "run 1" and [o["label"] for o in data["others"]] == ["run 3", "run 4"]
+    trajectory = pq.read_table(out / "trajectories" / "run_0000004.parquet")
+    t, z = (trajectory.column(c).to_numpy() for c in ("t", "z"))
+    np.testing.assert_allclose(data["others"][1]["columns"]["z"], z[kept_rows(t, FPS)], rtol=1e-7, atol=1e-9)
+
+
+def test_sweep_html_needs_kept_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (tmp_path / "short.toml").write_text(SHORT_SCENARIO)
+    path = tmp_path / "none.toml"
+    path.write_text(STUDY.format(runs=6).replace("[keep]\nruns = [1]\n", ""))
+    page = tmp_path / "fan.html"
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--html", str(page)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "keep.runs" in err and not page.exists() and not (tmp_path / "out").exists()

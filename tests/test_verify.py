@@ -248,8 +248,17 @@ def _short_scenario(folder: Path) -> Path:
 def test_cli_writes_report_and_figures(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "out" / "report.json"
     scenario = _short_scenario(tmp_path)
-    assert main(["verify", "--scenario", str(scenario), "--window", "1.5", "3", "--out", str(out)]) == 0
+    page = tmp_path / "out" / "both.html"
+    args = ["verify", "--scenario", str(scenario), "--window", "1.5", "3", "--out", str(out), "--html", str(page)]
+    assert main(args) == 0
     report = json.loads(out.read_text())
+    # the replay: the full model's flight, MuJoCo's beside it as the ghost, apart by no more than they disagree
+    data = json.loads(re.search(r'id="flight-data">(.*?)</script>', page.read_text(encoding="utf-8"), re.S)[1])
+    (ghost,) = data["others"]
+    assert ghost["label"] == "MuJoCo" and data["label"] == "the full model" and report["figures"]["replay"]
+    assert len(ghost["columns"]["t"]) == len(data["columns"]["t"])
+    apart = max(np.abs(np.subtract(ghost["columns"][k], data["columns"][k])).max() for k in ("x", "y", "z"))
+    assert apart < 1e-3, apart  # the two models agree (to 1e-8 m here, below the page's 8 digits)
     assert set(report["max_difference_deg"]) == set(ANGLES)
     assert all(0 <= report["max_difference_deg"][k] <= AGREEMENT_DEG for k in ANGLES)
     assert set(report["effects_deg"]) == {"gyroscopic", "rotor_coupling", "actuator_dynamics", "centre_of_mass_offset"}

@@ -51,7 +51,10 @@ def arguments(sim: argparse.ArgumentParser) -> None:
         help="results CSV (default: results/<frame>_<scenario>_<model>.csv, the inputs file's name for a scenario)",
     )
     sim.add_argument("--plot", help="Fig. 5-style PNG (default: beside the CSV)")
-    sim.add_argument("--replay", help="also write the flight's 3D replay, one self-contained HTML file")
+    sim.add_argument(
+        "--html", "--replay", dest="replay", metavar="PAGE.html",
+        help="also write the flight's 3D replay, one self-contained HTML file",
+    )  # fmt: skip
 
 
 def _positive(value: float | None, flag: str) -> None:

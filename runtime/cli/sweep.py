@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from quadsym.runtime.errors import InputError
-from quadsym.runtime.files import check_path_length
+from quadsym.runtime.files import check_output, check_outputs, check_path_length
 
 
 def arguments(sw: argparse.ArgumentParser) -> None:
@@ -22,6 +22,10 @@ def arguments(sw: argparse.ArgumentParser) -> None:
         help="a Dask scheduler (tcp://host:8786), or `local` for a LocalCluster of --dask-workers processes here",
     )
     sw.add_argument("--dask-workers", type=int, default=None, help="workers of `--dask local` (default 2)")
+    sw.add_argument(
+        "--html", metavar="PAGE.html",
+        help="also write a 3D replay of the kept runs: the first flown, the others (up to 64) as a fan beside it",
+    )  # fmt: skip
 
 
 def run(args: argparse.Namespace) -> int:
@@ -39,6 +43,12 @@ def run(args: argparse.Namespace) -> int:
             "counts the workers of --dask local only"
             + (" (a cluster has its own)" if args.dask else "; without --dask, use --workers N"),
         )
+    page = check_output(args.html, "--html", (".html", ".htm")) if args.html else None
+    if page is not None:
+        if not study.keep.runs:
+            why = f"study {study.name} keeps no trajectories to replay: set keep.runs"
+            raise InputError(f"argument --html {page}", "--html", why)
+        check_outputs({"--html": page}, {"the study": study.source, "the frame": study.frame.source})
     flag = "--dask-workers" if args.dask == "local" else "--workers"
     if args.dask == "local":
         workers = 2 if args.dask_workers is None else args.dask_workers
@@ -68,4 +78,20 @@ def run(args: argparse.Namespace) -> int:
         print(f"results: {out}/runs.parquet, envelopes.parquet, summary.json")
     else:
         print(f"results: {out}/runs.parquet, envelopes.parquet, summary.json, report.png")
+    if page is not None:
+        _fan(study, out, page)
     return 0
+
+
+def _fan(study, out: Path, page: Path) -> None:  # noqa: ANN001 - a Study
+    """The kept runs' replay: the first as the vehicle, the others as a fan of paths and ghosts beside it."""
+    from quadsym.runtime.replay.html import MAX_OTHERS, write_replay
+    from quadsym.runtime.replay.results import read_trajectory
+
+    runs = sorted(study.keep.runs)
+    flights = [(f"run {r}", read_trajectory(out / "trajectories" / f"run_{r:07d}.parquet")) for r in runs]
+    (label, first), others = flights[0], flights[1 : MAX_OTHERS + 1]
+    title = f"quadsym sweep {study.name}: {len(flights)} kept runs of {study.scenario.name} on {study.frame.name}"
+    write_replay(first, page, study.frame, others, label=label, title=title)
+    shown = f", {len(others)} of them beside it" if others else ""
+    print(f"replay:  {page} ({label}{shown})")

@@ -25,6 +25,10 @@ def arguments(ver: argparse.ArgumentParser) -> None:
         "--snapshots", help="Fig. 7-style PNG of the attitude at 5, 10, 11 and 15 s (default: beside the report)"
     )
     ver.add_argument(
+        "--html", metavar="PAGE.html",
+        help="also write a 3D replay: the full model's flight, MuJoCo's beside it as a translucent ghost",
+    )  # fmt: skip
+    ver.add_argument(
         "--window",
         nargs=2,
         type=float,
@@ -62,7 +66,8 @@ def run(args: argparse.Namespace) -> int:
     pictures = check_output(
         args.snapshots or out.with_name(out.stem + "_snapshots.png"), "--snapshots", (".png", ".pdf", ".svg")
     )
-    check_outputs({"--out": out, "--plot": plot, "--snapshots": pictures})
+    page = check_output(args.html, "--html", (".html", ".htm")) if args.html else None
+    check_outputs({"--out": out, "--plot": plot, "--snapshots": pictures} | ({"--html": page} if page else {}))
     from quadsym.runtime import verify
     from quadsym.runtime.plots import verify as verify_plots
 
@@ -108,6 +113,14 @@ def run(args: argparse.Namespace) -> int:
     )
     report = result.report()
     report["figures"] = {"figure8": str(plot), "figure7": str(pictures)}
+    if page is not None:
+        from quadsym.runtime.replay.html import write_replay
+        from quadsym.runtime.replay.results import flight_results
+
+        full, engine = flight_results(result.analytical, "full model"), flight_results(result.engine, "MuJoCo")
+        title = f"quadsym verify: frame {frame.name}, {scenario.name}: the full model, MuJoCo as the ghost"
+        write_replay(full, page, frame, [("MuJoCo", engine)], label="the full model", title=title)
+        report["figures"]["replay"] = str(page)
     verify.write_json_atomically(report, out)
-    print(f"report:    {out}\nplot:      {plot}\nsnapshots: {pictures}")
+    print(f"report:    {out}\nplot:      {plot}\nsnapshots: {pictures}" + (f"\nreplay:    {page}" if page else ""))
     return 0

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Sequence
 from functools import cache
 from importlib import resources
 from pathlib import Path
 
 import jinja2
-import numpy as np
 
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.files import atomic_write_text
@@ -88,8 +88,25 @@ def _template() -> jinja2.Template:
     return env.get_template("replay.html.j2")
 
 
-def render(results: Results, frame: Frame, title: str | None = None) -> str:
-    data = flight_data(results)
+GHOST_COLUMNS = ("t", "x", "y", "z", "qw", "qx", "qy", "qz")
+MAX_OTHERS = 64  # flights drawn beside the main one (paths; the first MAX_GHOSTS of them as ghost vehicles too)
+
+
+def others_data(others: Sequence[tuple[str, Results]], fps: float = FPS) -> list[dict[str, object]]:
+    """The other flights (a verify's second model, a sweep's fan): each its label and its path and attitude."""
+    out = []
+    for label, other in others[:MAX_OTHERS]:
+        rows = kept_rows(other["t"], fps)
+        out.append({"label": label, "columns": {n: finite_or_none(other[n][rows]) for n in GHOST_COLUMNS}})
+    return out
+
+
+def render(
+    results: Results, frame: Frame, title: str | None = None, others: Sequence[tuple[str, Results]] = (),
+    label: str = "",
+) -> str:  # fmt: skip
+    """The page: the main flight, and any others beside it (`label` names the main one where others are shown)."""
+    data = flight_data(results) | {"others": others_data(others), "label": label}
     code, licence, revision = three_js()
     meta = data["meta"]
     assert isinstance(meta, dict)
@@ -105,10 +122,14 @@ def render(results: Results, frame: Frame, title: str | None = None) -> str:
     )
 
 
-def write_replay(results_csv: str | Path, out: str | Path, frame: str | Path | Frame | None = None) -> Path:
-    """Read the CSV, check it against the frame and write the page whole (a temporary file renamed)."""
-    results = read_results(results_csv)
+def write_replay(
+    results_csv: str | Path | Results, out: str | Path, frame: str | Path | Frame | None = None,
+    others: Sequence[tuple[str, Results]] = (), label: str = "", title: str | None = None,
+) -> Path:  # fmt: skip
+    """Read the CSV (or take the results given), check it against the frame and write the page whole (a temporary
+    file renamed); `others` are drawn beside it, each a (label, results) of the same frame."""
+    results = results_csv if isinstance(results_csv, Results) else read_results(results_csv)
     chosen = frame_for(results, frame)
-    if not np.isfinite(results["t"]).all():
-        raise InputError(results.source, "t", "not a finite number")
-    return atomic_write_text(out, render(results, chosen))
+    for _, other in others:
+        frame_for(other, chosen)
+    return atomic_write_text(out, render(results, chosen, title, others, label))

@@ -7,6 +7,7 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -68,12 +69,24 @@ def read_results(path: str | Path) -> Results:
                 values[number - 2, col] = float(text)
             except ValueError:
                 raise InputError(source, header[col], f"line {number}: {text[:40]!r} is not a number") from None
-    columns = {name: values[:, i] for i, name in enumerate(header)}
+    return checked(source, {name: values[:, i] for i, name in enumerate(header)}, _sidecar(Path(path)))
+
+
+def checked(source: str, columns: dict[str, np.ndarray], sidecar: dict[str, object]) -> Results:
+    """The columns as a replay takes them: time, position and a unit attitude quaternion, finite, the times
+    increasing; an InputError names the source, the column and the line (the CSV's, header first) where not."""
+    missing = [name for name in REQUIRED if name not in columns]
+    if missing:
+        raise InputError(
+            source, missing[0], f"no column {', '.join(missing)}: a replay needs the time, position and attitude"
+        )
     for name in REQUIRED:
         if not np.isfinite(columns[name]).all():
             line = int(np.flatnonzero(~np.isfinite(columns[name]))[0]) + 2
             raise InputError(source, name, f"line {line}: not a finite number")
     t = columns["t"]
+    if len(t) == 0:
+        raise InputError(source, "", "no rows")
     if (np.diff(t) <= 0).any():
         line = int(np.flatnonzero(np.diff(t) <= 0)[0]) + 3
         raise InputError(source, "t", f"line {line}: the times must increase")
@@ -81,7 +94,24 @@ def read_results(path: str | Path) -> Results:
     if (np.abs(norms - 1) > 1e-3).any():
         line = int(np.flatnonzero(np.abs(norms - 1) > 1e-3)[0]) + 2
         raise InputError(source, "qw", f"line {line}: qw, qx, qy, qz is not a unit quaternion")
-    return Results(source, columns, _sidecar(Path(path)))
+    return Results(source, columns, sidecar)
+
+
+def flight_results(flight: Any, source: str) -> Results:
+    """A Flight in memory (a verify's two models), as its CSV would read back."""
+    return checked(source, {name: np.asarray(flight[name], dtype=float) for name in flight.columns()}, flight.sidecar())
+
+
+def read_trajectory(path: str | Path) -> Results:
+    """A study's kept trajectory (trajectories/run_*.parquet: the time, the states, the commands)."""
+    import pyarrow.parquet as pq
+
+    try:
+        table = pq.read_table(path)
+    except (OSError, ValueError) as exc:
+        raise InputError(str(path), "", f"not a readable trajectory ({' '.join(str(exc).split())[:120]})") from None
+    columns = {name: table.column(name).to_numpy().astype(float) for name in table.column_names}
+    return checked(str(path), columns, {})
 
 
 def _sidecar(path: Path) -> dict[str, object]:
