@@ -13,7 +13,6 @@ import pytest
 from support import hand_mass_properties, rotate, textbook_tensor
 
 from quadsym.runtime.cli import main
-from quadsym.runtime.errors import InputError
 from quadsym.runtime.flight.mujoco import MujocoPlant
 from quadsym.runtime.flight.plan import stable_substeps
 from quadsym.runtime.flight.simulate import replay, simulate
@@ -87,18 +86,9 @@ def test_each_frame_flies_the_paper_scenario_with_its_own_gains(vehicle: Vehicle
     assert flight["z"].min() >= 0.0 and 0.0 <= flight.u.min() and flight.u.max() <= 1.0
 
 
-@pytest.mark.slow
-def _mujoco_or_skip(vehicle: Vehicle) -> None:
-    """MuJoCo flies the BLDC model only: a first-order rotor is refused there in one line."""
-    if vehicle.manifest.structure.get("rotor_model", "bldc") != "bldc":
-        with pytest.raises(InputError, match="first-order rotor is not supported"):
-            MujocoPlant(vehicle, 1e-3, 10)
-        pytest.skip("MuJoCo flies the BLDC rotor model only")
-
-
 def test_each_frame_agrees_with_mujoco_open_loop(vehicle: Vehicle) -> None:
-    """2 s from the hover trim with differential inputs: ≤ 1e-9° and ≤ 1e-9 m."""
-    _mujoco_or_skip(vehicle)
+    """2 s from the hover trim with differential inputs: ≤ 1e-9° and ≤ 1e-9 m (iris_gazebo's first-order rotors
+    too: welded in MuJoCo, their speeds its activations, their spin's momentum a gyroscopic load)."""
     n = vehicle.n_rotors
     _, hover = vehicle.hover()
     delta = np.array(
@@ -124,7 +114,6 @@ def _steps(vehicle: Vehicle) -> int:
 
 @pytest.mark.slow
 def test_each_frame_agrees_with_mujoco_over_the_paper_scenario(vehicle: Vehicle) -> None:
-    _mujoco_or_skip(vehicle)
     if vehicle.frame.name == "paper":
         pytest.skip("the paper frame's whole scenario against MuJoCo is test_verify's")
     scenario = load_scenario(default_scenario(vehicle.frame))

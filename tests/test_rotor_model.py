@@ -101,8 +101,37 @@ def test_a_bldc_frame_refuses_first_order_keys(tmp_path: Path) -> None:
         load_frame(path)
 
 
-def test_mujoco_refuses_a_first_order_rotor_in_one_line(iris: Vehicle) -> None:
+def test_mujoco_accelerations_of_a_first_order_rotor_equal_f(iris: Vehicle) -> None:
+    """MuJoCo's own rigid body with the first-order rotors welded, their speeds its activations, their spin a
+    gyroscopic load, at random states in the air (tilted, moving, spinning, thrust scaled by the axial air speed):
+    one mj_forward gives f's accelerations and the speeds' lag to round-off (measured 3e-13)."""
+    import mujoco
+
     from quadsym.runtime.flight.mujoco import MujocoPlant
 
-    with pytest.raises(InputError, match="first-order rotor is not supported"):
-        MujocoPlant(iris, 1e-3, 10)
+    engine = MujocoPlant(iris, 1e-3, 2)
+    rng = np.random.default_rng(7)
+    s = iris.states
+    passive, act_dyn, _ = engine.callbacks()
+    try:
+        mujoco.set_mjcb_passive(passive)
+        mujoco.set_mjcb_act_dyn(act_dyn)
+        for _ in range(10):
+            x = iris.at_rest()
+            q = rng.normal(size=4)
+            x[s.indices(["qw", "qx", "qy", "qz"])] = q / np.linalg.norm(q)
+            x[s.indices(["vx", "vy", "vz"])] = rng.uniform(-5, 5, 3)
+            x[s.indices(["wx", "wy", "wz"])] = rng.uniform(-3, 3, 3)
+            x[s.family("omega")] = rng.uniform(300, 900, iris.n_rotors)
+            x[s.index("z")] = 20.0
+            u = rng.uniform(0, 1, iris.n_rotors)
+            engine.set_state(x)
+            engine.data.ctrl[engine.esc_ctrl] = u
+            mujoco.mj_forward(engine.model, engine.data)
+            got = np.concatenate([engine.data.qacc[0:6], engine.data.act_dot[engine.rotor_act]])
+            xdot = iris.library.call("dynamics", x, u, np.zeros(3), iris.p)[0]
+            want = np.concatenate([xdot[s.indices(["vx", "vy", "vz", "wx", "wy", "wz"])], xdot[s.family("omega")]])
+            np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-9)
+    finally:
+        mujoco.set_mjcb_passive(None)
+        mujoco.set_mjcb_act_dyn(None)

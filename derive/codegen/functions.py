@@ -12,7 +12,7 @@ import sympy as sp
 
 from quadsym.derive.codegen.context import Emitted
 from quadsym.derive.codegen.sympy_to_casadi import CasadiPrinter, sx_symbols
-from quadsym.derive.mechanics import actuators, battery, loads, mixer, trim
+from quadsym.derive.mechanics import actuators, battery, first_order, loads, mixer, trim
 from quadsym.derive.mechanics.air import body_drag, ground_factor, rotor_drag
 from quadsym.derive.model import SymbolicModel
 from quadsym.runtime.spec.quantities import Group
@@ -115,8 +115,8 @@ def build_functions(model: SymbolicModel, groups: dict[str, Group]) -> dict[str,
     out.update(_actuation_functions(model, s))
     if model.layout.battery:
         out["battery"] = _battery_function(model, s)
-    if model.layout.bldc:  # MuJoCo's rotor kernel: the BLDC model's only (runtime/flight/mujoco.py)
-        out["actuators"] = _rotor_functions(model, s)
+    # MuJoCo's rotor kernel (runtime/flight/mujoco.py)
+    out["actuators"] = _rotor_functions(model, s) if model.layout.bldc else _first_order_functions(model, s)
     return out
 
 
@@ -217,6 +217,59 @@ def _hover_trim(model: SymbolicModel, s: ModelSymbols, a: ca.SX, altitude: ca.SX
     return x_trim, ca.vertcat(*commands)
 
 
+def _engine_air(model: SymbolicModel) -> tuple[list[sp.Matrix], list[sp.Symbol], sp.Matrix]:
+    """The symbols of what an engine measures itself: the air velocity at each hub and at the centre of mass (body
+    axes) and each hub's height."""
+    air = [sp.Matrix(sp.symbols(f"air_{r.index}_0:3", real=True)) for r in model.rotors]
+    heights = [sp.Symbol(f"height_{r.index}", real=True) for r in model.rotors]
+    return air, heights, sp.Matrix(sp.symbols("air_c0:3", real=True))
+
+
+def _hub_forces(model: SymbolicModel, air: list[sp.Matrix], heights: list[sp.Symbol]) -> list[sp.Expr]:
+    """Each hub's force from the engine's air and heights: thrust with the ground effect (and a first-order rotor's
+    axial-speed scaling), plus the rotor's drag (eq. 15)."""
+    p, layout, out = model.p, model.layout, []
+    for r, a, h in zip(model.rotors, air, heights, strict=True):
+        drag = rotor_drag(p, r.axis, r.rate, a) if layout.aerodynamics else None
+        factor = ground_factor(p, h) if layout.ground_effect else sp.Integer(1)
+        if layout.thrust_scaling:
+            factor = factor * first_order.thrust_scale(p, r.axis, a)
+        out += list(loads.hub_force(p, r, drag, factor))
+    return out
+
+
+def _first_order_functions(model: SymbolicModel, s: ModelSymbols) -> Emitted:
+    """A first-order rotor's kernel for an engine: from its speeds, commands and its own air and heights, each hub's
+    force, each rotor's drag torque, the speeds' rates (the lag) and the body's drag."""
+    n, p = model.n_rotors, model.p
+    vectors = {
+        name: ca.SX.sym(name, size)
+        for name, size in (("omega", n), ("u", n), ("air", 3 * n), ("height", n), ("air_c", 3))
+    }
+    air, heights, air_c = _engine_air(model)
+    symbols = {r.rate: vectors["omega"][k] for k, r in enumerate(model.rotors)}
+    symbols |= {r.command: vectors["u"][k] for k, r in enumerate(model.rotors)}
+    symbols |= {a[k]: vectors["air"][3 * i + k] for i, a in enumerate(air) for k in range(3)}
+    symbols |= {h: vectors["height"][i] for i, h in enumerate(heights)}
+    symbols |= {air_c[k]: vectors["air_c"][k] for k in range(3)}
+    printer = s.printer(symbols)
+    body = body_drag(p, air_c) if model.layout.aerodynamics else sp.zeros(3, 1)
+    rows = {
+        "force": _hub_forces(model, air, heights),
+        "drag": [loads.drag_magnitude(p, r) for r in model.rotors],
+        "rate": [first_order.rate_row(p, r.rate, r.command) for r in model.rotors],
+        "body_force": list(body),
+    }
+    outputs = [printer.matrix(exprs) for exprs in rows.values()]
+    function = ca.Function("actuators", [*vectors.values(), s.p], outputs, [*vectors, "p"], list(rows))
+    return Emitted(
+        function,
+        "per first-order rotor from the engine's own speeds, commands, hub air velocities (body axes, 3 per rotor),"
+        " hub heights and the air velocity at the centre of mass: the hub force (N, body axes), drag torque (N·m),"
+        " the speed's rate (rad/s², its lag); the body drag (N, body axes)",
+    )
+
+
 def _rotor_functions(model: SymbolicModel, s: ModelSymbols) -> Emitted:
     """What a physics engine that moves the rigid bodies itself needs of the model, from its own rotor speeds,
     currents, voltages, commands, the air velocities (body axes) at the hubs and the centre of mass and the hubs'
@@ -236,17 +289,12 @@ def _rotor_functions(model: SymbolicModel, s: ModelSymbols) -> Emitted:
         for name, sym in (("omega", r.rate), ("i", r.current), ("U", r.voltage), ("u", r.command))
     }
     symbols |= {sym: vectors["battery"][k] for k, sym in enumerate(battery_states)}
-    air = [sp.Matrix(sp.symbols(f"air_{r.index}_0:3", real=True)) for r in rotors]
-    heights = [sp.Symbol(f"height_{r.index}", real=True) for r in rotors]
-    air_c = sp.Matrix(sp.symbols("air_c0:3", real=True))
+    air, heights, air_c = _engine_air(model)
     symbols |= {a[k]: vectors["air"][3 * i + k] for i, a in enumerate(air) for k in range(3)}
     symbols |= {h: vectors["height"][i] for i, h in enumerate(heights)}
     symbols |= {air_c[k]: vectors["air_c"][k] for k in range(3)}
     printer = s.printer(symbols)
-    forces = []
-    for r, a, h in zip(rotors, air, heights, strict=True):
-        drag = rotor_drag(p, r.axis, r.rate, a) if layout.aerodynamics else None
-        forces += list(loads.hub_force(p, r, drag, ground_factor(p, h) if layout.ground_effect else sp.Integer(1)))
+    forces = _hub_forces(model, air, heights)
     body = body_drag(p, air_c) if layout.aerodynamics else sp.zeros(3, 1)
     esc_rows = model.rows("U")
     own = list(model.f[len(model.f) - len(battery_states) :, 0]) if battery_states else []

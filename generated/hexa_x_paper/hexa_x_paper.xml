@@ -6,7 +6,9 @@
      Geoms are drawings only (no contacts, no mass); the MuJoCo side uses nothing of the derived rigid-body equations.
      Thrust, drag and motor torques (and the air's drag on rotors and body) come from an mjcb_passive callback; the
      motor currents, ESC voltages (and the battery's states) are the activations of the user-dynamics actuators
-     below (mjcb_act_dyn), whose zero gain applies no force. -->
+     below (mjcb_act_dyn), whose zero gain applies no force. A first-order rotor (PX4's Gazebo model) is welded to
+     the carrier instead: its speed, prescribed by its lag, is an activation, and its spin's angular momentum acts
+     through the callback as a gyroscopic load. -->
 <mujoco model="hexa_x">
   <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>
   <option timestep="0.0001" integrator="RK4" gravity="0 0 -9.81">

@@ -126,6 +126,8 @@ int iris_gazebo_full_allocation(const double *wrench, const double *p, double *F
 int iris_gazebo_full_hover_trim(const double *z, const double *p, double *x, double *u);
 /* the steady-state ESC command for each rotor's wanted thrust (N) */
 int iris_gazebo_full_thrust_to_command(const double *F, const double *p, double *u);
+/* per first-order rotor from the engine's own speeds, commands, hub air velocities (body axes, 3 per rotor), hub heights and the air velocity at the centre of mass: the hub force (N, body axes), drag torque (N·m), the speed's rate (rad/s², its lag); the body drag (N, body axes) */
+int iris_gazebo_full_actuators(const double *omega, const double *u, const double *air, const double *height, const double *air_c, const double *p, double *force, double *drag, double *rate, double *body_force);
 /* one classical RK4 step of length dt with u and d held, x overwritten; 1 where the new state is not finite */
 int iris_gazebo_full_step(double *x, const double *u, const double *d, const double *p, double dt);
 /* one controller period: `substeps` steps of `method` with u and d held, x overwritten; 1 where it is not finite */

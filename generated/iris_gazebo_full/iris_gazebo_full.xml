@@ -6,7 +6,9 @@
      Geoms are drawings only (no contacts, no mass); the MuJoCo side uses nothing of the derived rigid-body equations.
      Thrust, drag and motor torques (and the air's drag on rotors and body) come from an mjcb_passive callback; the
      motor currents, ESC voltages (and the battery's states) are the activations of the user-dynamics actuators
-     below (mjcb_act_dyn), whose zero gain applies no force. -->
+     below (mjcb_act_dyn), whose zero gain applies no force. A first-order rotor (PX4's Gazebo model) is welded to
+     the carrier instead: its speed, prescribed by its lag, is an activation, and its spin's angular momentum acts
+     through the callback as a gyroscopic load. -->
 <mujoco model="iris_gazebo">
   <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>
   <option timestep="0.0001" integrator="RK4" gravity="0 0 -9.8">
@@ -25,35 +27,31 @@
       <geom name="arm_3" type="capsule" fromto="0.0 0.0 0.02270322580645161 0.13 0.22 0.02270322580645161" size="0.0066" rgba="0.2 0.2 0.2 1"/>
       <geom name="arm_4" type="capsule" fromto="0.0 0.0 0.02270322580645161 -0.13 -0.2 0.02270322580645161" size="0.0066" rgba="0.2 0.2 0.2 1"/>
       <body name="rotor_1" pos="0.13 -0.22 0.02270322580645161" quat="1.0 0.0 0.0 0.0">
-        <joint name="spin_1" type="hinge" axis="0 0 1"/>  <!-- the rotor's z: its thrust axis -->
+        <site name="hub_1"/>  <!-- welded: the speed is prescribed, its spin's momentum a load -->
         <inertial pos="0 0 0" mass="1.220703125e-07" diaginertia="5e-10 5e-10 1e-09"/>
         <geom name="disc_1" type="cylinder" size="0.128 0.005" rgba="0.2 0.45 0.85 0.6"/>
       </body>
       <body name="rotor_2" pos="-0.13 0.2 0.02270322580645161" quat="1.0 0.0 0.0 0.0">
-        <joint name="spin_2" type="hinge" axis="0 0 1"/>  <!-- the rotor's z: its thrust axis -->
+        <site name="hub_2"/>  <!-- welded: the speed is prescribed, its spin's momentum a load -->
         <inertial pos="0 0 0" mass="1.220703125e-07" diaginertia="5e-10 5e-10 1e-09"/>
         <geom name="disc_2" type="cylinder" size="0.128 0.005" rgba="0.2 0.45 0.85 0.6"/>
       </body>
       <body name="rotor_3" pos="0.13 0.22 0.02270322580645161" quat="1.0 0.0 0.0 0.0">
-        <joint name="spin_3" type="hinge" axis="0 0 1"/>  <!-- the rotor's z: its thrust axis -->
+        <site name="hub_3"/>  <!-- welded: the speed is prescribed, its spin's momentum a load -->
         <inertial pos="0 0 0" mass="1.220703125e-07" diaginertia="5e-10 5e-10 1e-09"/>
         <geom name="disc_3" type="cylinder" size="0.128 0.005" rgba="0.85 0.25 0.2 0.6"/>
       </body>
       <body name="rotor_4" pos="-0.13 -0.2 0.02270322580645161" quat="1.0 0.0 0.0 0.0">
-        <joint name="spin_4" type="hinge" axis="0 0 1"/>  <!-- the rotor's z: its thrust axis -->
+        <site name="hub_4"/>  <!-- welded: the speed is prescribed, its spin's momentum a load -->
         <inertial pos="0 0 0" mass="1.220703125e-07" diaginertia="5e-10 5e-10 1e-09"/>
         <geom name="disc_4" type="cylinder" size="0.128 0.005" rgba="0.85 0.25 0.2 0.6"/>
       </body>
     </body>
   </worldbody>
   <actuator>
-    <general name="motor_1" joint="spin_1" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
-    <general name="motor_2" joint="spin_2" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
-    <general name="motor_3" joint="spin_3" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
-    <general name="motor_4" joint="spin_4" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
-    <general name="esc_1" joint="spin_1" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
-    <general name="esc_2" joint="spin_2" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
-    <general name="esc_3" joint="spin_3" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
-    <general name="esc_4" joint="spin_4" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
+    <general name="rotor_1" site="hub_1" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
+    <general name="rotor_2" site="hub_2" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
+    <general name="rotor_3" site="hub_3" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
+    <general name="rotor_4" site="hub_4" dyntype="user" gaintype="fixed" gainprm="0" biastype="none"/>
   </actuator>
 </mujoco>

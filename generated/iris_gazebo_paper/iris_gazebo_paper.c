@@ -174,6 +174,15 @@ int iris_gazebo_paper_thrust_to_command(const double *F, const double *p, double
   return !(iris_gazebo_paper_finite(u, 4));
 }
 
+int iris_gazebo_paper_actuators(const double *omega, const double *u, const double *air, const double *height, const double *air_c, const double *p, double *force, double *drag, double *rate, double *body_force) {
+  const casadi_real *arg[6];
+  casadi_real *res[4];
+  casadi_int iw[1];
+  casadi_real work[15];
+  if (iris_gazebo_paper_kernel_actuators_unrolled(omega, u, air, height, air_c, p, force, drag, rate, body_force, arg, res, iw, work, 0)) return 2;
+  return !(iris_gazebo_paper_finite(force, 12) && iris_gazebo_paper_finite(drag, 4) && iris_gazebo_paper_finite(rate, 4) && iris_gazebo_paper_finite(body_force, 3));
+}
+
 
 /* dynamics in two parts (CasADi's extract_parametric): what depends on the parameters alone, once a flight;
  * the rest each call. */

@@ -24,6 +24,7 @@
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
 #define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -37,6 +38,7 @@
 #define casadi_fmin CASADI_PREFIX(fmin)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -97,7 +99,8 @@ static const casadi_int casadi_s5[3] = {17, 17, 1};
 static const casadi_int casadi_s6[3] = {17, 4, 1};
 static const casadi_int casadi_s7[3] = {4, 4, 1};
 static const casadi_int casadi_s8[3] = {1, 1, 1};
-static const casadi_int casadi_s9[3] = {13, 1, 1};
+static const casadi_int casadi_s9[3] = {12, 1, 1};
+static const casadi_int casadi_s10[3] = {13, 1, 1};
 
 /* iris_gazebo_paper_kernel_dynamics:(i0[17],i1[4],i2[3],i3[36],i4[5])->(o0[17]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -6916,8 +6919,297 @@ int iris_gazebo_paper_kernel_thrust_to_command_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* iris_gazebo_paper_kernel_dynamics_setup:(i0[36])->(o0[13]) */
+/* iris_gazebo_paper_kernel_actuators:(omega[4],u[4],air[12],height[4],air_c[3],p[36])->(force[12],drag[4],rate[4],body_force[3]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=arg[5]? arg[5][31] : 0;
+  a01=arg[0]? arg[0][0] : 0;
+  a02=(a00*a01);
+  a03=arg[2]? arg[2][0] : 0;
+  a03=(a02*a03);
+  a03=(-a03);
+  if (res[0]!=0) res[0][0]=a03;
+  a03=arg[2]? arg[2][1] : 0;
+  a02=(a02*a03);
+  a02=(-a02);
+  if (res[0]!=0) res[0][1]=a02;
+  a02=arg[5]? arg[5][22] : 0;
+  a03=(a02*a01);
+  a04=casadi_fabs(a01);
+  a03=(a03*a04);
+  a05=0.;
+  a06=1.;
+  a07=arg[2]? arg[2][2] : 0;
+  a08=casadi_fabs(a07);
+  a09=arg[5]? arg[5][29] : 0;
+  a08=(a08/a09);
+  a08=(a06-a08);
+  a08=casadi_fmax(a05,a08);
+  a03=(a03*a08);
+  a08=arg[5]? arg[5][32] : 0;
+  a07=(a07*a08);
+  a07=(a07*a01);
+  a03=(a03-a07);
+  if (res[0]!=0) res[0][2]=a03;
+  a03=arg[0]? arg[0][1] : 0;
+  a07=(a00*a03);
+  a10=arg[2]? arg[2][3] : 0;
+  a10=(a07*a10);
+  a10=(-a10);
+  if (res[0]!=0) res[0][3]=a10;
+  a10=arg[2]? arg[2][4] : 0;
+  a07=(a07*a10);
+  a07=(-a07);
+  if (res[0]!=0) res[0][4]=a07;
+  a07=(a02*a03);
+  a10=casadi_fabs(a03);
+  a07=(a07*a10);
+  a11=arg[2]? arg[2][5] : 0;
+  a12=casadi_fabs(a11);
+  a12=(a12/a09);
+  a12=(a06-a12);
+  a12=casadi_fmax(a05,a12);
+  a07=(a07*a12);
+  a11=(a11*a08);
+  a11=(a11*a03);
+  a07=(a07-a11);
+  if (res[0]!=0) res[0][5]=a07;
+  a07=arg[0]? arg[0][2] : 0;
+  a11=(a00*a07);
+  a12=arg[2]? arg[2][6] : 0;
+  a12=(a11*a12);
+  a12=(-a12);
+  if (res[0]!=0) res[0][6]=a12;
+  a12=arg[2]? arg[2][7] : 0;
+  a11=(a11*a12);
+  a11=(-a11);
+  if (res[0]!=0) res[0][7]=a11;
+  a11=(a02*a07);
+  a12=casadi_fabs(a07);
+  a11=(a11*a12);
+  a13=arg[2]? arg[2][8] : 0;
+  a14=casadi_fabs(a13);
+  a14=(a14/a09);
+  a14=(a06-a14);
+  a14=casadi_fmax(a05,a14);
+  a11=(a11*a14);
+  a13=(a13*a08);
+  a13=(a13*a07);
+  a11=(a11-a13);
+  if (res[0]!=0) res[0][8]=a11;
+  a11=arg[0]? arg[0][3] : 0;
+  a00=(a00*a11);
+  a13=arg[2]? arg[2][9] : 0;
+  a13=(a00*a13);
+  a13=(-a13);
+  if (res[0]!=0) res[0][9]=a13;
+  a13=arg[2]? arg[2][10] : 0;
+  a00=(a00*a13);
+  a00=(-a00);
+  if (res[0]!=0) res[0][10]=a00;
+  a02=(a02*a11);
+  a00=casadi_fabs(a11);
+  a02=(a02*a00);
+  a13=arg[2]? arg[2][11] : 0;
+  a14=casadi_fabs(a13);
+  a14=(a14/a09);
+  a06=(a06-a14);
+  a06=casadi_fmax(a05,a06);
+  a02=(a02*a06);
+  a13=(a13*a08);
+  a13=(a13*a11);
+  a02=(a02-a13);
+  if (res[0]!=0) res[0][11]=a02;
+  a02=arg[5]? arg[5][23] : 0;
+  a13=(a02*a01);
+  a13=(a13*a04);
+  if (res[1]!=0) res[1][0]=a13;
+  a13=(a02*a03);
+  a13=(a13*a10);
+  if (res[1]!=0) res[1][1]=a13;
+  a13=(a02*a07);
+  a13=(a13*a12);
+  if (res[1]!=0) res[1][2]=a13;
+  a02=(a02*a11);
+  a02=(a02*a00);
+  if (res[1]!=0) res[1][3]=a02;
+  a02=arg[5]? arg[5][26] : 0;
+  a01=(a02-a01);
+  a00=arg[5]? arg[5][25] : 0;
+  a13=arg[1]? arg[1][0] : 0;
+  a13=(a00*a13);
+  a01=(a01+a13);
+  a13=casadi_fmin(a05,a01);
+  a12=arg[5]? arg[5][28] : 0;
+  a13=(a13/a12);
+  a01=casadi_fmax(a05,a01);
+  a10=arg[5]? arg[5][27] : 0;
+  a01=(a01/a10);
+  a13=(a13+a01);
+  if (res[2]!=0) res[2][0]=a13;
+  a03=(a02-a03);
+  a13=arg[1]? arg[1][1] : 0;
+  a13=(a00*a13);
+  a03=(a03+a13);
+  a13=casadi_fmin(a05,a03);
+  a13=(a13/a12);
+  a03=casadi_fmax(a05,a03);
+  a03=(a03/a10);
+  a13=(a13+a03);
+  if (res[2]!=0) res[2][1]=a13;
+  a07=(a02-a07);
+  a13=arg[1]? arg[1][2] : 0;
+  a13=(a00*a13);
+  a07=(a07+a13);
+  a13=casadi_fmin(a05,a07);
+  a13=(a13/a12);
+  a07=casadi_fmax(a05,a07);
+  a07=(a07/a10);
+  a13=(a13+a07);
+  if (res[2]!=0) res[2][2]=a13;
+  a02=(a02-a11);
+  a11=arg[1]? arg[1][3] : 0;
+  a00=(a00*a11);
+  a02=(a02+a00);
+  a00=casadi_fmin(a05,a02);
+  a00=(a00/a12);
+  a05=casadi_fmax(a05,a02);
+  a05=(a05/a10);
+  a00=(a00+a05);
+  if (res[2]!=0) res[2][3]=a00;
+  a00=1.0000000000000001e-18;
+  a05=arg[4]? arg[4][0] : 0;
+  a10=casadi_sq(a05);
+  a00=(a00+a10);
+  a10=arg[4]? arg[4][1] : 0;
+  a02=casadi_sq(a10);
+  a00=(a00+a02);
+  a02=arg[4]? arg[4][2] : 0;
+  a12=casadi_sq(a02);
+  a00=(a00+a12);
+  a00=sqrt(a00);
+  a05=(a00*a05);
+  a12=arg[5]? arg[5][33] : 0;
+  a05=(a05*a12);
+  a05=(-a05);
+  if (res[3]!=0) res[3][0]=a05;
+  a10=(a00*a10);
+  a05=arg[5]? arg[5][34] : 0;
+  a10=(a10*a05);
+  a10=(-a10);
+  if (res[3]!=0) res[3][1]=a10;
+  a00=(a00*a02);
+  a02=arg[5]? arg[5][35] : 0;
+  a00=(a00*a02);
+  a00=(-a00);
+  if (res[3]!=0) res[3][2]=a00;
+  return 0;
+}
+
+int iris_gazebo_paper_kernel_actuators(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f12(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_kernel_actuators_unrolled(const casadi_real* omega, const casadi_real* u, const casadi_real* air, const casadi_real* height, const casadi_real* air_c, const casadi_real* p, casadi_real* force, casadi_real* drag, casadi_real* rate, casadi_real* body_force, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  arg[0] = omega;
+  arg[1] = u;
+  arg[2] = air;
+  arg[3] = height;
+  arg[4] = air_c;
+  arg[5] = p;
+  res[0] = force;
+  res[1] = drag;
+  res[2] = rate;
+  res[3] = body_force;
+  return casadi_f12(arg, res, iw, w, mem);
+}
+
+int iris_gazebo_paper_kernel_actuators_checkout(void) {
+  return 0;
+}
+
+void iris_gazebo_paper_kernel_actuators_release(int mem) {
+}
+
+void iris_gazebo_paper_kernel_actuators_incref(void) {
+}
+
+void iris_gazebo_paper_kernel_actuators_decref(void) {
+}
+
+casadi_int iris_gazebo_paper_kernel_actuators_n_in(void) { return 6;}
+
+casadi_int iris_gazebo_paper_kernel_actuators_n_out(void) { return 4;}
+
+casadi_real iris_gazebo_paper_kernel_actuators_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_kernel_actuators_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "omega";
+    case 1: return "u";
+    case 2: return "air";
+    case 3: return "height";
+    case 4: return "air_c";
+    case 5: return "p";
+    default: return 0;
+  }
+}
+
+const char* iris_gazebo_paper_kernel_actuators_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "force";
+    case 1: return "drag";
+    case 2: return "rate";
+    case 3: return "body_force";
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_kernel_actuators_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s1;
+    case 2: return casadi_s9;
+    case 3: return casadi_s1;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
+    default: return 0;
+  }
+}
+
+const casadi_int* iris_gazebo_paper_kernel_actuators_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s2;
+    default: return 0;
+  }
+}
+
+int iris_gazebo_paper_kernel_actuators_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int iris_gazebo_paper_kernel_actuators_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* iris_gazebo_paper_kernel_dynamics_setup:(i0[36])->(o0[13]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][30] : 0;
   a01=arg[0]? arg[0][0] : 0;
@@ -6983,13 +7275,13 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int iris_gazebo_paper_kernel_dynamics_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_setup_unrolled(const casadi_real* i0, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   res[0] = o0;
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_setup_checkout(void) {
@@ -7038,7 +7330,7 @@ const casadi_int* iris_gazebo_paper_kernel_dynamics_setup_sparsity_in(casadi_int
 
 const casadi_int* iris_gazebo_paper_kernel_dynamics_setup_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -7060,7 +7352,7 @@ int iris_gazebo_paper_kernel_dynamics_setup_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* iris_gazebo_paper_kernel_dynamics_fast:(i0[17],i1[4],i2[3],i3[36],i4[13])->(o0[17]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7609,7 +7901,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int iris_gazebo_paper_kernel_dynamics_fast(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, const casadi_real* i3, const casadi_real* i4, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
@@ -7619,7 +7911,7 @@ int iris_gazebo_paper_kernel_dynamics_fast_unrolled(const casadi_real* i0, const
   arg[3] = i3;
   arg[4] = i4;
   res[0] = o0;
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 int iris_gazebo_paper_kernel_dynamics_fast_checkout(void) {
@@ -7669,7 +7961,7 @@ const casadi_int* iris_gazebo_paper_kernel_dynamics_fast_sparsity_in(casadi_int 
     case 1: return casadi_s1;
     case 2: return casadi_s2;
     case 3: return casadi_s3;
-    case 4: return casadi_s9;
+    case 4: return casadi_s10;
     default: return 0;
   }
 }

@@ -27,7 +27,7 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
-from quadsym.runtime.errors import InputError, SimulationError
+from quadsym.runtime.errors import SimulationError
 from quadsym.runtime.spec.mass import MassSplit, axis_quaternion, mass_split
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
@@ -52,12 +52,7 @@ class MujocoPlant:
             raise ValueError(f"unknown coupling {coupling!r} (stage, step)")
         self.vehicle, self.period, self.substeps, self.coupling = vehicle, period, substeps, coupling
         m = vehicle.manifest
-        if m.structure.get("rotor_model", "bldc") != "bldc":
-            raise InputError(
-                vehicle.frame.source if vehicle.frame is not None else str(vehicle.library.folder),
-                "rotor_model.kind",
-                "MuJoCo flies the BLDC motor and ESC model only: a first-order rotor is not supported there",
-            )
+        self.first_order = m.structure.get("rotor_model", "bldc") == "first_order"
         self.model = mujoco.MjModel.from_xml_path(str(vehicle.library.folder / m.mjcf))
         self.model.opt.timestep = period / substeps
         self.data = mujoco.MjData(self.model)
@@ -67,16 +62,20 @@ class MujocoPlant:
         name = lambda kind, label: mujoco.mj_name2id(self.model, kind, label)  # noqa: E731
         self.body = name(mujoco.mjtObj.mjOBJ_BODY, "vehicle")
         self.rotor_bodies = [name(mujoco.mjtObj.mjOBJ_BODY, f"rotor_{i}") for i in range(1, self.n + 1)]
-        joints = [name(mujoco.mjtObj.mjOBJ_JOINT, f"spin_{i}") for i in range(1, self.n + 1)]
-        self.hinge_dofs = np.array([self.model.jnt_dofadr[j] for j in joints])
         root = name(mujoco.mjtObj.mjOBJ_JOINT, "root")
         self.root_qpos, self.root_dof = int(self.model.jnt_qposadr[root]), int(self.model.jnt_dofadr[root])
         act = self.model.actuator_actadr
-        self.current_act = np.array(
-            [act[name(mujoco.mjtObj.mjOBJ_ACTUATOR, f"motor_{i}")] for i in range(1, self.n + 1)]
-        )
-        self.voltage_act = np.array([act[name(mujoco.mjtObj.mjOBJ_ACTUATOR, f"esc_{i}")] for i in range(1, self.n + 1)])
-        self.esc_ctrl = np.array([name(mujoco.mjtObj.mjOBJ_ACTUATOR, f"esc_{i}") for i in range(1, self.n + 1)])
+        actuators = lambda stem: np.array([name(mujoco.mjtObj.mjOBJ_ACTUATOR, f"{stem}_{i}")  # noqa: E731
+                                           for i in range(1, self.n + 1)])  # fmt: skip
+        if self.first_order:  # welded rotors: each speed an activation, each command that actuator's ctrl
+            self.hinge_dofs, self.current_act, self.voltage_act = (np.zeros(0, dtype=int),) * 3
+            self.esc_ctrl = actuators("rotor")
+            self.rotor_act = act[self.esc_ctrl]
+        else:
+            joints = [name(mujoco.mjtObj.mjOBJ_JOINT, f"spin_{i}") for i in range(1, self.n + 1)]
+            self.hinge_dofs = np.array([self.model.jnt_dofadr[j] for j in joints])
+            self.current_act, self.voltage_act = act[actuators("motor")], act[actuators("esc")]
+            self.esc_ctrl = actuators("esc")
         self.battery_names = [n for n in ("soc", "v1") if n in self.states]
         self.battery_act = np.array(
             [act[name(mujoco.mjtObj.mjOBJ_ACTUATOR, f"battery_{n}")] for n in self.battery_names], dtype=int
@@ -111,6 +110,9 @@ class MujocoPlant:
             m.body_mass[b] = split.rotor_mass
             m.body_inertia[b] = [split.rotor_transverse, split.rotor_transverse, split.rotor_axial]
         mujoco.mj_setConst(m, self.data)
+        # mj_setConst takes a centre of mass within its tolerance of the body's origin (7e-9 m for iris_gazebo's
+        # welded discs) as the origin itself; the composite must stay exact
+        m.body_sameframe[self.body] = mujoco.mjtSameFrame.mjSAMEFRAME_NONE
 
     # ---- the state, both ways -------------------------------------------------------------------------------
 
@@ -119,7 +121,9 @@ class MujocoPlant:
         s = self.states
         named = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"), "w": ("wx", "wy", "wz")}
         out = {k: np.array(s.indices(v), dtype=int) for k, v in named.items()}
-        out |= {k: np.array(s.family(k), dtype=int) for k in ("omega", "i", "U")}
+        families = ("omega",) if self.first_order else ("omega", "i", "U")
+        out |= {k: np.array(s.family(k), dtype=int) for k in families}
+        out |= {k: np.zeros(0, dtype=int) for k in ("i", "U") if k not in out}
         return out | {"battery": np.array(s.indices(self.battery_names), dtype=int)}
 
     def set_state(self, x: np.ndarray) -> None:
@@ -130,7 +134,10 @@ class MujocoPlant:
         d.qpos[qp + 3 : qp + 7] = q / np.linalg.norm(q)
         d.qvel[dv : dv + 3] = x[ix["v"]]
         d.qvel[dv + 3 : dv + 6] = x[ix["w"]]
-        d.qvel[self.hinge_dofs] = self.spins * x[ix["omega"]]
+        if self.first_order:
+            d.act[self.rotor_act] = x[ix["omega"]]
+        else:
+            d.qvel[self.hinge_dofs] = self.spins * x[ix["omega"]]
         d.act[self.current_act] = x[ix["i"]]
         d.act[self.voltage_act] = x[ix["U"]]
         d.act[self.battery_act] = x[ix["battery"]]
@@ -143,13 +150,77 @@ class MujocoPlant:
         x[ix["v"]] = d.qvel[dv : dv + 3]  # world frame
         x[ix["q"]] = d.qpos[qp + 3 : qp + 7]  # w x y z, body → world
         x[ix["w"]] = d.qvel[dv + 3 : dv + 6]  # body frame
-        x[ix["omega"]] = self.spins * d.qvel[self.hinge_dofs]
+        x[ix["omega"]] = d.act[self.rotor_act] if self.first_order else self.spins * d.qvel[self.hinge_dofs]
         x[ix["i"]] = d.act[self.current_act]
         x[ix["U"]] = d.act[self.voltage_act]
         x[ix["battery"]] = d.act[self.battery_act]
         return x
 
     # ---- the callbacks -------------------------------------------------------------------------------------------
+
+    def _air(self, hub_air: np.ndarray, height_in: np.ndarray, air_c_in: np.ndarray) -> Callable[[], None]:
+        """What fills the kernel's air inputs from MuJoCo's data: the air velocities (carrier axes) at the hubs and
+        the centre of mass, and the hubs' heights."""
+        m, d, body, wind, xmat, xpos = self.model, self.data, self.body, self.wind, self.data.xmat, self.data.xpos
+        velocity, body_kind = np.zeros(6), mujoco.mjtObj.mjOBJ_BODY
+
+        def air() -> None:
+            rotation = xmat[body].reshape(3, 3)
+            for i, b in enumerate(self.rotor_bodies):
+                mujoco.mj_objectVelocity(m, d, body_kind, b, velocity, 0)  # world axes, at the hub
+                hub_air[i] = rotation.T @ (velocity[3:] - wind)
+                height_in[i] = xpos[b][2]
+            mujoco.mj_objectVelocity(m, d, body_kind, body, velocity, 0)
+            centre = d.subtree_com[body] - xpos[body]
+            air_c_in[:] = rotation.T @ (velocity[3:] + np.cross(velocity[:3], centre) - wind)
+
+        return air
+
+    def _first_order_callbacks(self) -> tuple[Callable, Callable, list[bool]]:
+        """mjcb_passive for welded first-order rotors: the kernel on the speeds (activations), commands and air;
+        each hub's force and drag torque, the spin's gyroscopic moment −ω × Σ I_axial·s_i·Ω_i·a_i on the carrier
+        (no reaction to the speeds' changes: they are prescribed, as in the derived model), the body's drag; the
+        speeds' rates (their lag) handed to mjcb_act_dyn."""
+        m, d, n = self.model, self.data, self.n
+        qvel, act, ctrl, qfrc, xmat, xpos = d.qvel, d.act, d.ctrl, d.qfrc_passive, d.xmat, d.xpos
+        kernel = self.actuators
+        omega_in, commands_in, air_in, height_in, air_c_in, p_in = kernel.inputs
+        p_in[:] = self.vehicle.p
+        force_out, drag_out, rate_out, body_out = kernel.outputs
+        rotor_idx, ctrl_idx = [int(a) for a in self.rotor_act], [int(a) for a in self.esc_ctrl]
+        air = self._air(air_in.reshape(n, 3), height_in, air_c_in)
+        act_dot = [0.0] * m.nu
+        apply_ft, body, in_air, dv = mujoco.mj_applyFT, self.body, self.in_air, self.root_dof
+        rows = list(zip(range(n), self.spins.tolist(), self.rotor_bodies, strict=True))
+        force, torque, world_force, spin = np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3)
+
+        def passive(_m: mujoco.MjModel, _d: mujoco.MjData) -> None:
+            omega_in[:] = act[rotor_idx]
+            commands_in[:] = ctrl[ctrl_idx]
+            if in_air:
+                air()
+            kernel.call()
+            rotation = xmat[body].reshape(3, 3)
+            forces, drag, speeds = force_out.reshape(n, 3), drag_out.tolist(), omega_in.tolist()
+            axial = self.split.rotor_axial
+            spin[:] = 0.0
+            for i, s, b in rows:
+                axis = xmat[b, 2::3]  # the rotor's axis in world
+                np.matmul(rotation, forces[i], out=force)
+                np.multiply(axis, -s * drag[i], out=torque)  # the air's drag on the rotor, against its spin
+                apply_ft(m, d, force, torque, xpos[b], b, qfrc)
+                np.add(spin, (axial * s * speeds[i]) * axis, out=spin)  # the spin's angular momentum, world
+                act_dot[rotor_idx[i]] = float(rate_out[i])
+            w = rotation @ qvel[dv + 3 : dv + 6]  # the carrier's angular velocity, world
+            apply_ft(m, d, np.zeros(3), -np.cross(w, spin), xpos[body], body, qfrc)
+            if in_air:
+                np.matmul(rotation, body_out, out=world_force)
+                apply_ft(m, d, world_force, np.zeros(3), d.subtree_com[body], body, qfrc)
+
+        def act_dyn(_m: mujoco.MjModel, _d: mujoco.MjData, i: int) -> float:
+            return act_dot[i]
+
+        return passive, act_dyn, [True]
 
     def callbacks(self) -> tuple[Callable, Callable, list[bool]]:
         """mjcb_passive evaluates the generated `actuators` kernel on the stage's rotor speeds, currents,
@@ -162,6 +233,8 @@ class MujocoPlant:
         With coupling "step", the loads and act_dot of each step's first stage are kept for its other stages (set
         the returned flag before each mj_step), as ctrl or xfrc_applied set once per step would be: first order,
         for comparison only."""
+        if self.first_order:
+            return self._first_order_callbacks()
         m, d, n = self.model, self.data, self.n
         qvel, act, ctrl, qfrc, xmat, xpos = d.qvel, d.act, d.ctrl, d.qfrc_passive, d.xmat, d.xpos
         hinge = [int(i) for i in self.hinge_dofs]
@@ -174,26 +247,15 @@ class MujocoPlant:
         force_out, drag_out, shaft_out, di_out, du_out, body_out, battery_out = kernel.outputs
         act_dot = [0.0] * m.nu
         apply_ft, multiply = mujoco.mj_applyFT, np.multiply
-        velocity = np.zeros(6)
         hub_air = air_in.reshape(n, 3)
         force, torque, axis, world_force = np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3)
         rows = list(zip(range(n), self.spins.tolist(), hinge, self.rotor_bodies, cur_idx, volt_idx, strict=True))
         held_force, held_torque, held_hinge = np.zeros((n, 3)), np.zeros((n, 3)), [0.0] * n
         fresh = [True]
         hold = self.coupling == "step"
-        spins, body, in_air, wind = self.spins, self.body, self.in_air, self.wind
-        body_kind = mujoco.mjtObj.mjOBJ_BODY
+        spins, body, in_air = self.spins, self.body, self.in_air
 
-        def air() -> None:
-            """Air velocities (carrier axes) at the hubs and the centre of mass, and the hubs' heights."""
-            rotation = xmat[body].reshape(3, 3)
-            for i, b in enumerate(self.rotor_bodies):
-                mujoco.mj_objectVelocity(m, d, body_kind, b, velocity, 0)  # world axes, at the hub
-                hub_air[i] = rotation.T @ (velocity[3:] - wind)
-                height_in[i] = xpos[b][2]
-            mujoco.mj_objectVelocity(m, d, body_kind, body, velocity, 0)
-            centre = d.subtree_com[body] - xpos[body]
-            air_c_in[:] = rotation.T @ (velocity[3:] + np.cross(velocity[:3], centre) - wind)
+        air = self._air(hub_air, height_in, air_c_in)
 
         def passive(_m: mujoco.MjModel, _d: mujoco.MjData) -> None:
             if hold and not fresh[0]:

@@ -1,5 +1,6 @@
-"""The MuJoCo target: the vehicle as MJCF (a free carrier body, one hinged disc per rotor) whose bodies add up to
-the derived composite at the frame's parameters. The runtime resets the bodies from its own parameter vector."""
+"""The MuJoCo target: the vehicle as MJCF (a free carrier body, one hinged disc per rotor, welded for a first-order
+rotor) whose bodies add up to the derived composite at the frame's parameters. The runtime resets the bodies from
+its own parameter vector."""
 
 from __future__ import annotations
 
@@ -71,6 +72,7 @@ def render(ctx: EmitContext, _: Files) -> Files:
         arms=arms,
         rotors=rotors,
         battery=frame.layout.battery,
+        first_order=frame.layout.first_order,
     )
     return {f"{ctx.prefix}.xml": text.encode()}
 
