@@ -220,7 +220,8 @@ def test_a_map_without_units_or_axes_is_one_line_exit_2(tmp_path: Path, edit, ke
 
 
 def test_the_study_out_flies_the_fitted_frame_drawn_from_its_uncertainty(tmp_path: Path) -> None:
-    """--study-out: a study of the fitted frame whose draws have the fit's values and 1σ (truncated at ±4σ)."""
+    """--study-out: a study of the fitted frame whose draws have the fit's values and 1σ (truncated at ±4σ) and its
+    correlation ([correlation], flown as a Gaussian copula)."""
     from quadsym.runtime.spec.study import load_study
     from quadsym.runtime.study.sampling import draws
 
@@ -236,6 +237,11 @@ def test_the_study_out_flies_the_fitted_frame_drawn_from_its_uncertainty(tmp_pat
         assert abs(values.mean() - e.value) < 4 * e.std / np.sqrt(len(values))
         assert values.std() == pytest.approx(e.std, rel=0.05)  # a normal cut at ±4σ keeps 99.9 % of its σ
         assert values.min() >= e.value - 4 * e.std and values.max() <= e.value + 4 * e.std
+    # drawn jointly, correlated as the fit found them
+    assert study.correlation is not None and study.correlation.keys == ("propeller.k_F", "propeller.k_m")
+    assert study.correlation.matrix[0][1] == pytest.approx(fit.correlation[0][1], abs=1e-12)
+    pair = np.array([[d.values[v.key][0] for v in study.varies] for d in drawn])
+    assert np.corrcoef(pair.T)[0, 1] == pytest.approx(fit.correlation[0][1], abs=0.05)
 
 
 def test_a_study_out_that_would_replace_an_input_is_refused(tmp_path: Path) -> None:

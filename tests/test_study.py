@@ -492,3 +492,83 @@ def test_sweep_html_needs_kept_runs(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--html", str(page)]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "keep.runs" in err and not page.exists() and not (tmp_path / "out").exists()
+
+
+CORRELATED = """
+name = "joint"
+scenario = "short.toml"
+runs = 4000
+seed = 3
+
+[[vary]]
+key = "body.mass"
+dist = "normal"
+std = 0.1
+
+[[vary]]
+key = "motor.R"
+dist = "truncnormal"
+std = 0.01
+low = 0.13
+high = 0.17
+
+[[vary]]
+key = "propeller.k_F"
+dist = "normal"
+std = 1e-7
+
+[correlation]
+keys = ["body.mass", "motor.R", "propeller.k_F"]
+matrix = [[1.0, 0.8, -0.5], [0.8, 1.0, 0.0], [-0.5, 0.0, 1.0]]
+"""
+
+
+def test_a_correlation_joins_the_draws_and_keeps_each_distribution(tmp_path: Path) -> None:
+    """[correlation] as a Gaussian copula over 4,000 runs: the sample correlations within 0.04 of the matrix's (the
+    truncated normal's a little less than its normal score's), each key's mean and σ its own; runs keep their
+    numbers whatever other runs are drawn beside them."""
+    (tmp_path / "short.toml").write_text(SHORT_SCENARIO)
+    path = tmp_path / "joint.toml"
+    path.write_text(CORRELATED)
+    study = load_study(path)
+    drawn = sampling.draws(study, list(range(4000)))
+    values = np.array([[d.values[v.key][0] for v in study.varies] for d in drawn])
+    r = np.corrcoef(values.T)
+    assert r[0, 1] == pytest.approx(0.8, abs=0.04) and r[0, 2] == pytest.approx(-0.5, abs=0.04)
+    assert abs(r[1, 2]) < 0.04
+    nominal = [v.nominal[0] for v in study.varies]
+    assert values[:, 0].std() == pytest.approx(0.1, rel=0.05) and values[:, 0].mean() == pytest.approx(
+        nominal[0], abs=0.01
+    )
+    assert 0.13 <= values[:, 1].min() and values[:, 1].max() <= 0.17
+    assert [d.values for d in sampling.draws(study, [7, 11])] == [drawn[7].values, drawn[11].values]
+
+
+@pytest.mark.parametrize(
+    ("edit", "problem"),
+    [
+        (("[0.8, 1.0, 0.0]", "[0.7, 1.0, 0.0]"), "symmetric"),
+        (
+            (
+                "[[1.0, 0.8, -0.5], [0.8, 1.0, 0.0], [-0.5, 0.0, 1.0]]",
+                "[[1.0, 0.99, -0.99], [0.99, 1.0, 0.0], [-0.99, 0.0, 1.0]]",
+            ),
+            "positive definite",
+        ),
+        (('"propeller.k_F"]', '"propeller.k_m"]'), "is not varied"),
+        (
+            ('dist = "truncnormal"\nstd = 0.01\nlow = 0.13\nhigh = 0.17', 'dist = "uniform"\nlow = 0.13\nhigh = 0.17'),
+            "uniform",
+        ),
+    ],
+)
+def test_a_bad_correlation_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str], edit, problem: str) -> None:  # noqa: ANN001
+    (tmp_path / "short.toml").write_text(SHORT_SCENARIO)
+    path = tmp_path / "joint.toml"
+    text = CORRELATED.replace(*edit)
+    assert text != CORRELATED
+    path.write_text(text)
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "correlation." in err and problem in err, err
+    assert not (tmp_path / "out").exists()

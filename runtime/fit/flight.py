@@ -405,6 +405,13 @@ def dispersion_text(fit: FlightFit, frame_out: Path, study_out: Path, scenario: 
     correlation = [
         f"{a:>14} " + " ".join(f"{fit.correlation[i][j]:+.3f}" for j in range(len(names))) for i, a in enumerate(names)
     ]
+    drawn = [names.index(v["name"]) for v in varies]  # the fitted numbers the study varies, in the fit's order
+    joint = None
+    if len(drawn) > 1:
+        matrix = np.array(fit.correlation)[np.ix_(drawn, drawn)]
+        matrix = (matrix + matrix.T) / 2
+        np.fill_diagonal(matrix, 1.0)
+        joint = {"names": [v["key"] for v in varies], "matrix": [[repr(float(x)) for x in row] for row in matrix]}
     return (
         environment()
         .get_template("dispersion.toml.j2")
@@ -420,5 +427,6 @@ def dispersion_text(fit: FlightFit, frame_out: Path, study_out: Path, scenario: 
             scenario=scenario,
             runs=runs,
             varies=varies,
+            joint=joint,
         )
     )

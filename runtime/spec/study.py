@@ -15,6 +15,8 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.spec.frame import FRAMES, Frame, parse_frame
 from quadsym.runtime.spec.options import Variant
@@ -41,7 +43,9 @@ DISTRIBUTIONS = {  # name: (required numbers, optional numbers)
 SCENARIO_SECTIONS = ("wind", "gust", "turbulence")  # what a study may vary of a scenario: its air
 STRUCTURAL = ("spin", "axis")  # rotor keys that change the generated code, not its parameters
 METRICS = ("table2", "altitude", "settling", "rotors", "battery", "crash")
-TOP_KEYS = ("name", "frame", "scenario", "model", "runs", "seed", "method", "substeps", "vary", "metrics", "keep")
+TOP_KEYS = ("name", "frame", "scenario", "model", "runs", "seed", "method", "substeps", "vary", "metrics", "keep",
+            "correlation")  # fmt: skip
+CORRELATED = ("normal", "truncnormal")  # the distributions a [correlation] may join
 
 
 @dataclass(frozen=True)
@@ -69,6 +73,15 @@ class Keep:
 
 
 @dataclass(frozen=True)
+class Correlation:
+    """[correlation]: the listed [[vary]] keys drawn jointly, their normal scores correlated as the matrix says (a
+    Gaussian copula: each key keeps its own distribution)."""
+
+    keys: tuple[str, ...]
+    matrix: tuple[tuple[float, ...], ...]
+
+
+@dataclass(frozen=True)
 class Study:
     name: str
     source: str
@@ -87,6 +100,7 @@ class Study:
     keep: Keep
     method: str | None = None  # the compiled loop's Runge–Kutta method (default: the scenario's)
     substeps: int | None = None
+    correlation: Correlation | None = None
 
     @property
     def grid(self) -> list[Vary]:
@@ -114,7 +128,7 @@ class Study:
                 code.update(path.name.encode() + b"\0" + path.read_bytes())
         payload = {
             "study": [self.variant.value, self.runs, self.seed, self.varies, self.windows, self.metrics, self.keep,
-                      self.method, self.substeps],
+                      self.method, self.substeps] + ([self.correlation] if self.correlation else []),
             "frame": self.frame_data,
             "scenario": self.scenario_data,
             "version": __version__,
@@ -168,13 +182,44 @@ def parse_study(data: dict[str, Any], source: str) -> Study:
         raise r.fail("vary", "a key is varied twice")
     windows, metrics = _metrics(r, data, scenario)
     keep = _keep(r, data, scenario, runs * math.prod(len(v.numbers["values"]) for v in varies if v.dist == "grid"))
+    correlation = _correlation(r, data, varies)
     study = Study(
         name, source, frame_data, str(frame_path), frame, scenario_data, str(scenario_path), scenario,
-        Variant(model), runs, seed, varies, windows, metrics, keep, method, substeps,
+        Variant(model), runs, seed, varies, windows, metrics, keep, method, substeps, correlation,
     )  # fmt: skip
     if study.total_runs > MAX_RUNS:
         raise r.fail("runs", f"runs × grid points = {study.total_runs} is more than {MAX_RUNS}")
     return study
+
+
+def _correlation(r: Reader, data: dict[str, Any], varies: tuple[Vary, ...]) -> Correlation | None:
+    """[correlation] keys = [...], matrix = [[...], ...]: symmetric, unit diagonal, positive definite; each key a
+    one-number [[vary]] of a normal or truncated normal."""
+    if "correlation" not in data:
+        return None
+    table = r.table(data, "correlation", ("keys", "matrix"))
+    keys = table.get("keys")
+    if not isinstance(keys, list) or len(keys) < 2 or not all(isinstance(k, str) for k in keys):
+        raise r.fail("correlation.keys", "must list two or more [[vary]] keys")
+    by_key = {v.key: v for v in varies}
+    for k in keys:
+        v = by_key.get(k)
+        if v is None or v.dist not in CORRELATED or v.size != 1:
+            why = "is not varied" if v is None else f"is a {v.dist} of {v.size} numbers"
+            raise r.fail("correlation.keys", f"{k!r} {why}: each must be one number drawn normal or truncnormal")
+    if len(set(keys)) != len(keys):
+        raise r.fail("correlation.keys", "a key is listed twice")
+    matrix = table.get("matrix")
+    n = len(keys)
+    rows_ok = isinstance(matrix, list) and all(isinstance(row, list) and len(row) == n for row in matrix)
+    if not rows_ok or len(matrix) != n:
+        raise r.fail("correlation.matrix", f"must be {n} rows of {n} numbers, one per key")
+    m = np.array([[r.real(x, "correlation.matrix") for x in row] for row in matrix])
+    if not np.allclose(m, m.T, rtol=0, atol=1e-12) or not np.allclose(np.diag(m), 1.0, rtol=0, atol=1e-12):
+        raise r.fail("correlation.matrix", "must be symmetric with ones on its diagonal")
+    if np.abs(m).max() > 1 or np.linalg.eigvalsh(m).min() <= 1e-12:
+        raise r.fail("correlation.matrix", "is not a correlation matrix (not positive definite)")
+    return Correlation(tuple(keys), tuple(tuple(float(x) for x in row) for row in m))
 
 
 def _scenario(r: Reader, path: Path) -> tuple[dict[str, Any], Scenario]:

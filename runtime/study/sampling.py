@@ -78,12 +78,42 @@ def draws(study: Study, runs: list[int]) -> list[Draw]:
                 values[v.key] = _draw(v, rng)
         seed = int(rng.integers(0, 2**63 - 1)) if study.scenario.turbulence is not None else None
         out.append(Draw(run, values, seed))
+    if study.correlation is not None and out:
+        correlate(study, out)
     for v in study.varies:
         if v.dist == "truncnormal" and out:
             mapped = truncnormal(v, np.array([d.values[v.key] for d in out]))
             for d, row in zip(out, mapped, strict=True):
                 d.values[v.key] = tuple(row)
     return out
+
+
+def correlate(study: Study, out: list[Draw]) -> None:
+    """[correlation] as a Gaussian copula: each listed key's draw as its normal score z (a normal's standardised
+    value, a truncated normal's uniform number through Φ⁻¹), the scores of each run multiplied by the matrix's
+    Cholesky factor, and mapped back; each key keeps its own distribution, the normals their correlation."""
+    from scipy.stats import norm
+
+    c = study.correlation
+    assert c is not None
+    varies = {v.key: v for v in study.varies}
+    factor = np.linalg.cholesky(np.array(c.matrix))
+    scores = np.empty((len(out), len(c.keys)))
+    for j, key in enumerate(c.keys):
+        v, values = varies[key], np.array([d.values[key][0] for d in out])
+        if v.dist == "normal":
+            scores[:, j] = (values - np.ravel(v.numbers.get("mean", v.nominal))[0]) / np.ravel(v.numbers["std"])[0]
+        else:
+            scores[:, j] = norm.ppf(values)
+    joint = scores @ factor.T
+    for j, key in enumerate(c.keys):
+        v = varies[key]
+        if v.dist == "normal":
+            mapped = np.ravel(v.numbers.get("mean", v.nominal))[0] + np.ravel(v.numbers["std"])[0] * joint[:, j]
+        else:
+            mapped = norm.cdf(joint[:, j])
+        for d, value in zip(out, mapped, strict=True):
+            d.values[key] = (float(value),)
 
 
 def draw(study: Study, run: int) -> Draw:
