@@ -48,7 +48,8 @@ RC_EVERY = 5  # frames between radio packets (200 Hz)
 LOW, HIGH, CENTRE = 1000, 1900, 1500  # µs: a switch low and high, a stick centred
 IDLE = 0.055  # Betaflight's motor output when armed at zero throttle (motor_idle 5.5 %)
 MIN_CHECK = 1050  # µs: the throttle stick below this is zero throttle
-ARM_WAIT = 30.0  # s for Betaflight's arming checks to pass
+ARM_WAIT = 20.0  # s of wall time for Betaflight's arming checks to pass (4.3–4.6 s here)
+ARM_ATTEMPTS = 2  # starts of the SITL before giving up: a start whose clock stalls is started again
 SEA_LEVEL = 101325.0  # Pa
 
 
@@ -125,6 +126,10 @@ class PilotLoop:
         self.integral = min(max(self.integral + error * dt, -2.0), 2.0)
         thr = self.hover + pilot.altitude_gain * error - pilot.velocity_gain * vz + pilot.integral_gain * self.integral
         return stick.roll, stick.pitch, min(max(thr, 0.0), 1.0), stick.yaw
+
+
+class NotArmed(Exception):
+    """Betaflight's arming checks did not pass in time."""
 
 
 @dataclass
@@ -237,19 +242,27 @@ def fly(
     pilot = PilotLoop(scenario, hover_stick(vehicle, highest))  # the throttle's feed-forward where it hovers
     angle = scenario.pilot.mode == "angle"
     session = Session()
-    link = Link()
-    try:
-        with running(binary):
-            link.msp = msp.Client(MSP_PORT)
-            link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(0, msp.ARM_BOX, 0, 1700, 2100))
-            if angle:
-                link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(1, msp.ANGLE_BOX, 1, 1700, 2100))
-            start = time.perf_counter()
-            _arm(physics, link, angle, session, start, say)
-            _flight(physics, link, pilot, scenario, angle, session)
-            session.wall = time.perf_counter() - start
-    finally:
-        link.close()
+    for attempt in range(1, ARM_ATTEMPTS + 1):
+        link = Link()
+        try:
+            with running(binary):
+                link.msp = msp.Client(MSP_PORT)
+                link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(0, msp.ARM_BOX, 0, 1700, 2100))
+                if angle:
+                    link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(1, msp.ANGLE_BOX, 1, 1700, 2100))
+                start = time.perf_counter()
+                try:
+                    _arm(physics, link, angle, session, start, say)
+                except NotArmed as exc:
+                    if attempt == ARM_ATTEMPTS:
+                        raise SimulationError(str(exc)) from None
+                    say(f"{exc}; starting Betaflight again")
+                    continue
+                _flight(physics, link, pilot, scenario, angle, session)
+                session.wall = time.perf_counter() - start
+                break
+        finally:
+            link.close()
     session.motor_packets = link.received
     meta = {"frame": vehicle.frame.name, "scenario": scenario.name, "method": "rk4", "autopilot": "betaflight"}
     return physics.flight(meta), session
@@ -278,8 +291,9 @@ def _arm(physics: Plant, link: Link, angle: bool, session: Session, start: float
         if msp.STATUS_EX in link.msp.answers:
             status = msp.status(link.msp.answers.pop(msp.STATUS_EX))
             switch = switch or not status.blocking
-        if frames * FRAME > ARM_WAIT:
-            raise SimulationError(f"Betaflight did not arm within {ARM_WAIT:g} s: {', '.join(status.blocking)}")
+        if time.perf_counter() - start > ARM_WAIT:
+            why = ", ".join(status.blocking) or "no arming flag set"
+            raise NotArmed(f"Betaflight did not arm within {ARM_WAIT:g} s ({why}; {link.received} motor packets)")
         _paced(start, frames)
     session.armed_after = frames * FRAME
     say(f"Betaflight armed after {session.armed_after:.1f} s (boot grace and gyro calibration)")
