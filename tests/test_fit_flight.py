@@ -394,3 +394,23 @@ def test_an_unknown_method_or_loss_is_one_line_exit_2(tmp_path: Path, flag: str,
     run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
     assert run.returncode == 2 and flag in run.stderr and value in run.stderr
     assert len(run.stderr.strip().splitlines()) == 1 and not list(tmp_path.iterdir())
+
+
+@pytest.mark.slow
+def test_output_error_fits_the_rotor_time_constants_or_says_it_cannot() -> None:
+    """The rotor lag is what output error sees and equation error does not: freeing tau_up and tau_down beside k_F
+    and k_m on the iris log, started 50 % and 40 % off, each comes within 30 % of the SDF's truth or is reported
+    weakly identified (issue 21; measured: tau_down −9.6 %, tau_up −75 % with a 1σ of 37 %, flagged), k_F within
+    1 % (+0.1 %)."""
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    data, vehicle = read_ddd(LOG), Vehicle.load("iris_gazebo")
+    truth = {n: vehicle.parameter(n) for n in ("tau_up", "tau_down")}
+    start = vehicle.with_parameters(tau_up=1.5 * truth["tau_up"], tau_down=0.6 * truth["tau_down"])
+    fit = fit_data(data, start, ["k_F", "k_m", "tau_up", "tau_down"], method="output", offset=2)
+    for name, value in truth.items():
+        e = fit.parameters[name]
+        assert abs(e.value / value - 1) < 0.3 or e.note == "weakly identified", (name, e.value, e.std)
+        if e.note:
+            assert any(name in note for note in fit.notes)
+    assert abs(fit.parameters["k_F"].value / K_F - 1) < 0.01
