@@ -1,8 +1,9 @@
-"""Output error over short windows (multiple shooting): each window of the log starts from the log's own state at
-its first row, and the derived model flies the logged commands across it (RK4, each command held over its sample);
-the velocity, attitude and body rates it predicts are compared with the logged ones. Short windows keep the
-prediction's drift (an unmodelled gust, an attitude estimate's error) from dominating; the whole window is one
-CasADi function whose exact Jacobian in the free parameters Gauss–Newton uses (docs/fitting.md)."""
+"""Output error over short windows (multiple shooting, each window's initial state taken from the log rather than
+estimated): each window of the log starts from the log's own state at its first row, and the derived model flies
+the logged commands across it (RK4, each command held over its sample); the velocity, attitude and body rates it
+predicts are compared with the logged ones. Short windows keep the prediction's drift (an unmodelled gust, an
+attitude estimate's error) from dominating; the whole window is one CasADi function whose exact Jacobian in the
+free parameters Gauss–Newton uses (docs/fitting.md)."""
 
 from __future__ import annotations
 
@@ -113,6 +114,11 @@ def problem(data: Any, vehicle: Any, free: list[int], omega: Any, seconds: float
     """The log's windows and the function that flies them; `omega(p)` gives the rotor speeds at every row."""
     s = vehicle.states
     w = windows(data.time, seconds)
+    if len(w.starts) == 0:
+        from quadsym.runtime.errors import InputError
+
+        why = f"output error needs {seconds:g} s of evenly spaced rows; the log has none"
+        raise InputError(data.source, "--method", why)
     rows = w.rows()
     after = rows[:, 1:]
     n = len(w.starts)
