@@ -414,3 +414,17 @@ def test_output_error_fits_the_rotor_time_constants_or_says_it_cannot() -> None:
         if e.note:
             assert any(name in note for note in fit.notes)
     assert abs(fit.parameters["k_F"].value / K_F - 1) < 0.01
+
+
+def test_output_error_on_a_log_shorter_than_a_window_is_refused() -> None:
+    import dataclasses
+
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    data = read_ddd(LOG)
+    short = dataclasses.replace(
+        data, rows=45, **{k: v[:45] for k, v in data.__dict__.items() if isinstance(v, np.ndarray)}
+    )
+    with pytest.raises(InputError, match="evenly spaced rows") as info:
+        fit_data(short, Vehicle.load("iris_gazebo"), ["k_F"], method="output", offset=0)
+    assert info.value.key == "--method"
