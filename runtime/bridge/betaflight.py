@@ -49,7 +49,8 @@ LOW, HIGH, CENTRE = 1000, 1900, 1500  # µs: a switch low and high, a stick cent
 IDLE = 0.055  # Betaflight's motor output when armed at zero throttle (motor_idle 5.5 %)
 MIN_CHECK = 1050  # µs: the throttle stick below this is zero throttle
 ARM_WAIT = 20.0  # s of wall time for Betaflight's arming checks to pass (4.3–4.6 s here)
-ARM_ATTEMPTS = 2  # starts of the SITL before giving up: a start whose clock stalls is started again
+ARM_ATTEMPTS = 3  # starts of the SITL before giving up: a start that stalls is started again
+MSP_WAIT = 5.0  # s for each MSP answer while configuring
 SEA_LEVEL = 101325.0  # Pa
 
 
@@ -246,14 +247,11 @@ def fly(
         link = Link()
         try:
             with running(binary):
-                link.msp = msp.Client(MSP_PORT)
-                link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(0, msp.ARM_BOX, 0, 1700, 2100))
-                if angle:
-                    link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(1, msp.ANGLE_BOX, 1, 1700, 2100))
                 start = time.perf_counter()
                 try:
+                    _configure(physics, link, angle)
                     _arm(physics, link, angle, session, start, say)
-                except NotArmed as exc:
+                except (NotArmed, SimulationError) as exc:  # a start that stalls (seen under a loaded CPU)
                     if attempt == ARM_ATTEMPTS:
                         raise SimulationError(str(exc)) from None
                     say(f"{exc}; starting Betaflight again")
@@ -266,6 +264,18 @@ def fly(
     session.motor_packets = link.received
     meta = {"frame": vehicle.frame.name, "scenario": scenario.name, "method": "rk4", "autopilot": "betaflight"}
     return physics.flight(meta), session
+
+
+def _configure(physics: Plant, link: Link, angle: bool) -> None:
+    """Over MSP: the arming switch on AUX1 and angle mode on AUX2, the vehicle's state sent while it answers."""
+    link.msp = msp.Client(MSP_PORT)
+
+    def pump() -> None:
+        link.exchange(state_packet(physics), None)
+
+    link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(0, msp.ARM_BOX, 0, 1700, 2100), MSP_WAIT, pump)
+    if angle:
+        link.msp.request(msp.SET_MODE_RANGE, msp.mode_range(1, msp.ANGLE_BOX, 1, 1700, 2100), MSP_WAIT, pump)
 
 
 def _paced(start: float, frames: int) -> bool:
