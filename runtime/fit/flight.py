@@ -237,16 +237,28 @@ def _check_free(vehicle, free: list[str]) -> None:  # noqa: ANN001
         raise InputError(str(vehicle.frame.source), "rotor_model.kind", 'fit flight needs kind = "first_order" for now')
 
 
-def huber_weights(wr: np.ndarray) -> np.ndarray:
-    """Huber's IRLS weights min(1, c/|r|) of scaled residuals (rows × channels), c = HUBER × each channel's
-    robust scatter (1.4826 × its median absolute deviation)."""
+def huber_threshold(wr: np.ndarray) -> np.ndarray:
+    """Huber's c of scaled residuals (rows × channels): HUBER × each channel's robust scatter (1.4826 × its median
+    absolute deviation)."""
     mad = np.median(np.abs(wr - np.median(wr, axis=0)), axis=0)
-    c = HUBER * np.maximum(1.4826 * mad, 1e-12)
+    return HUBER * np.maximum(1.4826 * mad, 1e-12)
+
+
+def huber_weights(wr: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Huber's IRLS weights min(1, c/|r|)."""
     return np.minimum(1.0, c / np.maximum(np.abs(wr), 1e-300))
 
 
-def _objective(wr: np.ndarray, loss: str, c: np.ndarray | None) -> float:
-    if loss == "l2" or c is None:
+def _robust(wr: np.ndarray, loss: str) -> tuple[np.ndarray, np.ndarray | None]:
+    """The IRLS weights of the loss at these residuals, and Huber's c (None for l2)."""
+    if loss != "huber":
+        return np.ones_like(wr), None
+    c = huber_threshold(wr)
+    return huber_weights(wr, c), c
+
+
+def _objective(wr: np.ndarray, c: np.ndarray | None) -> float:
+    if c is None:
         return float(np.sum(wr**2))
     a = np.abs(wr)
     return float(np.sum(np.where(a <= c, a**2, 2 * c * a - c**2)))  # Huber's ρ, doubled
@@ -264,18 +276,17 @@ def gauss_newton(evaluate: Any, p0: np.ndarray, k: list[int], iterations: int, l
     while done < iterations:
         done += 1
         wr = residual.reshape(-1, n_ch) * weights
-        robust = huber_weights(wr) if loss == "huber" else np.ones_like(wr)
-        c = HUBER * np.maximum(1.4826 * np.median(np.abs(wr - np.median(wr, axis=0)), axis=0), 1e-12)
+        robust, c = _robust(wr, loss)
         root = np.sqrt(robust * weights**2).reshape(-1)
         a, b = jac * root[:, None], residual.reshape(-1) * root
         scale = np.maximum(np.abs(p[k]), 1e-30)
         delta = np.linalg.lstsq(a * scale, b, rcond=None)[0] * scale
-        before, step = _objective(wr, loss, c), 1.0
+        before, step = _objective(wr, c), 1.0
         while step >= 1 / 64:
             trial = p.copy()
             trial[k] += step * delta
             t_res, t_jac, t_extra = evaluate(trial)
-            if _objective(t_res.reshape(-1, n_ch) * weights, loss, c) <= before:
+            if _objective(t_res.reshape(-1, n_ch) * weights, c) <= before:
                 break
             step /= 2
         if step < 1 / 64:
@@ -283,8 +294,7 @@ def gauss_newton(evaluate: Any, p0: np.ndarray, k: list[int], iterations: int, l
         p, residual, jac, extra = trial, t_res, t_jac, t_extra
         if np.all(np.abs(step * delta) <= TOLERANCE * scale):
             break
-    wr = residual.reshape(-1, n_ch) * weights
-    robust = huber_weights(wr) if loss == "huber" else np.ones_like(wr)
+    robust, _ = _robust(residual.reshape(-1, n_ch) * weights, loss)
     return p, done, residual, jac, extra, weights, robust
 
 

@@ -129,21 +129,22 @@ def problem(data: Any, vehicle: Any, free: list[int], omega: Any, seconds: float
     u = data.command[rows[:, :-1]].transpose(2, 1, 0).reshape(data.command.shape[1], -1, order="F")
     q_cols = data.quaternion[after].transpose(2, 1, 0).reshape(4, -1, order="F")
 
+    first = w.starts
+    x0 = np.zeros((n, len(s)))  # each window's start; only the rotor speeds depend on p
+    x0[:, s.indices(("vx", "vy", "vz"))] = data.velocity[first]
+    x0[:, s.indices(("qw", "qx", "qy", "qz"))] = data.quaternion[first]
+    x0[:, s.indices(("wx", "wy", "wz"))] = data.rates[first]
+    x0[:, s.index("z")] = 100.0  # out of any ground effect
+    rotors = s.family("omega")
+
     def evaluate(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        x0 = np.zeros((n, len(s)))
-        first = w.starts
-        x0[:, s.indices(("vx", "vy", "vz"))] = data.velocity[first]
-        x0[:, s.indices(("qw", "qx", "qy", "qz"))] = data.quaternion[first]
-        x0[:, s.indices(("wx", "wy", "wz"))] = data.rates[first]
-        x0[:, s.family("omega")] = omega(p)[first]
-        x0[:, s.index("z")] = 100.0  # out of any ground effect
+        x0[:, rotors] = omega(p)[first]
         out, jac, q = window(x0.T, u, q_cols, np.tile(p, (n, 1)).T, np.tile(p[free], (n, 1)).T)
         out = np.array(out).T.reshape(n, w.length - 1, 9)
         jac = np.array(jac).reshape(-1, len(free), n, order="F").transpose(2, 0, 1).reshape(-1, len(free))
         q = np.array(q).reshape(4, -1, n, order="F").transpose(2, 1, 0)
-        residual = measured - out
-        residual[..., 3:6] = -out[..., 3:6]
-        return residual, jac, q  # the Jacobian of the prediction, as Gauss–Newton takes it
+        # the measured attitude entries are 0: their residual is the predicted error's negative
+        return measured - out, jac, q  # the Jacobian of the prediction, as Gauss–Newton takes it
 
     return Problem(w, measured, data.quaternion[after], evaluate)
 
