@@ -100,20 +100,26 @@ def correlate(study: Study, out: list[Draw]) -> None:
     factor = np.linalg.cholesky(np.array(c.matrix))
     scores = np.empty((len(out), len(c.keys)))
     for j, key in enumerate(c.keys):
-        v, values = varies[key], np.array([d.values[key][0] for d in out])
-        if v.dist == "normal":
-            scores[:, j] = (values - np.ravel(v.numbers.get("mean", v.nominal))[0]) / np.ravel(v.numbers["std"])[0]
+        values = np.array([d.values[key][0] for d in out])
+        if varies[key].dist == "normal":
+            mean, std = _normal(varies[key])
+            scores[:, j] = (values - mean) / std if std > 0 else 0.0  # a constant key: its mean
         else:
             scores[:, j] = norm.ppf(values)
     joint = scores @ factor.T
     for j, key in enumerate(c.keys):
-        v = varies[key]
-        if v.dist == "normal":
-            mapped = np.ravel(v.numbers.get("mean", v.nominal))[0] + np.ravel(v.numbers["std"])[0] * joint[:, j]
+        if varies[key].dist == "normal":
+            mean, std = _normal(varies[key])
+            mapped = mean + std * joint[:, j]
         else:
             mapped = norm.cdf(joint[:, j])
         for d, value in zip(out, mapped, strict=True):
             d.values[key] = (float(value),)
+
+
+def _normal(v: Vary) -> tuple[float, float]:
+    """A one-number normal key's mean and σ."""
+    return float(np.ravel(v.numbers.get("mean", v.nominal))[0]), float(np.ravel(v.numbers["std"])[0])
 
 
 def draw(study: Study, run: int) -> Draw:
