@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from quadsym.runtime.errors import SimulationError
 
-SET_MODE_RANGE, STATUS_EX, EEPROM_WRITE = 35, 150, 250
+SET_MODE_RANGE, STATUS_EX = 35, 150
 ARM_BOX, ANGLE_BOX = 0, 1  # Betaflight's permanent box ids (msp_box.c)
 # the arming-disable flags in bit order (Betaflight 4.6, runtime_config.h)
 ARMING_FLAGS = ("NOGYRO", "FAILSAFE", "RXLOSS", "NOT_DISARMED", "BOXFAILSAFE", "RUNAWAY", "CRASH", "THROTTLE",
@@ -21,12 +21,17 @@ ARMING_FLAGS = ("NOGYRO", "FAILSAFE", "RXLOSS", "NOT_DISARMED", "BOXFAILSAFE", "
                 "FLIP_SWITCH", "ALT_HOLD_SW", "POS_HOLD_SW", "ARM_SWITCH")  # fmt: skip
 
 
-def frame(command: int, payload: bytes = b"") -> bytes:
-    """One MSP v1 request."""
+def checksum(command: int, payload: bytes) -> int:
+    """The XOR of the payload's size, the command and the payload."""
     check = len(payload) ^ command
     for byte in payload:
         check ^= byte
-    return b"$M<" + bytes([len(payload), command]) + payload + bytes([check])
+    return check
+
+
+def frame(command: int, payload: bytes = b"") -> bytes:
+    """One MSP v1 request."""
+    return b"$M<" + bytes([len(payload), command]) + payload + bytes([checksum(command, payload)])
 
 
 def mode_range(index: int, box: int, aux: int, low_us: int, high_us: int) -> bytes:
@@ -90,10 +95,7 @@ class Client:
                 return
             kind, payload, check = self.buffer[start + 2], self.buffer[start + 5 : end - 1], self.buffer[end - 1]
             self.buffer = self.buffer[end:]
-            expected = size ^ command
-            for byte in payload:
-                expected ^= byte
-            if expected == check:
+            if checksum(command, payload) == check:
                 self.answers[command] = payload if kind == ord(">") else b"!"
 
     def request(self, command: int, payload: bytes = b"", timeout: float = 2.0, pump: Callable[[], None] | None = None):  # noqa: ANN201
