@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import casadi as ca
 
+from quadsym.runtime.control.law import reciprocal
+
 BIG = 1e30
 
 
@@ -23,31 +25,34 @@ def _clip(value: ca.SX, low: ca.SX, high: ca.SX) -> ca.SX:
 
 def _shift_interval(t: ca.SX, direction: ca.SX, top: ca.SX, n: int) -> tuple[ca.SX, ca.SX]:
     """[low, high] of k with 0 ≤ t + k·direction ≤ top for every rotor (rotors that direction does not move
-    set no bound)."""
+    set no bound). Rotor i bounds k by (a − t_i)/d_i, with a = 0 and a = top in the order d_i's sign gives: as
+    c − t_i·r_i with r_i = 1/d_i and c = a·r_i, which depend on the parameters alone (the loops compute them once
+    a flight); a rotor that does not move has r_i = 0 and c = ∓BIG."""
     low, high = ca.SX(-BIG), ca.SX(BIG)
     for i in range(n):
         moves = ca.fabs(direction[i]) > 1e-12
-        to_zero = ca.if_else(moves, -t[i] / direction[i], 0)
-        to_top = ca.if_else(moves, (top - t[i]) / direction[i], 0)
-        lower, upper = ca.fmin(to_zero, to_top), ca.fmax(to_zero, to_top)
-        low = ca.if_else(moves, ca.fmax(low, lower), low)
-        high = ca.if_else(moves, ca.fmin(high, upper), high)
+        r = ca.if_else(moves, 1 / direction[i], 0)
+        up = direction[i] > 0
+        c_low = ca.if_else(moves, ca.if_else(up, 0, top * r), -BIG)
+        c_high = ca.if_else(moves, ca.if_else(up, top * r, 0), BIG)
+        tr = t[i] * r
+        low, high = ca.fmax(low, c_low - tr), ca.fmin(high, c_high - tr)
     return low, high
 
 
 def _roll_pitch_scale(moments: ca.SX, collective: ca.SX, top: ca.SX, n: int) -> ca.SX:
     """The largest λ ≤ 1 for which λ·moments fits inside [0, top] with some collective thrust: with ρ_i the
-    moments' thrust of rotor i per unit of its collective share, λ·(ρ_j − min ρ) ≤ top / c_j for every rotor j."""
+    moments' thrust of rotor i per unit of its collective share, λ·(ρ_j − min ρ) ≤ top / c_j for every rotor j,
+    so 1/λ = max(1, max_j (ρ_j − min ρ)·c_j / top): one division."""
     shares = [ca.fmax(collective[i], 1e-12) for i in range(n)]
     rho = [moments[i] / shares[i] for i in range(n)]
     lowest = rho[0]
     for r in rho[1:]:
         lowest = ca.fmin(lowest, r)
-    scale = ca.SX(1)
+    need = ca.SX(1)
     for j in range(n):
-        spread = rho[j] - lowest
-        scale = ca.fmin(scale, ca.if_else(spread > 1e-12, top / shares[j] / spread, 1))
-    return scale
+        need = ca.fmax(need, (rho[j] - lowest) * (shares[j] / top))
+    return reciprocal(need)
 
 
 def allocate(

@@ -166,6 +166,21 @@ def wrap(angle: ca.SX) -> ca.SX:
     return angle - 2 * math.pi * ca.floor((angle + math.pi) / (2 * math.pi))
 
 
+def reciprocal(positive: ca.SX) -> ca.SX:
+    """1/x of an x ≥ 0 (a norm), as a value of its own: CasADi folds y·(1/x) into y/x, a division for each y, and
+    |1/x|, the same number, stops that."""
+    import casadi as ca
+
+    return ca.fabs(1 / positive)
+
+
+def normalized(v: ca.SX) -> ca.SX:
+    """v / |v| with one division."""
+    import casadi as ca
+
+    return v * reciprocal(ca.norm_2(v))
+
+
 def tree_sum(terms: Sequence[Any]) -> Any:
     """The sum as a balanced tree of pairs: its additions log₂ n deep instead of n (C may not reassociate)."""
     if len(terms) <= 2:

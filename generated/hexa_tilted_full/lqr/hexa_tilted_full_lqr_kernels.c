@@ -2757,7 +2757,7 @@ int hexa_tilted_full_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, cas
   return 0;
 }
 
-/* hexa_tilted_full_lqr_kernel_controller_setup:(i0[59],i1[231])->(o0[4]) */
+/* hexa_tilted_full_lqr_kernel_controller_setup:(i0[59],i1[231],i2)->(o0[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[1]? arg[1][229] : 0;
@@ -2778,9 +2778,10 @@ int hexa_tilted_full_lqr_kernel_controller_setup(const casadi_real** arg, casadi
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-int hexa_tilted_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+int hexa_tilted_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   arg[1] = i1;
+  arg[2] = i2;
   res[0] = o0;
   return casadi_f4(arg, res, iw, w, mem);
 }
@@ -2798,7 +2799,7 @@ void hexa_tilted_full_lqr_kernel_controller_setup_incref(void) {
 void hexa_tilted_full_lqr_kernel_controller_setup_decref(void) {
 }
 
-casadi_int hexa_tilted_full_lqr_kernel_controller_setup_n_in(void) { return 2;}
+casadi_int hexa_tilted_full_lqr_kernel_controller_setup_n_in(void) { return 3;}
 
 casadi_int hexa_tilted_full_lqr_kernel_controller_setup_n_out(void) { return 1;}
 
@@ -2812,6 +2813,7 @@ const char* hexa_tilted_full_lqr_kernel_controller_setup_name_in(casadi_int i) {
   switch (i) {
     case 0: return "i0";
     case 1: return "i1";
+    case 2: return "i2";
     default: return 0;
   }
 }
@@ -2827,6 +2829,7 @@ const casadi_int* hexa_tilted_full_lqr_kernel_controller_setup_sparsity_in(casad
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s4;
+    case 2: return casadi_s5;
     default: return 0;
   }
 }
@@ -2839,7 +2842,7 @@ const casadi_int* hexa_tilted_full_lqr_kernel_controller_setup_sparsity_out(casa
 }
 
 int hexa_tilted_full_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -2847,7 +2850,7 @@ int hexa_tilted_full_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi
 }
 
 int hexa_tilted_full_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

@@ -151,12 +151,12 @@ static void hummingbird_full_lqr_dynamics_fast(const double *x, const double *u,
 /* controller in two parts (CasADi's extract_parametric): what depends on the parameters alone, once a flight;
  * the rest each call. */
 #define HUMMINGBIRD_FULL_LQR_NC_CONTROLLER 4
-static void hummingbird_full_lqr_controller_setup(const double *p, const double *k, double *c) {
-  const casadi_real *arg[2];
+static void hummingbird_full_lqr_controller_setup(const double *p, const double *k, const double *dt, double *c) {
+  const casadi_real *arg[3];
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real work[1];
-  hummingbird_full_lqr_kernel_controller_setup_unrolled(p, k, c, arg, res, iw, work, 0);
+  hummingbird_full_lqr_kernel_controller_setup_unrolled(p, k, dt, c, arg, res, iw, work, 0);
 }
 
 static void hummingbird_full_lqr_controller_fast(const double *x, const double *xc, const double *ref, const double *p, const double *k, const double *dt, const double *c, double *u, double *xc_next) {
@@ -380,7 +380,7 @@ int64_t hummingbird_full_lqr_simulate(const double *x0, double *xc, const double
   int i;
   if (n_periods % stride) return -1;
   hummingbird_full_lqr_dynamics_setup(p, c_plant);
-  hummingbird_full_lqr_controller_setup(pc, k, c_control);
+  hummingbird_full_lqr_controller_setup(pc, k, &period, c_control);
   for (i = 0; i < HUMMINGBIRD_FULL_LQR_NX; ++i) x[i] = x0[i];
   hummingbird_full_lqr_store(xs, 0, x, HUMMINGBIRD_FULL_LQR_NX);
   for (j = 0; j < n_periods; ++j) {
@@ -1878,7 +1878,7 @@ static void hummingbird_full_lqr_block(int64_t first, int64_t n_runs, const doub
     periods[v] = period;
     hummingbird_full_lqr_dynamics_setup(ps + run[v] * HUMMINGBIRD_FULL_LQR_NP, c_one);
     for (i = 0; i < HUMMINGBIRD_FULL_LQR_NC_DYNAMICS; ++i) c_plant[i * HUMMINGBIRD_FULL_LQR_LANES + v] = c_one[i];
-    hummingbird_full_lqr_controller_setup(pcs + run[v] * HUMMINGBIRD_FULL_LQR_NP, ks + run[v] * HUMMINGBIRD_FULL_LQR_NK, c_one);
+    hummingbird_full_lqr_controller_setup(pcs + run[v] * HUMMINGBIRD_FULL_LQR_NP, ks + run[v] * HUMMINGBIRD_FULL_LQR_NK, &period, c_one);
     for (i = 0; i < HUMMINGBIRD_FULL_LQR_NC_CONTROLLER; ++i) c_control[i * HUMMINGBIRD_FULL_LQR_LANES + v] = c_one[i];
     if (!failed[v]) hummingbird_full_lqr_unpack(xs + run[v] * samples * HUMMINGBIRD_FULL_LQR_NX, 0, x, v, HUMMINGBIRD_FULL_LQR_NX);
   }

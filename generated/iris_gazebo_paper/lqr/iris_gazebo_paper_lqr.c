@@ -114,12 +114,12 @@ static void iris_gazebo_paper_lqr_dynamics_fast(const double *x, const double *u
 /* controller in two parts (CasADi's extract_parametric): what depends on the parameters alone, once a flight;
  * the rest each call. */
 #define IRIS_GAZEBO_PAPER_LQR_NC_CONTROLLER 4
-static void iris_gazebo_paper_lqr_controller_setup(const double *p, const double *k, double *c) {
-  const casadi_real *arg[2];
+static void iris_gazebo_paper_lqr_controller_setup(const double *p, const double *k, const double *dt, double *c) {
+  const casadi_real *arg[3];
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real work[1];
-  iris_gazebo_paper_lqr_kernel_controller_setup_unrolled(p, k, c, arg, res, iw, work, 0);
+  iris_gazebo_paper_lqr_kernel_controller_setup_unrolled(p, k, dt, c, arg, res, iw, work, 0);
 }
 
 static void iris_gazebo_paper_lqr_controller_fast(const double *x, const double *xc, const double *ref, const double *p, const double *k, const double *dt, const double *c, double *u, double *xc_next) {
@@ -303,7 +303,7 @@ int64_t iris_gazebo_paper_lqr_simulate(const double *x0, double *xc, const doubl
   int i;
   if (n_periods % stride) return -1;
   iris_gazebo_paper_lqr_dynamics_setup(p, c_plant);
-  iris_gazebo_paper_lqr_controller_setup(pc, k, c_control);
+  iris_gazebo_paper_lqr_controller_setup(pc, k, &period, c_control);
   for (i = 0; i < IRIS_GAZEBO_PAPER_LQR_NX; ++i) x[i] = x0[i];
   iris_gazebo_paper_lqr_store(xs, 0, x, IRIS_GAZEBO_PAPER_LQR_NX);
   for (j = 0; j < n_periods; ++j) {
@@ -1390,7 +1390,7 @@ static void iris_gazebo_paper_lqr_block(int64_t first, int64_t n_runs, const dou
     periods[v] = period;
     iris_gazebo_paper_lqr_dynamics_setup(ps + run[v] * IRIS_GAZEBO_PAPER_LQR_NP, c_one);
     for (i = 0; i < IRIS_GAZEBO_PAPER_LQR_NC_DYNAMICS; ++i) c_plant[i * IRIS_GAZEBO_PAPER_LQR_LANES + v] = c_one[i];
-    iris_gazebo_paper_lqr_controller_setup(pcs + run[v] * IRIS_GAZEBO_PAPER_LQR_NP, ks + run[v] * IRIS_GAZEBO_PAPER_LQR_NK, c_one);
+    iris_gazebo_paper_lqr_controller_setup(pcs + run[v] * IRIS_GAZEBO_PAPER_LQR_NP, ks + run[v] * IRIS_GAZEBO_PAPER_LQR_NK, &period, c_one);
     for (i = 0; i < IRIS_GAZEBO_PAPER_LQR_NC_CONTROLLER; ++i) c_control[i * IRIS_GAZEBO_PAPER_LQR_LANES + v] = c_one[i];
     if (!failed[v]) iris_gazebo_paper_lqr_unpack(xs + run[v] * samples * IRIS_GAZEBO_PAPER_LQR_NX, 0, x, v, IRIS_GAZEBO_PAPER_LQR_NX);
   }

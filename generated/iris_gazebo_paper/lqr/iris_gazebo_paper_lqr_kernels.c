@@ -1476,7 +1476,7 @@ int iris_gazebo_paper_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* iris_gazebo_paper_lqr_kernel_controller_setup:(i0[36],i1[91])->(o0[4]) */
+/* iris_gazebo_paper_lqr_kernel_controller_setup:(i0[36],i1[91],i2)->(o0[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[1]? arg[1][89] : 0;
@@ -1497,9 +1497,10 @@ int iris_gazebo_paper_lqr_kernel_controller_setup(const casadi_real** arg, casad
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-int iris_gazebo_paper_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+int iris_gazebo_paper_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   arg[1] = i1;
+  arg[2] = i2;
   res[0] = o0;
   return casadi_f4(arg, res, iw, w, mem);
 }
@@ -1517,7 +1518,7 @@ void iris_gazebo_paper_lqr_kernel_controller_setup_incref(void) {
 void iris_gazebo_paper_lqr_kernel_controller_setup_decref(void) {
 }
 
-casadi_int iris_gazebo_paper_lqr_kernel_controller_setup_n_in(void) { return 2;}
+casadi_int iris_gazebo_paper_lqr_kernel_controller_setup_n_in(void) { return 3;}
 
 casadi_int iris_gazebo_paper_lqr_kernel_controller_setup_n_out(void) { return 1;}
 
@@ -1531,6 +1532,7 @@ const char* iris_gazebo_paper_lqr_kernel_controller_setup_name_in(casadi_int i) 
   switch (i) {
     case 0: return "i0";
     case 1: return "i1";
+    case 2: return "i2";
     default: return 0;
   }
 }
@@ -1546,6 +1548,7 @@ const casadi_int* iris_gazebo_paper_lqr_kernel_controller_setup_sparsity_in(casa
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s4;
+    case 2: return casadi_s5;
     default: return 0;
   }
 }
@@ -1558,7 +1561,7 @@ const casadi_int* iris_gazebo_paper_lqr_kernel_controller_setup_sparsity_out(cas
 }
 
 int iris_gazebo_paper_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -1566,7 +1569,7 @@ int iris_gazebo_paper_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casad
 }
 
 int iris_gazebo_paper_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

@@ -2484,7 +2484,7 @@ int octo_coax_x8_full_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* octo_coax_x8_full_lqr_kernel_controller_setup:(i0[47],i1[355])->(o0[4]) */
+/* octo_coax_x8_full_lqr_kernel_controller_setup:(i0[47],i1[355],i2)->(o0[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[1]? arg[1][353] : 0;
@@ -2505,9 +2505,10 @@ int octo_coax_x8_full_lqr_kernel_controller_setup(const casadi_real** arg, casad
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-int octo_coax_x8_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+int octo_coax_x8_full_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   arg[1] = i1;
+  arg[2] = i2;
   res[0] = o0;
   return casadi_f4(arg, res, iw, w, mem);
 }
@@ -2525,7 +2526,7 @@ void octo_coax_x8_full_lqr_kernel_controller_setup_incref(void) {
 void octo_coax_x8_full_lqr_kernel_controller_setup_decref(void) {
 }
 
-casadi_int octo_coax_x8_full_lqr_kernel_controller_setup_n_in(void) { return 2;}
+casadi_int octo_coax_x8_full_lqr_kernel_controller_setup_n_in(void) { return 3;}
 
 casadi_int octo_coax_x8_full_lqr_kernel_controller_setup_n_out(void) { return 1;}
 
@@ -2539,6 +2540,7 @@ const char* octo_coax_x8_full_lqr_kernel_controller_setup_name_in(casadi_int i) 
   switch (i) {
     case 0: return "i0";
     case 1: return "i1";
+    case 2: return "i2";
     default: return 0;
   }
 }
@@ -2554,6 +2556,7 @@ const casadi_int* octo_coax_x8_full_lqr_kernel_controller_setup_sparsity_in(casa
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s4;
+    case 2: return casadi_s5;
     default: return 0;
   }
 }
@@ -2566,7 +2569,7 @@ const casadi_int* octo_coax_x8_full_lqr_kernel_controller_setup_sparsity_out(cas
 }
 
 int octo_coax_x8_full_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -2574,7 +2577,7 @@ int octo_coax_x8_full_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casad
 }
 
 int octo_coax_x8_full_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

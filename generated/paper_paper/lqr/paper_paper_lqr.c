@@ -113,12 +113,12 @@ static void paper_paper_lqr_dynamics_fast(const double *x, const double *u, cons
 /* controller in two parts (CasADi's extract_parametric): what depends on the parameters alone, once a flight;
  * the rest each call. */
 #define PAPER_PAPER_LQR_NC_CONTROLLER 4
-static void paper_paper_lqr_controller_setup(const double *p, const double *k, double *c) {
-  const casadi_real *arg[2];
+static void paper_paper_lqr_controller_setup(const double *p, const double *k, const double *dt, double *c) {
+  const casadi_real *arg[3];
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real work[1];
-  paper_paper_lqr_kernel_controller_setup_unrolled(p, k, c, arg, res, iw, work, 0);
+  paper_paper_lqr_kernel_controller_setup_unrolled(p, k, dt, c, arg, res, iw, work, 0);
 }
 
 static void paper_paper_lqr_controller_fast(const double *x, const double *xc, const double *ref, const double *p, const double *k, const double *dt, const double *c, double *u, double *xc_next) {
@@ -342,7 +342,7 @@ int64_t paper_paper_lqr_simulate(const double *x0, double *xc, const double *ref
   int i;
   if (n_periods % stride) return -1;
   paper_paper_lqr_dynamics_setup(p, c_plant);
-  paper_paper_lqr_controller_setup(pc, k, c_control);
+  paper_paper_lqr_controller_setup(pc, k, &period, c_control);
   for (i = 0; i < PAPER_PAPER_LQR_NX; ++i) x[i] = x0[i];
   paper_paper_lqr_store(xs, 0, x, PAPER_PAPER_LQR_NX);
   for (j = 0; j < n_periods; ++j) {
@@ -1352,7 +1352,7 @@ static void paper_paper_lqr_block(int64_t first, int64_t n_runs, const double *x
     periods[v] = period;
     paper_paper_lqr_dynamics_setup(ps + run[v] * PAPER_PAPER_LQR_NP, c_one);
     for (i = 0; i < PAPER_PAPER_LQR_NC_DYNAMICS; ++i) c_plant[i * PAPER_PAPER_LQR_LANES + v] = c_one[i];
-    paper_paper_lqr_controller_setup(pcs + run[v] * PAPER_PAPER_LQR_NP, ks + run[v] * PAPER_PAPER_LQR_NK, c_one);
+    paper_paper_lqr_controller_setup(pcs + run[v] * PAPER_PAPER_LQR_NP, ks + run[v] * PAPER_PAPER_LQR_NK, &period, c_one);
     for (i = 0; i < PAPER_PAPER_LQR_NC_CONTROLLER; ++i) c_control[i * PAPER_PAPER_LQR_LANES + v] = c_one[i];
     if (!failed[v]) paper_paper_lqr_unpack(xs + run[v] * samples * PAPER_PAPER_LQR_NX, 0, x, v, PAPER_PAPER_LQR_NX);
   }

@@ -113,12 +113,12 @@ static void quad_x450_camera_paper_lqr_dynamics_fast(const double *x, const doub
 /* controller in two parts (CasADi's extract_parametric): what depends on the parameters alone, once a flight;
  * the rest each call. */
 #define QUAD_X450_CAMERA_PAPER_LQR_NC_CONTROLLER 4
-static void quad_x450_camera_paper_lqr_controller_setup(const double *p, const double *k, double *c) {
-  const casadi_real *arg[2];
+static void quad_x450_camera_paper_lqr_controller_setup(const double *p, const double *k, const double *dt, double *c) {
+  const casadi_real *arg[3];
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real work[1];
-  quad_x450_camera_paper_lqr_kernel_controller_setup_unrolled(p, k, c, arg, res, iw, work, 0);
+  quad_x450_camera_paper_lqr_kernel_controller_setup_unrolled(p, k, dt, c, arg, res, iw, work, 0);
 }
 
 static void quad_x450_camera_paper_lqr_controller_fast(const double *x, const double *xc, const double *ref, const double *p, const double *k, const double *dt, const double *c, double *u, double *xc_next) {
@@ -342,7 +342,7 @@ int64_t quad_x450_camera_paper_lqr_simulate(const double *x0, double *xc, const 
   int i;
   if (n_periods % stride) return -1;
   quad_x450_camera_paper_lqr_dynamics_setup(p, c_plant);
-  quad_x450_camera_paper_lqr_controller_setup(pc, k, c_control);
+  quad_x450_camera_paper_lqr_controller_setup(pc, k, &period, c_control);
   for (i = 0; i < QUAD_X450_CAMERA_PAPER_LQR_NX; ++i) x[i] = x0[i];
   quad_x450_camera_paper_lqr_store(xs, 0, x, QUAD_X450_CAMERA_PAPER_LQR_NX);
   for (j = 0; j < n_periods; ++j) {
@@ -1352,7 +1352,7 @@ static void quad_x450_camera_paper_lqr_block(int64_t first, int64_t n_runs, cons
     periods[v] = period;
     quad_x450_camera_paper_lqr_dynamics_setup(ps + run[v] * QUAD_X450_CAMERA_PAPER_LQR_NP, c_one);
     for (i = 0; i < QUAD_X450_CAMERA_PAPER_LQR_NC_DYNAMICS; ++i) c_plant[i * QUAD_X450_CAMERA_PAPER_LQR_LANES + v] = c_one[i];
-    quad_x450_camera_paper_lqr_controller_setup(pcs + run[v] * QUAD_X450_CAMERA_PAPER_LQR_NP, ks + run[v] * QUAD_X450_CAMERA_PAPER_LQR_NK, c_one);
+    quad_x450_camera_paper_lqr_controller_setup(pcs + run[v] * QUAD_X450_CAMERA_PAPER_LQR_NP, ks + run[v] * QUAD_X450_CAMERA_PAPER_LQR_NK, &period, c_one);
     for (i = 0; i < QUAD_X450_CAMERA_PAPER_LQR_NC_CONTROLLER; ++i) c_control[i * QUAD_X450_CAMERA_PAPER_LQR_LANES + v] = c_one[i];
     if (!failed[v]) quad_x450_camera_paper_lqr_unpack(xs + run[v] * samples * QUAD_X450_CAMERA_PAPER_LQR_NX, 0, x, v, QUAD_X450_CAMERA_PAPER_LQR_NX);
   }

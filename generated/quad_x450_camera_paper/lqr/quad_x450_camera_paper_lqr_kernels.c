@@ -1388,7 +1388,7 @@ int quad_x450_camera_paper_lqr_kernel_dynamics_fast_work_bytes(casadi_int *sz_ar
   return 0;
 }
 
-/* quad_x450_camera_paper_lqr_kernel_controller_setup:(i0[35],i1[131])->(o0[4]) */
+/* quad_x450_camera_paper_lqr_kernel_controller_setup:(i0[35],i1[131],i2)->(o0[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0;
   a0=arg[1]? arg[1][129] : 0;
@@ -1409,9 +1409,10 @@ int quad_x450_camera_paper_lqr_kernel_controller_setup(const casadi_real** arg, 
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-int quad_x450_camera_paper_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+int quad_x450_camera_paper_lqr_kernel_controller_setup_unrolled(const casadi_real* i0, const casadi_real* i1, const casadi_real* i2, casadi_real* o0, const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   arg[0] = i0;
   arg[1] = i1;
+  arg[2] = i2;
   res[0] = o0;
   return casadi_f4(arg, res, iw, w, mem);
 }
@@ -1429,7 +1430,7 @@ void quad_x450_camera_paper_lqr_kernel_controller_setup_incref(void) {
 void quad_x450_camera_paper_lqr_kernel_controller_setup_decref(void) {
 }
 
-casadi_int quad_x450_camera_paper_lqr_kernel_controller_setup_n_in(void) { return 2;}
+casadi_int quad_x450_camera_paper_lqr_kernel_controller_setup_n_in(void) { return 3;}
 
 casadi_int quad_x450_camera_paper_lqr_kernel_controller_setup_n_out(void) { return 1;}
 
@@ -1443,6 +1444,7 @@ const char* quad_x450_camera_paper_lqr_kernel_controller_setup_name_in(casadi_in
   switch (i) {
     case 0: return "i0";
     case 1: return "i1";
+    case 2: return "i2";
     default: return 0;
   }
 }
@@ -1458,6 +1460,7 @@ const casadi_int* quad_x450_camera_paper_lqr_kernel_controller_setup_sparsity_in
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s4;
+    case 2: return casadi_s5;
     default: return 0;
   }
 }
@@ -1470,7 +1473,7 @@ const casadi_int* quad_x450_camera_paper_lqr_kernel_controller_setup_sparsity_ou
 }
 
 int quad_x450_camera_paper_lqr_kernel_controller_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -1478,7 +1481,7 @@ int quad_x450_camera_paper_lqr_kernel_controller_setup_work(casadi_int *sz_arg, 
 }
 
 int quad_x450_camera_paper_lqr_kernel_controller_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

@@ -71,7 +71,8 @@ class Split:
     fast_function: ca.Function
 
 
-SPLIT = {"dynamics": ("p",), "controller": ("p", "k")}  # function: its parameter inputs
+SPLIT = {"dynamics": ("p",), "controller": ("p", "k", "dt")}  # for the loops: its inputs constant over a flight
+PARAMETERS = {"dynamics": ("p",), "controller": ("p", "k")}  # for the API: its parameter inputs
 
 
 def _kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec | None, f: ca.Function) -> Kernel:
@@ -126,7 +127,7 @@ def _api_kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec, name
     """An API function whose parameters' quantities divide more than once: their reciprocals first (one division
     each), then the function with products by them."""
     inputs, names = f.sx_in(), f.name_in()
-    constant = [names.index(n) for n in SPLIT[name]]
+    constant = [names.index(n) for n in PARAMETERS[name]]
     rebuilt = reciprocal_divisions(f, inputs, constant, min_uses=2)
     if rebuilt.r.nnz() == 0:
         return _plain_kernel(gen, config, spec, name, f)
@@ -138,7 +139,7 @@ def _api_kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec, name
     main = _kernel(gen, config, spec, kernel)
     reciprocals = _kernel(gen, config, None, setup)
     return dataclasses.replace(
-        main, reciprocals=reciprocals, n_reciprocals=rebuilt.r.nnz(), reciprocal_args=tuple(SPLIT[name])
+        main, reciprocals=reciprocals, n_reciprocals=rebuilt.r.nnz(), reciprocal_args=PARAMETERS[name]
     )
 
 
@@ -150,7 +151,7 @@ def kernels(ctx: EmitContext, config: CConfig) -> tuple[str, list[Kernel], list[
     for name, emitted in ctx.functions.items():
         if name in CASADI_ONLY or name not in ctx.api:
             continue
-        make = _api_kernel if name in SPLIT else _plain_kernel
+        make = _api_kernel if name in PARAMETERS else _plain_kernel
         out.append(make(gen, config, ctx.api[name], name, emitted.function))
     splits = [_split(gen, config, name, ctx.functions[name].function) for name in ctx.split]
     return gen.dump(), out, splits
