@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from quadsym.runtime.control.law import POSITION_COMMANDS, GainContext, Law, ModelView, clip
+from quadsym.runtime.control.law import POSITION_COMMANDS, GainContext, Law, ModelView, clip, normalized, reciprocal
 from quadsym.runtime.spec.quantities import NONNEGATIVE, POSITION_REFERENCES, POSITIVE, Bounds, Entry, Table
 
 if TYPE_CHECKING:
@@ -110,22 +110,23 @@ def build(view: ModelView) -> tuple[ca.SX, ca.SX]:
     horizontal = ca.sqrt(force[0] ** 2 + force[1] ** 2 + 1e-12)
     scale = ca.fmin(1, lift * ca.tan(g["tilt_max"]) / horizontal)  # the tilt bound keeps the lift
     force = ca.vertcat(force[0] * scale, force[1] * scale, lift)
-    b3 = force / ca.norm_2(force)
+    inverse_force = reciprocal(ca.norm_2(force))
+    b3 = force * inverse_force
     psi = r["psi_cmd"]
     b1c = ca.vertcat(ca.cos(psi), ca.sin(psi), 0)
     b2 = ca.cross(b3, b1c)
-    b2 = b2 / ca.norm_2(b2)
+    b2 = normalized(b2)
     b1 = ca.cross(b2, b3)
     rd = ca.horzcat(b1, b2, b3)
     rot = view.rotation()
     thrust = ca.dot(force, rot @ e3)
     # the desired rate from the path's jerk: ḃ3 of the feed-forward force m·j
     dforce = m * ref["j"]
-    db3 = (dforce - ca.dot(b3, dforce) * b3) / ca.norm_2(force)
+    db3 = (dforce - ca.dot(b3, dforce) * b3) * inverse_force
     omega_d = ca.vertcat(-ca.dot(db3, b2), ca.dot(db3, b1), r["psi_rate_cmd"] * b3[2])
     w = ca.vertcat(s["wx"], s["wy"], s["wz"])
     e_r = _vee_error(rd, rot)
-    e_w = w - rot.T @ rd @ omega_d
+    e_w = w - rot.T @ (rd @ omega_d)
     j = view.central_inertia()
     k_r = ca.vertcat(g["k_R_x"], g["k_R_y"], g["k_R_z"])
     k_w = ca.vertcat(g["k_W_x"], g["k_W_y"], g["k_W_z"])

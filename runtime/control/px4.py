@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from quadsym.runtime.control.law import POSITION_COMMANDS, GainContext, Law, ModelView, clip
+from quadsym.runtime.control.law import POSITION_COMMANDS, GainContext, Law, ModelView, clip, normalized, reciprocal
 from quadsym.runtime.spec.quantities import NONNEGATIVE, POSITION_REFERENCES, POSITIVE, Bounds, Entry, Table
 
 if TYPE_CHECKING:
@@ -125,23 +125,24 @@ def _low_pass(state: ca.SX, value: ca.SX, cutoff: ca.SX, dt: ca.SX) -> ca.SX:
 
 
 def _constrain_xy(v0: ca.SX, v1: ca.SX, top: ca.SX) -> ca.SX:
-    """ControlMath::constrainXY: v0 + v1 within |·| ≤ top, keeping v0 (the position P part) first."""
+    """ControlMath::constrainXY: v0 + v1 within |·| ≤ top, keeping v0 (the position P part) first. Its tests of
+    lengths are tests of squared lengths here, so that only the normalisations take a square root."""
     import casadi as ca
 
     eps = 1e-9
-    n0 = ca.sqrt(ca.sumsqr(v0) + eps)
-    n1 = ca.sqrt(ca.sumsqr(v1) + eps)
-    u1 = v1 / n1
+    s0 = ca.sumsqr(v0) + eps
+    v0_top = v0 * (reciprocal(ca.sqrt(s0)) * top)
+    u1 = v1 * reciprocal(ca.sqrt(ca.sumsqr(v1) + eps))
     m = ca.dot(u1, v0)
     c = ca.dot(v0, v0) - top**2
     s = -m + ca.sqrt(ca.fmax(m * m - c, 0))
     return ca.if_else(
-        ca.norm_2(v0 + v1) <= top,
+        ca.sumsqr(v0 + v1) <= top**2,
         v0 + v1,
         ca.if_else(
-            n0 >= top,
-            v0 / n0 * top,
-            ca.if_else(ca.norm_2(v1 - v0) < 1e-3, v0 / n0 * top, ca.if_else(n0 < 1e-3, u1 * top, v0 + s * u1)),
+            s0 >= top**2,
+            v0_top,
+            ca.if_else(ca.sumsqr(v1 - v0) < 1e-6, v0_top, ca.if_else(s0 < 1e-6, u1 * top, v0 + s * u1)),
         ),
     )
 
@@ -170,12 +171,14 @@ def position_control(view: ModelView, vel_dot: ca.SX) -> tuple[ca.SX, ca.SX, ca.
     error = vel_sp - vel
     acc = ref["a"] + error * kv + vel_int - vel_dot * kd
     # _accelerationControl: body z from (a_x, a_y, g), the tilt limit, the vertical thrust linear in a_z
-    body_z = ca.vertcat(acc[0], acc[1], G) / ca.norm_2(ca.vertcat(acc[0], acc[1], G))
-    cos_max = ca.cos(k["MPC_TILTMAX_AIR"])
-    rejected = ca.sqrt(body_z[0] ** 2 + body_z[1] ** 2 + 1e-12)
-    limited = ca.vertcat(ca.sin(k["MPC_TILTMAX_AIR"]) * body_z[:2] / rejected, cos_max)
-    body_z = ca.if_else(body_z[2] >= cos_max, body_z, limited)
-    collective = ca.fmax((hover + acc[2] * hover / G) / body_z[2], t_min)
+    length = ca.norm_2(ca.vertcat(acc[0], acc[1], G))
+    inverse = reciprocal(length)
+    body_z = ca.vertcat(acc[0], acc[1], G) * inverse
+    cos_max, sin_max = ca.cos(k["MPC_TILTMAX_AIR"]), ca.sin(k["MPC_TILTMAX_AIR"])
+    horizontal = ca.sqrt(acc[0] ** 2 + acc[1] ** 2 + 1e-12)  # |a_xy|; the tilt limit keeps its direction
+    within = body_z[2] >= cos_max
+    body_z = ca.if_else(within, body_z, ca.vertcat(acc[:2] * (sin_max * reciprocal(horizontal)), cos_max))
+    collective = ca.fmax((hover + acc[2] * hover / G) * ca.if_else(within, length / G, 1 / cos_max), t_min)
     thrust = body_z * collective
     # vertical anti-windup: no integration further into a thrust limit
     stuck = ca.logic_or(
@@ -183,11 +186,11 @@ def position_control(view: ModelView, vel_dot: ca.SX) -> tuple[ca.SX, ca.SX, ca.
     )
     error = ca.vertcat(error[0], error[1], ca.if_else(stuck, 0, error[2]))
     # saturation: vertical first, a horizontal margin kept
-    xy = ca.sqrt(thrust[0] ** 2 + thrust[1] ** 2 + 1e-18)
+    xy = collective * ca.if_else(within, horizontal * inverse, sin_max)  # |thrust_xy|, from body z's
     kept = ca.fmin(xy, k["MPC_THR_XY_MARG"])
     tz = ca.fmin(thrust[2], ca.sqrt(ca.fmax(t_max**2 - kept**2, 0)))
     xy_max = ca.sqrt(ca.fmax(t_max**2 - tz**2, 0))
-    scale = ca.if_else(xy > xy_max, xy_max / xy, 1)
+    scale = ca.if_else(xy > xy_max, xy_max * reciprocal(xy), 1)
     thrust = ca.vertcat(thrust[0] * scale, thrust[1] * scale, tz)
     # horizontal tracking anti-windup (Rundqwist 1990), only when less is produced than asked
     produced = thrust[:2] * (G / hover)
@@ -209,14 +212,20 @@ def _qconj(q: ca.SX) -> ca.SX:
     return ca.vertcat(q[0], -q[1:])
 
 
-def _qrotate(q: ca.SX, v: ca.SX) -> ca.SX:
-    return _qmul(_qmul(q, _vee(v)), _qconj(q))[1:]
-
-
-def _vee(v: ca.SX) -> ca.SX:
+def _dcm_x(q: ca.SX) -> ca.SX:
+    """Body x in the world of the unit quaternion q: R(q)'s first column."""
     import casadi as ca
 
-    return ca.vertcat(0, v)
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    return ca.vertcat(w * w + x * x - y * y - z * z, 2 * (x * y + w * z), 2 * (x * z - w * y))
+
+
+def _dcm_z(q: ca.SX) -> ca.SX:
+    """Body z in the world of the unit quaternion q: R(q)'s third column (Quatf::dcm_z)."""
+    import casadi as ca
+
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    return ca.vertcat(2 * (x * z + w * y), 2 * (y * z - w * x), w * w - x * x - y * y + z * z)
 
 
 def attitude_control(view: ModelView, thrust: ca.SX) -> ca.SX:
@@ -224,19 +233,19 @@ def attitude_control(view: ModelView, thrust: ca.SX) -> ca.SX:
     import casadi as ca
 
     s, r, k = view.x, view.ref, view.k
-    q = ca.vertcat(s["qw"], s["qx"], s["qy"], s["qz"])
-    q = q / ca.norm_2(q)
+    q = normalized(ca.vertcat(s["qw"], s["qx"], s["qy"], s["qz"]))
     # bodyzToAttitude: body z along the thrust, body x from the yaw setpoint's y_C
-    z_d = thrust / ca.norm_2(thrust)
+    z_d = normalized(thrust)
     psi = r["psi_cmd"]
-    x_d = ca.cross(ca.vertcat(-ca.sin(psi), ca.cos(psi), 0), z_d)
-    x_d = x_d / ca.norm_2(x_d)
-    # reduced attitude: the shortest rotation from the current thrust axis to the wanted one, then q
-    e_z = _qrotate(q, ca.vertcat(0, 0, 1))
-    tilt = ca.vertcat(1 + ca.dot(e_z, z_d), ca.cross(e_z, z_d))
-    q_red = _qmul(tilt / ca.norm_2(tilt), q)
+    x_d = normalized(ca.cross(ca.vertcat(-ca.sin(psi), ca.cos(psi), 0), z_d))
+    # reduced attitude: the shortest rotation from the current thrust axis to the wanted one, then q;
+    # |(1 + e·z, e × z)|² = 2·(1 + e·z) for unit e and z
+    e_z = _dcm_z(q)
+    cos_tilt = ca.dot(e_z, z_d)
+    tilt = ca.vertcat(1 + cos_tilt, ca.cross(e_z, z_d)) * reciprocal(ca.sqrt(2 * (1 + cos_tilt)))
+    q_red = _qmul(tilt, q)
     # the yaw left between the reduced and the wanted attitude, weighted by MC_YAW_WEIGHT
-    x_red = _qrotate(q_red, ca.vertcat(1, 0, 0))
+    x_red = _dcm_x(q_red)
     yaw = ca.atan2(ca.dot(ca.cross(x_red, x_d), z_d), ca.dot(x_red, x_d))
     w = k["MC_YAW_WEIGHT"]
     q_d = _qmul(q_red, ca.vertcat(ca.cos(w * yaw / 2), 0, 0, ca.sin(w * yaw / 2)))
@@ -244,7 +253,7 @@ def attitude_control(view: ModelView, thrust: ca.SX) -> ca.SX:
     e_q = 2 * ca.if_else(q_e[0] < 0, -1, 1) * q_e[1:]
     yaw_gain = ca.if_else(w > 1e-4, k["MC_YAW_P"] / ca.fmax(w, 1e-4), k["MC_YAW_P"])
     rate = e_q * ca.vertcat(k["MC_ROLL_P"], k["MC_PITCH_P"], yaw_gain)
-    rate = rate + _qrotate(_qconj(q), ca.vertcat(0, 0, 1)) * r["psi_rate_cmd"]
+    rate = rate + _dcm_z(_qconj(q)) * r["psi_rate_cmd"]  # the world's z in the body: R(q)ᵀ's third column
     top = ca.vertcat(k["MC_ROLLRATE_MAX"], k["MC_PITCHRATE_MAX"], k["MC_YAWRATE_MAX"])
     return clip(rate, -top, top)
 
