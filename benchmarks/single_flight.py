@@ -1,9 +1,10 @@
 """The 20 s paper flight against the Python alternative a user would write: one scipy.integrate.solve_ivp call
 over the whole flight (LSODA, rtol = atol = 1e-8) on the SymPy-lambdified right-hand side, the controller
-evaluated inside it (here the generated C controller, so the peer's cost is its integrator's, not a slow Python
-controller's). Each side's attitude error is against its own fine reference: Radau at 1e-11 for the peer's
-continuous loop, RK4 at h = 2e-5 s for quadsym's sampled one. quadsym's figure is the cheapest of its methods
-whose error is no larger than the peer's."""
+evaluated inside it: the paper law as a Python user writes it (benchmarks/numpy_controller.py), and beside it the
+generated C controller or the CasADi Function (so that the peer's cost is its integrator's alone). Each side's
+attitude error is against its own fine reference: Radau at 1e-11 for the peer's continuous loop, RK4 at
+h = 2e-5 s for quadsym's sampled one. quadsym's figure is the cheapest of its methods whose error is no larger
+than the peer's."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from benchmarks.numpy_controller import PaperController
 from benchmarks.scenario import lambdified_rhs
 from quadsym.runtime.flight.plan import plan
 from quadsym.runtime.flight.results import euler_angles
@@ -24,8 +26,8 @@ from quadsym.runtime.vehicle.vehicle import Vehicle
 def continuous_loop(
     vehicle: Vehicle, rhs, t_final: float, method: str, rtol: float, atol: float, controller_kind: str = "c"
 ):
-    """y = (x, xc): the controller on the state at every evaluation (the generated C through ctypes, or the
-    CasADi Function), its integral state as an ODE, the ground as a floor that stops sinking; the references
+    """y = (x, xc): the controller on the state at every evaluation (the generated C through ctypes, the CasADi
+    Function, or NumPy), its integral state as an ODE, the ground as a floor that stops sinking; the references
     piecewise constant in time."""
     scenario = load_scenario()
     p_plan = plan(vehicle, scenario)
@@ -38,6 +40,10 @@ def continuous_loop(
         import casadi as ca
 
         casadi_controller = ca.Function.load(str(p_plan.controller.library.folder / "controller.casadi"))
+    numpy_controller = None
+    if controller_kind == "numpy":
+        names = list(p_plan.controller.group("k").names)
+        numpy_controller = PaperController(vehicle, names, p_plan.k, scenario.period)
     s = vehicle.states
     z, vz = s.index("z"), s.index("vz")
     nx, period = len(s), scenario.period
@@ -46,7 +52,9 @@ def continuous_loop(
     def f(t: float, y: np.ndarray) -> np.ndarray:
         x_in[:], xc_in[:] = y[:nx], y[nx:]
         ref_in[:] = p_plan.refs[min(int(t / period + 1e-9), p_plan.n_periods - 1)]
-        if casadi_controller is None:
+        if numpy_controller is not None:
+            u_out[:], xc_out[:] = numpy_controller(y[:nx], y[nx:], ref_in)
+        elif casadi_controller is None:
             controller.call()
         else:
             u, xc = casadi_controller(x_in, xc_in, ref_in, p_in, k_in, dt_in)
@@ -88,26 +96,29 @@ def report() -> list[str]:
     vehicle = Vehicle.load()
     rhs = lambdified_rhs(vehicle)
     lines = ["single 20 s paper flight against one solve_ivp call (LSODA, rtol = atol = 1e-8, lambdified RHS)"]
-    fine, _, _ = continuous_loop(vehicle, rhs, 20.0, "Radau", 1e-11, 1e-11)
-    peer, peer_wall, nfev = continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8)
+    fine, _, _ = continuous_loop(vehicle, rhs, 20.0, "Radau", 1e-11, 1e-11, "numpy")
+    peer, peer_wall, nfev = continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8, "numpy")
     peer_error = float(np.degrees(np.abs(peer - fine)).max())
     lines.append(
-        f"  solve_ivp LSODA, controller the generated C: {peer_wall:.3f} s, {nfev} evaluations, attitude error"
+        f"  solve_ivp LSODA, controller in NumPy: {peer_wall:.3f} s, {nfev} evaluations, attitude error"
         f" {peer_error:.1e}° (vs Radau 1e-11)"
     )
+    _, c_wall, _ = continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8)
     _, casadi_wall, _ = continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8, "casadi")
-    lines.append(f"  the same, controller the CasADi Function: {casadi_wall:.3f} s")
+    lines.append(f"  the same, controller the generated C: {c_wall:.3f} s; the CasADi Function: {casadi_wall:.3f} s")
     flights = quadsym_flights(vehicle)
     for method, ms, error in flights:
         lines.append(
             f"  quadsym {method} h = 1 ms: {ms:.2f} ms, attitude error {error:.1e}°"
-            f" ({peer_wall * 1e3 / ms:,.0f}× / {casadi_wall * 1e3 / ms:,.0f}× faster)"
+            f" ({peer_wall * 1e3 / ms:,.0f}× / {c_wall * 1e3 / ms:,.0f}× / {casadi_wall * 1e3 / ms:,.0f}× faster)"
         )
     eligible = [(ms, method) for method, ms, error in flights if error <= peer_error]
     if eligible:
         ms, method = min(eligible)
+        ratio = peer_wall * 1e3 / ms
         lines.append(
-            f"  at no larger an error than the peer: {method}, {peer_wall * 1e3 / ms:,.0f}× faster than the"
-            f" C-controller peer, {casadi_wall * 1e3 / ms:,.0f}× than the CasADi one (goal ≥ 100×)"
+            f"  at no larger an error than the peer: {method}, {ratio:,.0f}× faster than the NumPy-controller peer"
+            f" (goal ≥ 150×: {'met' if ratio >= 150 else 'not met'}), {c_wall * 1e3 / ms:,.0f}× than the C-controller"
+            f" one, {casadi_wall * 1e3 / ms:,.0f}× than the CasADi one"
         )
     return lines

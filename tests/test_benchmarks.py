@@ -28,3 +28,38 @@ def test_the_machine_line_names_the_cpu_and_the_extensions_used() -> None:
     )
     assert ("avx512f" in second) == ("__AVX512F__" in macros.stdout)
     assert ("8 doubles" in second) == ("__AVX512F__" in macros.stdout)
+
+
+def test_the_numpy_peer_controller_is_the_paper_law() -> None:
+    """The benchmarks' NumPy controller (the peer a scipy user writes) gives the compiled paper law's commands and
+    integral, near hover and far from it (saturated rotors, the integral frozen, large yaw errors)."""
+    import numpy as np
+
+    from benchmarks.numpy_controller import PaperController
+    from quadsym.runtime import Vehicle, load_scenario
+    from quadsym.runtime.flight.plan import plan
+
+    vehicle = Vehicle.load()
+    p_plan = plan(vehicle, load_scenario())
+    hot = p_plan.controller.library.hot("controller")
+    x_in, xc_in, ref_in, p_in, k_in, dt_in = hot.inputs
+    p_in[:], k_in[:], dt_in[:] = vehicle.p, p_plan.k, 1e-3
+    mine = PaperController(vehicle, list(p_plan.controller.group("k").names), p_plan.k, 1e-3)
+    rng = np.random.default_rng(3)
+    x0, _ = vehicle.hover(2.0)
+    clipped = 0
+    for _ in range(300):
+        x = x0.copy()
+        x[:13] += rng.normal(0.0, rng.choice([0.01, 0.3, 1.0]), 13)
+        x[3:7] /= np.linalg.norm(x[3:7])
+        xc = rng.normal(0.0, 1.0, 1)
+        ref = np.array([rng.uniform(0.0, 4.0), *rng.normal(0.0, 0.3, 2), rng.uniform(-4.0, 4.0)])
+        x_in[:], xc_in[:], ref_in[:] = x, xc, ref
+        hot.call()
+        u, xc_next = mine(x, xc, ref)
+        theirs = hot.outputs[0]
+        # to round-off in thrust (∝ u² near zero, where the command's √ turns 1e-14 N into 1e-6)
+        assert np.abs(u**2 - theirs**2).max() < 1e-10 and np.abs(u - theirs).max() < 1e-5, (x, ref, u, theirs)
+        assert abs(xc_next[0] - hot.outputs[1][0]) < 1e-12
+        clipped += bool(np.any((u == 0.0) | (u == 1.0)))
+    assert clipped > 30  # the priorities and the command bounds were exercised
