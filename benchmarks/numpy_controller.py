@@ -5,6 +5,7 @@ gives the compiled controller's commands."""
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 
@@ -13,15 +14,18 @@ import sympy as sp
 
 from quadsym.derive.mechanics.trim import thrust_to_command
 from quadsym.derive.model import derive_model
+from quadsym.runtime.spec.options import Variant
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 BIG = 1e30
 
 
-def _command_map(vehicle: Vehicle) -> Callable[[float], float]:
-    model = derive_model(None, vehicle.manifest.variant)
+@functools.cache
+def _command_map(variant: Variant, p: tuple[float, ...]) -> Callable[[float], float]:
+    """Eq. 38's u(F) at the parameters p, lambdified once per model and parameters (the derivation takes seconds)."""
+    model = derive_model(None, variant)
     force, command = thrust_to_command(model)
-    return sp.lambdify([force], command.subs(dict(zip(model.p.symbols, vehicle.p.tolist(), strict=True))), "math")
+    return sp.lambdify([force], command.subs(dict(zip(model.p.symbols, p, strict=True))), "math")
 
 
 def _interval(t: list[float], d: list[float], top: float) -> tuple[float, float]:
@@ -45,7 +49,7 @@ class PaperController:
         self.per_collective, self.per_yaw = inverse[:, 0].tolist(), inverse[:, 3].tolist()
         self.per_moment = inverse[:, 1:3].tolist()
         self.shares = [max(c, 1e-12) for c in self.per_collective]
-        self.command = _command_map(vehicle)
+        self.command = _command_map(vehicle.manifest.variant, tuple(vehicle.p.tolist()))
 
     def attitude(self, x: list[float]) -> tuple[float, float, float]:
         s = self.s

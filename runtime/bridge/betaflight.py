@@ -63,13 +63,11 @@ def state_packet(plant: Plant) -> bytes:
     """The fdm packet of the plant's state (ENU/FLU converted to Betaflight's NED/FRD by axes' matrices; the hot
     path of a real-time loop, so plain floats where numpy's small-array calls cost more than the arithmetic)."""
     x, ix = plant.x, plant.ix
-    w, x_, y, z = (axes.ATTITUDE @ x[ix["q"]]).tolist()
-    scale = (1.0 if w >= 0 else -1.0) / math.sqrt(w * w + x_ * x_ + y * y + z * z)
     return STATE.pack(
         0.0,  # constant: Betaflight's clock stays on its wall time
         *(axes.BODY @ x[ix["w"]]).tolist(),
         *(-plant.specific_force()).tolist(),
-        w * scale, x_ * scale, y * scale, z * scale,
+        *axes.attitude(x[ix["q"]]).tolist(),
         *(axes.WORLD @ x[ix["v"]]).tolist(),
         *(axes.WORLD @ x[ix["p"]]).tolist(),
         pressure(float(x[ix["p"][2]])),

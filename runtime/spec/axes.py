@@ -44,8 +44,13 @@ def product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def unit(q: np.ndarray) -> np.ndarray:
-    """Quaternions (…, 4) normalised, with w ≥ 0 (q and −q are one attitude)."""
+    """Quaternions (…, 4) normalised, with w ≥ 0 (q and −q are one attitude); one quaternion in plain floats (a
+    bridge's hot path, where numpy's small-array calls would cost more than the arithmetic)."""
     q = np.asarray(q, dtype=float)
+    if q.ndim == 1:
+        w, x, y, z = q.tolist()
+        n = math.sqrt(w * w + x * x + y * y + z * z) * (1.0 if w >= 0 else -1.0)
+        return np.array([w / n, x / n, y / n, z / n])
     q = q / np.linalg.norm(q, axis=-1, keepdims=True)
     return np.where(q[..., :1] < 0, -q, q)
 
