@@ -71,8 +71,8 @@ class Split:
     fast_function: ca.Function
 
 
-SPLIT = {"dynamics": ("p",), "controller": ("p", "k", "dt")}  # for the loops: its inputs constant over a flight
-PARAMETERS = {"dynamics": ("p",), "controller": ("p", "k")}  # for the API: its parameter inputs
+PARAMETERS = {"dynamics": ("p",), "controller": ("p", "k")}  # for the API: a function's parameter inputs
+SPLIT = PARAMETERS | {"controller": (*PARAMETERS["controller"], "dt")}  # for the loops: its inputs constant a flight
 
 
 def _kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec | None, f: ca.Function) -> Kernel:
