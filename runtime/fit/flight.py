@@ -195,6 +195,12 @@ def fit_flight(
         problem = output_error.problem(data, vehicle, k, speeds)
         evaluate = problem.evaluate
         names = output_error.CHANNELS
+
+        def outcome(residual: np.ndarray, extra: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            """(measured, predicted, their times) of the fitted windows."""
+            shaped = residual.reshape(problem.measured.shape)
+            measured, pred = output_error.channels_of(problem, shaped, extra, vehicle)
+            return measured, pred, data.time[output_error.sample_rows(problem)]
     else:
         x, r_cols, measured = _samples(data, states, omega[commands])
         many = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]]).map(data.rows)
@@ -205,13 +211,13 @@ def fit_flight(
             return measured - np.array(pred).T, jac, None
 
         names = CHANNELS
+
+        def outcome(residual: np.ndarray, _: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            return measured, measured - residual, data.time
+
     p, done, residual, jac, extra, weights, robust = gauss_newton(evaluate, p0, k, iterations, loss)
     residual = residual.reshape(-1, len(names))
-    if method == "output":
-        measured, pred = output_error.channels_of(problem, residual.reshape(problem.measured.shape), extra, vehicle)
-        sample_time = data.time[output_error.sample_rows(problem)]
-    else:
-        pred, sample_time = measured - residual, data.time
+    measured, pred, sample_time = outcome(residual, extra)
     fit = _summary(data, vehicle, free, p0, p, residual, jac, weights, robust, method)
     fit.iterations, fit.time_offset = done, offset * float(np.median(np.diff(data.time)))
     fit.measured, fit.predicted, fit.channel_names, fit.sample_time = measured, pred, names, sample_time
