@@ -13,10 +13,10 @@ from quadsym.runtime.errors import SimulationError
 from quadsym.runtime.flight.plan import stable_substeps
 from quadsym.runtime.flight.results import Flight, battery_outputs, euler_angles
 from quadsym.runtime.spec import axes
+from quadsym.runtime.spec.quantities import RIGID_BODY_STATES
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 RK4 = 0  # the compiled loops' method index for classical RK4
-SLICES = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"), "w": ("wx", "wy", "wz")}
 
 
 @dataclass
@@ -47,7 +47,7 @@ class Plant:
         self._ground = vehicle.library.hot("ground")
         self._substeps: dict[float, int] = {}
         names = vehicle.states
-        self.ix = {k: [names.index(n) for n in v] for k, v in SLICES.items()}
+        self.ix = {k: [names.index(n) for n in v] for k, v in RIGID_BODY_STATES.items()}
         self.omega = [names.index(n) for n in names.names if n.startswith("omega_")]
         self.reset()
 

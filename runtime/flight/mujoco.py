@@ -29,6 +29,7 @@ import numpy as np
 
 from quadsym.runtime.errors import SimulationError
 from quadsym.runtime.spec.mass import MassSplit, axis_quaternion, mass_split
+from quadsym.runtime.spec.quantities import RIGID_BODY_STATES
 from quadsym.runtime.vehicle.vehicle import Vehicle
 
 
@@ -119,8 +120,7 @@ class MujocoPlant:
     def _state_indices(self) -> dict[str, np.ndarray]:
         """Where each part of MuJoCo's state sits in the model's state vector (looked up once)."""
         s = self.states
-        named = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"), "w": ("wx", "wy", "wz")}
-        out = {k: np.array(s.indices(v), dtype=int) for k, v in named.items()}
+        out = {k: np.array(s.indices(v), dtype=int) for k, v in RIGID_BODY_STATES.items()}
         families = ("omega",) if self.first_order else ("omega", "i", "U")
         out |= {k: np.array(s.family(k), dtype=int) for k in families}
         out |= {k: np.zeros(0, dtype=int) for k in ("i", "U") if k not in out}

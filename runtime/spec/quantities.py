@@ -277,6 +277,10 @@ STATES = Table(
     ),
 )
 
+# the rigid body's parts of the state, by name: position, velocity (world), attitude quaternion, body rate
+RIGID_BODY_STATES = {"p": ("x", "y", "z"), "v": ("vx", "vy", "vz"), "q": ("qw", "qx", "qy", "qz"),
+                     "w": ("wx", "wy", "wz")}  # fmt: skip
+
 INPUTS = Table("u", "input", "Inputs", (Entry("u_{i}", "1", "ESC {i} command", UNIT_INTERVAL),))
 
 DISTURBANCES = Table(
