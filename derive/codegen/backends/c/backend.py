@@ -59,7 +59,7 @@ class Table:
 @dataclass(frozen=True)
 class Split:
     """A function in two kernels, for the loops: `setup` of what depends on the parameters alone (once a flight),
-    `fast` of the rest given those constants c."""
+    by CasADi; `fast` of the rest given those constants c, printed by lanes.py for one vehicle."""
 
     name: str
     setup_args: tuple[str, ...]
@@ -67,7 +67,7 @@ class Split:
     fast_out: tuple[str, ...]
     n_constants: int
     setup: Kernel
-    fast: Kernel
+    fast: lanes.LanesFunction
     fast_function: ca.Function
 
 
@@ -105,14 +105,15 @@ def _split(gen: ca.CodeGenerator, config: CConfig, name: str, f: ca.Function) ->
     c, values = ca.vertcat(c, rebuilt.r), ca.vertcat(values, *[1 / d for d in denominators])
     setup = ca.Function(config.kernel(f"{name}_setup"), params, [values])
     fast = ca.Function(config.kernel(f"{name}_fast"), [*inputs, c], rebuilt.outputs)
+    printed = lanes.lanes_function(fast, f"{name}_fast", None, config.real, [*names, "c"], f.name_out())
     return Split(
         name,
         tuple(SPLIT[name]),
-        tuple((f"const {config.real} *", n) for n in names),
+        tuple((f"const {config.real} *restrict ", n) for n in names),
         tuple(f.name_out()),
         c.nnz(),
         _kernel(gen, config, None, setup),
-        _kernel(gen, config, None, fast),
+        printed,
         fast,
     )
 
@@ -174,7 +175,7 @@ def batch_lanes(ctx: EmitContext, config: CConfig, splits: list[Split]) -> dict[
 def tables(kernels: list[Kernel], splits: list[Split]) -> list[Table]:
     """Every kernel's table of constants (none in double precision), in the order the kernels were written."""
     every = [k for kernel in kernels for k in (kernel.reciprocals, kernel) if k is not None]
-    every += [k for s in splits for k in (s.setup, s.fast)]
+    every += [s.setup for s in splits]
     out = []
     for k in every:
         if not k.constants:
