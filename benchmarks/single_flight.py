@@ -92,6 +92,27 @@ def quadsym_flights(vehicle: Vehicle) -> list[tuple[str, float, float]]:
     return out
 
 
+def around_loop(vehicle: Vehicle, repeats: int = 15) -> tuple[float, float, float]:
+    """ms of simulate()'s work around its compiled loop at RK3 h = 1 ms, as simulate does it: plan, the loop,
+    then the results (Euler angles included), each right after the other so that the caches are as the loop leaves
+    them. The best of `repeats` for plan, results, and the loop."""
+    from quadsym.runtime.flight.loop import compiled_closed_loop
+    from quadsym.runtime.flight.results import flight
+
+    setting = dataclasses.replace(load_scenario(), substeps=1, method="rk3")
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        p_plan = dataclasses.replace(plan(vehicle, setting), method=RK_METHODS.index("rk3"))
+        planned = time.perf_counter()
+        periods = compiled_closed_loop(vehicle, p_plan)
+        flown = time.perf_counter()
+        flight(vehicle, p_plan, periods, True, {"frame": "paper", "scenario": "paper", "method": "rk3"})
+        times.append((planned - start, time.perf_counter() - flown, flown - planned))
+    best = np.min(np.array(times), axis=0) * 1e3
+    return float(best[0]), float(best[1]), float(best[2])
+
+
 def report() -> list[str]:
     vehicle = Vehicle.load()
     rhs = lambdified_rhs(vehicle)
@@ -112,6 +133,11 @@ def report() -> list[str]:
             f"  quadsym {method} h = 1 ms: {ms:.2f} ms, attitude error {error:.1e}°"
             f" ({peer_wall * 1e3 / ms:,.0f}× / {c_wall * 1e3 / ms:,.0f}× / {casadi_wall * 1e3 / ms:,.0f}× faster)"
         )
+    planned, results, looped = around_loop(vehicle)
+    lines.append(
+        f"  simulate() around its compiled loop (RK3, loop {looped:.2f} ms): plan {planned:.2f} ms + results"
+        f" {results:.2f} ms = {planned + results:.2f} ms (goal ≤ 1 ms)"
+    )
     eligible = [(ms, method) for method, ms, error in flights if error <= peer_error]
     if eligible:
         ms, method = min(eligible)

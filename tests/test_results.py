@@ -147,3 +147,49 @@ def test_the_paper_scenario_flies_as_figure_5() -> None:
     table = table2(flight, flight)
     assert table["pitch"]["analytical"]["max_error"] < 2.0
     assert 1.0 < table["yaw"]["analytical"]["max_error"] < 6.0  # the Z-Y-X coupling of the roll and pitch steps
+
+
+def test_the_unwrap_is_numpys_to_the_bit() -> None:
+    """results.unwrap skips np.unwrap's work where no step reaches π; wraps, ties at ±π and -0.0 as numpy has them."""
+    from quadsym.runtime.flight.results import unwrap
+
+    rng = np.random.default_rng(3)
+    for shape in ((2001, 3), (4, 300, 3), (1, 3)):
+        for scale in (1e-3, 1.0, 3.0, 8.0):
+            angles = np.mod(np.cumsum(rng.normal(0.0, scale, shape), axis=-2) + np.pi, 2 * np.pi) - np.pi
+            angles.flat[::5] = -0.0
+            assert unwrap(angles, -2).tobytes() == np.unwrap(angles, axis=-2).tobytes()
+    ties = np.array([[0.0], [np.pi], [0.0], [-np.pi], [2 * np.pi], [-3 * np.pi]])
+    assert unwrap(ties, 0).tobytes() == np.unwrap(ties, axis=0).tobytes()
+    assert np.abs(np.diff(unwrap(np.array([[3.1], [-3.1]]), 0)[:, 0])) < 0.1  # a wrap through ±π is undone
+
+
+def test_references_and_samples_are_the_per_period_definition() -> None:
+    """Each period's reference is the last command (in the file's order) that started by the period's start; the
+    samples' rows are those of periods 0, stride, 2·stride, ... and the last period."""
+    import dataclasses
+
+    from quadsym.runtime.flight.commands import COMMAND, _start, references
+    from quadsym.runtime.flight.plan import plan
+    from quadsym.runtime.spec.scenario import Command
+
+    vehicle = Vehicle.load()
+    base = load_scenario()
+    commands = (*base.commands, Command(7.0004999, {"yaw": 0.3}), Command(2.0, {"altitude": 2.0}))
+    scenario = dataclasses.replace(base, commands=commands, duration=12.0)
+    p = plan(vehicle, scenario)
+    group = p.controller.group("ref")
+    n = p.n_periods
+    expected = np.zeros((n, len(group)))
+    for j in range(n):
+        for k, name in enumerate(group.names):
+            value = _start(name, scenario)
+            for c in scenario.commands:
+                key = COMMAND.get(name)
+                if key in c.values and j * scenario.period >= c.t - 1e-12:
+                    value = c.values[key]
+            expected[j, k] = value
+    assert np.array_equal(references(group, scenario, n), expected)
+    rows = np.minimum(np.arange(p.n_samples + 1) * p.stride, n - 1)
+    assert np.array_equal(p.at_samples(p.refs), p.refs[rows])
+    assert np.array_equal(p.times, np.arange(p.n_samples + 1) * p.stride * scenario.period)

@@ -3,6 +3,8 @@ its [trajectory] (which sets the position laws' path and feed-forward from its s
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from quadsym.runtime.flight.trajectory import active, evaluate
@@ -31,24 +33,37 @@ def _start(name: str, scenario: Scenario) -> float:
     return {"altitude_cmd": z, "x_cmd": x, "y_cmd": y, "z_cmd": z, "psi_cmd": scenario.yaw}.get(name, 0.0)
 
 
+def first_period(t: float, period: float, n_periods: int) -> int:
+    """The first period whose start k·period is at or after t (to 1e-12 s), as a search of those starts finds it."""
+    target = t - 1e-12
+    k = min(max(math.ceil(target / period), 0), n_periods)
+    while k > 0 and (k - 1) * period >= target:
+        k -= 1
+    while k < n_periods and k * period < target:
+        k += 1
+    return k
+
+
 def references(group: Group, scenario: Scenario, n_periods: int) -> np.ndarray:
-    """n_periods × NREF: each reference's value over each period, from the period's start."""
-    times = np.arange(n_periods) * scenario.period
-    refs = np.zeros((n_periods, len(group)))
+    """n_periods × NREF: each reference's value over each period, from the period's start. The commands make a few
+    stretches of constant references; they are tabled once and repeated over their periods."""
+    starts = [first_period(c.t, scenario.period, n_periods) for c in scenario.commands]
+    edges = sorted({0, *starts} - {n_periods})
+    table = np.array([[_start(name, scenario) for name in group.names]] * len(edges))
     for k, name in enumerate(group.names):
-        refs[:, k] = _start(name, scenario)
         keys = {COMMAND.get(name, ""), "altitude" if name == "z_cmd" else ""} - {""}
-        for command in scenario.commands:
+        for command, start in zip(scenario.commands, starts, strict=True):
             for key in keys & command.values.keys():
-                start = int(np.searchsorted(times, command.t - 1e-12))  # the first period with times >= t (sorted)
-                refs[start:, k] = command.values[key]
+                table[[i for i, edge in enumerate(edges) if edge >= start], k] = command.values[key]
+    refs = np.repeat(table, np.diff([*edges, n_periods]), axis=0)
     tr = scenario.trajectory
     if tr is not None:
-        on = active(tr, times)
-        path = evaluate(tr, times).reshape(12, -1)  # x, y, z, vx, ..., jz
+        times = np.arange(n_periods) * scenario.period
+        first = n_periods - int(np.count_nonzero(active(tr, times)))  # it sets them from its start on
+        path = evaluate(tr, times[first:]).reshape(12, -1)  # x, y, z, vx, ..., jz
         for row, name in enumerate(PATH):
             if name in group:
-                refs[on, group.index(name)] = path[row, on]
+                refs[first:, group.index(name)] = path[row]
         if tr.yaw is not None and "psi_cmd" in group:
-            refs[on, group.index("psi_cmd")] = tr.yaw
+            refs[first:, group.index("psi_cmd")] = tr.yaw
     return refs

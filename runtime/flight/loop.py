@@ -223,4 +223,4 @@ def replay(vehicle: Vehicle, plant: Plant, plan: Plan, commands: np.ndarray, lab
 
 def stored_commands(commands: np.ndarray, plan: Plan) -> np.ndarray:
     """The command of the period starting at each stored row; the last row repeats the last command."""
-    return np.ascontiguousarray(commands[plan.sample_periods])
+    return plan.at_samples(commands)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -43,12 +44,13 @@ class Plan:
 
     @property
     def times(self) -> np.ndarray:
-        return np.arange(self.n_samples + 1) * self.stride * self.period
+        return np.arange(0, (self.n_samples + 1) * self.stride, self.stride) * self.period  # (k·stride)·period
 
-    @property
-    def sample_periods(self) -> np.ndarray:
-        """The period starting at each stored sample (the last sample's: the last period)."""
-        return np.minimum(np.arange(self.n_samples + 1) * self.stride, self.n_periods - 1)
+    def at_samples(self, per_period: np.ndarray) -> np.ndarray:
+        """Of rows one per period, those of the period starting at each stored sample (the last sample's: the last
+        period's)."""
+        last = min(self.n_samples * self.stride, self.n_periods - 1)
+        return np.concatenate([per_period[: self.n_samples * self.stride : self.stride], per_period[last : last + 1]])
 
 
 def check_size(vehicle: Vehicle, n_periods: int, stride: int, source: str, key: str, n_refs: int = 32) -> None:
@@ -100,6 +102,12 @@ STAGES = {"rk4": 4, "rk3": 3, "rk2": 2}  # each an explicit method whose stabili
 def stable_substeps(poles: np.ndarray, method: str, period: float) -> int:
     """The fewest substeps per period for which every decaying mode stays decaying: |R(λ·h)| ≤ 1 with
     R(z) = Σ_{k ≤ s} z^k/k! for the method's s stages."""
+    return _stable_substeps(np.asarray(poles, dtype=complex).tobytes(), method, period)  # once per vehicle and step
+
+
+@functools.lru_cache(maxsize=256)
+def _stable_substeps(poles_bytes: bytes, method: str, period: float) -> int:
+    poles = np.frombuffer(poles_bytes, dtype=complex)
     decaying = poles[poles.real < -1e-9]
     s = STAGES[method]
     for n in range(1, MAX_SUBSTEPS + 1):

@@ -120,6 +120,26 @@ class Flight:
         return atomic_write_all({path: write_csv, path.with_suffix(".json"): write_json})
 
 
+def unwrap(angles: np.ndarray, axis: int) -> np.ndarray:
+    """np.unwrap(angles, axis=axis), the same numbers, with its corrections worked out only at the steps of π or
+    more (an attitude's few wraps through ±180°) instead of at every step."""
+    later = [slice(None)] * angles.ndim
+    later[axis] = slice(1, None)
+    steps = np.diff(angles, axis=axis)
+    wraps = np.abs(steps) >= np.pi
+    correction = 0.0  # np.unwrap adds its zeros all the same: -0.0 comes out as 0.0
+    if wraps.any():
+        step = steps[wraps]
+        wrapped = np.mod(step + np.pi, 2 * np.pi) - np.pi
+        wrapped[(wrapped == -np.pi) & (step > 0)] = np.pi
+        correction = np.zeros_like(steps)
+        correction[wraps] = wrapped - step
+        correction = np.cumsum(correction, axis=axis)
+    out = angles.copy()
+    np.add(angles[tuple(later)], correction, out=out[tuple(later)])
+    return out
+
+
 def euler_angles(vehicle: Vehicle, xs: np.ndarray) -> np.ndarray:
     """φ, θ, ψ of each row's quaternion by the generated `attitude` function, unwrapped over the rows; of many
     runs at once (runs × rows × states) in one call, each run unwrapped over its own rows."""
@@ -127,12 +147,11 @@ def euler_angles(vehicle: Vehicle, xs: np.ndarray) -> np.ndarray:
     out = np.zeros((len(rows), 3))
     if len(rows):
         vehicle.library["attitudes"](np.ascontiguousarray(rows), len(rows), out)
-    return np.unwrap(out.reshape(*xs.shape[:-1], 3), axis=-2)
+    return unwrap(out.reshape(*xs.shape[:-1], 3), axis=-2)
 
 
 def flight(vehicle: Vehicle, plan: Plan, periods: Periods, with_refs: bool, meta: dict[str, str]) -> Flight:
     """The stored rows of a run as a Flight."""
-    rows = plan.sample_periods
     groups = {s: vehicle.group(s) for s in ("x", "u", "euler", "d", "pack") if s in vehicle.manifest.groups}
     if plan.controller is not None:
         groups["ref"] = plan.controller.group("ref")
@@ -142,8 +161,8 @@ def flight(vehicle: Vehicle, plan: Plan, periods: Periods, with_refs: bool, meta
         periods.us,
         groups,
         euler_angles(vehicle, periods.xs),
-        plan.refs[rows] if with_refs else None,
-        plan.winds[rows],
+        plan.at_samples(plan.refs) if with_refs else None,
+        plan.at_samples(plan.winds),
         vehicle.label,
         meta,
         battery_outputs(vehicle, periods.xs, periods.us),

@@ -153,11 +153,12 @@ def turbulence_scales(turbulence: Turbulence, scenario: Scenario) -> DrydenScale
 
 def wind_series(scenario: Scenario, period: float, n_periods: int) -> np.ndarray:
     """The wind (world, m/s) held over each of n_periods controller periods, from each period's start."""
-    t = np.arange(n_periods) * period
-    wind = np.empty((n_periods, 3))
-    wind[:] = scenario.wind
-    for g in scenario.gusts:
-        wind += gust(g, t)
+    mean = np.array(scenario.wind, dtype=float)
+    wind = np.repeat(mean[None], n_periods, axis=0) if mean.any() else np.zeros((n_periods, 3))
+    if scenario.gusts:
+        t = np.arange(n_periods) * period
+        for g in scenario.gusts:
+            wind += gust(g, t)
     if scenario.turbulence is not None:
         scales = turbulence_scales(scenario.turbulence, scenario)
         components = dryden(scales, period, n_periods, scenario.turbulence.seed)

@@ -125,7 +125,7 @@ def _reduce(
     envelopes = np.full((len(runs), len(t[::every]), len(channel_names(vehicle))), np.nan, dtype=np.float32)
     rows, kept = [], {}
     s = vehicle.states
-    refs = base.refs[base.sample_periods]
+    refs = base.at_samples(base.refs)
     ref = base.controller.group("ref") if base.controller is not None else None
     angle_refs = ("phi_cmd", "theta_cmd", "psi_cmd")
     has_angles = ref is not None and all(n in ref for n in angle_refs)

@@ -30,7 +30,8 @@ from quadsym.runtime.progress import stage
 from quadsym.runtime.spec.manifest import Arg, FunctionSpec, Manifest
 
 _DOUBLE_P = ctypes.POINTER(ctypes.c_double)
-_CTYPES = {"in": _DOUBLE_P, "out": _DOUBLE_P, "inout": _DOUBLE_P, "int": ctypes.c_int64, "real": ctypes.c_double}
+_ADDRESS = ctypes.c_void_p  # an array's data pointer, passed as its address (half the cost of a typed pointer)
+_CTYPES = {"in": _ADDRESS, "out": _ADDRESS, "inout": _ADDRESS, "int": ctypes.c_int64, "real": ctypes.c_double}
 
 
 def cache_root() -> Path:
@@ -180,11 +181,11 @@ class BoundFunction:
         if len(args) != len(spec.args):
             raise TypeError(f"{self.name} takes {len(spec.args)} arguments ({', '.join(a.name for a in spec.args)})")
         scalars = {a.name: self._scalar(a, v) for a, v in zip(spec.args, args, strict=True) if not a.is_array}
-        converted = []
+        converted, arrays = [], []  # the arrays held until C returns: their addresses alone keep nothing alive
         for arg, value in zip(spec.args, args, strict=True):
             if arg.is_array:
-                array = self._array(arg, value, arg.length(scalars))
-                converted.append(array.ctypes.data_as(_DOUBLE_P))
+                arrays.append(self._array(arg, value, arg.length(scalars)))
+                converted.append(arrays[-1].ctypes.data)
             else:
                 converted.append(scalars[arg.name])
         return int(self._fn(*converted))
