@@ -15,13 +15,16 @@ BUILD_FLAGS = ("-std=c99", "-O3", "-fPIC", "-fno-math-errno", "-fno-semantic-int
 # CasADi's evaluation by round-off); dropped where the compiler refuses them
 HOST_FLAGS = ("-march=native", "-ffp-contract=fast")
 # the batch loop's build on top: 512-bit vectors, the lanes' `omp simd` loops (no OpenMP runtime), glibc's vector
-# math (libmvec) for their sin, cos, atan2, ...
+# math (libmvec) for their sin, cos, atan2, ...; no floating-point traps, without which gcc keeps floor (the yaw
+# error's wrap) a scalar call and leaves the controllers' lane loops unvectorised (vectorised, they call libmvec's
+# atan2 and asin: the flights move by round-off, 6e-13 at most on the bundled laws' scenarios)
 BATCH_FLAGS = (
     "-mprefer-vector-width=512",
     "-fopenmp-simd",
     "-DQUADSYM_OMP_SIMD",
     "-fno-builtin-sin",
     "-fno-builtin-cos",
+    "-fno-trapping-math",
 )
 BATCH_LIBS = ("-lmvec",)
 LANES = 8  # vehicles in lock step: a 512-bit vector of doubles
