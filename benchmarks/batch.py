@@ -144,10 +144,11 @@ def report() -> list[str]:
             f"  crazyflow 0.4.0 {key} worlds, float32, Euler 500 Hz: {rate:,.0f} → quadsym {rates[2] / rate:.2f}×"
         )
     if peer:
-        lines.append(f"  against crazyflow's fastest setting: {rates[2] / max(peer.values()):.2f}× (goal ≥ 2×)")
+        ratio = rates[2] / max(peer.values())
+        lines.append(f"  against crazyflow's fastest setting, the whole machine each: {ratio:.2f}× (goal ≥ 3×)")
     ten_k = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2"])
     lines.append(
-        f"10,000-run study of the paper scenario end to end (quadsym sweep, 2 workers): {ten_k:.1f} s (goal ≤ 30 s)"
+        f"10,000-run study of the paper scenario end to end (quadsym sweep, 2 workers): {ten_k:.1f} s (goal ≤ 25 s)"
     )
     thousand = HERE / "studies" / "paper_1k.toml"
     local = study_seconds(thousand, ["--workers", "2"])

@@ -69,6 +69,33 @@ def test_each_laws_c_compiles_strictly(law: str, generated_root: Path, variant: 
     assert result.returncode == 0 and result.stderr == "", result.stderr
 
 
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="no gcc: its vectoriser's report is what this reads")
+@pytest.mark.parametrize("law", BUNDLED)
+def test_the_batch_build_vectorises_every_lane_loop(law: str, generated_root: Path, tmp_path: Path) -> None:
+    """Built as the runtime builds the batch loop (the manifest's flags), gcc reports each lane function's loop over
+    the vehicles (dynamics, controller, ground) vectorised: one scalar call in a controller (floor, before
+    -fno-trapping-math) leaves its lanes running one after another."""
+    import re
+
+    folder = _folder(generated_root, "full") / law
+    source = folder / f"paper_full_{law}.c"
+    c = json.loads((folder / "manifest.json").read_text())["c"]
+    flags = [*c["flags"], *c["host_flags"], *c["batch_flags"], "-fopt-info-vec-optimized"]
+    result = subprocess.run(["gcc", *flags, "-c", str(source), "-o", str(tmp_path / "law.o")], capture_output=True,
+                            text=True)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    lines = source.read_text().splitlines()
+    spans = {}  # each lane function's lines: from its signature to its closing brace
+    for i, line in enumerate(lines):
+        if m := re.match(r"static void \w+_(\w+)_lanes\(const", line):
+            spans[m[1]] = (i + 1, next(j + 1 for j in range(i, len(lines)) if lines[j] == "}"))
+    vectorised = {int(n) for n in re.findall(rf"{re.escape(str(source))}:(\d+):\d+: optimized: loop vectorized",
+                                             result.stderr)}  # fmt: skip
+    loops = {name: [n for n in vectorised if first < n < last] for name, (first, last) in spans.items()}
+    assert set(loops) == {"dynamics", "controller", "ground"}
+    assert all(loops.values()), f"lane loops gcc left scalar: {[name for name, hit in loops.items() if not hit]}"
+
+
 @pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler")
 def test_header_is_usable_from_cpp(generated_root: Path, variant: str, tmp_path: Path) -> None:
     prefix = f"paper_{variant}"
