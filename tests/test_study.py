@@ -302,7 +302,12 @@ def _files(folder: Path) -> dict[str, bytes]:
 
 
 @pytest.mark.slow
-def test_sweep_is_the_same_on_one_worker_two_and_resumed(study_file: Path, tmp_path: Path) -> None:
+def test_sweep_is_the_same_on_one_worker_two_and_resumed(
+    study_file: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from quadsym.runtime.study import store
+
+    monkeypatch.setattr(store, "CHUNK", 32)  # two chunks of the 60 runs (the workers fly what this process lists)
     one, two = tmp_path / "one", tmp_path / "two"
     assert main(["sweep", str(study_file), "--out", str(one)]) == 0
     assert main(["sweep", str(study_file), "--out", str(two), "--workers", "2"]) == 0
@@ -400,7 +405,9 @@ def test_ctrl_c_keeps_the_chunks_written_and_a_rerun_finishes(study_file: Path, 
     import sys
     import time
 
-    study_file.write_text(study_file.read_text().replace("runs = 60", "runs = 600"))  # 12 chunks: time to stop it
+    from quadsym.runtime.study.store import CHUNK
+
+    study_file.write_text(study_file.read_text().replace("runs = 60", "runs = 600"))  # 10 chunks: time to stop it
     out = tmp_path / "out"
     cmd = [Path(sys.executable).with_name("quadsym"), "sweep", str(study_file), "--out", str(out)]
     run = subprocess.Popen(
@@ -416,8 +423,8 @@ def test_ctrl_c_keeps_the_chunks_written_and_a_rerun_finishes(study_file: Path, 
     # preceded is flown again, so only the recorded ones must be kept
     recorded = [p for p in (out / "chunks").glob("*.parquet") if p.with_suffix(".sha256.json").exists()]
     written = {p: p.stat().st_mtime_ns for p in recorded}
-    assert 1 <= len(written) < 12 and not list(out.rglob("*.part")) and not (out / "runs.parquet").exists()
-    assert all(pq.read_metadata(p).num_rows == 50 for p in written)
+    assert 1 <= len(written) < 10 and not list(out.rglob("*.part")) and not (out / "runs.parquet").exists()
+    assert all(pq.read_metadata(p).num_rows == CHUNK for p in written)
     assert main(["sweep", str(study_file), "--out", str(out)]) == 0
     assert {p: p.stat().st_mtime_ns for p in written} == written  # kept, not flown again
     assert pq.read_table(out / "runs.parquet").column("run").to_pylist() == list(range(600))

@@ -285,11 +285,13 @@ class _Bar:
         pass
 
 
-def test_the_progress_bar_moves_every_8_runs_not_every_chunk(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """A chunk of 20 runs flies as tasks of 8, 8 and 4 (the batch kernel's block of lanes), written as one chunk."""
+def test_the_progress_bar_moves_every_task_not_every_chunk(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A chunk of 20 runs flies as tasks of 8, 8 and 4 (here tasks of 8: the batch kernel's block of lanes),
+    written as one chunk."""
     from quadsym.runtime.study import sweep
 
     monkeypatch.setattr(sweep, "progress", _Bar)
+    monkeypatch.setattr(sweep, "PIECE", 8)
     path, out = _study(tmp_path, runs=20), tmp_path / "out"
     assert main(["sweep", str(path), "--out", str(out)]) == 0
     assert _Bar.last.updates == [0, 8, 8, 4]
@@ -297,6 +299,13 @@ def test_the_progress_bar_moves_every_8_runs_not_every_chunk(tmp_path: Path, mon
     assert np.load(out / "chunks" / "runs_0000000.npy").shape[0] == 20
     assert main(["sweep", str(path), "--out", str(out), "--workers", "2"]) == 0  # resumed: all read at once
     assert _Bar.last.updates == [20]
+
+
+def test_a_chunk_is_whole_tasks() -> None:
+    """Every task but a study's last fills whole blocks of the kernel's lanes, and a chunk is whole tasks."""
+    from quadsym.runtime.study import store, sweep
+
+    assert store.CHUNK % sweep.PIECE == 0 and sweep.PIECE % 8 == 0
 
 
 # ---- 6: resuming: a chunk whose data were damaged, a `chunks` that is a file ------------------------------------

@@ -21,7 +21,7 @@ from quadsym.runtime.errors import InputError
 from quadsym.runtime.files import atomic_write, atomic_write_text
 from quadsym.runtime.study.runs import Batch
 
-CHUNK = 50  # runs per chunk: the unit of work, of writing and of what Ctrl-C can lose
+CHUNK = 64  # runs per chunk: the unit of writing and of what Ctrl-C can lose; two of sweep's tasks, no lane idle
 DIGEST_KEY = b"quadsym.study.digest"
 
 

@@ -107,7 +107,10 @@ def report_png(
     return png_bytes(report.figure(study, runs, times, bands, nominal, names))
 
 
-PIECE = 8  # runs per task: the batch kernel's block of lanes, so the bar moves every 8 runs at no cost in speed
+# runs per task: four blocks of the batch kernel's lanes, about 0.1 s of a worker's time, so the bar still moves
+# often; tasks of one block (8) paid their per-call set-up and the futures' traffic often enough that the
+# 10,000-run study took 24.7 s instead of 22.7 s on 2 workers
+PIECE = 32
 
 
 def _chunks(study: Study, todo: list[list[int]], executor: cf.Executor | None) -> Iterator[tuple[int, Batch | None]]:
