@@ -5,8 +5,8 @@ structure-of-arrays (element i of lane v at [i·LANES + v]), so that the compile
 
 CasADi's own C is used, as it writes it, for every function of the API. The loops' kernels are printed here
 because CasADi's reads every input as `arg[i] ? arg[i][j] : 0` and writes every output behind a test, through
-pointers that may alias: straight-line code over `restrict` arrays lets the compiler schedule freely (10-15 %
-less time a period for the controllers and the dynamics on this project's AVX2 machine)."""
+pointers that may alias: straight-line code over `restrict` arrays lets the compiler schedule freely (on this
+project's AVX2 machine, 4-9 % less time a period for the controllers, about 12 % for the dynamics)."""
 
 from __future__ import annotations
 
