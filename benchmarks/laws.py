@@ -2,11 +2,14 @@
 loops (host flags), at hover with the law's default gains, on the loops' own path (the parameter-only work done once
 a flight) and through the API's controller (which redoes it each call); the paper law beside the fused controller of
 the round before the laws (commit fab533e, built from its committed C in the same run); the closed loop's cost per
-period; and the batch kernel's drone-seconds per second with each law."""
+period; and the batch kernel's drone-seconds per second with each law, on one process and on the whole machine beside
+crazyflow's batched simulator in the same run (benchmarks/batch.py runs it)."""
 
 from __future__ import annotations
 
+import concurrent.futures as cf
 import dataclasses
+import os
 import subprocess
 import tempfile
 import time
@@ -14,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.batch import crazyflow_rates
 from benchmarks.calls import FLAGS
 from quadsym.runtime.control.laws import BUNDLED
 from quadsym.runtime.flight.loop import compiled_batch
@@ -105,6 +109,20 @@ def batch_rate(vehicle: Vehicle, law: str, n_runs: int = 1024, seconds: float = 
     return n_runs * seconds / (time.perf_counter() - start)
 
 
+def _law_rate(law: str, n_runs: int, seconds: float) -> float:
+    return batch_rate(Vehicle.load(), law, n_runs, seconds)
+
+
+def machine_rate(law: str, workers: int, n_runs: int = 4096, seconds: float = 2.0) -> float:
+    """Drone-seconds per wall second of the batch kernel with the law on `workers` processes at once, each flying
+    n_runs (the workers warmed up first)."""
+    with cf.ProcessPoolExecutor(workers) as pool:
+        list(pool.map(_law_rate, [law] * workers, [64] * workers, [0.1] * workers))
+        start = time.perf_counter()
+        list(pool.map(_law_rate, [law] * workers, [n_runs] * workers, [seconds] * workers))
+        return workers * n_runs * seconds / (time.perf_counter() - start)
+
+
 def report() -> list[str]:
     vehicle = Vehicle.load()
     x, _ = vehicle.hover(2.0)
@@ -134,5 +152,16 @@ def report() -> list[str]:
             f"  {law:10} closed loop {loop_ns(vehicle, law):7.0f} ns per period (RK3, 1 ms), batch"
             f" {batch_rate(vehicle, law):,.0f} drone-s/s on one process"
         )
-    lines.append("  (crazyflow's batched simulator, for the ratio: python -m benchmarks batch)")
+    workers = os.cpu_count() or 1
+    rates = {law: machine_rate(law, workers) for law in BUNDLED}
+    peer = crazyflow_rates()
+    best = max(peer.values()) if peer else None
+    for law, rate in rates.items():
+        ratio = f" → {rate / best:.2f}× crazyflow 0.4.0's fastest setting in this run (goal ≥ 2×)" if best else ""
+        lines.append(f"  {law:10} batch on the whole machine ({workers} processes): {rate:,.0f} drone-s/s{ratio}")
+    if best is None:
+        lines.append("  crazyflow: not installed (QUADSYM_CRAZYFLOW_PYTHON names an interpreter with crazyflow 0.4.0)")
+    else:
+        setting = max(peer, key=lambda k: peer[k])
+        lines.append(f"  crazyflow 0.4.0's fastest here: {setting} worlds, float32, Euler 500 Hz: {best:,.0f}")
     return lines
