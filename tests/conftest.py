@@ -6,18 +6,18 @@ here, before any test runs, so that every process the tests start sees it too)."
 
 from __future__ import annotations
 
+import atexit
 import os
 import shutil
 import tempfile
 import tomllib
-from collections.abc import Iterator
 from pathlib import Path
 
 if not os.environ.get("QUADSYM_CACHE"):
+    # removed when the process that made it exits: with xdist that is the controller, after its workers (which
+    # inherit the variable and so make none of their own)
     os.environ["QUADSYM_CACHE"] = tempfile.mkdtemp(prefix="quadsym-test-cache-")
-    _OWN_CACHE = True
-else:
-    _OWN_CACHE = False
+    atexit.register(shutil.rmtree, os.environ["QUADSYM_CACHE"], ignore_errors=True)
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
@@ -33,10 +33,8 @@ VARIANTS = [v.value for v in Variant]
 
 
 @pytest.fixture(scope="session", autouse=True)
-def c_cache() -> Iterator[Path]:
-    yield cache_root()
-    if _OWN_CACHE:
-        shutil.rmtree(os.environ["QUADSYM_CACHE"], ignore_errors=True)
+def c_cache() -> Path:
+    return cache_root()
 
 
 @pytest.fixture(scope="session")
