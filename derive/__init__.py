@@ -35,13 +35,19 @@ def generate_model(frame: Frame, options: ModelOptions, folder: Path) -> Path:
 
 
 def generate_law(
-    law: Law, model_folder: Path, settings: dict[str, float], period: float, folder: Path, origin: str = ""
+    law: Law,
+    model_folder: Path,
+    settings: dict[str, float],
+    period: float,
+    folder: Path,
+    origin: str = "",
+    real: str = "double",
 ) -> Path:
     """Emit a control law beside the model in `model_folder` (its CasADi functions; no SymPy) into `folder`
-    (new)."""
+    (new); with real="float", its C in single precision alone."""
     from quadsym.derive.codegen import emit
     from quadsym.derive.codegen.law import render_law
 
     files = {p.name: p.read_bytes() for p in Path(model_folder).iterdir() if p.is_file()}
-    emit.write_folder(render_law(law, files, settings, period, origin), folder)
+    emit.write_folder(render_law(law, files, settings, period, origin, real), folder)
     return folder

@@ -15,6 +15,7 @@ import pytest
 from quadsym.runtime.cli import main
 from quadsym.runtime.flight import loop
 from quadsym.runtime.flight.plan import plan
+from quadsym.runtime.flight.results import euler_angles
 from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.spec.frame import FRAMES
 from quadsym.runtime.spec.scenario import load_scenario
@@ -131,6 +132,47 @@ def test_batch_kernel_flies_each_run_as_the_single_loop(method: str) -> None:
         assert not status.any()
         assert np.abs(vector - plain).max() <= 1e-9 * np.abs(plain).max()
     assert np.ptp(plain[:, -1, vehicle.states.index("z")]) > 1e-3  # the masses do fly differently
+
+
+def test_the_single_precision_batch_flies_the_paper_scenario_to_its_stated_error() -> None:
+    """The law's C in float (generated into the cache on first use): the whole 20 s paper flight within 0.01° of a
+    fine reference (docs/studies.md states 3e-3°), where the double batch is within 1e-5°; float32 in the C, float64
+    back, and not the double numbers (it is another build)."""
+    vehicle = Vehicle.load()
+    scenario = dataclasses.replace(load_scenario("paper"), method="rk3", substeps=1)
+    p_plan = plan(vehicle, scenario)
+    fine = simulate(vehicle, dataclasses.replace(load_scenario("paper"), method="rk4", substeps=50))
+    single = p_plan.controller.batch_in("float")
+    assert single.real == "float" and single.dtype == np.float32 and single.path != p_plan.controller.batch.path
+    errors = {}
+    for name, library in (("float", single), ("double", p_plan.controller.batch)):
+        xs, _, status = loop.compiled_batch(vehicle, p_plan, p_plan.x0[None], p_plan.winds[None], vehicle.p[None],
+                                            library)  # fmt: skip
+        assert xs.dtype == np.float64 and not status.any()
+        errors[name] = float(np.degrees(np.abs(euler_angles(vehicle, xs[0]) - fine.angles)).max())
+    assert errors["double"] < 1e-5 and 1e-5 < errors["float"] < 0.01
+
+
+def test_a_study_in_single_precision_is_another_study_with_the_same_metrics(study_file: Path, tmp_path: Path) -> None:
+    """`precision = "float"` (or --precision float): its own digest (a resume never mixes the two), the summary
+    says so, Table 2's metrics within 0.01° of the double study's; a precision that is neither is refused."""
+    double, single = tmp_path / "double", tmp_path / "single"
+    assert main(["sweep", str(study_file), "--out", str(double)]) == 0
+    assert main(["sweep", str(study_file), "--out", str(single), "--precision", "float"]) == 0
+    summary = json.loads((single / "summary.json").read_text())
+    assert summary["precision"] == "float"
+    assert json.loads((double / "summary.json").read_text())["precision"] == "double"
+    floated = tmp_path / "floated.toml"
+    floated.write_text(study_file.read_text().replace("seed = 11", 'seed = 11\nprecision = "float"'))
+    assert load_study(floated).digest == summary["digest"] != load_study(study_file).digest
+    a, b = pq.read_table(double / "runs.parquet"), pq.read_table(single / "runs.parquet")
+    columns = [c for c in a.column_names if c.endswith("_max_error_7_12")]
+    assert columns
+    for c in columns:
+        assert np.abs(a.column(c).to_numpy() - b.column(c).to_numpy()).max() < 0.01
+    floated.write_text(study_file.read_text().replace("seed = 11", 'seed = 11\nprecision = "half"'))
+    assert main(["sweep", str(floated), "--out", str(tmp_path / "half")]) == 2
+    assert not (tmp_path / "half").exists()
 
 
 def test_one_shared_wind_series_flies_as_that_series_given_to_every_run() -> None:

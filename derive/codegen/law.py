@@ -16,9 +16,11 @@ import numpy as np
 
 from quadsym.derive.codegen.backends import Files
 from quadsym.derive.codegen.backends.c.backend import BACKEND as C
+from quadsym.derive.codegen.backends.c.backend import render as render_c
 from quadsym.derive.codegen.backends.c.loops import law_loop_specs
 from quadsym.derive.codegen.backends.casadi.backend import BACKEND as CASADI
 from quadsym.derive.codegen.backends.manifest.backend import BACKEND as MANIFEST
+from quadsym.derive.codegen.backends.manifest.backend import render as render_manifest
 from quadsym.derive.codegen.context import EmitContext, Emitted, spec_of
 from quadsym.runtime.control.law import GainContext, Law, ModelView, gain_vector, law_digest, named
 from quadsym.runtime.errors import InputError
@@ -163,9 +165,15 @@ def law_context(
     )
 
 
-def render_law(law: Law, model_files: Files, settings: dict[str, float], period: float, origin: str = "") -> Files:
-    """Every file of the law's folder, by name."""
+def render_law(
+    law: Law, model_files: Files, settings: dict[str, float], period: float, origin: str = "", real: str = "double"
+) -> Files:
+    """Every file of the law's folder, by name; with real="float", the folder of its C in single precision (for the
+    batch loop of studies that ask for it): that C and its manifest alone."""
     ctx = law_context(law, model_files, settings, period, origin)
+    if real != "double":
+        files = render_c(ctx, {}, real)
+        return files | render_manifest(ctx, files, real)
     files: Files = {}
     for backend in (CASADI, C, MANIFEST):
         files.update(backend.render(ctx, dict(files)))

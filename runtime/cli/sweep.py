@@ -4,6 +4,7 @@ processes or on a Dask cluster, and write its tables, summary and report (docs/s
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -23,6 +24,11 @@ def arguments(sw: argparse.ArgumentParser) -> None:
     )
     sw.add_argument("--dask-workers", type=int, default=None, help="workers of `--dask local` (default 2)")
     sw.add_argument(
+        "--precision", choices=("double", "float"), default=None,
+        help="the batch kernel's real type (default: the study's `precision`, else double); float flies twice the"
+        " lanes per vector, to about 3e-3° on the paper scenario (docs/studies.md)",
+    )  # fmt: skip
+    sw.add_argument(
         "--html", metavar="PAGE.html",
         help="also write a 3D replay of the kept runs: the first flown, the others (up to 64) as a fan beside it",
     )  # fmt: skip
@@ -32,6 +38,8 @@ def run(args: argparse.Namespace) -> int:
     from quadsym.runtime.spec.study import load_study
 
     study = load_study(args.study)  # a broken study, frame or scenario fails here, before anything is written
+    if args.precision is not None:
+        study = dataclasses.replace(study, precision=args.precision)  # in its digest: results never mix the two
     out = Path(args.out) if args.out else Path("results") / "studies" / study.name
     check_path_length(out, f"argument --out {out}", "--out")
     if out.exists() and not out.is_dir():
@@ -63,6 +71,7 @@ def run(args: argparse.Namespace) -> int:
             if executor is None
             else (f"{workers} processes" if args.dask is None else f"Dask {args.dask}")
         )
+        where += ", single precision" if study.precision == "float" else ""
         print(f"study {study.name}: {study.total_runs} runs of {study.scenario.name} on {study.frame.name}, {where}")
         summary = run_study(study, out, executor)
     flown, read = summary["flown_now"], summary["read_from_disk"]

@@ -104,20 +104,23 @@ def compiled_batch(
     """Runs of the plan in one call of `simulate_batch`, run r from x0s[r] in the wind ds[r] (or ds[0] for all,
     where ds holds one series) on parameters ps[r]; the controller of every run on the vehicle's own parameters and
     the plan's gains. States and commands per run and sample, and each run's status (0, or 1 + the period it
-    became non-finite). The law's vectorised build unless `library` names another."""
+    became non-finite). The law's vectorised build unless `library` names another (a single-precision one flies in
+    float32, its results come back as float64)."""
     n, m = len(ps), vehicle.manifest
     if len(ds) not in (1, n):
         raise ValueError(f"compiled_batch: {len(ds)} wind series for {n} runs (give 1 or {n})")
-    samples = plan.n_samples + 1
-    xs, us, status = np.zeros((n, samples, m.size("x"))), np.zeros((n, samples, m.size("u"))), np.zeros(n)
-    code = (library or _controller(plan).batch)["simulate_batch"](
-        n, x0s, np.tile(plan.xc0, (n, 1)), plan.refs, len(ds), ds, plan.n_periods, plan.substeps, plan.method,
-        plan.stride, plan.period, ps, np.tile(vehicle.p, (n, 1)), np.tile(plan.k, (n, 1)), int(plan.ground), xs, us,
-        status,
+    library = library or _controller(plan).batch
+    samples, real = plan.n_samples + 1, library.dtype
+    xs, us = np.zeros((n, samples, m.size("x")), real), np.zeros((n, samples, m.size("u")), real)
+    status = np.zeros(n, real)
+    xcs = np.tile(plan.xc0, (n, 1)).astype(real)
+    code = library["simulate_batch"](
+        n, x0s, xcs, plan.refs, len(ds), ds, plan.n_periods, plan.substeps, plan.method, plan.stride, plan.period, ps,
+        np.tile(vehicle.p, (n, 1)), np.tile(plan.k, (n, 1)), int(plan.ground), xs, us, status,
     )  # fmt: skip
     if code:
         raise SimulationError(f"simulate_batch refused its arguments (status {code})")
-    return xs, us, status
+    return xs.astype(float, copy=False), us.astype(float, copy=False), status.astype(float, copy=False)
 
 
 def _segmented_closed_loop(vehicle: Vehicle, plan: Plan) -> Periods:

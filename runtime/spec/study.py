@@ -43,8 +43,9 @@ DISTRIBUTIONS = {  # name: (required numbers, optional numbers)
 SCENARIO_SECTIONS = ("wind", "gust", "turbulence")  # what a study may vary of a scenario: its air
 STRUCTURAL = ("spin", "axis")  # rotor keys that change the generated code, not its parameters
 METRICS = ("table2", "altitude", "settling", "rotors", "battery", "crash")
-TOP_KEYS = ("name", "frame", "scenario", "model", "runs", "seed", "method", "substeps", "vary", "metrics", "keep",
-            "correlation")  # fmt: skip
+TOP_KEYS = ("name", "frame", "scenario", "model", "runs", "seed", "method", "substeps", "precision", "vary",
+            "metrics", "keep", "correlation")  # fmt: skip
+PRECISIONS = ("double", "float")  # the batch kernel's real type: float has twice the lanes per vector
 CORRELATED = ("normal", "truncnormal")  # the distributions a [correlation] may join
 
 
@@ -101,6 +102,7 @@ class Study:
     method: str | None = None  # the compiled loop's Runge–Kutta method (default: the scenario's)
     substeps: int | None = None
     correlation: Correlation | None = None
+    precision: str = "double"  # the batch kernel's real type (PRECISIONS)
 
     @property
     def grid(self) -> list[Vary]:
@@ -128,7 +130,8 @@ class Study:
                 code.update(path.name.encode() + b"\0" + path.read_bytes())
         payload = {
             "study": [self.variant.value, self.runs, self.seed, self.varies, self.windows, self.metrics, self.keep,
-                      self.method, self.substeps] + ([self.correlation] if self.correlation else []),
+                      self.method, self.substeps] + ([self.correlation] if self.correlation else [])
+                     + ([self.precision] if self.precision != "double" else []),
             "frame": self.frame_data,
             "scenario": self.scenario_data,
             "version": __version__,
@@ -173,6 +176,7 @@ def parse_study(data: dict[str, Any], source: str) -> Study:
     seed = r.integer(data, "seed", "", 0, 2**63 - 1)
     method = r.choice(data, "method", "", RK_METHODS, scenario.method)
     substeps = r.integer(data, "substeps", "", 1, MAX_SUBSTEPS, default=scenario.substeps)
+    precision = r.choice(data, "precision", "", PRECISIONS, "double")
     varies = tuple(
         _vary(r, table, n, frame_data, scenario_data)
         for n, table in enumerate(r.tables(data, "vary", ("key", "dist", *_all_numbers())))
@@ -185,7 +189,7 @@ def parse_study(data: dict[str, Any], source: str) -> Study:
     correlation = _correlation(r, data, varies)
     study = Study(
         name, source, frame_data, str(frame_path), frame, scenario_data, str(scenario_path), scenario,
-        Variant(model), runs, seed, varies, windows, metrics, keep, method, substeps, correlation,
+        Variant(model), runs, seed, varies, windows, metrics, keep, method, substeps, correlation, precision,
     )  # fmt: skip
     if study.total_runs > MAX_RUNS:
         raise r.fail("runs", f"runs × grid points = {study.total_runs} is more than {MAX_RUNS}")

@@ -84,7 +84,8 @@ def fly(study: Study, runs: Sequence[int]) -> Batch:
         x0s[row] = initial_state(dataclasses.replace(vehicle, p=ps[row]), sc)
         winds.append(None if sc is scenario else wind_series(sc, sc.period, base.n_periods))
         varied.append(_inputs(study, d.values, d.turbulence_seed))
-    xs, us, status = compiled_batch(vehicle, base, x0s, _wind_series(base, winds), ps)
+    library = base.controller.batch_in(study.precision) if base.controller is not None else None
+    xs, us, status = compiled_batch(vehicle, base, x0s, _wind_series(base, winds), ps, library)
     return _reduce(study, vehicle, base, list(runs), varied, ps, xs, us, status)
 
 

@@ -198,6 +198,7 @@ def summarize(study: Study, runs: pa.Table, wall: float) -> dict[str, Any]:
     return {
         "study": study.name,
         "digest": study.digest,
+        "precision": study.precision,
         "runs": runs.num_rows,
         "nonfinite": failed,
         "crashed": crashed,

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import shutil
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -29,11 +30,14 @@ if TYPE_CHECKING:
 
 @dataclass
 class Controller:
-    """One law on one vehicle's model: the compiled closed loops and the law's groups."""
+    """One law on one vehicle's model: the compiled closed loops and the law's groups; `single` gives the folder of
+    its C in single precision (generated into the cache on first use)."""
 
     law: Law
     library: Library
+    single: Callable[[], Path] | None = field(default=None, repr=False)
     _batch: Library | None = field(default=None, repr=False)
+    _batch_float: Library | None = field(default=None, repr=False)
 
     @property
     def manifest(self) -> Manifest:
@@ -53,6 +57,23 @@ class Controller:
             except CompileError:
                 self._batch = self.library
         return self._batch
+
+    def batch_in(self, precision: str) -> Library:
+        """The batch build in the real type `precision`: "double" (`batch`), or "float", the law's C in single
+        precision, twice the lanes per vector (studies that ask for it: docs/studies.md gives its error)."""
+        if precision == "double":
+            return self.batch
+        if self.single is None:
+            raise BuildError(f"law {self.law.name}: no single-precision build for this controller")
+        if self._batch_float is None:
+            folder = self.single()
+            manifest = Manifest.read(folder)
+            c = manifest.c
+            try:
+                self._batch_float = Library(folder, manifest, c["batch_flags"], c["batch_libs"])
+            except CompileError:
+                self._batch_float = Library(folder, manifest)
+        return self._batch_float
 
 
 def gain_context(vehicle: Vehicle, settings: dict[str, float], period: float, source: str = "") -> GainContext:
@@ -95,9 +116,10 @@ def _usable(folder: Path) -> bool:
         return False
 
 
-def cached_law(vehicle: Vehicle, law: Law, origin: str = "") -> Path:
-    """The law's folder beside this model in the cache, generated (and repaired) as needed."""
-    root = private_folder(cache_root() / "laws")
+def cached_law(vehicle: Vehicle, law: Law, origin: str = "", real: str = "double") -> Path:
+    """The law's folder beside this model in the cache, generated (and repaired) as needed; with real="float", the
+    folder of its C in single precision."""
+    root = private_folder(cache_root() / ("laws" if real == "double" else f"laws-{real}"))
     key = law_key(vehicle, law)
     name = f"{vehicle.manifest.prefix}_{law.name}"
     with folder_lock(root):
@@ -107,8 +129,12 @@ def cached_law(vehicle: Vehicle, law: Law, origin: str = "") -> Path:
             return entry / name
         staging = staging_folder(root, key)
         try:
-            with stage(f"law {law.name}: generating its loops around {vehicle.manifest.prefix} (once)"):
-                generator("law")(law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin)
+            what = "loops" if real == "double" else f"loops in {real}"
+            extra = {} if real == "double" else {"real": real}
+            with stage(f"law {law.name}: generating its {what} around {vehicle.manifest.prefix} (once)"):
+                generator("law")(
+                    law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin, **extra
+                )
             record_manifest(staging / name)
             install_folder(staging, entry)
         finally:

@@ -29,9 +29,9 @@ from quadsym.runtime.files import atomic_write_text
 from quadsym.runtime.progress import stage
 from quadsym.runtime.spec.manifest import Arg, FunctionSpec, Manifest
 
-_DOUBLE_P = ctypes.POINTER(ctypes.c_double)
 _ADDRESS = ctypes.c_void_p  # an array's data pointer, passed as its address (half the cost of a typed pointer)
 _CTYPES = {"in": _ADDRESS, "out": _ADDRESS, "inout": _ADDRESS, "int": ctypes.c_int64, "real": ctypes.c_double}
+REALS = {"double": (np.float64, ctypes.c_double), "float": (np.float32, ctypes.c_float)}  # the C's real: NumPy's, C's
 
 
 def cache_root() -> Path:
@@ -168,11 +168,12 @@ def _compile(
 class BoundFunction:
     """One C function with its argument types set from the manifest; every call checks every argument."""
 
-    def __init__(self, lib: ctypes.CDLL, spec: FunctionSpec, prefix: str) -> None:
+    def __init__(self, lib: ctypes.CDLL, spec: FunctionSpec, prefix: str, real: str = "double") -> None:
         self.spec = spec
         self.name = spec.name
+        self.dtype, scalar = REALS[real]
         self._fn = lib[spec.c_name(prefix)]
-        self._fn.argtypes = [_CTYPES[a.kind] for a in spec.args]
+        self._fn.argtypes = [scalar if a.kind == "real" else _CTYPES[a.kind] for a in spec.args]
         self._fn.restype = ctypes.c_int64 if spec.returns == "int64_t" else ctypes.c_int
 
     def __call__(self, *args: object) -> int:
@@ -207,10 +208,10 @@ class BoundFunction:
 
     def _array(self, arg: Arg, value: object, length: int) -> np.ndarray:
         if arg.kind == "in":
-            array = np.ascontiguousarray(value, dtype=np.float64)
+            array = np.ascontiguousarray(value, dtype=self.dtype)
         else:
-            if not isinstance(value, np.ndarray) or value.dtype != np.float64 or not value.flags.c_contiguous:
-                raise ValueError(f"{self.name}: {arg.name} must be a C-contiguous float64 NumPy array")
+            if not isinstance(value, np.ndarray) or value.dtype != self.dtype or not value.flags.c_contiguous:
+                raise ValueError(f"{self.name}: {arg.name} must be a C-contiguous {np.dtype(self.dtype)} NumPy array")
             if not value.flags.writeable:
                 raise ValueError(f"{self.name}: {arg.name} must be writable")
             array = value
@@ -259,9 +260,10 @@ class Library:
                 raise
             self.path = build([self.folder / c["source"]], c["flags"], extra_flags, libs)
         self.lib = ctypes.CDLL(str(self.path))
-        self.functions = {
-            name: BoundFunction(self.lib, spec, self.prefix) for name, spec in self.manifest.functions.items()
-        }
+        self.real = c.get("real", "double")  # float: a law's single-precision batch build
+        self.dtype = REALS[self.real][0]
+        specs = self.manifest.functions
+        self.functions = {name: BoundFunction(self.lib, spec, self.prefix, self.real) for name, spec in specs.items()}
 
     def __getitem__(self, name: str) -> BoundFunction:
         try:
@@ -281,10 +283,10 @@ class Library:
         args, outputs = [], []
         for arg in fn.spec.args:
             if arg.kind == "out":
-                args.append(np.zeros(arg.length(scalars)))
+                args.append(np.zeros(arg.length(scalars), dtype=self.dtype))
                 outputs.append(args[-1])
             elif arg.kind == "inout":
-                args.append(np.array(given[arg.name], dtype=np.float64).ravel())
+                args.append(np.array(given[arg.name], dtype=self.dtype).ravel())
                 outputs.append(args[-1])
             else:
                 args.append(given[arg.name])
@@ -298,8 +300,8 @@ class Library:
         fn = self[name]
         if any(not a.is_array or a.rows for a in fn.spec.args):
             raise ValueError(f"{name}: only functions of fixed-size arrays can be pre-bound")
-        arrays = [np.zeros(a.size) for a in fn.spec.args]
-        pointers = [a.ctypes.data_as(_DOUBLE_P) for a in arrays]
+        arrays = [np.zeros(a.size, dtype=self.dtype) for a in fn.spec.args]
+        pointers = [a.ctypes.data_as(ctypes.c_void_p) for a in arrays]
         raw = fn._fn
         inputs = [arr for arr, a in zip(arrays, fn.spec.args, strict=True) if a.kind == "in"]
         outputs = [arr for arr, a in zip(arrays, fn.spec.args, strict=True) if a.kind != "in"]

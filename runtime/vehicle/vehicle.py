@@ -194,9 +194,10 @@ class Vehicle:
             law = load_law(law, origin)
         key = law.source or law.name
         if key not in self._controllers:
-            from quadsym.runtime.vehicle.controller import Controller, law_folder
+            from quadsym.runtime.vehicle.controller import Controller, cached_law, law_folder
 
-            self._controllers[key] = Controller(law, Library(law_folder(self, law, origin)))
+            single = functools.partial(cached_law, self, law, origin, "float")
+            self._controllers[key] = Controller(law, Library(law_folder(self, law, origin)), single)
         return self._controllers[key]
 
     def parameter(self, name: str) -> float:

@@ -20,8 +20,8 @@ from quadsym.runtime.spec.manifest import Manifest
 MJCF_SUFFIX = ".xml"
 
 
-def manifest(ctx: EmitContext, files: Files) -> Manifest:
-    config = CConfig(ctx.prefix)
+def manifest(ctx: EmitContext, files: Files, real: str = "double") -> Manifest:
+    config = CConfig(ctx.prefix, real)
     return Manifest(
         prefix=ctx.prefix,
         options=ctx.options,
@@ -39,7 +39,8 @@ def manifest(ctx: EmitContext, files: Files) -> Manifest:
             "strict_flags": list(STRICT_FLAGS),
             "batch_flags": list(BATCH_FLAGS),
             "batch_libs": list(BATCH_LIBS),
-        },
+        }
+        | ({} if real == "double" else {"real": real}),  # the C's real type, where it is not double
         mjcf=next((name for name in files if name.endswith(MJCF_SUFFIX)), ""),
         files={name: hashlib.sha256(data).hexdigest() for name, data in sorted(files.items())},
         generator=ctx.generator,
@@ -47,8 +48,8 @@ def manifest(ctx: EmitContext, files: Files) -> Manifest:
     )
 
 
-def render(ctx: EmitContext, files: Files) -> Files:
-    return {"manifest.json": manifest(ctx, files).dumps().encode()}
+def render(ctx: EmitContext, files: Files, real: str = "double") -> Files:
+    return {"manifest.json": manifest(ctx, files, real).dumps().encode()}
 
 
 BACKEND = Backend("manifest", None, render)
