@@ -32,43 +32,46 @@ HERE = Path(__file__).parent
 CHUNK = 64  # runs per batch call, as a study's workers fly them
 
 
-def _fly(n_runs: int, seconds: float, method: str) -> tuple[float, np.ndarray]:
+def _fly(n_runs: int, seconds: float, method: str, precision: str = "double") -> tuple[float, np.ndarray]:
     """n_runs flights of the paper scenario's first `seconds`, masses spread ±5 %, in batch calls of CHUNK."""
     vehicle = Vehicle.load()
     scenario = dataclasses.replace(load_scenario(), duration=seconds, sample=0.1, method=method, substeps=1)
     p_plan = plan(vehicle, scenario)
+    library = p_plan.controller.batch_in(precision)
     last = np.zeros((n_runs, vehicle.manifest.size("x")))
     start = time.perf_counter()
     for first in range(0, n_runs, CHUNK):
         n = min(CHUNK, n_runs - first)
         ps = np.tile(vehicle.p, (n, 1))
         ps[:, vehicle.group("p").index("m")] *= 1 + 0.05 * np.sin(np.arange(first, first + n))
-        xs, _, _ = compiled_batch(vehicle, p_plan, np.tile(p_plan.x0, (n, 1)), p_plan.winds[None], ps)
+        xs, _, _ = compiled_batch(vehicle, p_plan, np.tile(p_plan.x0, (n, 1)), p_plan.winds[None], ps, library)
         last[first : first + n] = xs[:, -1]
     return time.perf_counter() - start, last
 
 
-def quadsym_rate(n_runs: int, seconds: float, workers: int, method: str = "rk3") -> float:
+def quadsym_rate(n_runs: int, seconds: float, workers: int, method: str = "rk3", precision: str = "double") -> float:
     """Drone-seconds per wall second over `workers` processes, each flying its share."""
-    _fly(CHUNK, 0.1, method)  # build and load first
+    _fly(CHUNK, 0.1, method, precision)  # build and load first
     if workers == 1:
-        wall, _ = _fly(n_runs, seconds, method)
+        wall, _ = _fly(n_runs, seconds, method, precision)
         return n_runs * seconds / wall
     with cf.ProcessPoolExecutor(workers) as pool:
-        list(pool.map(_fly, [CHUNK] * workers, [0.1] * workers, [method] * workers))  # warm each worker
+        args = [[method] * workers, [precision] * workers]
+        list(pool.map(_fly, [CHUNK] * workers, [0.1] * workers, *args))  # warm each worker
         start = time.perf_counter()
-        list(pool.map(_fly, [n_runs // workers] * workers, [seconds] * workers, [method] * workers))
+        list(pool.map(_fly, [n_runs // workers] * workers, [seconds] * workers, *args))
         wall = time.perf_counter() - start
     return n_runs * seconds / wall
 
 
-def batch_error(method: str = "rk3") -> float:
+def batch_error(method: str = "rk3", precision: str = "double") -> float:
     """The batch kernel's attitude error on the whole paper scenario against RK4 at h = 2e-5 s."""
     vehicle = Vehicle.load()
     reference = simulate(vehicle, dataclasses.replace(load_scenario(), substeps=50, method="rk4"))
     scenario = dataclasses.replace(load_scenario(), method=method, substeps=1)
     p_plan = plan(vehicle, scenario)
-    xs, _, _ = compiled_batch(vehicle, p_plan, p_plan.x0[None], p_plan.winds[None], vehicle.p[None])
+    library = p_plan.controller.batch_in(precision)
+    xs, _, _ = compiled_batch(vehicle, p_plan, p_plan.x0[None], p_plan.winds[None], vehicle.p[None], library)
     return float(np.degrees(np.abs(euler_angles(vehicle, xs[0]) - reference.angles)).max())
 
 
@@ -136,6 +139,12 @@ def report() -> list[str]:
         f"  quadsym simulate_batch, RK3 h = 1 ms (attitude error {error:.1e}° on the 20 s scenario; goal ≤ 1e-5°),"
         f" motor electrics, ESC and controller at 1 kHz: {rates[1]:,.0f} on 1 process, {rates[2]:,.0f} on 2"
     )
+    single_error = batch_error(precision="float")
+    single = {workers: quadsym_rate(4096, 2.0, workers, precision="float") for workers in (1, 2)}
+    lines.append(
+        f'  the same in single precision (a study\'s precision = "float"; attitude error {single_error:.1e}°, so not'
+        f" the default): {single[1]:,.0f} on 1 process, {single[2]:,.0f} on 2"
+    )
     peer = crazyflow_rates()
     if not peer:
         lines.append("  crazyflow: not installed (QUADSYM_CRAZYFLOW_PYTHON names an interpreter with crazyflow 0.4.0)")
@@ -146,9 +155,12 @@ def report() -> list[str]:
     if peer:
         ratio = rates[2] / max(peer.values())
         lines.append(f"  against crazyflow's fastest setting, the whole machine each: {ratio:.2f}× (goal ≥ 3×)")
+        lines.append(f"  single precision against it: {single[2] / max(peer.values()):.2f}× (not within 1e-5°)")
     ten_k = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2"])
+    ten_k_float = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2", "--precision", "float"])
     lines.append(
-        f"10,000-run study of the paper scenario end to end (quadsym sweep, 2 workers): {ten_k:.1f} s (goal ≤ 25 s)"
+        f"10,000-run study of the paper scenario end to end (quadsym sweep, 2 workers): {ten_k:.1f} s (goal ≤ 25 s);"
+        f" in single precision {ten_k_float:.1f} s"
     )
     thousand = HERE / "studies" / "paper_1k.toml"
     local = study_seconds(thousand, ["--workers", "2"])
