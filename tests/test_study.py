@@ -175,6 +175,19 @@ def test_a_study_in_single_precision_is_another_study_with_the_same_metrics(stud
     assert not (tmp_path / "half").exists()
 
 
+def test_single_precision_refuses_flights_whose_failing_period_a_float_cannot_hold(
+    study_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """2²⁴ periods and more (4.7 h at 1 kHz): the period a run became non-finite would come back rounded."""
+    short = tmp_path / "short.toml"
+    short.write_text(short.read_text().replace("duration = 12.0", "duration = 17000.0").replace("0.01", "0.1"))
+    capsys.readouterr()
+    assert main(["sweep", str(study_file), "--out", str(tmp_path / "long"), "--precision", "float"]) == 2
+    err = capsys.readouterr().err
+    assert "precision" in err and "16,777,216" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "long").exists()
+
+
 def test_one_shared_wind_series_flies_as_that_series_given_to_every_run() -> None:
     """ds with one series (n_winds = 1) against the same series copied for each run; any other count is refused
     by the bindings' caller and, called directly, by the C (-1). The hummingbird: its drag lets the wind act."""

@@ -35,11 +35,12 @@ def arguments(sw: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from quadsym.runtime.spec.study import load_study
+    from quadsym.runtime.spec.study import check_precision, load_study
 
     study = load_study(args.study)  # a broken study, frame or scenario fails here, before anything is written
     if args.precision is not None:
         study = dataclasses.replace(study, precision=args.precision)  # in its digest: results never mix the two
+        check_precision(study)
     out = Path(args.out) if args.out else Path("results") / "studies" / study.name
     check_path_length(out, f"argument --out {out}", "--out")
     if out.exists() and not out.is_dir():

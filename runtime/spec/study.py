@@ -193,7 +193,23 @@ def parse_study(data: dict[str, Any], source: str) -> Study:
     )  # fmt: skip
     if study.total_runs > MAX_RUNS:
         raise r.fail("runs", f"runs × grid points = {study.total_runs} is more than {MAX_RUNS}")
+    check_precision(study)
     return study
+
+
+FLOAT_PERIODS = 2**24  # a float holds every whole number up to here: the batch's status, the period a run failed
+
+
+def check_precision(study: Study) -> None:
+    """A single-precision study's flights short enough that the period a run failed in comes back exact."""
+    periods = study.scenario.duration / study.scenario.period
+    if study.precision == "float" and periods > FLOAT_PERIODS:
+        raise InputError(
+            study.source,
+            "precision",
+            f"float flies at most {FLOAT_PERIODS:,} controller periods a run (the scenario has {periods:,.0f}); use"
+            ' "double"',
+        )
 
 
 def _correlation(r: Reader, data: dict[str, Any], varies: tuple[Vary, ...]) -> Correlation | None:
