@@ -9,18 +9,33 @@ from quadsym.runtime.spec.scenario import Trajectory
 
 
 def _periodic(t: np.ndarray, tr: Trajectory) -> np.ndarray:
-    """(4, 3, n) of a circle, c + r·(cos ωτ, sin ωτ, 0), or a Lissajous figure, c + A ⊙ sin(ωτ + φ); τ = t − start."""
-    tau = (t - tr.start)[None, :]
-    c = np.array(tr.centre)[:, None]
+    """(4, 3, n) of a circle, c + r·(cos ωτ, sin ωτ, 0), or a Lissajous figure, c + A ⊙ sin(ωτ + φ); τ = t − start.
+    One sine and one cosine per axis, written in place: the derivatives are the same two series, turned and scaled
+    (fresh arrays of a long flight cost more in first touches than their arithmetic)."""
+    tau = t - tr.start
+    out = np.empty((4, 3, len(t)))
     if tr.kind == "circle":
         w, r = 2 * np.pi / tr.period, tr.radius
-        cos, sin, zero = np.cos(w * tau[0]), np.sin(w * tau[0]), np.zeros(tau.shape[1])
-        unit = [np.stack([cos, sin, zero]), np.stack([-sin, cos, zero]), np.stack([-cos, -sin, zero])]
-        unit.append(np.stack([sin, -cos, zero]))
-        return np.stack([c + r * unit[0], *[r * w**k * unit[k] for k in (1, 2, 3)]])
+        angle = np.multiply(tau, w, out=out[3, 2])
+        cos, sin = np.cos(angle, out=out[0, 0]), np.sin(angle, out=out[0, 1])
+        out[1, 0], out[1, 1] = sin, cos  # (−sin, cos): signs below
+        out[2, :2], out[3, 0], out[3, 1] = out[0, :2], sin, cos
+        scale = np.array([[r, r], [-r * w, r * w], [-r * w**2, -r * w**2], [r * w**3, -r * w**3]])
+        out[:, :2] *= scale[:, :, None]
+        out[0, :2] += np.array(tr.centre[:2])[:, None]
+        out[1:, 2] = 0.0
+        out[0, 2] = tr.centre[2]
+        return out
     a, w = np.array(tr.amplitude)[:, None], 2 * np.pi * np.array(tr.frequency)[:, None]
-    arg = w * tau + np.array(tr.phase)[:, None]
-    return np.stack([c + a * np.sin(arg), a * w * np.cos(arg), -a * w**2 * np.sin(arg), -a * w**3 * np.cos(arg)])
+    arg = np.multiply(w, tau[None, :], out=out[2])
+    arg += np.array(tr.phase)[:, None]
+    np.cos(arg, out=out[1])
+    np.sin(arg, out=out[0])
+    out[2], out[3] = out[0], out[1]
+    for k, sign in enumerate((1.0, 1.0, -1.0, -1.0)):
+        out[k] *= sign * a * w**k
+    out[0] += np.array(tr.centre)[:, None]
+    return out
 
 
 def _waypoints(t: np.ndarray, tr: Trajectory) -> np.ndarray:
