@@ -963,6 +963,74 @@ static void quad_x450_full_paper_controller_fast(const double *restrict x, const
   xc_next[0] = w4;
 }
 
+/* The ground, printed likewise for the loops (once a period; the API's ground is CasADi's C). */
+static void quad_x450_full_paper_ground_fast(const double *restrict x, double *restrict x_ground) {
+  double w0, w1, w2, w3;
+  w0 = x[0];
+  x_ground[0] = w0;
+  w0 = x[1];
+  x_ground[1] = w0;
+  w0 = x[2];
+  w1 = 0.0;
+  w2 = (w0 < w1 ? 1.0 : 0.0);
+  w3 = (w2 == 0.0 ? 1.0 : 0.0);
+  w3 = (w3 != 0.0 ? w0 : 0.0);
+  x_ground[2] = w3;
+  w3 = (w2 == 0.0 ? 1.0 : 0.0);
+  w0 = x[3];
+  w3 = (w3 != 0.0 ? w0 : 0.0);
+  x_ground[3] = w3;
+  w3 = (w2 == 0.0 ? 1.0 : 0.0);
+  w0 = x[4];
+  w3 = (w3 != 0.0 ? w0 : 0.0);
+  x_ground[4] = w3;
+  w3 = x[5];
+  w1 = (w3 >= w1 ? w3 : w1);
+  w1 = (w2 != 0.0 ? w1 : 0.0);
+  w2 = (w2 == 0.0 ? 1.0 : 0.0);
+  w2 = (w2 != 0.0 ? w3 : 0.0);
+  w1 = (w1 + w2);
+  x_ground[5] = w1;
+  w1 = x[6];
+  x_ground[6] = w1;
+  w1 = x[7];
+  x_ground[7] = w1;
+  w1 = x[8];
+  x_ground[8] = w1;
+  w1 = x[9];
+  x_ground[9] = w1;
+  w1 = x[10];
+  x_ground[10] = w1;
+  w1 = x[11];
+  x_ground[11] = w1;
+  w1 = x[12];
+  x_ground[12] = w1;
+  w1 = x[13];
+  x_ground[13] = w1;
+  w1 = x[14];
+  x_ground[14] = w1;
+  w1 = x[15];
+  x_ground[15] = w1;
+  w1 = x[16];
+  x_ground[16] = w1;
+  w1 = x[17];
+  x_ground[17] = w1;
+  w1 = x[18];
+  x_ground[18] = w1;
+  w1 = x[19];
+  x_ground[19] = w1;
+  w1 = x[20];
+  x_ground[20] = w1;
+  w1 = x[21];
+  x_ground[21] = w1;
+  w1 = x[22];
+  x_ground[22] = w1;
+  w1 = x[23];
+  x_ground[23] = w1;
+  w1 = x[24];
+  x_ground[24] = w1;
+}
+
 /* Explicit Runge–Kutta methods (`method`): 0 classical RK4, 1 Kutta's third order, 2 the midpoint rule. Each is
  * written out, so that the compiler sees its coefficients. `L` vehicles side by side (element i of vehicle v at
  * [i * L + v]), each with its own step dt[v]; the single-vehicle loops use L = 1. */
@@ -1022,7 +1090,7 @@ static int quad_x450_full_paper_period(double *x, const double *u, const double 
   if (quad_x450_full_paper_advance_c(x, u, d, p, c, period, substeps, method)) return 1;
   if (ground) {
     for (i = 0; i < QUAD_X450_FULL_PAPER_NX; ++i) above[i] = x[i];
-    quad_x450_full_paper_ground(above, x);
+    quad_x450_full_paper_ground_fast(above, x);
   }
   return 0;
 }

@@ -214,6 +214,9 @@ def render(ctx: EmitContext, _: Files, real: str = "double") -> Files:
         "signature": config.signature,
         "tables": tables(kernel_list, splits),
     }
+    ground = ctx.functions["ground"].function
+    values["ground_fast"] = lanes.lanes_function(ground, "ground_fast", None, config.real, ["x"], ground.name_out())
+    values["ground_fast_out"] = ground.name_out(0)
     if ctx.law:
         values["lanes"] = batch_lanes(ctx, config, splits)
     return {
