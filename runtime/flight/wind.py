@@ -120,14 +120,16 @@ def dryden(scales: DrydenScales, dt: float, n: int, seed: int) -> np.ndarray:
     from scipy.signal import lfilter
 
     rng = np.random.Generator(np.random.PCG64(seed))
-    out = np.zeros((n, 3))
+    out = np.empty((3, n))
     for k, (noise, stationary, tfs) in enumerate(_design(scales, dt)):
-        size = len(noise)
-        first = np.linalg.solve(noise, stationary @ rng.standard_normal(size))
-        inputs = np.vstack([first, rng.standard_normal((n - 1, size))])
-        for m, (num, den) in enumerate(tfs):
-            out[:, k] += lfilter(num, den, inputs[:, m])
-    return out
+        inputs = np.empty((n, len(noise)))  # e_k in rows, drawn in that order
+        inputs[0] = np.linalg.solve(noise, stationary @ rng.standard_normal(len(noise)))
+        rng.standard_normal(out=inputs[1:])
+        (num, den), *rest = tfs
+        out[k] = lfilter(num, den, inputs[:, 0])
+        for m, (num, den) in enumerate(rest, start=1):
+            out[k] += lfilter(num, den, inputs[:, m])
+    return out.T
 
 
 def gust(g: Gust, t: np.ndarray) -> np.ndarray:
