@@ -6,7 +6,7 @@ that worker runs. Its draws come in the order of the [[vary]] tables, then its t
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -152,6 +152,9 @@ def run_frame(study: Study, d: Draw) -> Frame:
 def run_scenario(study: Study, d: Draw) -> Scenario:
     """The scenario of run i: its air with the run's values, its turbulence with the run's seed."""
     varies = [v for v in study.varies if v.target == "scenario"]
+    base = study.scenario
+    if not varies and d.turbulence_seed is not None and base.turbulence is not None:  # the seed alone: no parse
+        return replace(base, turbulence=replace(base.turbulence, seed=d.turbulence_seed))
     data = _apply(study.scenario_data, varies, d.values) if varies else study.scenario_data
     if d.turbulence_seed is not None:
         data = set_key(data, ["turbulence", "seed"], d.turbulence_seed)
