@@ -153,10 +153,11 @@ def turbulence_scales(turbulence: Turbulence, scenario: Scenario) -> DrydenScale
     return dryden_scales(turbulence.wind_6m, altitude, airspeed)
 
 
-def wind_series(scenario: Scenario, period: float, n_periods: int) -> np.ndarray:
-    """The wind (world, m/s) held over each of n_periods controller periods, from each period's start."""
-    mean = np.array(scenario.wind, dtype=float)
-    wind = np.repeat(mean[None], n_periods, axis=0) if mean.any() else np.zeros((n_periods, 3))
+def wind_series(scenario: Scenario, period: float, n_periods: int, out: np.ndarray | None = None) -> np.ndarray:
+    """The wind (world, m/s) held over each of n_periods controller periods, from each period's start; written
+    into `out` (n_periods × 3) where given, as a study writes each run's into its batch."""
+    wind = np.empty((n_periods, 3)) if out is None else out
+    wind[:] = np.array(scenario.wind, dtype=float)
     if scenario.gusts:
         t = np.arange(n_periods) * period
         for g in scenario.gusts:

@@ -74,27 +74,32 @@ def fly(study: Study, runs: Sequence[int]) -> Batch:
     m = vehicle.manifest
     n = len(runs)
     x0s, ps = np.zeros((n, m.size("x"))), np.zeros((n, m.size("p")))
-    winds: list[np.ndarray | None] = []  # a run's own series, or None for the study's
+    scenarios: list[Scenario] = []
     varied: list[dict[str, Any]] = []
     for row, d in enumerate(draws(study, list(runs))):
         frame = run_frame(study, d)
         ps[row] = parameter_vector(frame, vehicle.group("p")) if frame is not study.frame else vehicle.p
         own = run_scenario(study, d)
-        sc = scenario if own is study.scenario else study_scenario(study, own)
-        x0s[row] = initial_state(dataclasses.replace(vehicle, p=ps[row]), sc)
-        winds.append(None if sc is scenario else wind_series(sc, sc.period, base.n_periods))
+        scenarios.append(scenario if own is study.scenario else study_scenario(study, own))
+        x0s[row] = initial_state(dataclasses.replace(vehicle, p=ps[row]), scenarios[-1])
         varied.append(_inputs(study, d.values, d.turbulence_seed))
     library = base.controller.batch_in(study.precision) if base.controller is not None else None
-    xs, us, status = compiled_batch(vehicle, base, x0s, _wind_series(base, winds), ps, library)
+    xs, us, status = compiled_batch(vehicle, base, x0s, _winds(base, scenario, scenarios), ps, library)
     return _reduce(study, vehicle, base, list(runs), varied, ps, xs, us, status)
 
 
-def _wind_series(base: Plan, winds: list[np.ndarray | None]) -> np.ndarray:
-    """The batch call's wind: one series that every run flies where none has its own (no copy per run), else one
-    per run."""
-    if all(w is None for w in winds):
+def _winds(base: Plan, common: Scenario, scenarios: list[Scenario]) -> np.ndarray:
+    """The batch call's wind: the study's one series where no run has its own air (no copy per run), else each
+    run's written into its row."""
+    if all(sc is common for sc in scenarios):
         return base.winds[None]
-    return np.stack([base.winds if w is None else w for w in winds])
+    out = np.empty((len(scenarios), *base.winds.shape))
+    for row, sc in enumerate(scenarios):
+        if sc is common:
+            out[row] = base.winds
+        else:
+            wind_series(sc, sc.period, base.n_periods, out[row])
+    return out
 
 
 def _inputs(study: Study, values: dict[str, tuple[float, ...]], seed: int | None) -> dict[str, Any]:
