@@ -31,30 +31,36 @@ def fitted(tmp_path_factory: pytest.TempPathFactory) -> tuple[object, dict, Path
 def test_k_f_and_k_m_against_the_gazebo_truth(fitted: tuple) -> None:
     """k_F within 3 % (issue 21; the README's plain least squares −2 %): its 1σ (±0.1 %, even inflated for the
     correlated residuals) is far below the model-structure error of PWM interpolated from a lower rate, so a
-    tolerance, not the interval, is asserted. k_m comes out +9 % (issue 21 asks 5 %): asserted within 10 %."""
+    tolerance, not the interval, is asserted. k_m comes out +7.3 % (issue 21 asks 5 %): asserted within 8 %."""
     fit, _, _ = fitted
     k_f, k_m = fit.parameters["k_F"], fit.parameters["k_m"]
     assert abs(k_f.value / K_F - 1) < 0.03, k_f.value
-    assert abs(k_m.value / K_M - 1) < 0.10, k_m.value
+    assert abs(k_m.value / K_M - 1) < 0.08, k_m.value
     assert 0 < k_f.std < 0.01 * k_f.value and 0 < k_m.std < 0.05 * k_m.value
 
 
 def test_the_k_m_excess_is_the_rotor_drags_yaw_damping() -> None:
-    """Why k_m comes out high (docs/fitting.md): the log's yaw alone gives k_m at the truth; the yaw damping that
-    the hub-velocity rotor drag implies (−k_d·Σ|Ω_i|·r_i²·ω_z), which the derived model has, moves it by 7 %."""
+    """Why k_m comes out high (docs/fitting.md): regressed on the log's yaw with the yaw damping that the SDF's
+    hub-velocity rotor drag implies (−k_d·Σ|Ω_i|·r_i²·ω_z), which the derived model has, k_m is +5.4 %; without
+    it, −2 %. With the damping's scale fitted beside k_m the log gives 0.71 of it, and k_m within 5 % (+3.2 %):
+    the log's yaw holds less damping than its translation's rotor drag (fitted within 0.7 %) implies. I_zz is the
+    frame's: the composite less the rotors' own, which Gazebo's velocity-driven hinges keep out of the yaw."""
     data, frame = read_ddd(LOG), load_frame("iris_gazebo")
     rotors = np.array([r.position for r in frame.rotors])
     spin = np.array([r.spin for r in frame.rotors])
     omega = 1000.0 * data.command + 100.0  # the SDF's ω_ref, no lag
-    i_xx, i_yy, i_zz = 0.03007, 0.03065, 0.05760
+    (i_xx, _, _), (_, i_yy, _), (_, _, i_zz) = frame.inertia_override
+    assert i_zz == pytest.approx(0.05760 - 4 * 2.74004e-4)
     w = data.rates
     torque = i_zz * data.angular[:, 2] - (i_xx - i_yy) * w[:, 0] * w[:, 1]
     drive = -(spin * omega**2).sum(axis=1)
     damping = -1.75e-4 * (omega * (rotors[:, :2] ** 2).sum(axis=1)).sum(axis=1) * w[:, 2]
     plain = drive @ torque / (drive @ drive)
     damped = drive @ (torque - damping) / (drive @ drive)
-    assert abs(plain / K_M - 1) < 0.01  # measured −0.15 %
-    assert 0.05 < damped / K_M - 1 < 0.10  # measured +7.3 %: what the model's fit (+8.8 %) absorbs
+    (k_m, scale), *_ = np.linalg.lstsq(np.column_stack([drive, damping]), torque, rcond=None)
+    assert -0.04 < plain / K_M - 1 < 0  # measured −2.05 %
+    assert 0.03 < damped / K_M - 1 < 0.08  # measured +5.4 %: what the model's fit (+7.3 %) absorbs
+    assert 0.5 < scale < 0.9 and abs(k_m / K_M - 1) < 0.05  # measured 0.71 and +3.2 %
 
 
 def test_the_report_and_the_frame(fitted: tuple) -> None:
@@ -369,7 +375,7 @@ def test_huber_loss_is_not_pulled_by_outliers() -> None:
 
 def test_output_error_with_huber_on_the_iris_log(tmp_path: Path) -> None:
     """From the command line: output error with Huber's loss on the SITL log gives k_F within 1 % of the truth
-    (measured +0.32 %) and k_m within 10 % (+8.7 %), as equation error does (−0.5 % and +9.2 %): the k_m excess is
+    (measured +0.32 %) and k_m within 8 % (+6.7 %), as equation error does (−0.5 % and +7.3 %): the k_m excess is
     the model's yaw damping (above), not the method. The report names the method and the nine channels, and
     REPORT.png is written."""
     args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F,k_m", "--method", "output"]
@@ -378,7 +384,7 @@ def test_output_error_with_huber_on_the_iris_log(tmp_path: Path) -> None:
     assert run.returncode == 0, run.stderr
     report = json.loads((tmp_path / "o.json").read_text())
     assert abs(report["parameters"]["k_F"]["value"] / K_F - 1) < 0.01
-    assert abs(report["parameters"]["k_m"]["value"] / K_M - 1) < 0.10
+    assert abs(report["parameters"]["k_m"]["value"] / K_M - 1) < 0.08
     assert "output error" in report["method"] and "Huber" in report["method"]
     assert list(report["channels"]) == ["v_x", "v_y", "v_z", "att_x", "att_y", "att_z", "w_x", "w_y", "w_z"]
     # the velocity and the yaw follow over each window (R² ≥ 0.99); the roll rate's is 0.15: the log's small,
