@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -31,7 +32,7 @@ def fitted(tmp_path_factory: pytest.TempPathFactory) -> tuple[object, dict, Path
 def test_k_f_and_k_m_against_the_gazebo_truth(fitted: tuple) -> None:
     """k_F within 3 % (issue 21; the README's plain least squares −2 %): its 1σ (±0.1 %, even inflated for the
     correlated residuals) is far below the model-structure error of PWM interpolated from a lower rate, so a
-    tolerance, not the interval, is asserted. k_m comes out +7.3 % (issue 21 asks 5 %): asserted within 8 %."""
+    tolerance, not the interval, is asserted. k_m comes out +6.5 % (issue 21 asks 5 %): asserted within 8 %."""
     fit, _, _ = fitted
     k_f, k_m = fit.parameters["k_F"], fit.parameters["k_m"]
     assert abs(k_f.value / K_F - 1) < 0.03, k_f.value
@@ -59,7 +60,7 @@ def test_the_k_m_excess_is_the_rotor_drags_yaw_damping() -> None:
     damped = drive @ (torque - damping) / (drive @ drive)
     (k_m, scale), *_ = np.linalg.lstsq(np.column_stack([drive, damping]), torque, rcond=None)
     assert -0.04 < plain / K_M - 1 < 0  # measured −2.05 %
-    assert 0.03 < damped / K_M - 1 < 0.08  # measured +5.4 %: what the model's fit (+7.3 %) absorbs
+    assert 0.03 < damped / K_M - 1 < 0.08  # measured +5.4 %: what the model's fit (+6.5 %) absorbs
     assert 0.5 < scale < 0.9 and abs(k_m / K_M - 1) < 0.05  # measured 0.71 and +3.2 %
 
 
@@ -67,7 +68,11 @@ def test_the_report_and_the_frame(fitted: tuple) -> None:
     fit, report, frame = fitted
     assert set(report) >= {"parameters", "correlation", "channels", "data"}
     offset_rows = round(report["data"]["time_offset"] / 0.01)  # the log's 100 Hz rows
-    assert 0 <= offset_rows <= 5 and report["data"]["rows"] == 5564 - offset_rows and report["data"]["dropped"] == 0
+    lag = report["data"]["derivative_lag"]  # PX4 low-passes the ω̇ it logs (measured 13.4 ms behind the rates)
+    assert 0.010 < lag["angular"] < 0.020 and abs(lag["force"]) < 0.005
+    reached = math.ceil(max(lag.values()) / 0.01 - 1e-9)  # the first rows, whose delayed state precedes the log
+    rows = 5564 - offset_rows - reached
+    assert 0 <= offset_rows <= 5 and report["data"]["rows"] == rows and report["data"]["dropped"] == 0
     assert report["parameters"]["k_F"]["initial"] == K_F
     assert report["channels"]["f_z"]["r2"] > 0.9 and report["channels"]["dw_z"]["r2"] > 0.9
     assert load_frame(frame).value("propeller.k_F") == pytest.approx(fit.parameters["k_F"].value, rel=1e-3)
@@ -354,6 +359,36 @@ def test_output_error_flies_the_model_back_to_known_numbers() -> None:
     assert fit.channels["w_z"]["r2"] > 0.999 and fit.channels["att_z"]["r2"] > 0.999
 
 
+def test_logged_derivatives_that_lag_their_states_are_aligned(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The step of quadsym's own 1 kHz flight with its specific force logged 4 ms and its ω̇ 12.3 ms late (as
+    filters delay them): both lags are found within 0.1 ms, and with the states delayed to match, k_F and k_m
+    (started 5 % off, the commands paired 12 rows later) come back within 0.05 % (measured 0.006 % and 0.015 %);
+    fitted without the alignment, k_m is 0.76 % off."""
+    import dataclasses
+
+    from quadsym.runtime.fit import flight
+
+    vehicle, clean = _synthetic_log(delay=0)
+    step = dataclasses.replace(clean, rows=2500, **{k: getattr(clean, k)[:2500] for k in
+                               ("time", "command", "velocity", "quaternion", "rates", "force", "angular")})  # fmt: skip
+    t = step.time
+
+    def late(x: np.ndarray, lag: float) -> np.ndarray:
+        return np.column_stack([np.interp(t - lag, t, c) for c in x.T])
+
+    data = dataclasses.replace(step, force=late(step.force, 0.004), angular=late(step.angular, 0.0123))
+    assert flight.derivative_lags(data, vehicle.parameter("g")) == pytest.approx((0.004, 0.0123), abs=1e-4)
+    truth = {"k_F": vehicle.parameter("k_F"), "k_m": vehicle.parameter("k_m")}
+    start = vehicle.with_parameters(k_F=1.05 * truth["k_F"], k_m=0.95 * truth["k_m"])
+    fit = flight.fit_flight(data, start, ["k_F", "k_m"], offset=12)
+    assert fit.data.rows == 2500 - 12 - 13  # the offset's rows, and those whose delayed state precedes the log
+    for name, value in truth.items():
+        assert abs(fit.parameters[name].value / value - 1) < 5e-4, name
+    monkeypatch.setattr(flight, "LAG_GAIN", 0.0)  # no lag is ever taken
+    unaligned = flight.fit_flight(data, start, ["k_F", "k_m"], offset=12)
+    assert unaligned.derivative_lag == (0.0, 0.0) and unaligned.parameters["k_m"].value / truth["k_m"] - 1 > 0.005
+
+
 def test_huber_loss_is_not_pulled_by_outliers() -> None:
     """2 % of the rows' vertical specific force off by +5 m/s² (100σ of the noise): least squares moves k_F by
     1.1 %, Huber's loss keeps it within 0.05 % (measured 0.015 %)."""
@@ -375,7 +410,7 @@ def test_huber_loss_is_not_pulled_by_outliers() -> None:
 
 def test_output_error_with_huber_on_the_iris_log(tmp_path: Path) -> None:
     """From the command line: output error with Huber's loss on the SITL log gives k_F within 1 % of the truth
-    (measured +0.32 %) and k_m within 8 % (+6.7 %), as equation error does (−0.5 % and +7.3 %): the k_m excess is
+    (measured +0.32 %) and k_m within 8 % (+6.7 %), as equation error does (−0.5 % and +6.5 %): the k_m excess is
     the model's yaw damping (above), not the method. The report names the method and the nine channels, and
     REPORT.png is written."""
     args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F,k_m", "--method", "output"]

@@ -4,6 +4,7 @@ tests/data/sysid), its conventions checked against physics and against pyulog's 
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -56,7 +57,11 @@ def test_the_cli_reads_a_ulg_and_writes_the_report(tmp_path: Path, capsys: pytes
     assert main([*args, "--report", str(report)]) == 0  # the format from the .ulg suffix
     data = json.loads(report.read_text())["data"]
     late = abs(data["time_offset"])  # the rows paired after the estimated offset
-    assert data["rows"] > 1000 and data["duration"] == pytest.approx(11.38 - late, abs=0.02)
+    lag = max(data["derivative_lag"].values())  # ≥ 0: the first rows' delayed state would precede the log
+    reached = math.ceil(lag / 0.01 - 1e-9)  # of its 10 ms rows
+    assert (
+        lag >= 0 and data["rows"] > 1000 and data["duration"] == pytest.approx(11.38 - late - 0.01 * reached, abs=0.02)
+    )
     assert "weakly identified" in capsys.readouterr().out  # a hover-only jMAVSim log: k_F of another vehicle
 
 

@@ -122,7 +122,7 @@ def test_identification_notebook() -> None:
     out = run("07_identification")
     assert abs(number(out, r"stand: k_F = ([\d.e-]+)") / 2.02e-8 - 1) < 0.03  # the published per-motor value
     assert abs(number(out, r"k_F: ([\d.e-]+) ±") / 5.84e-6 - 1) < 0.03  # the SDF's, from 40 s of flight
-    assert abs(number(out, r"k_m: ([\d.e-]+) ±") / 3.504e-7 - 1) < 0.08  # +7.3 %: docs/fitting.md says why
+    assert abs(number(out, r"k_m: ([\d.e-]+) ±") / 3.504e-7 - 1) < 0.08  # +6.5 %: docs/fitting.md says why
     for channel in ("f_x", "f_z", "dw_z"):  # on the 15 s the fit never saw, no worse than twice its own
         fitted = number(out, channel + r"\s+RMSE fitted ([\d.]+)")
         assert number(out, channel + r"\s+RMSE fitted [\d.]+\s+held out ([\d.]+)") < 2 * fitted + 0.05

@@ -100,6 +100,9 @@ def run_flight(args: argparse.Namespace) -> int:
         lo, hi = e.ci95
         print(f"  {name:<16} {e.value:.5g} ± {e.std:.2g} {e.unit}  (95 %: {lo:.5g} … {hi:.5g})")
     print(f"  time offset: the response {fit.time_offset * 1e3:+.0f} ms after the commands")
+    if fit.method == "equation":
+        lag_f, lag_w = (1e3 * lag for lag in fit.derivative_lag)
+        print(f"  the logged derivatives behind the states: specific force {lag_f:+.0f} ms, ω̇ {lag_w:+.0f} ms")
     for note in fit.notes:
         print(f"  note: {note}")
     print(f"frame:  {args.out}\nreport: {args.report} and {Path(args.report).with_suffix('.png').name}")

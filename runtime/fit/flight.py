@@ -64,6 +64,7 @@ class FlightFit:
     loss: str = "l2"  # a member of LOSSES
     channel_names: tuple[str, ...] = CHANNELS
     sample_time: np.ndarray | None = None  # s, of each row of measured
+    derivative_lag: tuple[float, float] = (0.0, 0.0)  # s: the specific force's and ω̇'s behind the logged states
 
 
 def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, float]) -> np.ndarray:
@@ -96,6 +97,73 @@ def shifted(data: FlightData, samples: int) -> FlightData:
                                command=data.command[commands], velocity=data.velocity[measured],
                                quaternion=data.quaternion[measured], rates=data.rates[measured],
                                force=data.force[measured], angular=data.angular[measured])  # fmt: skip
+
+
+MAX_LAG = 0.05  # s: the longest filter lag looked for between the logged states and their logged derivatives
+LAG_GAIN = 0.9  # a lag is taken only where it leaves at most this share of the mismatch at none (iris log: 0.12)
+
+
+def derivative_lags(data: FlightData, g: float) -> tuple[float, float]:
+    """How much later (s) the logged specific force and angular acceleration come than the logged velocity,
+    attitude and rates they belong to (PX4 low-passes the angular acceleration it takes from the gyro): the delay of
+    the states' own central-difference derivative that matches each best, within ±MAX_LAG."""
+    step = float(np.median(np.diff(data.time)))
+    reach = max(1, round(MAX_LAG / step))
+    even = np.abs(np.diff(data.time) - step) < 0.01 * step
+    keep = np.r_[False, even[:-1] & even[1:], False]  # no gap on either side of the row
+    keep[: reach + 1] = keep[-reach - 1 :] = False
+    v_dot = np.gradient(data.velocity, data.time, axis=0) + np.array([0.0, 0.0, g])
+    force = np.einsum("nji,nj->ni", axes.rotation(data.quaternion), v_dot)
+    w_dot = np.gradient(data.rates, data.time, axis=0)
+    return _lag(data.force, force, keep, step, reach), _lag(data.angular, w_dot, keep, step, reach)
+
+
+def _lag(logged: np.ndarray, derivative: np.ndarray, keep: np.ndarray, step: float, reach: int) -> float:
+    """The delay in whole rows that fits best, refined by the parabola through its neighbours' costs (whole rows
+    only: an interpolated derivative has less noise, which would bias a finer search towards half rows); none
+    unless it explains a tenth of the mismatch (a noisy gyro's derivative at 1 kHz moves the best by rows)."""
+
+    def cost(rows: int) -> float:
+        delayed = np.roll(derivative, rows, axis=0)
+        return float(np.sum((logged - delayed)[keep] ** 2))
+
+    costs = {k: cost(k) for k in range(-reach, reach + 1)}
+    whole = min(costs, key=costs.__getitem__)
+    if costs[whole] > LAG_GAIN * costs[0]:
+        return 0.0
+    if abs(whole) == reach:
+        return whole * step
+    before, at, after = costs[whole - 1], costs[whole], costs[whole + 1]
+    curvature = before - 2 * at + after
+    return step * (whole + (0.5 * (before - after) / curvature if curvature > 0 else 0.0))
+
+
+def aligned(data: FlightData, lags: tuple[float, float]) -> tuple[FlightData, np.ndarray]:
+    """The log with its velocity and attitude delayed by the specific force's lag and its rates by the angular
+    acceleration's (derivative_lags), so that each row's state is the one its derivatives were measured at, and
+    the mask of the rows kept: those whose delayed state lies within the log and reaches across no gap."""
+    t = data.time
+    kept = np.ones(data.rows, dtype=bool)
+    if lags == (0.0, 0.0):
+        return data, kept
+    step = float(np.median(np.diff(t)))
+    index = np.arange(data.rows)
+    for lag in lags:
+        other = np.clip(np.searchsorted(t, t - lag, side="right" if lag > 0 else "left") - (lag > 0), 0, data.rows - 1)
+        span = np.abs(t[index] - t[other])
+        kept &= (t - lag >= t[0]) & (t - lag <= t[-1]) & (np.abs(span - np.abs(index - other) * step) < 0.01 * step)
+
+    def delayed(x: np.ndarray, lag: float) -> np.ndarray:
+        return np.column_stack([np.interp(t - lag, t, c) for c in x.T])[kept]
+
+    flips = np.einsum("ni,ni->n", data.quaternion[1:], data.quaternion[:-1]) < 0
+    q = data.quaternion * np.where(np.cumsum(np.r_[False, flips]) % 2, -1.0, 1.0)[:, None]  # one hemisphere
+    q = delayed(q, lags[0])
+    return dataclasses.replace(
+        data, rows=int(kept.sum()), time=t[kept] - t[kept][0], command=data.command[kept],
+        velocity=delayed(data.velocity, lags[0]), quaternion=q / np.linalg.norm(q, axis=1)[:, None],
+        rates=delayed(data.rates, lags[1]), force=data.force[kept], angular=data.angular[kept],
+    ), kept  # fmt: skip
 
 
 def _samples(data: FlightData, states: Group, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -182,6 +250,9 @@ def fit_flight(
                           xdot[states.indices(("wx", "wy", "wz"))])  # fmt: skip
     k = p_group.indices(free)
     omega = rotor_speeds(data.time, data.command, values)  # the frame's lag of the whole log's commands
+    lags = derivative_lags(data, values["g"]) if method == "equation" else (0.0, 0.0)
+    data, kept = aligned(data, lags)
+    omega = omega[kept]
     if offset is None:
         offset = best_offset(data, ca.Function("predict", [xs, us, ps, r9], [channels]), p0, states, omega)
     commands = _rows(data.rows, offset)[1]
@@ -221,7 +292,7 @@ def fit_flight(
     fit = _summary(data, vehicle, free, p0, p, residual, jac, weights, robust, method)
     fit.iterations, fit.time_offset = done, offset * float(np.median(np.diff(data.time)))
     fit.measured, fit.predicted, fit.channel_names, fit.sample_time = measured, pred, names, sample_time
-    fit.loss = loss
+    fit.loss, fit.derivative_lag = loss, lags
     fit.channels = _channel_stats(names, measured, pred)
     return fit
 
@@ -376,6 +447,7 @@ def report(fit: FlightFit) -> dict[str, object]:
             "dropped": fit.data.dropped,
             "duration": fit.data.duration,
             "time_offset": fit.time_offset,
+            "derivative_lag": {"force": fit.derivative_lag[0], "angular": fit.derivative_lag[1]},
         },
         "method": f"{METHODS[fit.method]}; Gauss-Newton with CasADi's exact Jacobian"
         + (", Huber's loss (iteratively reweighted)" if fit.loss == "huber" else ""),
