@@ -206,6 +206,40 @@ def test_dryden_turbulence_has_the_handbooks_spectra() -> None:
     assert not np.array_equal(dryden(scales, dt, 5000, 3), dryden(scales, dt, 5000, 4))
 
 
+@pytest.mark.parametrize("dt", [1e-3, 0.02])
+def test_dryden_one_normal_a_sample_is_the_exactly_sampled_filter(dt: float) -> None:
+    """Each component is drawn as an ARMA process of one innovation: its spectrum |B(z)|²/|A(z)|² against that
+    of the filter's exact sampling, C·(zI − A)⁻¹·Q·(zI − A)⁻ᴴ·Cᵀ (Van Loan's A and Q), over the whole band, to the
+    round-off of a double pole 1e-4 from z = 1 in A's coefficients (measured 7.8e-8 at 1 ms)."""
+    from quadsym.runtime.flight import wind
+
+    scales = dryden_scales(wind_6m=15.0, altitude=30.0, airspeed=8.0)
+    for k, arma in enumerate(wind._design(scales, dt)):
+        a, b, c = wind._filters(scales)[k]
+        transition, covariance = wind._discrete(a, b, dt)
+        assert arma.order == len(a)
+        for omega in np.logspace(-3, np.log10(0.99 * np.pi / dt), 40):
+            z = np.exp(1j * omega * dt)
+            h = c @ np.linalg.inv(z * np.eye(len(a)) - transition)
+            exact = (h @ covariance @ h.conj().T).real.item()
+            drawn = abs(np.polyval(arma.b[::-1], 1 / z)) ** 2 / abs(np.polyval(arma.a[::-1], 1 / z)) ** 2
+            assert drawn == pytest.approx(exact, rel=1e-6), (k, omega)
+
+
+def test_dryden_starts_stationary() -> None:
+    """Over 20,000 seeds the first two samples of each component have the stationary variance and lag-1
+    covariance of the exactly sampled filter (within 5 % : five standard errors of a variance from 20,000)."""
+    from quadsym.runtime.flight import wind
+
+    scales, dt = dryden_scales(wind_6m=15.0, altitude=30.0, airspeed=8.0), 1e-3
+    first = np.array([dryden(scales, dt, 2, seed) for seed in range(20000)])  # seeds × samples × components
+    for k, (a, b, c) in enumerate(wind._filters(scales)):
+        gamma = wind.autocovariance(*wind._discrete(a, b, dt), c, 2)
+        assert first[:, 0, k].var() == pytest.approx(gamma[0], rel=0.05)
+        assert first[:, 1, k].var() == pytest.approx(gamma[0], rel=0.05)
+        assert np.mean(first[:, 0, k] * first[:, 1, k]) == pytest.approx(gamma[1], rel=0.05)
+
+
 def test_a_gust_is_one_minus_cosine() -> None:
     g = Gust(start=1.0, duration=2.0, peak=(0.0, 3.0, -1.0))
     t = np.array([0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5])

@@ -11,10 +11,12 @@ the wind at 20 ft (6 m):
 
 Each filter is driven by white noise of one-sided spectral density 1 (autocorrelation π·δ(τ)), so its output has
 the handbook's one-sided spectrum Φ(ω) = |H(jω)|² and variance σ². The filters are discretised exactly at the
-controller period (the state transition and the noise covariance by Van Loan's method), start in their
-stationary distribution, and draw their noise from NumPy's PCG64 generator seeded by `turbulence.seed`: a seed
-gives the same wind, sample for sample. u is along the mean wind (world x in still air), v across it
-horizontally, w up: the turbulence is frozen in time at the vehicle (Taylor's hypothesis with the airspeed V).
+controller period (the state transition and the noise covariance by Van Loan's method); each sampled component
+is then drawn as the process of one innovation with the same autocovariance (an ARMA form: one normal a sample,
+not one per filter state), started in its stationary distribution, from NumPy's PCG64 generator seeded by
+`turbulence.seed`: a seed gives the same wind, sample for sample. u is along the mean wind (world x in still
+air), v across it horizontally, w up: the turbulence is frozen in time at the vehicle (Taylor's hypothesis with
+the airspeed V).
 """
 
 from __future__ import annotations
@@ -89,46 +91,105 @@ def _discrete(a: np.ndarray, b: np.ndarray, dt: float) -> tuple[np.ndarray, np.n
     return transition, (covariance + covariance.T) / 2
 
 
-@lru_cache(maxsize=16)
-def _design(
-    scales: DrydenScales, dt: float
-) -> tuple[tuple[np.ndarray, np.ndarray, list[tuple[np.ndarray, np.ndarray]]], ...]:
-    """Per component: the noise's Cholesky factor, the stationary state's, and per noise input the transfer
-    function (numerator, denominator) to the output. The same for every seed, so a study designs it once."""
-    from scipy.linalg import solve_discrete_lyapunov
-    from scipy.signal import ss2tf  # here, not at the top: SciPy's signal module takes 0.7 s to import
+@dataclass(frozen=True)
+class Arma:
+    """One component sampled every dt as the stationary ARMA(n, n − 1) process of a single white innovation e:
+    y_k = −a_1·y_(k−1) − … − a_n·y_(k−n) + b_0·e_k + … + b_(n−1)·e_(k−n+1), with the filter's starting state
+    zi = start·ε (ε standard normal), drawn from the stationary distribution of the samples before the first."""
 
+    b: np.ndarray
+    a: np.ndarray
+    start: np.ndarray  # n × (2n − 1): zi of scipy's lfilter from the standard normals ε
+
+    @property
+    def order(self) -> int:
+        return len(self.a) - 1
+
+
+def autocovariance(transition: np.ndarray, covariance: np.ndarray, c: np.ndarray, lags: int) -> np.ndarray:
+    """γ(0), …, γ(lags − 1) of y_k = C·x_k, x_k = A·x_(k−1) + w_k, cov w_k = Q, in its stationary state."""
+    from scipy.linalg import solve_discrete_lyapunov
+
+    state = solve_discrete_lyapunov(transition, covariance)
+    return np.array([(c @ np.linalg.matrix_power(transition, j) @ state @ c.T).item() for j in range(lags)])
+
+
+def _arma(transition: np.ndarray, covariance: np.ndarray, c: np.ndarray) -> Arma:
+    """The ARMA form of the exactly sampled filter: its poles' polynomial det(I − A·z⁻¹), and the moving average
+    of the single innovation with the same autocovariance (the minimum-phase spectral factor of the MA part): a
+    Gaussian process of the same autocovariance is the same process, with one normal a sample instead of n."""
+    n = len(transition)
+    if n > 2:
+        raise ValueError(f"no spectral factor for order {n}")
+    # 1, a_1, …, a_n from the trace and determinant: np.poly's eigenvalues of v's and w's double pole are √ε off
+    a = (
+        np.array([1.0, -transition[0, 0]])
+        if n == 1
+        else np.array([1.0, -np.trace(transition), np.linalg.det(transition)])
+    )
+    # Σ a_i·y_(k−i) = Σ_m M_m·w_(k−m), M_m = C·Σ_(i≤m) a_i·A^(m−i) (Cayley–Hamilton): its autocovariance from Q
+    # directly, not from γ, whose near-unit poles would cancel to round-off
+    powers = [np.linalg.matrix_power(transition, j) for j in range(n)]
+    m = [c @ sum(a[i] * powers[j - i] for i in range(j + 1)) for j in range(n)]
+    gamma = autocovariance(transition, covariance, c, n)
+    if n == 1:
+        b = np.array([math.sqrt((m[0] @ covariance @ m[0].T).item())])
+    else:  # b_0² + b_1² = c_0, b_0·b_1 = c_1: (b_0 ± b_1)² the MA's spectrum at z = ±1, each from Q
+        plus, minus = (math.sqrt(((m[0] + s * m[1]) @ covariance @ (m[0] + s * m[1]).T).item()) for s in (1, -1))
+        b = np.array([(plus + minus) / 2, (plus - minus) / 2])
+    return Arma(b, a, _start(b, a, gamma))
+
+
+def _start(b: np.ndarray, a: np.ndarray, gamma: np.ndarray) -> np.ndarray:
+    """zi = start·ε: lfilter's transposed direct form II state before sample 0, z_i = Σ_(j>i) (b_j·e_(i−j) −
+    a_j·y_(i−j)), from the past (y_−1 … y_−n, e_−1 … e_−(n−1)) drawn jointly as the stationary process has them
+    (cov(y_−i, y_−j) = γ(|i − j|); cov(e_−i, y_−j) = ψ(i − j), the impulse response, where i ≥ j, else 0)."""
+    from scipy.signal import lfilter
+
+    n = len(a) - 1
+    impulse = np.zeros(n + 1)
+    impulse[0] = 1.0
+    psi = lfilter(b, a, impulse)
+    past = np.zeros((2 * n - 1, 2 * n - 1))  # y_−1 … y_−n, then e_−1 … e_−(n−1)
+    for i in range(n):
+        for j in range(n):
+            past[i, j] = gamma[abs(i - j)]
+    for i in range(n - 1):
+        past[n + i, n + i] = 1.0
+        for j in range(n):
+            if i >= j:  # y_−(j+1) holds e_−(i+1) with weight ψ(i − j)
+                past[n + i, j] = past[j, n + i] = psi[i - j]
+    z = np.zeros((n, 2 * n - 1))
+    bb = np.r_[b, np.zeros(n + 1 - len(b))]
+    for i in range(n):
+        for j in range(i + 1, n + 1):
+            z[i, j - i - 1] -= a[j]  # y_(i−j) = y_−(j−i)
+            if j - i - 1 < n - 1:
+                z[i, n + j - i - 1] += bb[j]
+    return z @ np.linalg.cholesky(past)
+
+
+@lru_cache(maxsize=16)
+def _design(scales: DrydenScales, dt: float) -> tuple[Arma, ...]:
+    """Per component its ARMA form, the same for every seed, so a study designs it once."""
     out = []
     for a, b, c in _filters(scales):
         transition, covariance = _discrete(a, b, dt)
-        noise = np.linalg.cholesky(covariance)
-        stationary = np.linalg.cholesky(solve_discrete_lyapunov(transition, covariance))
-        tfs = []
-        for m in range(len(a)):
-            num, den = ss2tf(transition, noise[:, m : m + 1], c @ transition, c @ noise[:, m : m + 1])
-            tfs.append((num[0], den))
-        out.append((noise, stationary, tfs))
+        out.append(_arma(transition, covariance, c))
     return tuple(out)
 
 
 def dryden(scales: DrydenScales, dt: float, n: int, seed: int) -> np.ndarray:
-    """n samples every dt of the u, v, w turbulence (m/s), stationary from the first.
-
-    With x_k = A·x_(k−1) + L·e_k (L·Lᵀ the noise covariance, e_0 = L⁻¹·x_0 drawn from the stationary
-    distribution), y_k = C·x_k is a linear filter of e with transfer function (C·A, C·L) over (A, L): run by
-    scipy.signal.lfilter, not a Python loop."""
+    """n samples every dt of the u, v, w turbulence (m/s), stationary from the first: each component's ARMA form
+    (_arma) run by scipy.signal.lfilter from its drawn stationary start over one normal a sample."""
     from scipy.signal import lfilter
 
     rng = np.random.Generator(np.random.PCG64(seed))
     out = np.empty((3, n))
-    for k, (noise, stationary, tfs) in enumerate(_design(scales, dt)):
-        inputs = np.empty((n, len(noise)))  # e_k in rows, drawn in that order
-        inputs[0] = np.linalg.solve(noise, stationary @ rng.standard_normal(len(noise)))
-        rng.standard_normal(out=inputs[1:])
-        (num, den), *rest = tfs
-        out[k] = lfilter(num, den, inputs[:, 0])
-        for m, (num, den) in enumerate(rest, start=1):
-            out[k] += lfilter(num, den, inputs[:, m])
+    for k, arma in enumerate(_design(scales, dt)):
+        zi = arma.start @ rng.standard_normal(arma.start.shape[1])
+        rng.standard_normal(out=out[k])
+        out[k], _ = lfilter(arma.b, arma.a, out[k], zi=zi)
     return out.T
 
 
