@@ -158,9 +158,10 @@ def report() -> list[str]:
         lines.append(f"  single precision against it: {single[2] / max(peer.values()):.2f}× (not within 1e-5°)")
     ten_k = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2"])
     ten_k_float = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2", "--precision", "float"])
+    turbulent = study_seconds(HERE / "studies" / "paper_10k_turbulence.toml", ["--workers", "2"])
     lines.append(
         f"10,000-run study of the paper scenario end to end (quadsym sweep, 2 workers): {ten_k:.1f} s (goal ≤ 25 s);"
-        f" in single precision {ten_k_float:.1f} s"
+        f" in single precision {ten_k_float:.1f} s; the same in Dryden turbulence {turbulent:.1f} s (goal ≤ 35 s)"
     )
     thousand = HERE / "studies" / "paper_1k.toml"
     local = study_seconds(thousand, ["--workers", "2"])
