@@ -24,6 +24,7 @@ if TYPE_CHECKING:
     import casadi as ca
 
 G = 9.80665  # m/s², CONSTANTS_ONE_G
+FLT_EPSILON = 1.1920929e-07  # <float.h>'s, as PX4 compares in single precision
 SHARE = Bounds(0.0, 1.0)
 _RATE = "rad/s per rad"
 _NORM = "torque per rad/s"
@@ -294,13 +295,16 @@ def _axes(k: dict[str, ca.SX], term: str) -> ca.SX:
 
 
 def rate_integral(view: ModelView, error: ca.SX, unallocated: ca.SX, scale: ca.SX) -> ca.SX:
-    """RateControl::updateIntegral: frozen towards a saturated axis, reduced for large errors, bounded."""
+    """RateControl::updateIntegral: frozen towards a saturated axis, reduced for large errors, bounded. Saturated
+    as mc_rate_control reads ControlAllocator's status: the torque not achieved (the normalised unallocated torque's
+    squared norm 1e-6 or more), and an axis's share of it beyond FLT_EPSILON."""
     import casadi as ca
 
     k = view.k
-    eps = 1e-9 * scale
-    error = ca.if_else(unallocated > eps, ca.fmin(error, 0), error)
-    error = ca.if_else(unallocated < -eps, ca.fmax(error, 0), error)
+    share = unallocated / scale  # normalised, as the allocator reports it
+    missed = ca.sumsqr(share) >= 1e-6
+    error = ca.if_else(ca.logic_and(missed, share > FLT_EPSILON), ca.fmin(error, 0), error)
+    error = ca.if_else(ca.logic_and(missed, share < -FLT_EPSILON), ca.fmax(error, 0), error)
     factor = ca.fmax(0, 1 - (error / math.radians(400.0)) ** 2)
     limit = ca.vertcat(k["MC_RR_INT_LIM"], k["MC_PR_INT_LIM"], k["MC_YR_INT_LIM"])
     gain = _axes(k, "K") * _axes(k, "I")
