@@ -24,6 +24,8 @@ BATCH_FLAGS = (
     "-DQUADSYM_OMP_SIMD",
     "-fno-builtin-sin",
     "-fno-builtin-cos",
+    "-fno-builtin-sinf",  # a sine beside a cosine would become sincos, which libmvec does not give the lanes
+    "-fno-builtin-cosf",
     "-fno-trapping-math",
 )
 BATCH_LIBS = ("-lmvec",)
