@@ -302,7 +302,8 @@ def rate_integral(view: ModelView, error: ca.SX, unallocated: ca.SX, scale: ca.S
 
     k = view.k
     share = unallocated / scale  # normalised, as the allocator reports it
-    frozen = ca.if_else(share > FLT_EPSILON, ca.fmin(error, 0), ca.if_else(share < -FLT_EPSILON, ca.fmax(error, 0), error))
+    towards = ca.if_else(share < -FLT_EPSILON, ca.fmax(error, 0), error)
+    frozen = ca.if_else(share > FLT_EPSILON, ca.fmin(error, 0), towards)
     error = ca.if_else(ca.sumsqr(share) >= 1e-6, frozen, error)
     factor = ca.fmax(0, 1 - (error / math.radians(400.0)) ** 2)
     limit = ca.vertcat(k["MC_RR_INT_LIM"], k["MC_PR_INT_LIM"], k["MC_YR_INT_LIM"])
