@@ -145,6 +145,13 @@ def report() -> list[str]:
         f'  the same in single precision (a study\'s precision = "float"; attitude error {single_error:.1e}°, so not'
         f" the default): {single[1]:,.0f} on 1 process, {single[2]:,.0f} on 2"
     )
+    mixed_error = batch_error(precision="mixed")
+    mixed = {workers: quadsym_rate(4096, 2.0, workers, precision="mixed") for workers in (1, 2)}
+    within = "within" if mixed_error <= 1e-5 else "not within"
+    lines.append(
+        f'  in mixed precision (precision = "mixed": dynamics and controller in float, the state in double; attitude'
+        f" error {mixed_error:.1e}°, {within} 1e-5°): {mixed[1]:,.0f} on 1 process, {mixed[2]:,.0f} on 2"
+    )
     peer = crazyflow_rates()
     if not peer:
         lines.append("  crazyflow: not installed (QUADSYM_CRAZYFLOW_PYTHON names an interpreter with crazyflow 0.4.0)")
@@ -156,12 +163,15 @@ def report() -> list[str]:
         ratio = rates[2] / max(peer.values())
         lines.append(f"  against crazyflow's fastest setting, the whole machine each: {ratio:.2f}× (goal ≥ 3×)")
         lines.append(f"  single precision against it: {single[2] / max(peer.values()):.2f}× (not within 1e-5°)")
+        lines.append(f"  mixed precision against it: {mixed[2] / max(peer.values()):.2f}× ({within} 1e-5°)")
     ten_k = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2"])
     ten_k_float = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2", "--precision", "float"])
+    ten_k_mixed = study_seconds(HERE / "studies" / "paper_10k.toml", ["--workers", "2", "--precision", "mixed"])
     turbulent = study_seconds(HERE / "studies" / "paper_10k_turbulence.toml", ["--workers", "2"])
     lines.append(
         f"10,000-run study of the paper scenario end to end (quadsym sweep, 2 workers): {ten_k:.1f} s (goal ≤ 25 s);"
-        f" in single precision {ten_k_float:.1f} s; the same in Dryden turbulence {turbulent:.1f} s (goal ≤ 35 s)"
+        f" in single precision {ten_k_float:.1f} s, in mixed {ten_k_mixed:.1f} s; the same in Dryden turbulence"
+        f" {turbulent:.1f} s (goal ≤ 35 s)"
     )
     thousand = HERE / "studies" / "paper_1k.toml"
     local = study_seconds(thousand, ["--workers", "2"])

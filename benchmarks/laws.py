@@ -22,6 +22,7 @@ from benchmarks.calls import FLAGS
 from quadsym.runtime.control.laws import BUNDLED
 from quadsym.runtime.flight.loop import compiled_batch
 from quadsym.runtime.flight.plan import plan
+from quadsym.runtime.flight.results import euler_angles
 from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.spec.scenario import load_scenario, with_law
 from quadsym.runtime.vehicle.library import compiler
@@ -96,30 +97,46 @@ def _timed(fn) -> float:
     return time.perf_counter() - start
 
 
-def batch_rate(vehicle: Vehicle, law: str, n_runs: int = 1024, seconds: float = 2.0) -> float:
+def batch_rate(
+    vehicle: Vehicle, law: str, n_runs: int = 1024, seconds: float = 2.0, precision: str = "double"
+) -> float:
     """Drone-seconds per wall second of the batch kernel with the law, on one process, in calls of 64 runs."""
     scenario = dataclasses.replace(scenario_for(law), duration=seconds, sample=0.1, method="rk3", substeps=1)
     p_plan = plan(vehicle, scenario)
+    library = p_plan.controller.batch_in(precision)
     ps = np.tile(vehicle.p, (64, 1))
     x0s = np.tile(p_plan.x0, (64, 1))
-    compiled_batch(vehicle, p_plan, x0s, p_plan.winds[None], ps)
+    compiled_batch(vehicle, p_plan, x0s, p_plan.winds[None], ps, library)
     start = time.perf_counter()
     for _ in range(n_runs // 64):
-        compiled_batch(vehicle, p_plan, x0s, p_plan.winds[None], ps)
+        compiled_batch(vehicle, p_plan, x0s, p_plan.winds[None], ps, library)
     return n_runs * seconds / (time.perf_counter() - start)
 
 
-def _law_rate(law: str, n_runs: int, seconds: float) -> float:
-    return batch_rate(Vehicle.load(), law, n_runs, seconds)
+def mixed_difference(vehicle: Vehicle, law: str) -> float:
+    """The largest attitude difference (°) of the mixed-precision batch from the double one over the law's whole
+    scenario at RK3, one step per period."""
+    scenario = dataclasses.replace(scenario_for(law), method="rk3", substeps=1)
+    p_plan = plan(vehicle, scenario)
+    angles = []
+    for precision in ("double", "mixed"):
+        library = p_plan.controller.batch_in(precision)
+        xs, _, _ = compiled_batch(vehicle, p_plan, p_plan.x0[None], p_plan.winds[None], vehicle.p[None], library)
+        angles.append(euler_angles(vehicle, xs[0]))
+    return float(np.degrees(np.abs(angles[1] - angles[0])).max())
 
 
-def machine_rate(law: str, workers: int, n_runs: int = 4096, seconds: float = 2.0) -> float:
+def _law_rate(law: str, n_runs: int, seconds: float, precision: str = "double") -> float:
+    return batch_rate(Vehicle.load(), law, n_runs, seconds, precision)
+
+
+def machine_rate(law: str, workers: int, n_runs: int = 4096, seconds: float = 2.0, precision: str = "double") -> float:
     """Drone-seconds per wall second of the batch kernel with the law on `workers` processes at once, each flying
     n_runs (the workers warmed up first)."""
     with cf.ProcessPoolExecutor(workers) as pool:
-        list(pool.map(_law_rate, [law] * workers, [64] * workers, [0.1] * workers))
+        list(pool.map(_law_rate, [law] * workers, [64] * workers, [0.1] * workers, [precision] * workers))
         start = time.perf_counter()
-        list(pool.map(_law_rate, [law] * workers, [n_runs] * workers, [seconds] * workers))
+        list(pool.map(_law_rate, [law] * workers, [n_runs] * workers, [seconds] * workers, [precision] * workers))
         return workers * n_runs * seconds / (time.perf_counter() - start)
 
 
@@ -154,11 +171,18 @@ def report() -> list[str]:
         )
     workers = os.cpu_count() or 1
     rates = {law: machine_rate(law, workers) for law in BUNDLED}
+    mixed = {law: machine_rate(law, workers, precision="mixed") for law in BUNDLED}
     peer = crazyflow_rates()
     best = max(peer.values()) if peer else None
     for law, rate in rates.items():
         ratio = f" → {rate / best:.2f}× crazyflow 0.4.0's fastest setting in this run (goal ≥ 2×)" if best else ""
         lines.append(f"  {law:10} batch on the whole machine ({workers} processes): {rate:,.0f} drone-s/s{ratio}")
+    for law, rate in mixed.items():
+        ratio = f" → {rate / best:.2f}×" if best else ""
+        lines.append(
+            f"  {law:10} the same in mixed precision: {rate:,.0f} drone-s/s{ratio}; its flight"
+            f" {mixed_difference(vehicle, law):.1e}° from the double one's"
+        )
     if best is None:
         lines.append("  crazyflow: not installed (QUADSYM_CRAZYFLOW_PYTHON names an interpreter with crazyflow 0.4.0)")
     else:

@@ -153,6 +153,47 @@ def test_the_single_precision_batch_flies_the_paper_scenario_to_its_stated_error
     assert errors["double"] < 1e-5 and 1e-5 < errors["float"] < 0.01
 
 
+def test_the_mixed_precision_batch_flies_within_1e_5_degrees() -> None:
+    """The law's C with its batch lanes' dynamics and controller in float and the state in double (cached on first
+    use): the whole 20 s paper flight within 1e-5° of a fine reference (measured 6.1e-6°; float 3.2e-3°), not the
+    double numbers (it is another build, double in its arrays), and its C declares float lanes beside double ones."""
+    vehicle = Vehicle.load()
+    scenario = dataclasses.replace(load_scenario("paper"), method="rk3", substeps=1)
+    p_plan = plan(vehicle, scenario)
+    fine = simulate(vehicle, dataclasses.replace(load_scenario("paper"), method="rk4", substeps=50))
+    mixed = p_plan.controller.batch_in("mixed")
+    assert mixed.real == "double" and mixed.manifest.c["batch_real"] == "float"
+    source = (mixed.folder / mixed.manifest.c["source"]).read_text()
+    prefix = mixed.manifest.prefix
+    assert f"static void {prefix}_dynamics_lanes(const double *restrict in0, const float *restrict in1" in source
+    assert f"static void {prefix}_ground_lanes(const double *restrict in0, double *restrict out0)" in source
+    errors, flights = {}, {}
+    for name, library in (("mixed", mixed), ("double", p_plan.controller.batch)):
+        xs, _, status = loop.compiled_batch(vehicle, p_plan, p_plan.x0[None], p_plan.winds[None], vehicle.p[None],
+                                            library)  # fmt: skip
+        assert xs.dtype == np.float64 and not status.any()
+        flights[name] = xs[0]
+        errors[name] = float(np.degrees(np.abs(euler_angles(vehicle, xs[0]) - fine.angles)).max())
+    assert errors["double"] < 2e-6 < errors["mixed"] < 1e-5, errors
+    assert not np.array_equal(flights["mixed"], flights["double"])
+
+
+def test_a_study_in_mixed_precision_is_its_own_study(study_file: Path, tmp_path: Path) -> None:
+    """`precision = "mixed"`: its own digest, the summary says so, Table 2's metrics within 1e-4° of the double
+    study's (float's within 0.01°)."""
+    double, mixed = tmp_path / "double", tmp_path / "mixed"
+    assert main(["sweep", str(study_file), "--out", str(double)]) == 0
+    assert main(["sweep", str(study_file), "--out", str(mixed), "--precision", "mixed"]) == 0
+    summary = json.loads((mixed / "summary.json").read_text())
+    assert summary["precision"] == "mixed" and summary["digest"] != load_study(study_file).digest
+    a, b = pq.read_table(double / "runs.parquet"), pq.read_table(mixed / "runs.parquet")
+    columns = [c for c in a.column_names if c.endswith("_max_error_7_12")]
+    assert columns
+    for c in columns:
+        difference = np.abs(a.column(c).to_numpy() - b.column(c).to_numpy()).max()
+        assert 0 < difference < 1e-4, (c, difference)
+
+
 def test_a_study_in_single_precision_is_another_study_with_the_same_metrics(study_file: Path, tmp_path: Path) -> None:
     """`precision = "float"` (or --precision float): its own digest (a resume never mixes the two), the summary
     says so, Table 2's metrics within 0.01° of the double study's; a precision that is neither is refused."""

@@ -13,6 +13,8 @@ from quadsym.runtime.files import check_output, check_outputs, check_path_length
 
 
 def arguments(sw: argparse.ArgumentParser) -> None:
+    from quadsym.runtime.spec.study import PRECISIONS
+
     sw.add_argument("study", help="study TOML file or bundled name (e.g. paper_monte_carlo)")
     sw.add_argument("--out", help="results folder (default: results/studies/<study name>); a rerun resumes in it")
     where = sw.add_mutually_exclusive_group()
@@ -24,9 +26,10 @@ def arguments(sw: argparse.ArgumentParser) -> None:
     )
     sw.add_argument("--dask-workers", type=int, default=None, help="workers of `--dask local` (default 2)")
     sw.add_argument(
-        "--precision", choices=("double", "float"), default=None,
+        "--precision", choices=PRECISIONS, default=None,
         help="the batch kernel's real type (default: the study's `precision`, else double); float flies twice the"
-        " lanes per vector, to about 3e-3° on the paper scenario (docs/studies.md)",
+        " lanes per vector, to about 3e-3° on the paper scenario; mixed evaluates the dynamics and controller in"
+        " float and keeps the state in double, to about 6e-6° (docs/studies.md)",
     )  # fmt: skip
     sw.add_argument(
         "--html", metavar="PAGE.html",
@@ -72,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
             if executor is None
             else (f"{workers} processes" if args.dask is None else f"Dask {args.dask}")
         )
-        where += ", single precision" if study.precision == "float" else ""
+        where += {"float": ", single precision", "mixed": ", mixed precision"}.get(study.precision, "")
         print(f"study {study.name}: {study.total_runs} runs of {study.scenario.name} on {study.frame.name}, {where}")
         summary = run_study(study, out, executor)
     flown, read = summary["flown_now"], summary["read_from_disk"]

@@ -45,7 +45,8 @@ STRUCTURAL = ("spin", "axis")  # rotor keys that change the generated code, not 
 METRICS = ("table2", "altitude", "settling", "rotors", "battery", "crash")
 TOP_KEYS = ("name", "frame", "scenario", "model", "runs", "seed", "method", "substeps", "precision", "vary",
             "metrics", "keep", "correlation")  # fmt: skip
-PRECISIONS = ("double", "float")  # the batch kernel's real type: float has twice the lanes per vector
+PRECISIONS = ("double", "float", "mixed")  # the batch kernel's: float has twice the lanes per vector; mixed evaluates
+# the dynamics and the controller so, keeping the state and its sums in double
 CORRELATED = ("normal", "truncnormal")  # the distributions a [correlation] may join
 
 

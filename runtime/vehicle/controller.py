@@ -30,14 +30,14 @@ if TYPE_CHECKING:
 
 @dataclass
 class Controller:
-    """One law on one vehicle's model: the compiled closed loops and the law's groups; `single` gives the folder of
-    its C in single precision (generated into the cache on first use)."""
+    """One law on one vehicle's model: the compiled closed loops and the law's groups; `builds(precision)` gives
+    the folder of its C in another precision (generated into the cache on first use)."""
 
     law: Law
     library: Library
-    single: Callable[[], Path] | None = field(default=None, repr=False)
+    builds: Callable[[str], Path] | None = field(default=None, repr=False)
     _batch: Library | None = field(default=None, repr=False)
-    _batch_float: Library | None = field(default=None, repr=False)
+    _batch_in: dict[str, Library] = field(default_factory=dict, repr=False)
 
     @property
     def manifest(self) -> Manifest:
@@ -59,21 +59,22 @@ class Controller:
         return self._batch
 
     def batch_in(self, precision: str) -> Library:
-        """The batch build in the real type `precision`: "double" (`batch`), or "float", the law's C in single
-        precision, twice the lanes per vector (studies that ask for it: docs/studies.md gives its error)."""
+        """The batch build in `precision`: "double" (`batch`); "float", the law's C in single precision, twice the
+        lanes per vector; or "mixed", its state and sums in double and its lanes' dynamics and controller in float
+        (studies that ask for them: docs/studies.md gives their errors)."""
         if precision == "double":
             return self.batch
-        if self.single is None:
-            raise BuildError(f"law {self.law.name}: no single-precision build for this controller")
-        if self._batch_float is None:
-            folder = self.single()
+        if self.builds is None:
+            raise BuildError(f"law {self.law.name}: no {precision} build for this controller")
+        if precision not in self._batch_in:
+            folder = self.builds(precision)
             manifest = Manifest.read(folder)
             c = manifest.c
             try:
-                self._batch_float = Library(folder, manifest, c["batch_flags"], c["batch_libs"])
+                self._batch_in[precision] = Library(folder, manifest, c["batch_flags"], c["batch_libs"])
             except CompileError:
-                self._batch_float = Library(folder, manifest)
-        return self._batch_float
+                self._batch_in[precision] = Library(folder, manifest)
+        return self._batch_in[precision]
 
 
 def gain_context(vehicle: Vehicle, settings: dict[str, float], period: float, source: str = "") -> GainContext:
@@ -117,8 +118,8 @@ def _usable(folder: Path) -> bool:
 
 
 def cached_law(vehicle: Vehicle, law: Law, origin: str = "", real: str = "double") -> Path:
-    """The law's folder beside this model in the cache, generated (and repaired) as needed; with real="float", the
-    folder of its C in single precision."""
+    """The law's folder beside this model in the cache, generated (and repaired) as needed; with real="float" (or
+    "mixed"), the folder of its C in single (or mixed) precision."""
     root = private_folder(cache_root() / ("laws" if real == "double" else f"laws-{real}"))
     key = law_key(vehicle, law)
     name = f"{vehicle.manifest.prefix}_{law.name}"

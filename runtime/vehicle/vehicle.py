@@ -196,8 +196,8 @@ class Vehicle:
         if key not in self._controllers:
             from quadsym.runtime.vehicle.controller import Controller, cached_law, law_folder
 
-            single = functools.partial(cached_law, self, law, origin, "float")
-            self._controllers[key] = Controller(law, Library(law_folder(self, law, origin)), single)
+            builds = functools.partial(cached_law, self, law, origin)
+            self._controllers[key] = Controller(law, Library(law_folder(self, law, origin)), builds)
         return self._controllers[key]
 
     def parameter(self, name: str) -> float:

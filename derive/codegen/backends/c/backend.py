@@ -13,7 +13,7 @@ import casadi as ca
 
 from quadsym.derive.codegen.backends import Backend, Files
 from quadsym.derive.codegen.backends.c import lanes
-from quadsym.derive.codegen.backends.c.config import LANES, CConfig, float_literal
+from quadsym.derive.codegen.backends.c.config import LANES, SUFFIX, CConfig, float_literal
 from quadsym.derive.codegen.backends.c.constants import lift_constants
 from quadsym.derive.codegen.backends.c.reciprocals import reciprocal_divisions
 from quadsym.derive.codegen.context import CASADI_ONLY, EmitContext
@@ -159,17 +159,26 @@ def kernels(ctx: EmitContext, config: CConfig) -> tuple[str, list[Kernel], list[
 
 
 def batch_lanes(ctx: EmitContext, config: CConfig, splits: list[Split]) -> dict[str, object]:
-    """The batch loop's functions across lanes: the split dynamics and controller, and the ground."""
-    functions = {s.name: s.fast_function for s in splits} | {"ground": ctx.functions["ground"].function}
+    """The batch loop's functions across lanes: the split dynamics and controller in the lanes' real type, and
+    the ground in the state's; in mixed precision the dynamics and the controller read the state as it is kept
+    (double, each element rounded as it is loaded) and the dynamics write its rates so, widened as stored. The
+    libmvec functions each calls."""
+    functions = {s.name: (s.fast_function, config.lanes_real) for s in splits}
+    functions["ground"] = (ctx.functions["ground"].function, config.real)
     macro = f"{config.macro}_LANES"
-    return {
-        "size": LANES,
-        "math": lanes.used_math(list(functions.values()), config.real),
-        "binary_math": [name + config.suffix for name in lanes.BINARY_MATH],
-        "functions": [
-            lanes.lanes_function(f, f"{ctx.prefix}_{name}_lanes", macro, config.real) for name, f in functions.items()
-        ],
-    }
+    math, out = [], []
+    for real in dict.fromkeys(r for _, r in functions.values()):
+        called = lanes.used_math([f for f, r in functions.values() if r == real], real)
+        binary = {name + SUFFIX[real] for name in lanes.BINARY_MATH}
+        math += [{"name": name, "real": real, "binary": name in binary} for name in called]
+    for name, (f, real) in functions.items():
+        ins, outs = [real] * f.n_in(), [real] * f.n_out()
+        ins[0] = config.real  # x, the first input of each
+        if name == "dynamics":
+            outs[0] = config.real  # ẋ
+        printed = lanes.lanes_function(f, f"{ctx.prefix}_{name}_lanes", macro, real)
+        out.append({"f": printed, "ins": ins, "outs": outs})
+    return {"size": LANES, "real": config.lanes_real, "math": math, "functions": out}
 
 
 def tables(kernels: list[Kernel], splits: list[Split]) -> list[Table]:
@@ -187,8 +196,9 @@ def tables(kernels: list[Kernel], splits: list[Split]) -> list[Table]:
 
 
 def render(ctx: EmitContext, _: Files, real: str = "double") -> Files:
-    """The C of a model or a law: in double precision (what generated/ holds), or in single with real="float"."""
-    config = CConfig(ctx.prefix, real)
+    """The C of a model or a law: in double precision (what generated/ holds), in single with real="float", or a
+    law's with its batch lanes' dynamics and controller in float (real="mixed", PRECISIONS)."""
+    config = CConfig.of(ctx.prefix, real)
     code, kernel_list, splits = kernels(ctx, config)
     env = environment(TEMPLATES)
     values = {

@@ -31,6 +31,9 @@ BATCH_FLAGS = (
 BATCH_LIBS = ("-lmvec",)
 LANES = 8  # vehicles in lock step: a 512-bit vector of doubles
 REALS = ("double", "float")  # the C's real type: the desktop's double, or single precision for microcontrollers
+# a law's builds for the batch loop: all double (generated/), all float, or mixed: the API, the state and the
+# Runge-Kutta sums in double, the lanes' dynamics and controller evaluated in float (twice the lanes a vector)
+PRECISIONS = ("double", "float", "mixed")
 SUFFIX = {"double": "", "float": "f"}  # of a literal, and of a <math.h> function (sinf, sqrtf, ...)
 # single precision's extra warnings: -Wdouble-promotion catches any arithmetic left in double
 FLOAT_FLAGS = ("-Wdouble-promotion", "-Wfloat-conversion")
@@ -56,6 +59,23 @@ def float_literal(value: float) -> str:
 class CConfig:
     prefix: str  # C identifier prefix, e.g. "paper_full"
     real: str = "double"  # the C's real type, one of REALS
+    batch_real: str = ""  # the batch lanes' dynamics and controller where not `real` (mixed precision: float)
+
+    @classmethod
+    def of(cls, prefix: str, precision: str) -> CConfig:
+        """The configuration of a precision (PRECISIONS)."""
+        return cls(prefix, "double", "float") if precision == "mixed" else cls(prefix, precision)
+
+    @property
+    def lanes_real(self) -> str:
+        return self.batch_real or self.real
+
+    @property
+    def manifest_entries(self) -> dict[str, str]:
+        """What manifest.json's c records of the real types, where not double throughout."""
+        return ({"real": self.real} if self.real != "double" else {}) | (
+            {"batch_real": self.batch_real} if self.batch_real else {}
+        )
 
     @property
     def single(self) -> bool:

@@ -124,6 +124,7 @@ class LanesFunction:
     n_out: int
     work: tuple[str, ...]  # the work variables the statements use
     statements: tuple[str, ...]
+    real: str = "double"  # the type of its arrays and work variables
 
 
 def lanes_function(
@@ -136,4 +137,4 @@ def lanes_function(
 ) -> LanesFunction:
     lines = body(f, lanes, real, inputs, outputs)
     used = sorted({int(w) for line in lines for w in re.findall(r"\bw(\d+)\b", line)})
-    return LanesFunction(name, f.n_in(), f.n_out(), tuple(f"w{i}" for i in used), tuple(lines))
+    return LanesFunction(name, f.n_in(), f.n_out(), tuple(f"w{i}" for i in used), tuple(lines), real)

@@ -21,7 +21,8 @@ MJCF_SUFFIX = ".xml"
 
 
 def manifest(ctx: EmitContext, files: Files, real: str = "double") -> Manifest:
-    config = CConfig(ctx.prefix, real)
+    """`real`: one of PRECISIONS."""
+    config = CConfig.of(ctx.prefix, real)
     return Manifest(
         prefix=ctx.prefix,
         options=ctx.options,
@@ -40,7 +41,7 @@ def manifest(ctx: EmitContext, files: Files, real: str = "double") -> Manifest:
             "batch_flags": list(BATCH_FLAGS),
             "batch_libs": list(BATCH_LIBS),
         }
-        | ({} if real == "double" else {"real": real}),  # the C's real type, where it is not double
+        | config.manifest_entries,  # the C's real types, where not double
         mjcf=next((name for name in files if name.endswith(MJCF_SUFFIX)), ""),
         files={name: hashlib.sha256(data).hexdigest() for name, data in sorted(files.items())},
         generator=ctx.generator,
