@@ -120,6 +120,43 @@ def test_rate_integral_is_bounded_and_frozen_towards_saturation(loop: Loop) -> N
     assert xc["rate_int_x"] < 0.1
 
 
+def _unallocated_roll(loop: Loop, w: float, integral: float) -> tuple[float, float]:
+    """(the normalised roll torque the rotors do not give, the integral's next value) at a roll rate w: the wanted
+    torque by hand (MC_ROLLRATE_P times the error, plus the integral), the given one from the commands (each
+    rotor's thrust by inverting thrust_to_command, the mixer's roll moment over the roll scale)."""
+    from scipy.optimize import brentq
+
+    u, xc = loop.step({"wx": w}, {"rate_prev_x": w, "rate_int_x": integral})
+    convert = loop.model["thrust_to_command"]
+
+    def thrust(i: int) -> float:
+        if u[i] <= 0.0 or u[i] >= 1.0:
+            return 0.0 if u[i] <= 0.0 else loop.thrust_max
+        return brentq(lambda f: float(np.array(convert(np.full(4, f), loop.vehicle.p)).ravel()[i]) - u[i], 0.0,
+                      loop.thrust_max * (1 + 1e-9), xtol=1e-15)  # fmt: skip
+
+    given = (loop.per_thrust() @ np.array([thrust(i) for i in range(4)]))[1] / loop.roll_scale()
+    return DEFAULTS["MC_ROLLRATE_P"] * (0.0 - w) + integral - given, xc["rate_int_x"]
+
+
+def test_the_integral_freezes_once_the_allocator_misses_the_torque(loop: Loop) -> None:
+    """As mc_rate_control reads ControlAllocator's status: an axis freezes only while the torque is not achieved,
+    the normalised torque left unallocated having a squared norm of 1e-6 or more. Rolling just faster than the
+    rotors can answer, the roll torque left over (0.15 per rad/s beyond the onset: MC_ROLLRATE_P) below 1e-3 still
+    lets the integral grow; beyond it the integral stays."""
+    onset, beyond = -4.0, -5.0  # unsaturated, saturated
+    for _ in range(40):
+        middle = (onset + beyond) / 2
+        if _unallocated_roll(loop, middle, 0.1)[0] > 1e-9:
+            beyond = middle
+        else:
+            onset = middle
+    short, grown = _unallocated_roll(loop, onset - 0.004, 0.1)  # 0.15 × 0.004 = 6e-4 left over
+    assert 5e-4 < short < 7e-4 and grown > 0.1
+    short, kept = _unallocated_roll(loop, onset - 0.008, 0.1)  # 1.2e-3
+    assert 1.1e-3 < short < 1.3e-3 and kept == 0.1
+
+
 def test_attitude_p_weights_yaw_down(loop: Loop) -> None:
     psi = 0.2
     _, xc = loop.step({}, {}, {"psi_cmd": psi})
