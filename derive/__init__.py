@@ -44,7 +44,7 @@ def generate_law(
     real: str = "double",
 ) -> Path:
     """Emit a control law beside the model in `model_folder` (its CasADi functions; no SymPy) into `folder`
-    (new); with real="float", its C in single precision alone."""
+    (new); with real="float" (or "mixed"), its C in single (or mixed) precision alone."""
     from quadsym.derive.codegen import emit
     from quadsym.derive.codegen.law import render_law
 

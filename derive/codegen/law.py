@@ -168,8 +168,8 @@ def law_context(
 def render_law(
     law: Law, model_files: Files, settings: dict[str, float], period: float, origin: str = "", real: str = "double"
 ) -> Files:
-    """Every file of the law's folder, by name; with real="float", the folder of its C in single precision (for the
-    batch loop of studies that ask for it): that C and its manifest alone."""
+    """Every file of the law's folder, by name; with real="float" (or "mixed"), the folder of its C in single (or
+    mixed) precision (for the batch loop of studies that ask for it): that C and its manifest alone."""
     ctx = law_context(law, model_files, settings, period, origin)
     if real != "double":
         files = render_c(ctx, {}, real)

@@ -13,7 +13,7 @@ from quadsym.runtime.files import check_output, check_outputs, check_path_length
 
 
 def arguments(sw: argparse.ArgumentParser) -> None:
-    from quadsym.runtime.spec.study import PRECISIONS
+    from quadsym.runtime.spec.manifest import PRECISIONS
 
     sw.add_argument("study", help="study TOML file or bundled name (e.g. paper_monte_carlo)")
     sw.add_argument("--out", help="results folder (default: results/studies/<study name>); a rerun resumes in it")

@@ -150,7 +150,7 @@ def aligned(data: FlightData, lags: tuple[float, float]) -> tuple[FlightData, np
     index = np.arange(data.rows)
     for lag in lags:
         other = np.clip(np.searchsorted(t, t - lag, side="right" if lag > 0 else "left") - (lag > 0), 0, data.rows - 1)
-        span = np.abs(t[index] - t[other])
+        span = np.abs(t - t[other])
         kept &= (t - lag >= t[0]) & (t - lag <= t[-1]) & (np.abs(span - np.abs(index - other) * step) < 0.01 * step)
 
     def delayed(x: np.ndarray, lag: float) -> np.ndarray:

@@ -16,6 +16,9 @@ from quadsym.runtime.spec.quantities import Group
 FORMAT = 2
 INT_MAX = 2**62  # every integer argument of the C API is int64_t, bounded by its `high`
 
+# a law's builds for the batch loop: all double (generated/), all float, or mixed: the API, the state and the
+# Runge-Kutta sums in double, the lanes' dynamics and controller evaluated in float (twice the lanes a vector)
+PRECISIONS = ("double", "float", "mixed")
 C_TYPES = {"in": "const double *", "out": "double *", "inout": "double *", "int": "int64_t", "real": "double"}
 
 

@@ -19,6 +19,7 @@ import numpy as np
 
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.spec.frame import FRAMES, Frame, parse_frame
+from quadsym.runtime.spec.manifest import PRECISIONS
 from quadsym.runtime.spec.options import Variant
 from quadsym.runtime.spec.reader import Reader, bundled_or_path, read_toml
 from quadsym.runtime.spec.scenario import (
@@ -45,8 +46,6 @@ STRUCTURAL = ("spin", "axis")  # rotor keys that change the generated code, not 
 METRICS = ("table2", "altitude", "settling", "rotors", "battery", "crash")
 TOP_KEYS = ("name", "frame", "scenario", "model", "runs", "seed", "method", "substeps", "precision", "vary",
             "metrics", "keep", "correlation")  # fmt: skip
-PRECISIONS = ("double", "float", "mixed")  # the batch kernel's: float has twice the lanes per vector; mixed evaluates
-# the dynamics and the controller so, keeping the state and its sums in double
 CORRELATED = ("normal", "truncnormal")  # the distributions a [correlation] may join
 
 

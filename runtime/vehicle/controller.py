@@ -51,11 +51,7 @@ class Controller:
         """The loops built for the batch kernel (this machine's vectors, `omp simd` lanes, libmvec); the plain build
         where that does not compile."""
         if self._batch is None:
-            c = self.manifest.c
-            try:
-                self._batch = Library(self.library.folder, self.manifest, c["batch_flags"], c["batch_libs"])
-            except CompileError:
-                self._batch = self.library
+            self._batch = batch_build(self.library.folder, self.manifest) or self.library
         return self._batch
 
     def batch_in(self, precision: str) -> Library:
@@ -69,12 +65,18 @@ class Controller:
         if precision not in self._batch_in:
             folder = self.builds(precision)
             manifest = Manifest.read(folder)
-            c = manifest.c
-            try:
-                self._batch_in[precision] = Library(folder, manifest, c["batch_flags"], c["batch_libs"])
-            except CompileError:
-                self._batch_in[precision] = Library(folder, manifest)
+            self._batch_in[precision] = batch_build(folder, manifest) or Library(folder, manifest)
         return self._batch_in[precision]
+
+
+def batch_build(folder: Path, manifest: Manifest) -> Library | None:
+    """The folder's loops built for the batch kernel (this machine's vectors, `omp simd` lanes, libmvec); None
+    where that does not compile."""
+    c = manifest.c
+    try:
+        return Library(folder, manifest, c["batch_flags"], c["batch_libs"])
+    except CompileError:
+        return None
 
 
 def gain_context(vehicle: Vehicle, settings: dict[str, float], period: float, source: str = "") -> GainContext:
@@ -131,10 +133,9 @@ def cached_law(vehicle: Vehicle, law: Law, origin: str = "", real: str = "double
         staging = staging_folder(root, key)
         try:
             what = "loops" if real == "double" else f"loops in {real}"
-            extra = {} if real == "double" else {"real": real}
             with stage(f"law {law.name}: generating its {what} around {vehicle.manifest.prefix} (once)"):
                 generator("law")(
-                    law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin, **extra
+                    law, vehicle.library.folder, law.settings({}), DEFAULT_PERIOD, staging / name, origin, real=real
                 )
             record_manifest(staging / name)
             install_folder(staging, entry)

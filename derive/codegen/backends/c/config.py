@@ -31,9 +31,6 @@ BATCH_FLAGS = (
 BATCH_LIBS = ("-lmvec",)
 LANES = 8  # vehicles in lock step: a 512-bit vector of doubles
 REALS = ("double", "float")  # the C's real type: the desktop's double, or single precision for microcontrollers
-# a law's builds for the batch loop: all double (generated/), all float, or mixed: the API, the state and the
-# Runge-Kutta sums in double, the lanes' dynamics and controller evaluated in float (twice the lanes a vector)
-PRECISIONS = ("double", "float", "mixed")
 SUFFIX = {"double": "", "float": "f"}  # of a literal, and of a <math.h> function (sinf, sqrtf, ...)
 # single precision's extra warnings: -Wdouble-promotion catches any arithmetic left in double
 FLOAT_FLAGS = ("-Wdouble-promotion", "-Wfloat-conversion")
@@ -63,7 +60,7 @@ class CConfig:
 
     @classmethod
     def of(cls, prefix: str, precision: str) -> CConfig:
-        """The configuration of a precision (PRECISIONS)."""
+        """The configuration of a precision (runtime/spec/manifest.py's PRECISIONS)."""
         return cls(prefix, "double", "float") if precision == "mixed" else cls(prefix, precision)
 
     @property
