@@ -1,6 +1,8 @@
 /* Times one law's generated controller: CONTROLLER(x, xc, ref, p, k, dt, u, xc_next), named by the compiler's -D,
    with its P_DEFAULT and K_DEFAULT; or, with SOURCE (the law's C, included), the loops' path: SETUP(p, k, dt, c) once,
-   then FAST(x, xc, ref, p, k, dt, c, u, xc_next) per call, c of NC + 1 numbers. Reads nx, nxc, nref, then x, then ref from stdin; prints the best ns per call. */
+   HELD(ref, p, k, dt, c, ch) once (as the loops run it while the references hold; each call with HELD_EACH_CALL, as
+   along a trajectory), then FAST(x, xc, ref, p, k, dt, c, ch, u, xc_next) per call, c of NC + 1 numbers and ch of NH.
+   Reads nx, nxc, nref, then x, then ref from stdin; prints the best ns per call. */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime under -std=c99 */
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,9 +10,14 @@
 
 #if defined(SOURCE) /* the loops' own path: the law's C included, its set-up once, its fast kernel per call */
 #include SOURCE
-#define CALL(x, xc, ref, p, k, dt, u, xc_next) FAST(x, xc, ref, p, k, dt, c_control, u, xc_next)
-#define PREPARE(p, k) SETUP(p, k, &dt, c_control)
-static double c_control[NC + 1];
+#if defined(HELD_EACH_CALL)
+#define CALL(x, xc, ref, p, k, dt, u, xc_next) \
+  (HELD(ref, p, k, dt, c_control, c_held), FAST(x, xc, ref, p, k, dt, c_control, c_held, u, xc_next))
+#else
+#define CALL(x, xc, ref, p, k, dt, u, xc_next) FAST(x, xc, ref, p, k, dt, c_control, c_held, u, xc_next)
+#endif
+#define PREPARE(p, k) (SETUP(p, k, &dt, c_control), HELD(ref, p, k, &dt, c_control, c_held))
+static double c_control[NC + 1], c_held[NH];
 #elif defined(PERIOD_IN_K) /* the fused controller before the laws: its period was a gain */
 int CONTROLLER(const double *x, const double *xc, const double *ref, const double *p, const double *k, double *u,
                double *xc_next);

@@ -35,9 +35,17 @@ GOALS = {"paper": None, "px4": 150.0, "geometric": 150.0, "lqr": 60.0}  # ns per
 
 
 def controller_ns(
-    source: Path, prefix: str, flags: list[str], stdin: str, extra: tuple[str, ...] = (), fast: bool = False
+    source: Path,
+    prefix: str,
+    flags: list[str],
+    stdin: str,
+    extra: tuple[str, ...] = (),
+    fast: bool = False,
+    each: bool = False,
 ) -> float:
-    """ns per call of the API's controller, or (fast) of the loops' set-up-once path through the law's C."""
+    """ns per call of the API's controller, or (fast) of the loops' set-up-once path through the law's C: the stage
+    of the references held (as the loops run it while a scenario's commands hold), or (each) run every call, as
+    along a trajectory whose references change every period."""
     with tempfile.TemporaryDirectory() as tmp:
         exe = Path(tmp) / "bench"
         names = [f"-DP_DEFAULT={prefix}_p_default", f"-DK_DEFAULT={prefix}_k_default"]
@@ -46,8 +54,10 @@ def controller_ns(
                 f'-DSOURCE="{source}"',
                 f"-DSETUP={prefix}_controller_setup",
                 f"-DFAST={prefix}_controller_fast",
+                f"-DHELD={prefix}_controller_held",
                 f"-DNC={prefix.upper()}_NC_CONTROLLER",
-            ]
+                f"-DNH={prefix.upper()}_NH_CONTROLLER",
+            ] + (["-DHELD_EACH_CALL"] if each else [])
         else:
             names.append(f"-DCONTROLLER={prefix}_controller")
         sources = [str(DRIVER)] if fast else [str(DRIVER), str(source)]
@@ -154,16 +164,20 @@ def report() -> list[str]:
         source = controller.library.folder / m.c["source"]
         results[law] = (
             controller_ns(source, m.prefix, FLAGS, stdin, fast=True),
+            controller_ns(source, m.prefix, FLAGS, stdin, fast=True, each=True),
             controller_ns(source, m.prefix, FLAGS, stdin),
         )
     before = before_ns(x)
-    lines.append("  ns per period in the loops (set-up once a flight) | the C API's controller call, which redoes it")
-    for law, (fast, api) in results.items():
+    lines.append(
+        "  ns per period in the loops (set-up once a flight, the references' stage when they change)"
+        " | the same with that stage every period (a trajectory) | the C API's controller call, which redoes both"
+    )
+    for law, (fast, each, api) in results.items():
         goal = GOALS.get(law)
         note = f" (goal ≤ {goal:.0f} ns: {'met' if fast <= goal else 'not met'})" if goal else ""
         if law == "paper" and before:
             note = f"; the fused controller before the laws ({BEFORE}): {before:.1f} ns → {api / before:.2f}×"
-        lines.append(f"  {law:10} {fast:7.1f} ns | {api:7.1f} ns{note}")
+        lines.append(f"  {law:10} {fast:7.1f} ns | {each:7.1f} ns | {api:7.1f} ns{note}")
     for law in BUNDLED:
         lines.append(
             f"  {law:10} closed loop {loop_ns(vehicle, law):7.0f} ns per period (RK3, 1 ms), batch"

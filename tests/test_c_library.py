@@ -73,8 +73,8 @@ def test_each_laws_c_compiles_strictly(law: str, generated_root: Path, variant: 
 @pytest.mark.parametrize("law", BUNDLED)
 def test_the_batch_build_vectorises_every_lane_loop(law: str, generated_root: Path, tmp_path: Path) -> None:
     """Built as the runtime builds the batch loop (the manifest's flags), gcc reports each lane function's loop over
-    the vehicles (dynamics, controller, ground) vectorised: one scalar call in a controller (floor, before
-    -fno-trapping-math) leaves its lanes running one after another."""
+    the vehicles (dynamics, controller, the controller's stage of its references, ground) vectorised: one scalar
+    call in a controller (floor, before -fno-trapping-math) leaves its lanes running one after another."""
     import re
 
     folder = _folder(generated_root, "full") / law
@@ -87,13 +87,17 @@ def test_the_batch_build_vectorises_every_lane_loop(law: str, generated_root: Pa
     lines = source.read_text().splitlines()
     spans = {}  # each lane function's lines: from its signature to its closing brace
     for i, line in enumerate(lines):
-        if m := re.match(r"static void \w+_(\w+)_lanes\(const", line):
+        if m := re.match(rf"static void paper_full_{law}_(\w+)_lanes\(const", line):
             spans[m[1]] = (i + 1, next(j + 1 for j in range(i, len(lines)) if lines[j] == "}"))
     vectorised = {int(n) for n in re.findall(rf"{re.escape(str(source))}:(\d+):\d+: optimized: loop vectorized",
                                              result.stderr)}  # fmt: skip
     loops = {name: [n for n in vectorised if first < n < last] for name, (first, last) in spans.items()}
-    assert set(loops) == {"dynamics", "controller", "ground"}
-    assert all(loops.values()), f"lane loops gcc left scalar: {[name for name, hit in loops.items() if not hit]}"
+    assert set(loops) == {"dynamics", "controller", "controller_held", "ground"}
+    # a law without subexpressions of its references alone holds one constant zero: a store, no loop to vectorise
+    placeholder = {name for name, (first, last) in spans.items() if "in0[" not in "\n".join(lines[first:last])}
+    assert placeholder <= {"controller_held"}
+    scalar = [name for name, hit in loops.items() if not hit and name not in placeholder]
+    assert not scalar, f"lane loops gcc left scalar: {scalar}"
 
 
 @pytest.mark.skipif(shutil.which("g++") is None, reason="no C++ compiler")

@@ -4,6 +4,7 @@ commands are refused with one line."""
 
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 import sys
 from pathlib import Path
@@ -239,3 +240,24 @@ def test_the_paper_controller_evaluates_three_transcendentals_a_period() -> None
     ops = [f.instruction_id(i) for i in range(f.n_instructions())]
     transcendental = {ca.OP_SIN, ca.OP_COS, ca.OP_TAN, ca.OP_ATAN2, ca.OP_ASIN, ca.OP_ACOS, ca.OP_EXP, ca.OP_LOG}
     assert sorted(op for op in ops if op in transcendental) == sorted([ca.OP_ATAN2, ca.OP_ATAN2, ca.OP_ASIN])
+
+
+@pytest.mark.parametrize(("law", "name", "t_final"), [("lqr", "position_step", 6.3), ("px4", "position_step", 6.3),
+                                                      ("geometric", "circle", 0.6)])  # fmt: skip
+def test_the_loops_stage_of_the_references_follows_every_change(vehicle: Vehicle, law: str, name: str,
+                                                               t_final: float) -> None:  # fmt: skip
+    """The loops run what depends on the references alone (the commanded yaw's sine and cosine) only when they
+    change: across position_step's commands (1 s) and yaw step (6 s), and along a circle (every period), the
+    compiled loop is the Python loop over the compiled plant, whose API controller evaluates everything each call.
+    Held a period too long, the yaw step alone would move the commands by far more than round-off."""
+    from quadsym.runtime.flight.plants import CompiledPlant
+
+    scenario = dataclasses.replace(with_law(load_scenario(name), law), method="rk4", substeps=1)
+    plant = CompiledPlant(vehicle, scenario.period, scenario.substeps)
+    fast = simulate(vehicle, scenario, t_final=t_final)
+    slow = simulate(vehicle, scenario, t_final=t_final, plant=plant)
+    np.testing.assert_allclose(fast.x, slow.x, rtol=1e-10, atol=1e-11)
+    np.testing.assert_allclose(fast.u, slow.u, rtol=1e-10, atol=1e-11)
+    if name == "position_step":  # the yaw step reached the commands
+        after = fast.t > 6.0
+        assert np.abs(np.diff(fast.u[after], axis=0)).max() > 1e-4

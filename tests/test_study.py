@@ -18,7 +18,7 @@ from quadsym.runtime.flight.plan import plan
 from quadsym.runtime.flight.results import euler_angles
 from quadsym.runtime.flight.simulate import simulate
 from quadsym.runtime.spec.frame import FRAMES
-from quadsym.runtime.spec.scenario import load_scenario
+from quadsym.runtime.spec.scenario import load_scenario, with_law
 from quadsym.runtime.spec.study import load_study
 from quadsym.runtime.study import metrics, sampling
 from quadsym.runtime.study.runs import fly
@@ -101,16 +101,20 @@ def _batch(vehicle: Vehicle, library, ps: np.ndarray, p_plan) -> tuple[np.ndarra
     return xs, status
 
 
-@pytest.mark.parametrize("method", ["rk4", "rk3", "rk2"])
-def test_batch_kernel_flies_each_run_as_the_single_loop(method: str) -> None:
+@pytest.mark.parametrize(
+    ("method", "name", "law_name"),
+    [("rk4", "paper", "paper"), ("rk3", "paper", "paper"), ("rk2", "paper", "paper"), ("rk3", "position_step", "lqr")],
+)
+def test_batch_kernel_flies_each_run_as_the_single_loop(method: str, name: str, law_name: str) -> None:
     """11 runs (one full block of 8 and a short one), each its own mass: the lanes printed from CasADi's
     algorithm give simulate's states exactly in the portable build (no fused multiply-add, whose placement the
-    compiler chooses apart for the scalar and the lane code), and to round-off with SIMD and libmvec."""
+    compiler chooses apart for the scalar and the lane code), and to round-off with SIMD and libmvec. lqr across
+    position_step's commands and its yaw step at 6 s: the stage of the references is rerun as they change."""
     host = Vehicle.load()
     vehicle = dataclasses.replace(host, library=Library(host.library.folder, host.manifest, host=False))
-    scenario = dataclasses.replace(load_scenario("paper"), duration=6.0, method=method, substeps=1)
+    scenario = dataclasses.replace(with_law(load_scenario(name), law_name), duration=6.5, method=method, substeps=1)
     p_plan = plan(vehicle, scenario)
-    law = p_plan.controller  # the paper law's loops: simulate and simulate_batch are its C, built portably here
+    law = p_plan.controller  # the law's loops: simulate and simulate_batch are its C, built portably here
     portable = Library(law.library.folder, law.manifest, host=False)
     p_plan = dataclasses.replace(p_plan, controller=Controller(law.law, portable))
     ps = np.tile(vehicle.p, (11, 1))

@@ -544,11 +544,21 @@ static void hexa_x_paper_paper_controller_setup(const double *p, const double *k
   hexa_x_paper_paper_kernel_controller_setup_unrolled(p, k, dt, c, arg, res, iw, work, 0);
 }
 
+/* What depends on ref and those constants alone, again by extract_parametric: run when ref changes
+ * (the loops compare it with the last period's), its 1 numbers `ch` read by the rest. */
+#define HEXA_X_PAPER_PAPER_NH_CONTROLLER 1
+static void hexa_x_paper_paper_controller_held(const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, double *restrict ch) {
+  double w0;
+  (void)ref; (void)p; (void)k; (void)dt; (void)c;
+  w0 = 0.0;
+  ch[0] = w0;
+}
+
 /* The rest, as CasADi's virtual machine runs it (printed by quadsym, not CasADi: straight-line code over restrict
  * arrays, for the loops alone). */
-static void hexa_x_paper_paper_controller_fast(const double *restrict x, const double *restrict xc, const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, double *restrict u, double *restrict xc_next) {
+static void hexa_x_paper_paper_controller_fast(const double *restrict x, const double *restrict xc, const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, const double *restrict ch, double *restrict u, double *restrict xc_next) {
   double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34;
-  (void)x; (void)xc; (void)ref; (void)p; (void)k; (void)dt;
+  (void)x; (void)xc; (void)ref; (void)p; (void)k; (void)dt; (void)ch;
   w0 = c[1];
   w1 = c[0];
   w2 = k[0];
@@ -1265,6 +1275,8 @@ static void hexa_x_paper_paper_store(double *rows, int64_t row, const double *v,
 }
 
 
+#include <string.h> /* memcmp: have the references changed since the last period? */
+
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double hexa_x_paper_paper_k_default[HEXA_X_PAPER_PAPER_NK] = {
   9.375000000000004,  /* kp_h */
@@ -1289,6 +1301,7 @@ const double hexa_x_paper_paper_k_default[HEXA_X_PAPER_PAPER_NK] = {
 int64_t hexa_x_paper_paper_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[HEXA_X_PAPER_PAPER_NX], xc_next[HEXA_X_PAPER_PAPER_NXC], u[HEXA_X_PAPER_PAPER_NU];
   double c_plant[HEXA_X_PAPER_PAPER_NC_DYNAMICS + 1], c_control[HEXA_X_PAPER_PAPER_NC_CONTROLLER + 1];
+  double c_held[HEXA_X_PAPER_PAPER_NH_CONTROLLER];
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1297,7 +1310,11 @@ int64_t hexa_x_paper_paper_simulate(const double *x0, double *xc, const double *
   for (i = 0; i < HEXA_X_PAPER_PAPER_NX; ++i) x[i] = x0[i];
   hexa_x_paper_paper_store(xs, 0, x, HEXA_X_PAPER_PAPER_NX);
   for (j = 0; j < n_periods; ++j) {
-    hexa_x_paper_paper_controller_fast(x, xc, refs + j * HEXA_X_PAPER_PAPER_NREF, pc, k, &period, c_control, u, xc_next);
+    const double *ref = refs + j * HEXA_X_PAPER_PAPER_NREF;
+    if (j == 0 || memcmp(ref, ref - HEXA_X_PAPER_PAPER_NREF, sizeof c_held[0] * HEXA_X_PAPER_PAPER_NREF)) {
+      hexa_x_paper_paper_controller_held(ref, pc, k, &period, c_control, c_held);
+    }
+    hexa_x_paper_paper_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!hexa_x_paper_paper_finite(u, HEXA_X_PAPER_PAPER_NU) || !hexa_x_paper_paper_finite(xc_next, HEXA_X_PAPER_PAPER_NXC)) return j + 1;
     for (i = 0; i < HEXA_X_PAPER_PAPER_NXC; ++i) xc[i] = xc_next[i];
     if (j % stride == 0) hexa_x_paper_paper_store(us, j / stride, u, HEXA_X_PAPER_PAPER_NU);
@@ -1746,9 +1763,9 @@ static void hexa_x_paper_paper_dynamics_lanes(const double *restrict in0, const 
   }
 }
 
-static void hexa_x_paper_paper_controller_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, const double *restrict in5, const double *restrict in6, double *restrict out0, double *restrict out1) {
+static void hexa_x_paper_paper_controller_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, const double *restrict in5, const double *restrict in6, const double *restrict in7, double *restrict out0, double *restrict out1) {
   int v;
-  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4; (void)in5; (void)in6;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4; (void)in5; (void)in6; (void)in7;
   QUADSYM_SIMD
   for (v = 0; v < HEXA_X_PAPER_PAPER_LANES; ++v) {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34;
@@ -2319,6 +2336,17 @@ static void hexa_x_paper_paper_controller_lanes(const double *restrict in0, cons
   }
 }
 
+static void hexa_x_paper_paper_controller_held_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, double *restrict out0) {
+  int v;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4;
+  QUADSYM_SIMD
+  for (v = 0; v < HEXA_X_PAPER_PAPER_LANES; ++v) {
+    double w0;
+    w0 = 0.0;
+    out0[0 * HEXA_X_PAPER_PAPER_LANES + v] = w0;
+  }
+}
+
 static void hexa_x_paper_paper_ground_lanes(const double *restrict in0, double *restrict out0) {
   int v;
   (void)in0;
@@ -2450,6 +2478,7 @@ static void hexa_x_paper_paper_block(int64_t first, int64_t n_runs, const double
   double pc[HEXA_X_PAPER_PAPER_NP * HEXA_X_PAPER_PAPER_LANES], k[HEXA_X_PAPER_PAPER_NK * HEXA_X_PAPER_PAPER_LANES];
   double c_plant[(HEXA_X_PAPER_PAPER_NC_DYNAMICS + 1) * HEXA_X_PAPER_PAPER_LANES];
   double c_control[(HEXA_X_PAPER_PAPER_NC_CONTROLLER + 1) * HEXA_X_PAPER_PAPER_LANES];
+  double c_held[HEXA_X_PAPER_PAPER_NH_CONTROLLER * HEXA_X_PAPER_PAPER_LANES];
   double c_one[(HEXA_X_PAPER_PAPER_NC_DYNAMICS > HEXA_X_PAPER_PAPER_NC_CONTROLLER ? HEXA_X_PAPER_PAPER_NC_DYNAMICS : HEXA_X_PAPER_PAPER_NC_CONTROLLER) + 1];
   double dt[HEXA_X_PAPER_PAPER_LANES], periods[HEXA_X_PAPER_PAPER_LANES];
   int64_t run[HEXA_X_PAPER_PAPER_LANES], wind[HEXA_X_PAPER_PAPER_LANES], failed[HEXA_X_PAPER_PAPER_LANES], j, zero[HEXA_X_PAPER_PAPER_LANES];
@@ -2477,9 +2506,12 @@ static void hexa_x_paper_paper_block(int64_t first, int64_t n_runs, const double
     if (!failed[v]) hexa_x_paper_paper_unpack(xs + run[v] * samples * HEXA_X_PAPER_PAPER_NX, 0, x, v, HEXA_X_PAPER_PAPER_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    hexa_x_paper_paper_pack(ref, refs + j * HEXA_X_PAPER_PAPER_NREF, zero, 0, HEXA_X_PAPER_PAPER_NREF);
+    if (j == 0 || memcmp(refs + j * HEXA_X_PAPER_PAPER_NREF, refs + (j - 1) * HEXA_X_PAPER_PAPER_NREF, sizeof refs[0] * HEXA_X_PAPER_PAPER_NREF)) {
+      hexa_x_paper_paper_pack(ref, refs + j * HEXA_X_PAPER_PAPER_NREF, zero, 0, HEXA_X_PAPER_PAPER_NREF);
+      hexa_x_paper_paper_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
+    }
     hexa_x_paper_paper_pack(d, ds + j * HEXA_X_PAPER_PAPER_ND, wind, n_periods * HEXA_X_PAPER_PAPER_ND, HEXA_X_PAPER_PAPER_ND);
-    hexa_x_paper_paper_controller_lanes(x, xc, ref, pc, k, periods, c_control, u, xc_next);
+    hexa_x_paper_paper_controller_lanes(x, xc, ref, pc, k, periods, c_control, c_held, u, xc_next);
     for (v = 0; v < HEXA_X_PAPER_PAPER_LANES; ++v) bad[v] = 0;
     hexa_x_paper_paper_lanes_bad(u, HEXA_X_PAPER_PAPER_NU, bad);
     hexa_x_paper_paper_lanes_bad(xc_next, HEXA_X_PAPER_PAPER_NXC, bad);

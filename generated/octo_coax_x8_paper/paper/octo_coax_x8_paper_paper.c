@@ -641,11 +641,21 @@ static void octo_coax_x8_paper_paper_controller_setup(const double *p, const dou
   octo_coax_x8_paper_paper_kernel_controller_setup_unrolled(p, k, dt, c, arg, res, iw, work, 0);
 }
 
+/* What depends on ref and those constants alone, again by extract_parametric: run when ref changes
+ * (the loops compare it with the last period's), its 1 numbers `ch` read by the rest. */
+#define OCTO_COAX_X8_PAPER_PAPER_NH_CONTROLLER 1
+static void octo_coax_x8_paper_paper_controller_held(const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, double *restrict ch) {
+  double w0;
+  (void)ref; (void)p; (void)k; (void)dt; (void)c;
+  w0 = 0.0;
+  ch[0] = w0;
+}
+
 /* The rest, as CasADi's virtual machine runs it (printed by quadsym, not CasADi: straight-line code over restrict
  * arrays, for the loops alone). */
-static void octo_coax_x8_paper_paper_controller_fast(const double *restrict x, const double *restrict xc, const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, double *restrict u, double *restrict xc_next) {
+static void octo_coax_x8_paper_paper_controller_fast(const double *restrict x, const double *restrict xc, const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, const double *restrict ch, double *restrict u, double *restrict xc_next) {
   double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35, w36, w37, w38, w39, w40;
-  (void)x; (void)xc; (void)ref; (void)p; (void)k; (void)dt;
+  (void)x; (void)xc; (void)ref; (void)p; (void)k; (void)dt; (void)ch;
   w0 = c[1];
   w1 = c[0];
   w2 = k[0];
@@ -1498,6 +1508,8 @@ static void octo_coax_x8_paper_paper_store(double *rows, int64_t row, const doub
 }
 
 
+#include <string.h> /* memcmp: have the references changed since the last period? */
+
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double octo_coax_x8_paper_paper_k_default[OCTO_COAX_X8_PAPER_PAPER_NK] = {
   14.499999999999998,  /* kp_h */
@@ -1522,6 +1534,7 @@ const double octo_coax_x8_paper_paper_k_default[OCTO_COAX_X8_PAPER_PAPER_NK] = {
 int64_t octo_coax_x8_paper_paper_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[OCTO_COAX_X8_PAPER_PAPER_NX], xc_next[OCTO_COAX_X8_PAPER_PAPER_NXC], u[OCTO_COAX_X8_PAPER_PAPER_NU];
   double c_plant[OCTO_COAX_X8_PAPER_PAPER_NC_DYNAMICS + 1], c_control[OCTO_COAX_X8_PAPER_PAPER_NC_CONTROLLER + 1];
+  double c_held[OCTO_COAX_X8_PAPER_PAPER_NH_CONTROLLER];
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1530,7 +1543,11 @@ int64_t octo_coax_x8_paper_paper_simulate(const double *x0, double *xc, const do
   for (i = 0; i < OCTO_COAX_X8_PAPER_PAPER_NX; ++i) x[i] = x0[i];
   octo_coax_x8_paper_paper_store(xs, 0, x, OCTO_COAX_X8_PAPER_PAPER_NX);
   for (j = 0; j < n_periods; ++j) {
-    octo_coax_x8_paper_paper_controller_fast(x, xc, refs + j * OCTO_COAX_X8_PAPER_PAPER_NREF, pc, k, &period, c_control, u, xc_next);
+    const double *ref = refs + j * OCTO_COAX_X8_PAPER_PAPER_NREF;
+    if (j == 0 || memcmp(ref, ref - OCTO_COAX_X8_PAPER_PAPER_NREF, sizeof c_held[0] * OCTO_COAX_X8_PAPER_PAPER_NREF)) {
+      octo_coax_x8_paper_paper_controller_held(ref, pc, k, &period, c_control, c_held);
+    }
+    octo_coax_x8_paper_paper_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!octo_coax_x8_paper_paper_finite(u, OCTO_COAX_X8_PAPER_PAPER_NU) || !octo_coax_x8_paper_paper_finite(xc_next, OCTO_COAX_X8_PAPER_PAPER_NXC)) return j + 1;
     for (i = 0; i < OCTO_COAX_X8_PAPER_PAPER_NXC; ++i) xc[i] = xc_next[i];
     if (j % stride == 0) octo_coax_x8_paper_paper_store(us, j / stride, u, OCTO_COAX_X8_PAPER_PAPER_NU);
@@ -2070,9 +2087,9 @@ static void octo_coax_x8_paper_paper_dynamics_lanes(const double *restrict in0, 
   }
 }
 
-static void octo_coax_x8_paper_paper_controller_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, const double *restrict in5, const double *restrict in6, double *restrict out0, double *restrict out1) {
+static void octo_coax_x8_paper_paper_controller_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, const double *restrict in5, const double *restrict in6, const double *restrict in7, double *restrict out0, double *restrict out1) {
   int v;
-  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4; (void)in5; (void)in6;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4; (void)in5; (void)in6; (void)in7;
   QUADSYM_SIMD
   for (v = 0; v < OCTO_COAX_X8_PAPER_PAPER_LANES; ++v) {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35, w36, w37, w38, w39, w40;
@@ -2767,6 +2784,17 @@ static void octo_coax_x8_paper_paper_controller_lanes(const double *restrict in0
   }
 }
 
+static void octo_coax_x8_paper_paper_controller_held_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, double *restrict out0) {
+  int v;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4;
+  QUADSYM_SIMD
+  for (v = 0; v < OCTO_COAX_X8_PAPER_PAPER_LANES; ++v) {
+    double w0;
+    w0 = 0.0;
+    out0[0 * OCTO_COAX_X8_PAPER_PAPER_LANES + v] = w0;
+  }
+}
+
 static void octo_coax_x8_paper_paper_ground_lanes(const double *restrict in0, double *restrict out0) {
   int v;
   (void)in0;
@@ -2910,6 +2938,7 @@ static void octo_coax_x8_paper_paper_block(int64_t first, int64_t n_runs, const 
   double pc[OCTO_COAX_X8_PAPER_PAPER_NP * OCTO_COAX_X8_PAPER_PAPER_LANES], k[OCTO_COAX_X8_PAPER_PAPER_NK * OCTO_COAX_X8_PAPER_PAPER_LANES];
   double c_plant[(OCTO_COAX_X8_PAPER_PAPER_NC_DYNAMICS + 1) * OCTO_COAX_X8_PAPER_PAPER_LANES];
   double c_control[(OCTO_COAX_X8_PAPER_PAPER_NC_CONTROLLER + 1) * OCTO_COAX_X8_PAPER_PAPER_LANES];
+  double c_held[OCTO_COAX_X8_PAPER_PAPER_NH_CONTROLLER * OCTO_COAX_X8_PAPER_PAPER_LANES];
   double c_one[(OCTO_COAX_X8_PAPER_PAPER_NC_DYNAMICS > OCTO_COAX_X8_PAPER_PAPER_NC_CONTROLLER ? OCTO_COAX_X8_PAPER_PAPER_NC_DYNAMICS : OCTO_COAX_X8_PAPER_PAPER_NC_CONTROLLER) + 1];
   double dt[OCTO_COAX_X8_PAPER_PAPER_LANES], periods[OCTO_COAX_X8_PAPER_PAPER_LANES];
   int64_t run[OCTO_COAX_X8_PAPER_PAPER_LANES], wind[OCTO_COAX_X8_PAPER_PAPER_LANES], failed[OCTO_COAX_X8_PAPER_PAPER_LANES], j, zero[OCTO_COAX_X8_PAPER_PAPER_LANES];
@@ -2937,9 +2966,12 @@ static void octo_coax_x8_paper_paper_block(int64_t first, int64_t n_runs, const 
     if (!failed[v]) octo_coax_x8_paper_paper_unpack(xs + run[v] * samples * OCTO_COAX_X8_PAPER_PAPER_NX, 0, x, v, OCTO_COAX_X8_PAPER_PAPER_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    octo_coax_x8_paper_paper_pack(ref, refs + j * OCTO_COAX_X8_PAPER_PAPER_NREF, zero, 0, OCTO_COAX_X8_PAPER_PAPER_NREF);
+    if (j == 0 || memcmp(refs + j * OCTO_COAX_X8_PAPER_PAPER_NREF, refs + (j - 1) * OCTO_COAX_X8_PAPER_PAPER_NREF, sizeof refs[0] * OCTO_COAX_X8_PAPER_PAPER_NREF)) {
+      octo_coax_x8_paper_paper_pack(ref, refs + j * OCTO_COAX_X8_PAPER_PAPER_NREF, zero, 0, OCTO_COAX_X8_PAPER_PAPER_NREF);
+      octo_coax_x8_paper_paper_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
+    }
     octo_coax_x8_paper_paper_pack(d, ds + j * OCTO_COAX_X8_PAPER_PAPER_ND, wind, n_periods * OCTO_COAX_X8_PAPER_PAPER_ND, OCTO_COAX_X8_PAPER_PAPER_ND);
-    octo_coax_x8_paper_paper_controller_lanes(x, xc, ref, pc, k, periods, c_control, u, xc_next);
+    octo_coax_x8_paper_paper_controller_lanes(x, xc, ref, pc, k, periods, c_control, c_held, u, xc_next);
     for (v = 0; v < OCTO_COAX_X8_PAPER_PAPER_LANES; ++v) bad[v] = 0;
     octo_coax_x8_paper_paper_lanes_bad(u, OCTO_COAX_X8_PAPER_PAPER_NU, bad);
     octo_coax_x8_paper_paper_lanes_bad(xc_next, OCTO_COAX_X8_PAPER_PAPER_NXC, bad);

@@ -447,11 +447,21 @@ static void paper_paper_paper_controller_setup(const double *p, const double *k,
   paper_paper_paper_kernel_controller_setup_unrolled(p, k, dt, c, arg, res, iw, work, 0);
 }
 
+/* What depends on ref and those constants alone, again by extract_parametric: run when ref changes
+ * (the loops compare it with the last period's), its 1 numbers `ch` read by the rest. */
+#define PAPER_PAPER_PAPER_NH_CONTROLLER 1
+static void paper_paper_paper_controller_held(const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, double *restrict ch) {
+  double w0;
+  (void)ref; (void)p; (void)k; (void)dt; (void)c;
+  w0 = 0.0;
+  ch[0] = w0;
+}
+
 /* The rest, as CasADi's virtual machine runs it (printed by quadsym, not CasADi: straight-line code over restrict
  * arrays, for the loops alone). */
-static void paper_paper_paper_controller_fast(const double *restrict x, const double *restrict xc, const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, double *restrict u, double *restrict xc_next) {
+static void paper_paper_paper_controller_fast(const double *restrict x, const double *restrict xc, const double *restrict ref, const double *restrict p, const double *restrict k, const double *restrict dt, const double *restrict c, const double *restrict ch, double *restrict u, double *restrict xc_next) {
   double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28;
-  (void)x; (void)xc; (void)ref; (void)p; (void)k; (void)dt;
+  (void)x; (void)xc; (void)ref; (void)p; (void)k; (void)dt; (void)ch;
   w0 = c[1];
   w1 = c[0];
   w2 = k[0];
@@ -1003,6 +1013,8 @@ static void paper_paper_paper_store(double *rows, int64_t row, const double *v, 
 }
 
 
+#include <string.h> /* memcmp: have the references changed since the last period? */
+
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double paper_paper_paper_k_default[PAPER_PAPER_PAPER_NK] = {
   35.0,  /* kp_h */
@@ -1027,6 +1039,7 @@ const double paper_paper_paper_k_default[PAPER_PAPER_PAPER_NK] = {
 int64_t paper_paper_paper_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[PAPER_PAPER_PAPER_NX], xc_next[PAPER_PAPER_PAPER_NXC], u[PAPER_PAPER_PAPER_NU];
   double c_plant[PAPER_PAPER_PAPER_NC_DYNAMICS + 1], c_control[PAPER_PAPER_PAPER_NC_CONTROLLER + 1];
+  double c_held[PAPER_PAPER_PAPER_NH_CONTROLLER];
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1035,7 +1048,11 @@ int64_t paper_paper_paper_simulate(const double *x0, double *xc, const double *r
   for (i = 0; i < PAPER_PAPER_PAPER_NX; ++i) x[i] = x0[i];
   paper_paper_paper_store(xs, 0, x, PAPER_PAPER_PAPER_NX);
   for (j = 0; j < n_periods; ++j) {
-    paper_paper_paper_controller_fast(x, xc, refs + j * PAPER_PAPER_PAPER_NREF, pc, k, &period, c_control, u, xc_next);
+    const double *ref = refs + j * PAPER_PAPER_PAPER_NREF;
+    if (j == 0 || memcmp(ref, ref - PAPER_PAPER_PAPER_NREF, sizeof c_held[0] * PAPER_PAPER_PAPER_NREF)) {
+      paper_paper_paper_controller_held(ref, pc, k, &period, c_control, c_held);
+    }
+    paper_paper_paper_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!paper_paper_paper_finite(u, PAPER_PAPER_PAPER_NU) || !paper_paper_paper_finite(xc_next, PAPER_PAPER_PAPER_NXC)) return j + 1;
     for (i = 0; i < PAPER_PAPER_PAPER_NXC; ++i) xc[i] = xc_next[i];
     if (j % stride == 0) paper_paper_paper_store(us, j / stride, u, PAPER_PAPER_PAPER_NU);
@@ -1393,9 +1410,9 @@ static void paper_paper_paper_dynamics_lanes(const double *restrict in0, const d
   }
 }
 
-static void paper_paper_paper_controller_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, const double *restrict in5, const double *restrict in6, double *restrict out0, double *restrict out1) {
+static void paper_paper_paper_controller_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, const double *restrict in5, const double *restrict in6, const double *restrict in7, double *restrict out0, double *restrict out1) {
   int v;
-  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4; (void)in5; (void)in6;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4; (void)in5; (void)in6; (void)in7;
   QUADSYM_SIMD
   for (v = 0; v < PAPER_PAPER_PAPER_LANES; ++v) {
     double w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11, w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24, w25, w26, w27, w28;
@@ -1813,6 +1830,17 @@ static void paper_paper_paper_controller_lanes(const double *restrict in0, const
   }
 }
 
+static void paper_paper_paper_controller_held_lanes(const double *restrict in0, const double *restrict in1, const double *restrict in2, const double *restrict in3, const double *restrict in4, double *restrict out0) {
+  int v;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)in4;
+  QUADSYM_SIMD
+  for (v = 0; v < PAPER_PAPER_PAPER_LANES; ++v) {
+    double w0;
+    w0 = 0.0;
+    out0[0 * PAPER_PAPER_PAPER_LANES + v] = w0;
+  }
+}
+
 static void paper_paper_paper_ground_lanes(const double *restrict in0, double *restrict out0) {
   int v;
   (void)in0;
@@ -1932,6 +1960,7 @@ static void paper_paper_paper_block(int64_t first, int64_t n_runs, const double 
   double pc[PAPER_PAPER_PAPER_NP * PAPER_PAPER_PAPER_LANES], k[PAPER_PAPER_PAPER_NK * PAPER_PAPER_PAPER_LANES];
   double c_plant[(PAPER_PAPER_PAPER_NC_DYNAMICS + 1) * PAPER_PAPER_PAPER_LANES];
   double c_control[(PAPER_PAPER_PAPER_NC_CONTROLLER + 1) * PAPER_PAPER_PAPER_LANES];
+  double c_held[PAPER_PAPER_PAPER_NH_CONTROLLER * PAPER_PAPER_PAPER_LANES];
   double c_one[(PAPER_PAPER_PAPER_NC_DYNAMICS > PAPER_PAPER_PAPER_NC_CONTROLLER ? PAPER_PAPER_PAPER_NC_DYNAMICS : PAPER_PAPER_PAPER_NC_CONTROLLER) + 1];
   double dt[PAPER_PAPER_PAPER_LANES], periods[PAPER_PAPER_PAPER_LANES];
   int64_t run[PAPER_PAPER_PAPER_LANES], wind[PAPER_PAPER_PAPER_LANES], failed[PAPER_PAPER_PAPER_LANES], j, zero[PAPER_PAPER_PAPER_LANES];
@@ -1959,9 +1988,12 @@ static void paper_paper_paper_block(int64_t first, int64_t n_runs, const double 
     if (!failed[v]) paper_paper_paper_unpack(xs + run[v] * samples * PAPER_PAPER_PAPER_NX, 0, x, v, PAPER_PAPER_PAPER_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    paper_paper_paper_pack(ref, refs + j * PAPER_PAPER_PAPER_NREF, zero, 0, PAPER_PAPER_PAPER_NREF);
+    if (j == 0 || memcmp(refs + j * PAPER_PAPER_PAPER_NREF, refs + (j - 1) * PAPER_PAPER_PAPER_NREF, sizeof refs[0] * PAPER_PAPER_PAPER_NREF)) {
+      paper_paper_paper_pack(ref, refs + j * PAPER_PAPER_PAPER_NREF, zero, 0, PAPER_PAPER_PAPER_NREF);
+      paper_paper_paper_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
+    }
     paper_paper_paper_pack(d, ds + j * PAPER_PAPER_PAPER_ND, wind, n_periods * PAPER_PAPER_PAPER_ND, PAPER_PAPER_PAPER_ND);
-    paper_paper_paper_controller_lanes(x, xc, ref, pc, k, periods, c_control, u, xc_next);
+    paper_paper_paper_controller_lanes(x, xc, ref, pc, k, periods, c_control, c_held, u, xc_next);
     for (v = 0; v < PAPER_PAPER_PAPER_LANES; ++v) bad[v] = 0;
     paper_paper_paper_lanes_bad(u, PAPER_PAPER_PAPER_NU, bad);
     paper_paper_paper_lanes_bad(xc_next, PAPER_PAPER_PAPER_NXC, bad);

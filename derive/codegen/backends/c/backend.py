@@ -57,6 +57,19 @@ class Table:
 
 
 @dataclass(frozen=True)
+class Held:
+    """What depends on an input that changes only now and then (the controller's references: a scenario's commands
+    hold over stretches of periods) and on the flight's constants alone: recomputed when that input changes."""
+
+    changes: str  # the input
+    args: tuple[str, ...]  # the stage's inputs: that one, the parameters, then c
+    n_constants: int
+    function: lanes.LanesFunction
+    ca_function: ca.Function
+    symbols: ca.SX  # what the fast kernel reads of it, as its last input
+
+
+@dataclass(frozen=True)
 class Split:
     """A function in two kernels, for the loops: `setup` of what depends on the parameters alone (once a flight),
     by CasADi; `fast` of the rest given those constants c, printed by lanes.py for one vehicle."""
@@ -69,10 +82,12 @@ class Split:
     setup: Kernel
     fast: lanes.LanesFunction
     fast_function: ca.Function
+    held: Held | None = None  # the stage run only when its `changes` input does
 
 
 PARAMETERS = {"dynamics": ("p",), "controller": ("p", "k")}  # for the API: a function's parameter inputs
 SPLIT = PARAMETERS | {"controller": (*PARAMETERS["controller"], "dt")}  # for the loops: its inputs constant a flight
+CHANGES = {"controller": "ref"}  # for the loops: an input that changes only when the scenario's commands do
 
 
 def _kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec | None, f: ca.Function) -> Kernel:
@@ -104,8 +119,13 @@ def _split(gen: ca.CodeGenerator, config: CConfig, name: str, f: ca.Function) ->
     denominators = [ca.substitute(d, c, values) for d in rebuilt.denominators]  # in the parameters
     c, values = ca.vertcat(c, rebuilt.r), ca.vertcat(values, *[1 / d for d in denominators])
     setup = ca.Function(config.kernel(f"{name}_setup"), params, [values])
-    fast = ca.Function(config.kernel(f"{name}_fast"), [*inputs, c], rebuilt.outputs)
-    printed = lanes.lanes_function(fast, f"{name}_fast", None, config.real, [*names, "c"], f.name_out())
+    fast_inputs, fast_names, outputs = [*inputs, c], [*names, "c"], rebuilt.outputs
+    held = None
+    if name in CHANGES:
+        held, outputs = _held(config, name, inputs, names, c, outputs)
+        fast_inputs, fast_names = [*fast_inputs, held.symbols], [*fast_names, "ch"]
+    fast = ca.Function(config.kernel(f"{name}_fast"), fast_inputs, outputs)
+    printed = lanes.lanes_function(fast, f"{name}_fast", None, config.real, fast_names, f.name_out())
     return Split(
         name,
         tuple(SPLIT[name]),
@@ -115,7 +135,27 @@ def _split(gen: ca.CodeGenerator, config: CConfig, name: str, f: ca.Function) ->
         _kernel(gen, config, None, setup),
         printed,
         fast,
+        held,
     )
+
+
+def _held(
+    config: CConfig, name: str, inputs: list[ca.SX], names: list[str], c: ca.SX, outputs: list[ca.SX]
+) -> tuple[Held, list[ca.SX]]:
+    """extract_parametric again, in the changing input and the flight's constants: the subexpressions of the fast
+    kernel's outputs that depend on those alone (the sines and cosines of a commanded yaw), as a stage of their own;
+    → that stage, and the outputs rewritten to read its results."""
+    args = (CHANGES[name], *SPLIT[name])
+    fixed = ca.vertcat(*[inputs[names.index(n)] for n in args], c)
+    sizes = [o.size1() for o in outputs]
+    rest, symbols, values = ca.extract_parametric(ca.vertcat(*outputs), fixed)
+    ch, values = ca.vertcat(*symbols), ca.vertcat(*values)
+    if ch.nnz() == 0:  # nothing to hold: one unused number
+        ch, values = ca.SX.sym("ch", 1), ca.SX.zeros(1)
+    stage = ca.Function(config.kernel(f"{name}_held"), [*(inputs[names.index(n)] for n in args), c], [values])
+    printed = lanes.lanes_function(stage, f"{name}_held", None, config.real, [*args, "c"], ["ch"])
+    held = Held(CHANGES[name], (*args, "c"), ch.nnz(), printed, stage, ch)
+    return held, ca.vertsplit(rest, [0, *list(accumulate(sizes))])
 
 
 def _plain_kernel(gen: ca.CodeGenerator, config: CConfig, spec: FunctionSpec, name: str, f: ca.Function) -> Kernel:
@@ -164,6 +204,7 @@ def batch_lanes(ctx: EmitContext, config: CConfig, splits: list[Split]) -> dict[
     (double, each element rounded as it is loaded) and the dynamics write its rates so, widened as stored. The
     libmvec functions each calls."""
     functions = {s.name: (s.fast_function, config.lanes_real) for s in splits}
+    functions |= {f"{s.name}_held": (s.held.ca_function, config.lanes_real) for s in splits if s.held}
     functions["ground"] = (ctx.functions["ground"].function, config.real)
     macro = f"{config.macro}_LANES"
     math, out = [], []
@@ -173,7 +214,8 @@ def batch_lanes(ctx: EmitContext, config: CConfig, splits: list[Split]) -> dict[
         math += [{"name": name, "real": real, "binary": name in binary} for name in called]
     for name, (f, real) in functions.items():
         ins, outs = [real] * f.n_in(), [real] * f.n_out()
-        ins[0] = config.real  # x, the first input of each
+        if not name.endswith("_held"):
+            ins[0] = config.real  # x, the first input of each kernel of the state
         if name == "dynamics":
             outs[0] = config.real  # ẋ
         printed = lanes.lanes_function(f, f"{ctx.prefix}_{name}_lanes", macro, real)
