@@ -109,17 +109,18 @@ def study_seconds(study: Path, extra: list[str]) -> float:
 
 def warm_dask_seconds(study_path: Path, repeats: int = 3) -> tuple[float, float]:
     """The same study on a local pool and on a LocalCluster that has flown it once (workers warm), in this
-    process, as a study submitted to a cluster that is already up: the best of `repeats` each, taken in turn."""
-    from dask.distributed import Client, LocalCluster
+    process, as a study submitted to a cluster that is already up: the best of `repeats` each, taken in turn. The
+    cluster is the one `--dask local` starts (its workers' malloc set as docs/studies.md sets a cluster's own)."""
+    from dask.distributed import Client
 
     from quadsym.runtime.spec.study import load_study
-    from quadsym.runtime.study.sweep import run_study
+    from quadsym.runtime.study.sweep import local_cluster, run_study
 
     study = load_study(study_path)
     local, dask = [], []
     with tempfile.TemporaryDirectory() as tmp:
         with cf.ProcessPoolExecutor(2) as pool:
-            with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster:
+            with local_cluster(2) as cluster:
                 with Client(cluster) as client:
                     run_study(study, f"{tmp}/warm-up-pool", pool)
                     run_study(study, f"{tmp}/warm-up-dask", client.get_executor())

@@ -434,6 +434,37 @@ def test_sweep_on_a_dask_local_cluster_matches_the_local_result(study_file: Path
     assert _files(local) == _files(dask)
 
 
+def test_the_local_clusters_workers_keep_their_freed_memory() -> None:
+    """Dask's nanny gives its workers MALLOC_TRIM_THRESHOLD_ = 65536, and each task's arrays of a few MB are then
+    fresh pages every time; quadsym's local cluster sets WORKER_MALLOC instead. Counted in a worker's own task
+    thread: a 1 MB array made and dropped 100 times faults its 256 pages in once, not each time (arrays of 2 MB
+    and more mostly come as the kernel's huge pages, a few faults each, so a smaller one tells the two apart)."""
+    pytest.importorskip("dask.distributed")
+    import platform
+
+    from quadsym.runtime.study.sweep import WORKER_MALLOC, executor_for
+
+    if platform.libc_ver()[0] != "glibc":
+        pytest.skip("the settings are glibc's malloc tunables")
+
+    def probe() -> tuple[dict[str, str | None], int]:
+        import os
+        import resource
+
+        import numpy
+
+        before = resource.getrusage(resource.RUSAGE_THREAD).ru_minflt
+        for _ in range(100):
+            numpy.ones(2**17)  # 1 MB, written through
+        faults = resource.getrusage(resource.RUSAGE_THREAD).ru_minflt - before
+        return {name: os.environ.get(name) for name in WORKER_MALLOC}, faults
+
+    with executor_for(1, "local") as executor:
+        environ, faults = executor.submit(probe).result()
+    assert environ == {name: str(value) for name, value in WORKER_MALLOC.items()}
+    assert faults < 10 * 256, faults  # with Dask's own setting 25,700 (measured)
+
+
 # ---- bad input --------------------------------------------------------------------------------------------------
 
 

@@ -223,15 +223,34 @@ def executor_for(workers: int, dask: str | None, flag: str = "--workers") -> Ite
         with cf.ProcessPoolExecutor(workers) as pool:
             yield pool
         return
-    from dask.distributed import Client, LocalCluster
-
     if dask == "local":
-        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-            with Client(cluster) as client:
-                yield client.get_executor()
+        from dask.distributed import Client
+
+        with local_cluster(workers) as cluster, Client(cluster) as client:
+            yield client.get_executor()
         return
     with _client(dask) as client:
         yield client.get_executor()
+
+
+# glibc's malloc in each worker of quadsym's local cluster: Dask's nanny starts its workers with
+# MALLOC_TRIM_THRESHOLD_ = 65536, which returns freed memory to the OS at once, so that a task's arrays of a few
+# MB (the batch's states, the Euler angles of every run, ...) are fresh pages each time: some 6,000 page faults
+# and 15-20 % more CPU for a 32-run task than in a process pool. Kept up to these sizes instead (another C library
+# ignores the names); docs/studies.md says how to start your own cluster's workers so.
+WORKER_MALLOC = {"MALLOC_MMAP_THRESHOLD_": 32 * 2**20, "MALLOC_TRIM_THRESHOLD_": 128 * 2**20}
+
+
+@contextlib.contextmanager
+def local_cluster(workers: int) -> Iterator[Any]:
+    """A Dask LocalCluster of `workers` processes, one thread each, their malloc set by WORKER_MALLOC."""
+    import dask
+    from dask.distributed import LocalCluster
+
+    environ = dask.config.get("distributed.nanny.pre-spawn-environ", {}) | WORKER_MALLOC
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+            yield cluster
 
 
 DASK_TIMEOUT = 10.0  # s: the whole start-up of a Dask client, from the connect to the scheduler's first answer
