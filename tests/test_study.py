@@ -465,6 +465,35 @@ def test_the_local_clusters_workers_keep_their_freed_memory() -> None:
     assert faults < 10 * 256, faults  # with Dask's own setting 25,700 (measured)
 
 
+def test_a_cluster_whose_workers_keep_dasks_malloc_setting_is_noted(monkeypatch: pytest.MonkeyPatch) -> None:
+    """--dask ADDRESS: a cluster started with Dask's own setting gets a one-line note naming the docs; one started
+    as docs/studies.md says (here: as --dask local starts it) none. (A nanny writes its workers' variables into
+    its own process's environment, where they then override the configuration: undone after the test.)"""
+    pytest.importorskip("dask.distributed")
+    import platform
+    import warnings
+
+    from dask.distributed import LocalCluster
+
+    from quadsym.runtime.study.sweep import WORKER_MALLOC, executor_for, local_cluster
+
+    if platform.libc_ver()[0] != "glibc":
+        pytest.skip("the settings are glibc's malloc tunables")
+    for name in WORKER_MALLOC:
+        monkeypatch.setenv(name, "0")  # recorded as it was, then cleared for the clusters below
+        monkeypatch.delenv(name)
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as plain:
+        with pytest.warns(UserWarning, match=r"1 of the cluster's 1 workers return freed memory .* docs/studies.md"):
+            with executor_for(1, plain.scheduler_address):
+                pass
+    for name in WORKER_MALLOC:
+        monkeypatch.delenv(name, raising=False)  # the plain cluster's nanny set Dask's value here
+    with local_cluster(1) as kept, warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with executor_for(1, kept.scheduler_address):
+            pass
+
+
 # ---- bad input --------------------------------------------------------------------------------------------------
 
 

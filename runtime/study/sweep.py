@@ -230,7 +230,35 @@ def executor_for(workers: int, dask: str | None, flag: str = "--workers") -> Ite
             yield client.get_executor()
         return
     with _client(dask) as client:
+        _check_malloc(client)
         yield client.get_executor()
+
+
+def _worker_malloc() -> dict[str, str | None]:
+    """A worker's WORKER_MALLOC variables (none asked of a C library other than glibc, which ignores them)."""
+    import os
+    import platform
+
+    return {name: os.environ.get(name) for name in WORKER_MALLOC} if platform.libc_ver()[0] == "glibc" else {}
+
+
+def _short(setting: dict[str, str | None]) -> bool:
+    return any(not (v or "").isdigit() or int(v or 0) < WORKER_MALLOC[k] for k, v in setting.items())
+
+
+def _check_malloc(client: Any) -> None:
+    """A note where the cluster's workers run with Dask's own malloc setting (see WORKER_MALLOC)."""
+    import warnings
+
+    found = client.run(_worker_malloc)
+    short = [w for w in found.values() if _short(w)]
+    if short:
+        warnings.warn(
+            f"{len(short)} of the cluster's {len(found)} workers return freed memory to the system at once (Dask's"
+            " MALLOC_TRIM_THRESHOLD_=65536): their runs take 15-20 % longer; docs/studies.md, 'On a cluster', says"
+            " how to start them",
+            stacklevel=3,
+        )
 
 
 # glibc's malloc in each worker of quadsym's local cluster: Dask's nanny starts its workers with
