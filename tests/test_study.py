@@ -483,7 +483,7 @@ def test_a_cluster_whose_workers_keep_dasks_malloc_setting_is_noted(monkeypatch:
         monkeypatch.setenv(name, "0")  # recorded as it was, then cleared for the clusters below
         monkeypatch.delenv(name)
     with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as plain:
-        with pytest.warns(UserWarning, match=r"1 of the cluster's 1 workers return freed memory .* docs/studies.md"):
+        with pytest.warns(UserWarning, match=r"1 of the cluster's 1 workers keep less freed memory .* docs/studies.md"):
             with executor_for(1, plain.scheduler_address):
                 pass
     for name in WORKER_MALLOC:

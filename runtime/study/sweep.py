@@ -234,6 +234,14 @@ def executor_for(workers: int, dask: str | None, flag: str = "--workers") -> Ite
         yield client.get_executor()
 
 
+# glibc's malloc in each worker of quadsym's local cluster: Dask's nanny starts its workers with
+# MALLOC_TRIM_THRESHOLD_ = 65536, which returns freed memory to the OS at once, so that a task's arrays of a few
+# MB (the batch's states, the Euler angles of every run, ...) are fresh pages each time: some 6,000 page faults
+# and 15-20 % more CPU for a 32-run task than in a process pool. Kept up to these sizes instead (another C library
+# ignores the names); docs/studies.md says how to start your own cluster's workers so.
+WORKER_MALLOC = {"MALLOC_MMAP_THRESHOLD_": 32 * 2**20, "MALLOC_TRIM_THRESHOLD_": 128 * 2**20}
+
+
 def _worker_malloc() -> dict[str, str | None]:
     """A worker's WORKER_MALLOC variables (none asked of a C library other than glibc, which ignores them)."""
     import os
@@ -250,23 +258,18 @@ def _check_malloc(client: Any) -> None:
     """A note where the cluster's workers run with Dask's own malloc setting (see WORKER_MALLOC)."""
     import warnings
 
-    found = client.run(_worker_malloc)
+    try:
+        found = client.run(_worker_malloc)
+    except Exception:  # noqa: BLE001 - a worker without quadsym, say: its first task will say what is wrong
+        return
     short = [w for w in found.values() if _short(w)]
     if short:
         warnings.warn(
-            f"{len(short)} of the cluster's {len(found)} workers return freed memory to the system at once (Dask's"
-            " MALLOC_TRIM_THRESHOLD_=65536): their runs take 15-20 % longer; docs/studies.md, 'On a cluster', says"
-            " how to start them",
+            f"{len(short)} of the cluster's {len(found)} workers keep less freed memory than MALLOC_MMAP_THRESHOLD_"
+            " and MALLOC_TRIM_THRESHOLD_ of 32 and 128 MiB (Dask's nanny sets the trim to 65536): their runs take"
+            " 15-20 % longer; docs/studies.md, 'On a cluster', says how to start them",
             stacklevel=3,
         )
-
-
-# glibc's malloc in each worker of quadsym's local cluster: Dask's nanny starts its workers with
-# MALLOC_TRIM_THRESHOLD_ = 65536, which returns freed memory to the OS at once, so that a task's arrays of a few
-# MB (the batch's states, the Euler angles of every run, ...) are fresh pages each time: some 6,000 page faults
-# and 15-20 % more CPU for a 32-run task than in a process pool. Kept up to these sizes instead (another C library
-# ignores the names); docs/studies.md says how to start your own cluster's workers so.
-WORKER_MALLOC = {"MALLOC_MMAP_THRESHOLD_": 32 * 2**20, "MALLOC_TRIM_THRESHOLD_": 128 * 2**20}
 
 
 @contextlib.contextmanager
