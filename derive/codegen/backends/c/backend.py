@@ -124,7 +124,7 @@ def _split(gen: ca.CodeGenerator, config: CConfig, name: str, f: ca.Function) ->
     if name in CHANGES:
         held, outputs = _held(config, name, inputs, names, c, outputs)
         fast_inputs, fast_names = [*fast_inputs, held.symbols], [*fast_names, "ch"]
-    fast = ca.Function(config.kernel(f"{name}_fast"), fast_inputs, outputs)
+    fast = ca.Function(config.kernel(f"{name}_fast"), fast_inputs, outputs, fast_names, f.name_out())
     printed = lanes.lanes_function(fast, f"{name}_fast", None, config.real, fast_names, f.name_out())
     return Split(
         name,
@@ -152,7 +152,9 @@ def _held(
     ch, values = ca.vertcat(*symbols), ca.vertcat(*values)
     if ch.nnz() == 0:  # nothing to hold: one unused number
         ch, values = ca.SX.sym("ch", 1), ca.SX.zeros(1)
-    stage = ca.Function(config.kernel(f"{name}_held"), [*(inputs[names.index(n)] for n in args), c], [values])
+    stage = ca.Function(
+        config.kernel(f"{name}_held"), [*(inputs[names.index(n)] for n in args), c], [values], [*args, "c"], ["ch"]
+    )
     printed = lanes.lanes_function(stage, f"{name}_held", None, config.real, [*args, "c"], ["ch"])
     held = Held(CHANGES[name], (*args, "c"), ch.nnz(), printed, stage, ch)
     return held, ca.vertsplit(rest, [0, *list(accumulate(sizes))])
@@ -213,11 +215,9 @@ def batch_lanes(ctx: EmitContext, config: CConfig, splits: list[Split]) -> dict[
         binary = {name + SUFFIX[real] for name in lanes.BINARY_MATH}
         math += [{"name": name, "real": real, "binary": name in binary} for name in called]
     for name, (f, real) in functions.items():
-        ins, outs = [real] * f.n_in(), [real] * f.n_out()
-        if not name.endswith("_held"):
-            ins[0] = config.real  # x, the first input of each kernel of the state
-        if name == "dynamics":
-            outs[0] = config.real  # ẋ
+        # the state and its rate keep the state's type
+        ins = [config.real if n == "x" else real for n in f.name_in()]
+        outs = [config.real if n == "xdot" else real for n in f.name_out()]
         printed = lanes.lanes_function(f, f"{ctx.prefix}_{name}_lanes", macro, real)
         out.append({"f": printed, "ins": ins, "outs": outs})
     return {"size": LANES, "real": config.lanes_real, "math": math, "functions": out}
