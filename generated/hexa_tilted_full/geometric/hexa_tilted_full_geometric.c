@@ -2162,7 +2162,13 @@ static void hexa_tilted_full_geometric_store(double *rows, int64_t row, const do
 }
 
 
-#include <string.h> /* memcmp: have the references changed since the last period? */
+#include <string.h>
+
+/* 1 in the first period and in each whose references differ bit for bit from the last period's: when the loops
+ * rerun the controller's stage of the references alone. */
+static int hexa_tilted_full_geometric_refs_changed(const double *refs, int64_t j) {
+  return j == 0 || memcmp(refs + j * HEXA_TILTED_FULL_GEOMETRIC_NREF, refs + (j - 1) * HEXA_TILTED_FULL_GEOMETRIC_NREF, sizeof *refs * HEXA_TILTED_FULL_GEOMETRIC_NREF) != 0;
+}
 
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double hexa_tilted_full_geometric_k_default[HEXA_TILTED_FULL_GEOMETRIC_NK] = {
@@ -2185,7 +2191,7 @@ const double hexa_tilted_full_geometric_k_default[HEXA_TILTED_FULL_GEOMETRIC_NK]
 int64_t hexa_tilted_full_geometric_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[HEXA_TILTED_FULL_GEOMETRIC_NX], xc_next[HEXA_TILTED_FULL_GEOMETRIC_NXC], u[HEXA_TILTED_FULL_GEOMETRIC_NU];
   double c_plant[HEXA_TILTED_FULL_GEOMETRIC_NC_DYNAMICS + 1], c_control[HEXA_TILTED_FULL_GEOMETRIC_NC_CONTROLLER + 1];
-  double c_held[HEXA_TILTED_FULL_GEOMETRIC_NH_CONTROLLER];
+  double c_held[HEXA_TILTED_FULL_GEOMETRIC_NH_CONTROLLER] = {0};  /* set in the first period (refs_changed) */
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -2195,9 +2201,7 @@ int64_t hexa_tilted_full_geometric_simulate(const double *x0, double *xc, const 
   hexa_tilted_full_geometric_store(xs, 0, x, HEXA_TILTED_FULL_GEOMETRIC_NX);
   for (j = 0; j < n_periods; ++j) {
     const double *ref = refs + j * HEXA_TILTED_FULL_GEOMETRIC_NREF;
-    if (j == 0 || memcmp(ref, ref - HEXA_TILTED_FULL_GEOMETRIC_NREF, sizeof c_held[0] * HEXA_TILTED_FULL_GEOMETRIC_NREF)) {
-      hexa_tilted_full_geometric_controller_held(ref, pc, k, &period, c_control, c_held);
-    }
+    if (hexa_tilted_full_geometric_refs_changed(refs, j)) hexa_tilted_full_geometric_controller_held(ref, pc, k, &period, c_control, c_held);
     hexa_tilted_full_geometric_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!hexa_tilted_full_geometric_finite(u, HEXA_TILTED_FULL_GEOMETRIC_NU) || !hexa_tilted_full_geometric_finite(xc_next, HEXA_TILTED_FULL_GEOMETRIC_NXC)) return j + 1;
     for (i = 0; i < HEXA_TILTED_FULL_GEOMETRIC_NXC; ++i) xc[i] = xc_next[i];
@@ -4259,7 +4263,7 @@ static void hexa_tilted_full_geometric_block(int64_t first, int64_t n_runs, cons
     if (!failed[v]) hexa_tilted_full_geometric_unpack(xs + run[v] * samples * HEXA_TILTED_FULL_GEOMETRIC_NX, 0, x, v, HEXA_TILTED_FULL_GEOMETRIC_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    if (j == 0 || memcmp(refs + j * HEXA_TILTED_FULL_GEOMETRIC_NREF, refs + (j - 1) * HEXA_TILTED_FULL_GEOMETRIC_NREF, sizeof refs[0] * HEXA_TILTED_FULL_GEOMETRIC_NREF)) {
+    if (hexa_tilted_full_geometric_refs_changed(refs, j)) {
       hexa_tilted_full_geometric_pack(ref, refs + j * HEXA_TILTED_FULL_GEOMETRIC_NREF, zero, 0, HEXA_TILTED_FULL_GEOMETRIC_NREF);
       hexa_tilted_full_geometric_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
     }

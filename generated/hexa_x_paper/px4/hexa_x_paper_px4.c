@@ -1923,7 +1923,13 @@ static void hexa_x_paper_px4_store(double *rows, int64_t row, const double *v, i
 }
 
 
-#include <string.h> /* memcmp: have the references changed since the last period? */
+#include <string.h>
+
+/* 1 in the first period and in each whose references differ bit for bit from the last period's: when the loops
+ * rerun the controller's stage of the references alone. */
+static int hexa_x_paper_px4_refs_changed(const double *refs, int64_t j) {
+  return j == 0 || memcmp(refs + j * HEXA_X_PAPER_PX4_NREF, refs + (j - 1) * HEXA_X_PAPER_PX4_NREF, sizeof *refs * HEXA_X_PAPER_PX4_NREF) != 0;
+}
 
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double hexa_x_paper_px4_k_default[HEXA_X_PAPER_PX4_NK] = {
@@ -1978,7 +1984,7 @@ const double hexa_x_paper_px4_k_default[HEXA_X_PAPER_PX4_NK] = {
 int64_t hexa_x_paper_px4_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[HEXA_X_PAPER_PX4_NX], xc_next[HEXA_X_PAPER_PX4_NXC], u[HEXA_X_PAPER_PX4_NU];
   double c_plant[HEXA_X_PAPER_PX4_NC_DYNAMICS + 1], c_control[HEXA_X_PAPER_PX4_NC_CONTROLLER + 1];
-  double c_held[HEXA_X_PAPER_PX4_NH_CONTROLLER];
+  double c_held[HEXA_X_PAPER_PX4_NH_CONTROLLER] = {0};  /* set in the first period (refs_changed) */
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1988,9 +1994,7 @@ int64_t hexa_x_paper_px4_simulate(const double *x0, double *xc, const double *re
   hexa_x_paper_px4_store(xs, 0, x, HEXA_X_PAPER_PX4_NX);
   for (j = 0; j < n_periods; ++j) {
     const double *ref = refs + j * HEXA_X_PAPER_PX4_NREF;
-    if (j == 0 || memcmp(ref, ref - HEXA_X_PAPER_PX4_NREF, sizeof c_held[0] * HEXA_X_PAPER_PX4_NREF)) {
-      hexa_x_paper_px4_controller_held(ref, pc, k, &period, c_control, c_held);
-    }
+    if (hexa_x_paper_px4_refs_changed(refs, j)) hexa_x_paper_px4_controller_held(ref, pc, k, &period, c_control, c_held);
     hexa_x_paper_px4_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!hexa_x_paper_px4_finite(u, HEXA_X_PAPER_PX4_NU) || !hexa_x_paper_px4_finite(xc_next, HEXA_X_PAPER_PX4_NXC)) return j + 1;
     for (i = 0; i < HEXA_X_PAPER_PX4_NXC; ++i) xc[i] = xc_next[i];
@@ -3832,7 +3836,7 @@ static void hexa_x_paper_px4_block(int64_t first, int64_t n_runs, const double *
     if (!failed[v]) hexa_x_paper_px4_unpack(xs + run[v] * samples * HEXA_X_PAPER_PX4_NX, 0, x, v, HEXA_X_PAPER_PX4_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    if (j == 0 || memcmp(refs + j * HEXA_X_PAPER_PX4_NREF, refs + (j - 1) * HEXA_X_PAPER_PX4_NREF, sizeof refs[0] * HEXA_X_PAPER_PX4_NREF)) {
+    if (hexa_x_paper_px4_refs_changed(refs, j)) {
       hexa_x_paper_px4_pack(ref, refs + j * HEXA_X_PAPER_PX4_NREF, zero, 0, HEXA_X_PAPER_PX4_NREF);
       hexa_x_paper_px4_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
     }

@@ -1753,7 +1753,13 @@ static void hummingbird_full_geometric_store(double *rows, int64_t row, const do
 }
 
 
-#include <string.h> /* memcmp: have the references changed since the last period? */
+#include <string.h>
+
+/* 1 in the first period and in each whose references differ bit for bit from the last period's: when the loops
+ * rerun the controller's stage of the references alone. */
+static int hummingbird_full_geometric_refs_changed(const double *refs, int64_t j) {
+  return j == 0 || memcmp(refs + j * HUMMINGBIRD_FULL_GEOMETRIC_NREF, refs + (j - 1) * HUMMINGBIRD_FULL_GEOMETRIC_NREF, sizeof *refs * HUMMINGBIRD_FULL_GEOMETRIC_NREF) != 0;
+}
 
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double hummingbird_full_geometric_k_default[HUMMINGBIRD_FULL_GEOMETRIC_NK] = {
@@ -1776,7 +1782,7 @@ const double hummingbird_full_geometric_k_default[HUMMINGBIRD_FULL_GEOMETRIC_NK]
 int64_t hummingbird_full_geometric_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[HUMMINGBIRD_FULL_GEOMETRIC_NX], xc_next[HUMMINGBIRD_FULL_GEOMETRIC_NXC], u[HUMMINGBIRD_FULL_GEOMETRIC_NU];
   double c_plant[HUMMINGBIRD_FULL_GEOMETRIC_NC_DYNAMICS + 1], c_control[HUMMINGBIRD_FULL_GEOMETRIC_NC_CONTROLLER + 1];
-  double c_held[HUMMINGBIRD_FULL_GEOMETRIC_NH_CONTROLLER];
+  double c_held[HUMMINGBIRD_FULL_GEOMETRIC_NH_CONTROLLER] = {0};  /* set in the first period (refs_changed) */
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1786,9 +1792,7 @@ int64_t hummingbird_full_geometric_simulate(const double *x0, double *xc, const 
   hummingbird_full_geometric_store(xs, 0, x, HUMMINGBIRD_FULL_GEOMETRIC_NX);
   for (j = 0; j < n_periods; ++j) {
     const double *ref = refs + j * HUMMINGBIRD_FULL_GEOMETRIC_NREF;
-    if (j == 0 || memcmp(ref, ref - HUMMINGBIRD_FULL_GEOMETRIC_NREF, sizeof c_held[0] * HUMMINGBIRD_FULL_GEOMETRIC_NREF)) {
-      hummingbird_full_geometric_controller_held(ref, pc, k, &period, c_control, c_held);
-    }
+    if (hummingbird_full_geometric_refs_changed(refs, j)) hummingbird_full_geometric_controller_held(ref, pc, k, &period, c_control, c_held);
     hummingbird_full_geometric_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!hummingbird_full_geometric_finite(u, HUMMINGBIRD_FULL_GEOMETRIC_NU) || !hummingbird_full_geometric_finite(xc_next, HUMMINGBIRD_FULL_GEOMETRIC_NXC)) return j + 1;
     for (i = 0; i < HUMMINGBIRD_FULL_GEOMETRIC_NXC; ++i) xc[i] = xc_next[i];
@@ -3427,7 +3431,7 @@ static void hummingbird_full_geometric_block(int64_t first, int64_t n_runs, cons
     if (!failed[v]) hummingbird_full_geometric_unpack(xs + run[v] * samples * HUMMINGBIRD_FULL_GEOMETRIC_NX, 0, x, v, HUMMINGBIRD_FULL_GEOMETRIC_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    if (j == 0 || memcmp(refs + j * HUMMINGBIRD_FULL_GEOMETRIC_NREF, refs + (j - 1) * HUMMINGBIRD_FULL_GEOMETRIC_NREF, sizeof refs[0] * HUMMINGBIRD_FULL_GEOMETRIC_NREF)) {
+    if (hummingbird_full_geometric_refs_changed(refs, j)) {
       hummingbird_full_geometric_pack(ref, refs + j * HUMMINGBIRD_FULL_GEOMETRIC_NREF, zero, 0, HUMMINGBIRD_FULL_GEOMETRIC_NREF);
       hummingbird_full_geometric_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
     }

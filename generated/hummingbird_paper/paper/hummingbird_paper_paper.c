@@ -1443,7 +1443,13 @@ static void hummingbird_paper_paper_store(double *rows, int64_t row, const doubl
 }
 
 
-#include <string.h> /* memcmp: have the references changed since the last period? */
+#include <string.h>
+
+/* 1 in the first period and in each whose references differ bit for bit from the last period's: when the loops
+ * rerun the controller's stage of the references alone. */
+static int hummingbird_paper_paper_refs_changed(const double *refs, int64_t j) {
+  return j == 0 || memcmp(refs + j * HUMMINGBIRD_PAPER_PAPER_NREF, refs + (j - 1) * HUMMINGBIRD_PAPER_PAPER_NREF, sizeof *refs * HUMMINGBIRD_PAPER_PAPER_NREF) != 0;
+}
 
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double hummingbird_paper_paper_k_default[HUMMINGBIRD_PAPER_PAPER_NK] = {
@@ -1469,7 +1475,7 @@ const double hummingbird_paper_paper_k_default[HUMMINGBIRD_PAPER_PAPER_NK] = {
 int64_t hummingbird_paper_paper_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[HUMMINGBIRD_PAPER_PAPER_NX], xc_next[HUMMINGBIRD_PAPER_PAPER_NXC], u[HUMMINGBIRD_PAPER_PAPER_NU];
   double c_plant[HUMMINGBIRD_PAPER_PAPER_NC_DYNAMICS + 1], c_control[HUMMINGBIRD_PAPER_PAPER_NC_CONTROLLER + 1];
-  double c_held[HUMMINGBIRD_PAPER_PAPER_NH_CONTROLLER];
+  double c_held[HUMMINGBIRD_PAPER_PAPER_NH_CONTROLLER] = {0};  /* set in the first period (refs_changed) */
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1479,9 +1485,7 @@ int64_t hummingbird_paper_paper_simulate(const double *x0, double *xc, const dou
   hummingbird_paper_paper_store(xs, 0, x, HUMMINGBIRD_PAPER_PAPER_NX);
   for (j = 0; j < n_periods; ++j) {
     const double *ref = refs + j * HUMMINGBIRD_PAPER_PAPER_NREF;
-    if (j == 0 || memcmp(ref, ref - HUMMINGBIRD_PAPER_PAPER_NREF, sizeof c_held[0] * HUMMINGBIRD_PAPER_PAPER_NREF)) {
-      hummingbird_paper_paper_controller_held(ref, pc, k, &period, c_control, c_held);
-    }
+    if (hummingbird_paper_paper_refs_changed(refs, j)) hummingbird_paper_paper_controller_held(ref, pc, k, &period, c_control, c_held);
     hummingbird_paper_paper_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!hummingbird_paper_paper_finite(u, HUMMINGBIRD_PAPER_PAPER_NU) || !hummingbird_paper_paper_finite(xc_next, HUMMINGBIRD_PAPER_PAPER_NXC)) return j + 1;
     for (i = 0; i < HUMMINGBIRD_PAPER_PAPER_NXC; ++i) xc[i] = xc_next[i];
@@ -2810,7 +2814,7 @@ static void hummingbird_paper_paper_block(int64_t first, int64_t n_runs, const d
     if (!failed[v]) hummingbird_paper_paper_unpack(xs + run[v] * samples * HUMMINGBIRD_PAPER_PAPER_NX, 0, x, v, HUMMINGBIRD_PAPER_PAPER_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    if (j == 0 || memcmp(refs + j * HUMMINGBIRD_PAPER_PAPER_NREF, refs + (j - 1) * HUMMINGBIRD_PAPER_PAPER_NREF, sizeof refs[0] * HUMMINGBIRD_PAPER_PAPER_NREF)) {
+    if (hummingbird_paper_paper_refs_changed(refs, j)) {
       hummingbird_paper_paper_pack(ref, refs + j * HUMMINGBIRD_PAPER_PAPER_NREF, zero, 0, HUMMINGBIRD_PAPER_PAPER_NREF);
       hummingbird_paper_paper_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
     }

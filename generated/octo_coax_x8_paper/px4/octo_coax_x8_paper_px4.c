@@ -2172,7 +2172,13 @@ static void octo_coax_x8_paper_px4_store(double *rows, int64_t row, const double
 }
 
 
-#include <string.h> /* memcmp: have the references changed since the last period? */
+#include <string.h>
+
+/* 1 in the first period and in each whose references differ bit for bit from the last period's: when the loops
+ * rerun the controller's stage of the references alone. */
+static int octo_coax_x8_paper_px4_refs_changed(const double *refs, int64_t j) {
+  return j == 0 || memcmp(refs + j * OCTO_COAX_X8_PAPER_PX4_NREF, refs + (j - 1) * OCTO_COAX_X8_PAPER_PX4_NREF, sizeof *refs * OCTO_COAX_X8_PAPER_PX4_NREF) != 0;
+}
 
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double octo_coax_x8_paper_px4_k_default[OCTO_COAX_X8_PAPER_PX4_NK] = {
@@ -2227,7 +2233,7 @@ const double octo_coax_x8_paper_px4_k_default[OCTO_COAX_X8_PAPER_PX4_NK] = {
 int64_t octo_coax_x8_paper_px4_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[OCTO_COAX_X8_PAPER_PX4_NX], xc_next[OCTO_COAX_X8_PAPER_PX4_NXC], u[OCTO_COAX_X8_PAPER_PX4_NU];
   double c_plant[OCTO_COAX_X8_PAPER_PX4_NC_DYNAMICS + 1], c_control[OCTO_COAX_X8_PAPER_PX4_NC_CONTROLLER + 1];
-  double c_held[OCTO_COAX_X8_PAPER_PX4_NH_CONTROLLER];
+  double c_held[OCTO_COAX_X8_PAPER_PX4_NH_CONTROLLER] = {0};  /* set in the first period (refs_changed) */
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -2237,9 +2243,7 @@ int64_t octo_coax_x8_paper_px4_simulate(const double *x0, double *xc, const doub
   octo_coax_x8_paper_px4_store(xs, 0, x, OCTO_COAX_X8_PAPER_PX4_NX);
   for (j = 0; j < n_periods; ++j) {
     const double *ref = refs + j * OCTO_COAX_X8_PAPER_PX4_NREF;
-    if (j == 0 || memcmp(ref, ref - OCTO_COAX_X8_PAPER_PX4_NREF, sizeof c_held[0] * OCTO_COAX_X8_PAPER_PX4_NREF)) {
-      octo_coax_x8_paper_px4_controller_held(ref, pc, k, &period, c_control, c_held);
-    }
+    if (octo_coax_x8_paper_px4_refs_changed(refs, j)) octo_coax_x8_paper_px4_controller_held(ref, pc, k, &period, c_control, c_held);
     octo_coax_x8_paper_px4_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!octo_coax_x8_paper_px4_finite(u, OCTO_COAX_X8_PAPER_PX4_NU) || !octo_coax_x8_paper_px4_finite(xc_next, OCTO_COAX_X8_PAPER_PX4_NXC)) return j + 1;
     for (i = 0; i < OCTO_COAX_X8_PAPER_PX4_NXC; ++i) xc[i] = xc_next[i];
@@ -4324,7 +4328,7 @@ static void octo_coax_x8_paper_px4_block(int64_t first, int64_t n_runs, const do
     if (!failed[v]) octo_coax_x8_paper_px4_unpack(xs + run[v] * samples * OCTO_COAX_X8_PAPER_PX4_NX, 0, x, v, OCTO_COAX_X8_PAPER_PX4_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    if (j == 0 || memcmp(refs + j * OCTO_COAX_X8_PAPER_PX4_NREF, refs + (j - 1) * OCTO_COAX_X8_PAPER_PX4_NREF, sizeof refs[0] * OCTO_COAX_X8_PAPER_PX4_NREF)) {
+    if (octo_coax_x8_paper_px4_refs_changed(refs, j)) {
       octo_coax_x8_paper_px4_pack(ref, refs + j * OCTO_COAX_X8_PAPER_PX4_NREF, zero, 0, OCTO_COAX_X8_PAPER_PX4_NREF);
       octo_coax_x8_paper_px4_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
     }

@@ -1743,7 +1743,13 @@ static void paper_full_px4_store(double *rows, int64_t row, const double *v, int
 }
 
 
-#include <string.h> /* memcmp: have the references changed since the last period? */
+#include <string.h>
+
+/* 1 in the first period and in each whose references differ bit for bit from the last period's: when the loops
+ * rerun the controller's stage of the references alone. */
+static int paper_full_px4_refs_changed(const double *refs, int64_t j) {
+  return j == 0 || memcmp(refs + j * PAPER_FULL_PX4_NREF, refs + (j - 1) * PAPER_FULL_PX4_NREF, sizeof *refs * PAPER_FULL_PX4_NREF) != 0;
+}
 
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double paper_full_px4_k_default[PAPER_FULL_PX4_NK] = {
@@ -1798,7 +1804,7 @@ const double paper_full_px4_k_default[PAPER_FULL_PX4_NK] = {
 int64_t paper_full_px4_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[PAPER_FULL_PX4_NX], xc_next[PAPER_FULL_PX4_NXC], u[PAPER_FULL_PX4_NU];
   double c_plant[PAPER_FULL_PX4_NC_DYNAMICS + 1], c_control[PAPER_FULL_PX4_NC_CONTROLLER + 1];
-  double c_held[PAPER_FULL_PX4_NH_CONTROLLER];
+  double c_held[PAPER_FULL_PX4_NH_CONTROLLER] = {0};  /* set in the first period (refs_changed) */
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1808,9 +1814,7 @@ int64_t paper_full_px4_simulate(const double *x0, double *xc, const double *refs
   paper_full_px4_store(xs, 0, x, PAPER_FULL_PX4_NX);
   for (j = 0; j < n_periods; ++j) {
     const double *ref = refs + j * PAPER_FULL_PX4_NREF;
-    if (j == 0 || memcmp(ref, ref - PAPER_FULL_PX4_NREF, sizeof c_held[0] * PAPER_FULL_PX4_NREF)) {
-      paper_full_px4_controller_held(ref, pc, k, &period, c_control, c_held);
-    }
+    if (paper_full_px4_refs_changed(refs, j)) paper_full_px4_controller_held(ref, pc, k, &period, c_control, c_held);
     paper_full_px4_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!paper_full_px4_finite(u, PAPER_FULL_PX4_NU) || !paper_full_px4_finite(xc_next, PAPER_FULL_PX4_NXC)) return j + 1;
     for (i = 0; i < PAPER_FULL_PX4_NXC; ++i) xc[i] = xc_next[i];
@@ -3478,7 +3482,7 @@ static void paper_full_px4_block(int64_t first, int64_t n_runs, const double *x0
     if (!failed[v]) paper_full_px4_unpack(xs + run[v] * samples * PAPER_FULL_PX4_NX, 0, x, v, PAPER_FULL_PX4_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    if (j == 0 || memcmp(refs + j * PAPER_FULL_PX4_NREF, refs + (j - 1) * PAPER_FULL_PX4_NREF, sizeof refs[0] * PAPER_FULL_PX4_NREF)) {
+    if (paper_full_px4_refs_changed(refs, j)) {
       paper_full_px4_pack(ref, refs + j * PAPER_FULL_PX4_NREF, zero, 0, PAPER_FULL_PX4_NREF);
       paper_full_px4_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
     }

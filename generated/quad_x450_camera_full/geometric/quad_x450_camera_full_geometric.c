@@ -1325,7 +1325,13 @@ static void quad_x450_camera_full_geometric_store(double *rows, int64_t row, con
 }
 
 
-#include <string.h> /* memcmp: have the references changed since the last period? */
+#include <string.h>
+
+/* 1 in the first period and in each whose references differ bit for bit from the last period's: when the loops
+ * rerun the controller's stage of the references alone. */
+static int quad_x450_camera_full_geometric_refs_changed(const double *refs, int64_t j) {
+  return j == 0 || memcmp(refs + j * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF, refs + (j - 1) * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF, sizeof *refs * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF) != 0;
+}
 
 /* The gains of the law's rules for the frame's numbers (manifest.json notes). */
 const double quad_x450_camera_full_geometric_k_default[QUAD_X450_CAMERA_FULL_GEOMETRIC_NK] = {
@@ -1348,7 +1354,7 @@ const double quad_x450_camera_full_geometric_k_default[QUAD_X450_CAMERA_FULL_GEO
 int64_t quad_x450_camera_full_geometric_simulate(const double *x0, double *xc, const double *refs, const double *ds, int64_t n_periods, int64_t substeps, int64_t method, int64_t stride, double period, const double *p, const double *pc, const double *k, int64_t ground, double *xs, double *us) {
   double x[QUAD_X450_CAMERA_FULL_GEOMETRIC_NX], xc_next[QUAD_X450_CAMERA_FULL_GEOMETRIC_NXC], u[QUAD_X450_CAMERA_FULL_GEOMETRIC_NU];
   double c_plant[QUAD_X450_CAMERA_FULL_GEOMETRIC_NC_DYNAMICS + 1], c_control[QUAD_X450_CAMERA_FULL_GEOMETRIC_NC_CONTROLLER + 1];
-  double c_held[QUAD_X450_CAMERA_FULL_GEOMETRIC_NH_CONTROLLER];
+  double c_held[QUAD_X450_CAMERA_FULL_GEOMETRIC_NH_CONTROLLER] = {0};  /* set in the first period (refs_changed) */
   int64_t j;
   int i;
   if (n_periods % stride) return -1;
@@ -1358,9 +1364,7 @@ int64_t quad_x450_camera_full_geometric_simulate(const double *x0, double *xc, c
   quad_x450_camera_full_geometric_store(xs, 0, x, QUAD_X450_CAMERA_FULL_GEOMETRIC_NX);
   for (j = 0; j < n_periods; ++j) {
     const double *ref = refs + j * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF;
-    if (j == 0 || memcmp(ref, ref - QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF, sizeof c_held[0] * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF)) {
-      quad_x450_camera_full_geometric_controller_held(ref, pc, k, &period, c_control, c_held);
-    }
+    if (quad_x450_camera_full_geometric_refs_changed(refs, j)) quad_x450_camera_full_geometric_controller_held(ref, pc, k, &period, c_control, c_held);
     quad_x450_camera_full_geometric_controller_fast(x, xc, ref, pc, k, &period, c_control, c_held, u, xc_next);
     if (!quad_x450_camera_full_geometric_finite(u, QUAD_X450_CAMERA_FULL_GEOMETRIC_NU) || !quad_x450_camera_full_geometric_finite(xc_next, QUAD_X450_CAMERA_FULL_GEOMETRIC_NXC)) return j + 1;
     for (i = 0; i < QUAD_X450_CAMERA_FULL_GEOMETRIC_NXC; ++i) xc[i] = xc_next[i];
@@ -2609,7 +2613,7 @@ static void quad_x450_camera_full_geometric_block(int64_t first, int64_t n_runs,
     if (!failed[v]) quad_x450_camera_full_geometric_unpack(xs + run[v] * samples * QUAD_X450_CAMERA_FULL_GEOMETRIC_NX, 0, x, v, QUAD_X450_CAMERA_FULL_GEOMETRIC_NX);
   }
   for (j = 0; j < n_periods; ++j) {
-    if (j == 0 || memcmp(refs + j * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF, refs + (j - 1) * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF, sizeof refs[0] * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF)) {
+    if (quad_x450_camera_full_geometric_refs_changed(refs, j)) {
       quad_x450_camera_full_geometric_pack(ref, refs + j * QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF, zero, 0, QUAD_X450_CAMERA_FULL_GEOMETRIC_NREF);
       quad_x450_camera_full_geometric_controller_held_lanes(ref, pc, k, periods, c_control, c_held);
     }
