@@ -434,30 +434,41 @@ def test_sweep_on_a_dask_local_cluster_matches_the_local_result(study_file: Path
     assert _files(local) == _files(dask)
 
 
-def test_the_local_clusters_workers_keep_their_freed_memory() -> None:
+@pytest.fixture
+def malloc_environ(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Dask and glibc at hand, and WORKER_MALLOC's variables absent from this process for the test and restored
+    after it: a nanny writes its workers' variables into its own process's environment, where they would then
+    override the configuration of every later cluster started here."""
+    pytest.importorskip("dask.distributed")
+    import platform
+
+    from quadsym.runtime.study.sweep import WORKER_MALLOC
+
+    if platform.libc_ver()[0] != "glibc":
+        pytest.skip("the settings are glibc's malloc tunables")
+    for name in WORKER_MALLOC:
+        monkeypatch.setenv(name, "0")  # recorded as it was, then cleared
+        monkeypatch.delenv(name)
+
+
+def test_the_local_clusters_workers_keep_their_freed_memory(malloc_environ: None) -> None:
     """Dask's nanny gives its workers MALLOC_TRIM_THRESHOLD_ = 65536, and each task's arrays of a few MB are then
     fresh pages every time; quadsym's local cluster sets WORKER_MALLOC instead. Counted in a worker's own task
     thread: a 1 MB array made and dropped 100 times faults its 256 pages in once, not each time (arrays of 2 MB
     and more mostly come as the kernel's huge pages, a few faults each, so a smaller one tells the two apart)."""
-    pytest.importorskip("dask.distributed")
-    import platform
-
     from quadsym.runtime.study.sweep import WORKER_MALLOC, executor_for
 
-    if platform.libc_ver()[0] != "glibc":
-        pytest.skip("the settings are glibc's malloc tunables")
-
     def probe() -> tuple[dict[str, str | None], int]:
-        import os
         import resource
 
         import numpy
 
+        from quadsym.runtime.study.sweep import _worker_malloc
+
         before = resource.getrusage(resource.RUSAGE_THREAD).ru_minflt
         for _ in range(100):
             numpy.ones(2**17)  # 1 MB, written through
-        faults = resource.getrusage(resource.RUSAGE_THREAD).ru_minflt - before
-        return {name: os.environ.get(name) for name in WORKER_MALLOC}, faults
+        return _worker_malloc(), resource.getrusage(resource.RUSAGE_THREAD).ru_minflt - before
 
     with executor_for(1, "local") as executor:
         environ, faults = executor.submit(probe).result()
@@ -465,23 +476,17 @@ def test_the_local_clusters_workers_keep_their_freed_memory() -> None:
     assert faults < 10 * 256, faults  # with Dask's own setting 25,700 (measured)
 
 
-def test_a_cluster_whose_workers_keep_dasks_malloc_setting_is_noted(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_cluster_whose_workers_keep_dasks_malloc_setting_is_noted(
+    malloc_environ: None, monkeypatch: pytest.MonkeyPatch
+) -> None:
     """--dask ADDRESS: a cluster started with Dask's own setting gets a one-line note naming the docs; one started
-    as docs/studies.md says (here: as --dask local starts it) none. (A nanny writes its workers' variables into
-    its own process's environment, where they then override the configuration: undone after the test.)"""
-    pytest.importorskip("dask.distributed")
-    import platform
+    as docs/studies.md says (here: as --dask local starts it) none."""
     import warnings
 
     from dask.distributed import LocalCluster
 
     from quadsym.runtime.study.sweep import WORKER_MALLOC, executor_for, local_cluster
 
-    if platform.libc_ver()[0] != "glibc":
-        pytest.skip("the settings are glibc's malloc tunables")
-    for name in WORKER_MALLOC:
-        monkeypatch.setenv(name, "0")  # recorded as it was, then cleared for the clusters below
-        monkeypatch.delenv(name)
     with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as plain:
         with pytest.warns(UserWarning, match=r"1 of the cluster's 1 workers keep less freed memory .* docs/studies.md"):
             with executor_for(1, plain.scheduler_address):
