@@ -47,6 +47,11 @@ class FlightData:
     def duration(self) -> float:
         return float(self.time[-1] - self.time[0]) if self.rows else 0.0
 
+    @property
+    def step(self) -> float:
+        """s: the rows' usual spacing (the median of their steps)."""
+        return float(np.median(np.diff(self.time)))
+
 
 @dataclass
 class FlightFit:
@@ -107,7 +112,7 @@ def derivative_lags(data: FlightData, g: float) -> tuple[float, float]:
     """How much later (s) the logged specific force and angular acceleration come than the logged velocity,
     attitude and rates they belong to (PX4 low-passes the angular acceleration it takes from the gyro): the delay of
     the states' own central-difference derivative that matches each best, within ±MAX_LAG."""
-    step = float(np.median(np.diff(data.time)))
+    step = data.step
     reach = max(1, round(MAX_LAG / step))
     even = np.abs(np.diff(data.time) - step) < 0.01 * step
     keep = np.r_[False, even[:-1] & even[1:], False]  # no gap on either side of the row
@@ -146,7 +151,7 @@ def aligned(data: FlightData, lags: tuple[float, float]) -> tuple[FlightData, np
     kept = np.ones(data.rows, dtype=bool)
     if lags == (0.0, 0.0):
         return data, kept
-    step = float(np.median(np.diff(t)))
+    step = data.step
     index = np.arange(data.rows)
     for lag in lags:
         other = np.clip(np.searchsorted(t, t - lag, side="right" if lag > 0 else "left") - (lag > 0), 0, data.rows - 1)
@@ -184,7 +189,7 @@ def offset_rows(data: FlightData, seconds: float | None) -> int | None:
     """A given time offset in rows of the log (None: to be estimated), within ±MAX_OFFSET rows."""
     if seconds is None:
         return None
-    step = float(np.median(np.diff(data.time)))
+    step = data.step
     rows = round(seconds / step)
     if not math.isfinite(seconds) or abs(rows) > MAX_OFFSET:
         raise InputError(
@@ -290,7 +295,7 @@ def fit_flight(
     residual = residual.reshape(-1, len(names))
     measured, pred, sample_time = outcome(residual, extra)
     fit = _summary(data, vehicle, free, p0, p, residual, jac, weights, robust, method)
-    fit.iterations, fit.time_offset = done, offset * float(np.median(np.diff(data.time)))
+    fit.iterations, fit.time_offset = done, offset * data.step
     fit.measured, fit.predicted, fit.channel_names, fit.sample_time = measured, pred, names, sample_time
     fit.loss, fit.derivative_lag = loss, lags
     fit.channels = _channel_stats(names, measured, pred)
