@@ -133,6 +133,65 @@ def test_nan_rows_are_dropped_and_counted(tmp_path: Path) -> None:
     assert data.dropped == 1 and data.rows == 5563
 
 
+def test_a_parameter_the_channels_do_not_depend_on_is_refused(tmp_path: Path) -> None:
+    """g cancels from the body specific force Rᵀ·(v̇ + g·e_z) that equation error compares: its Jacobian column is
+    zero, so the fit cannot move it and its 1σ would read 0; refused, naming it, nothing written."""
+    with pytest.raises(InputError, match="g does not reach the fitted channels") as info:
+        fit_flight(LOG, tmp_path / "a.toml", tmp_path / "a.json", frame="iris_gazebo", free=["g", "k_F"])
+    assert info.value.key == "--free" and not list(tmp_path.iterdir())
+
+
+def test_the_command_map_and_k_m_are_told_apart_with_k_f_held() -> None:
+    """With k_F held at the truth the specific force fixes the command → speed slope and the yaw then fixes k_m:
+    the pair is separable (correlation −0.12), the slope within 1 % of the SDF's 1000 rad/s (measured −0.25 %).
+    Its covariance is taken with each number relative to itself: unscaled, (JᵀWJ) of command_scale (~1e3) and
+    k_m (~1e-7) was singular to round-off and the pair was refused as correlated 1.0000."""
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    fit = fit_data(read_ddd(LOG), Vehicle.load("iris_gazebo"), ["command_scale", "k_m"])
+    assert abs(fit.parameters["command_scale"].value / 1000.0 - 1) < 0.01
+    assert 0 < fit.parameters["command_scale"].std < 0.01 * 1000.0
+    assert abs(fit.correlation[0][1]) < 0.5
+
+
+def test_equation_error_fits_the_rotor_lag_of_a_known_flight() -> None:
+    """The lag's numbers reach equation error's channels through the rotor speeds alone (ω from the logged
+    commands): their Jacobian is ∂channels/∂Ω times the lag's ∂Ω/∂p. On quadsym's own noise-free flight of
+    iris_gazebo, started 30 % off in both time constants and 5 % in k_F and k_m, all four come back within 0.5 %
+    (measured 0.06 % at most); the command slope, started 3 % off beside k_m, within 0.1 % (measured 0.002 %)."""
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    vehicle, clean = _synthetic_log(delay=0)
+    truth = {n: vehicle.parameter(n) for n in ("k_F", "k_m", "tau_up", "tau_down", "command_scale")}
+    start = vehicle.with_parameters(tau_up=1.3 * truth["tau_up"], tau_down=0.7 * truth["tau_down"],
+                                    k_F=1.05 * truth["k_F"], k_m=0.95 * truth["k_m"])  # fmt: skip
+    fit = fit_data(clean, start, ["k_F", "k_m", "tau_up", "tau_down"], offset=0)
+    for name, e in fit.parameters.items():
+        assert abs(e.value / truth[name] - 1) < 5e-3, (name, e.value)
+    start = vehicle.with_parameters(command_scale=1.03 * truth["command_scale"], k_m=0.95 * truth["k_m"])
+    fit = fit_data(clean, start, ["command_scale", "k_m"], offset=0)
+    for name, e in fit.parameters.items():
+        assert abs(e.value / truth[name] - 1) < 1e-3, (name, e.value)
+
+
+def test_equation_error_fits_the_rotor_time_constants_of_the_iris_log() -> None:
+    """Issue 21: the rotor time constants within 30 % of the SDF's truth or reported weakly identified. Freed
+    beside k_F and k_m, started 50 % and 40 % off as the output-error test starts them: measured tau_up −17 % (1σ
+    30 %), tau_down +11 %; k_F and k_m where they are with the lag held (−0.6 %, +6.6 %)."""
+    from quadsym.runtime.fit.flight import fit_flight as fit_data
+
+    vehicle = Vehicle.load("iris_gazebo")
+    truth = {n: vehicle.parameter(n) for n in ("tau_up", "tau_down")}
+    start = vehicle.with_parameters(tau_up=1.5 * truth["tau_up"], tau_down=0.6 * truth["tau_down"])
+    fit = fit_data(read_ddd(LOG), start, ["k_F", "k_m", "tau_up", "tau_down"])
+    for name, value in truth.items():
+        e = fit.parameters[name]
+        assert abs(e.value / value - 1) < 0.3 or e.note == "weakly identified", (name, e.value, e.std)
+        assert e.std > 0
+    assert abs(fit.parameters["k_F"].value / K_F - 1) < 0.03
+    assert abs(fit.parameters["k_m"].value / K_M - 1) < 0.08
+
+
 def test_the_unknown_parameter_is_named() -> None:
     from quadsym.runtime.fit.flight import fit_flight as fit_data
 

@@ -4,7 +4,8 @@
 Each sample's logged state (velocity, attitude, body rates; the rotor speeds from the logged commands through the
 frame's own first-order lag, or held at ω_ref(u) for a BLDC frame's steady speed) and commands go through the
 generated CasADi `dynamics`; its linear acceleration, as a body specific force, and its angular acceleration are
-compared with the logged ones. Gauss–Newton with CasADi's exact Jacobian in p; every channel weighted by its
+compared with the logged ones. Gauss–Newton with CasADi's exact Jacobian in p (the lag's own numbers reach the
+channels through the rotor speeds alone: ∂/∂Ω times the lag's central differences); every channel weighted by its
 residual scatter; the standard errors from (JᵀWJ)⁻¹ inflated for the residuals' autocorrelation (docs/fitting.md).
 Conventions: the log's NED world and FRD body are turned into quadsym's ENU and FLU."""
 
@@ -254,7 +255,8 @@ def fit_flight(
     channels = ca.vertcat(rs.T @ (ca.vertcat(v_dot[0], v_dot[1], v_dot[2]) + ca.vertcat(0, 0, g)),
                           xdot[states.indices(("wx", "wy", "wz"))])  # fmt: skip
     k = p_group.indices(free)
-    omega = rotor_speeds(data.time, data.command, values)  # the frame's lag of the whole log's commands
+    log_time, log_command = data.time, data.command
+    omega = rotor_speeds(log_time, log_command, values)  # the frame's lag of the whole log's commands
     lags = derivative_lags(data, values["g"]) if method == "equation" else (0.0, 0.0)
     data, kept = aligned(data, lags)
     omega = omega[kept]
@@ -279,11 +281,23 @@ def fit_flight(
             return measured, pred, data.time[output_error.sample_rows(problem)]
     else:
         x, r_cols, measured = _samples(data, states, omega[commands])
-        many = ca.Function("channels", [xs, us, ps, r9], [channels, ca.jacobian(channels, ps)[:, k]]).map(data.rows)
+        w_cols = states.family("omega")
+        lagged = [j for j, name in enumerate(free) if name in LAG_KEYS]  # reach the channels through ω alone
+        outputs = [channels, ca.jacobian(channels, ps)[:, k]] + [ca.jacobian(channels, xs[w_cols])] * bool(lagged)
+        many = ca.Function("channels", [xs, us, ps, r9], outputs).map(data.rows)
+
+        def lag_speeds(p: np.ndarray) -> np.ndarray:
+            """The rotor speeds of the paired rows, from the whole log's commands through p's lag."""
+            speeds = rotor_speeds(log_time, log_command, dict(zip(p_group.names, p.tolist(), strict=True)))
+            return speeds[kept][commands]
 
         def evaluate(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, None]:
-            pred, jac = many(x.T, data.command.T, np.tile(p, (data.rows, 1)).T, r_cols)
+            if lagged:
+                x[:, w_cols] = lag_speeds(p)
+            pred, jac, *by_speed = many(x.T, data.command.T, np.tile(p, (data.rows, 1)).T, r_cols)
             jac = np.array(jac).reshape(6, data.rows, len(k)).transpose(1, 0, 2).reshape(-1, len(k))
+            if lagged:
+                jac[:, lagged] = through_speeds(np.array(by_speed[0]), lag_speeds, p, [k[j] for j in lagged])
             return measured - np.array(pred).T, jac, None
 
         names = CHANNELS
@@ -300,6 +314,24 @@ def fit_flight(
     fit.loss, fit.derivative_lag = loss, lags
     fit.channels = _channel_stats(names, measured, pred)
     return fit
+
+
+LAG_KEYS = ("command_scale", "command_offset", "tau_up", "tau_down")  # the rotor speeds' lag of the commands
+
+
+def through_speeds(by_speed: np.ndarray, speeds: Any, p: np.ndarray, indices: list[int]) -> np.ndarray:
+    """The channels' Jacobian (rows·6 × len(indices)) in parameters that reach them through the rotor speeds
+    alone: ∂channels/∂Ω (CasADi's: 6 × rotors for each row, the rows side by side) times ∂Ω/∂p_i, by central
+    differences of the lag over the whole log."""
+    out = []
+    for i in indices:
+        h = 1e-6 * max(abs(p[i]), 1e-3)
+        up, down = p.copy(), p.copy()
+        up[i], down[i] = p[i] + h, p[i] - h
+        d_speeds = (speeds(up) - speeds(down)) / (2 * h)  # row, rotor
+        d_channels = by_speed.reshape(6, *d_speeds.shape)  # channel, row, rotor
+        out.append(np.einsum("crw,rw->rc", d_channels, d_speeds).reshape(-1))
+    return np.column_stack(out)
 
 
 def _check_free(vehicle, free: list[str]) -> None:  # noqa: ANN001
@@ -394,7 +426,12 @@ def _summary(data: FlightData, vehicle, free: list[str], p0: np.ndarray, p: np.n
     # residuals at 100 Hz are correlated (the PWM interpolated from a lower rate): inflate by (1 + ρ)/(1 − ρ)
     rho = np.array([np.corrcoef(wr[:-1, c], wr[1:, c])[0, 1] for c in range(n_ch)])
     inflation = float(np.clip(np.mean((1 + rho) / (1 - rho)), 1.0, 1e6))
-    covariance = np.linalg.pinv(a.T @ a) * sigma2 * inflation
+    unreached = [free[i] for i in np.flatnonzero(~np.any(a != 0, axis=0))]
+    if unreached:
+        raise InputError(data.source, "--free", f"{unreached[0]} does not reach the fitted channels"
+                         f" ({METHODS[method]}): the data cannot fix it")  # fmt: skip
+    scale = np.maximum(np.abs(p[k]), 1e-30)  # the numbers relative to themselves (k_F ~ 1e-6, command_scale ~ 1e3)
+    covariance = np.linalg.pinv((a * scale).T @ (a * scale)) * np.outer(scale, scale) * sigma2 * inflation
     std = np.sqrt(np.diag(covariance))
     corr = covariance / np.outer(std, std)
     notes = [f"standard errors × {math.sqrt(inflation):.3g} for the residuals' lag-1 autocorrelation"]
