@@ -17,6 +17,7 @@ import pyarrow as pa
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.flight.results import Flight
 from quadsym.runtime.flight.simulate import simulate
+from quadsym.runtime.memory import MALLOC
 from quadsym.runtime.progress import progress
 from quadsym.runtime.spec.study import Study
 from quadsym.runtime.study.runs import Batch, channel_names, envelope_step, fly, nominal
@@ -237,9 +238,10 @@ def executor_for(workers: int, dask: str | None, flag: str = "--workers") -> Ite
 # glibc's malloc in each worker of quadsym's local cluster: Dask's nanny starts its workers with
 # MALLOC_TRIM_THRESHOLD_ = 65536, which returns freed memory to the OS at once, so that a task's arrays of a few
 # MB (the batch's states, the Euler angles of every run, ...) are fresh pages each time: some 6,000 page faults
-# and 15-20 % more CPU for a 32-run task than in a process pool. Kept up to these sizes instead (another C library
-# ignores the names); docs/studies.md says how to start your own cluster's workers so.
-WORKER_MALLOC = {"MALLOC_MMAP_THRESHOLD_": 32 * 2**20, "MALLOC_TRIM_THRESHOLD_": 128 * 2**20}
+# and 15-20 % more CPU for a 32-run task than in a process pool. The runtime's own sizes instead (runtime/memory.py,
+# which leaves a threshold the environment sets alone); docs/studies.md says how to start your own cluster's
+# workers so.
+WORKER_MALLOC = MALLOC
 
 
 def _worker_malloc() -> dict[str, str | None]:

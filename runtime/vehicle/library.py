@@ -26,6 +26,7 @@ import numpy as np
 
 from quadsym.runtime.errors import BuildError, CompileError, InputError, SimulationError
 from quadsym.runtime.files import atomic_write_text
+from quadsym.runtime.memory import keep_freed_memory
 from quadsym.runtime.progress import stage
 from quadsym.runtime.spec.manifest import Arg, FunctionSpec, Manifest
 
@@ -260,6 +261,7 @@ class Library:
                 raise
             self.path = build([self.folder / c["source"]], c["flags"], extra_flags, libs)
         self.lib = ctypes.CDLL(str(self.path))
+        keep_freed_memory()  # the flights' arrays not fresh pages each time (runtime/memory.py)
         self.real = c.get("real", "double")  # float: a law's single-precision batch build
         self.dtype = REALS[self.real][0]
         specs = self.manifest.functions
