@@ -141,6 +141,17 @@ def test_a_parameter_the_channels_do_not_depend_on_is_refused(tmp_path: Path) ->
     assert info.value.key == "--free" and not list(tmp_path.iterdir())
 
 
+def test_a_fitted_number_the_frame_refuses_is_one_line_exit_2(tmp_path: Path) -> None:
+    """I_rot freed on the iris log comes out negative (measured −2.67e-5 kg·m²): the frame's bound refuses it, and
+    the message names the log, --free and the number, not the frame file that was never written."""
+    args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "I_rot,k_m"]
+    args += ["--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
+    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    assert run.returncode == 2 and len(run.stderr.strip().splitlines()) == 1, run.stderr
+    assert str(LOG) in run.stderr and "'--free'" in run.stderr and "I_rot: must be > 0" in run.stderr
+    assert not list(tmp_path.iterdir())
+
+
 def test_the_command_map_and_k_m_are_told_apart_with_k_f_held() -> None:
     """With k_F held at the truth the specific force fixes the command → speed slope and the yaw then fixes k_m:
     the pair is separable (correlation −0.12), the slope within 1 % of the SDF's 1000 rad/s (measured −0.25 %).

@@ -512,7 +512,14 @@ def fitted_frame_text(fit: FlightFit, frame_path: Path, out: Path) -> str:
         values[key] = significant(e.value, e.std)
         notes[key] = f"fitted: ±{e.std:.2g} {e.unit} (1σ) from {Path(fit.data.source).name}, {fit.data.rows} rows"
     text = replace_values(original, str(frame_path), values, notes)
-    parse_frame(check_rewrite(original, text, str(frame_path), values), str(out))
+    try:
+        parse_frame(check_rewrite(original, text, str(frame_path), values), str(out))
+    except InputError as exc:
+        name = next((n for n, key in FLIGHT_KEYS.items() if key == exc.key and n in fit.parameters), None)
+        if name is None:
+            raise
+        raise InputError(fit.data.source, "--free", f"the frame refuses the fitted {name}: {exc.problem}; the data"
+                         f" ask for what the model lacks: hold {name} at the frame's value") from None  # fmt: skip
     return text
 
 
