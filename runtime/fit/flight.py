@@ -73,17 +73,21 @@ class FlightFit:
     derivative_lag: tuple[float, float] = (0.0, 0.0)  # s: the specific force's and ω̇'s behind the logged states
 
 
-def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, float]) -> np.ndarray:
+LAG_KEYS = ("command_scale", "command_offset", "tau_up", "tau_down")  # the rotor speeds' lag of the commands
+
+
+def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, Any]) -> np.ndarray:
     """The first-order lag of ω_ref(u) over the log (exact for u held over each sample; its up or down constant
-    chosen by the sign of the step), from ω_ref at the first sample."""
-    reference = p["command_scale"] * command + p["command_offset"]
+    chosen by the sign of the step), from ω_ref at the first sample: rows × rotors, or with each of p's numbers
+    an array of m sets, m × rows × rotors in one pass."""
+    lag = {n: np.asarray(p[n], dtype=float)[..., None] for n in LAG_KEYS}
+    reference = np.moveaxis(lag["command_scale"][..., None] * command + lag["command_offset"][..., None], -2, 0)
     out = np.empty_like(reference)
     out[0] = reference[0]
     for k in range(1, len(time)):
-        dt = time[k] - time[k - 1]
-        tau = np.where(reference[k - 1] > out[k - 1], p["tau_up"], p["tau_down"])
-        out[k] = reference[k - 1] + (out[k - 1] - reference[k - 1]) * np.exp(-dt / tau)
-    return out
+        tau = np.where(reference[k - 1] > out[k - 1], lag["tau_up"], lag["tau_down"])
+        out[k] = reference[k - 1] + (out[k - 1] - reference[k - 1]) * np.exp((time[k - 1] - time[k]) / tau)
+    return np.moveaxis(out, 0, -2)
 
 
 MAX_OFFSET = 10  # samples: the commands may lead or lag the measured response by up to this many rows
@@ -287,9 +291,10 @@ def fit_flight(
         many = ca.Function("channels", [xs, us, ps, r9], outputs).map(data.rows)
 
         def lag_speeds(p: np.ndarray) -> np.ndarray:
-            """The rotor speeds of the paired rows, from the whole log's commands through p's lag."""
-            speeds = rotor_speeds(log_time, log_command, dict(zip(p_group.names, p.tolist(), strict=True)))
-            return speeds[kept][commands]
+            """The rotor speeds of the paired rows, from the whole log's commands through the lag of p (or of
+            each row of p: m × rows × rotors)."""
+            speeds = rotor_speeds(log_time, log_command, dict(zip(p_group.names, np.asarray(p).T, strict=True)))
+            return speeds[..., kept, :][..., commands, :]
 
         def evaluate(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, None]:
             if lagged:
@@ -316,22 +321,17 @@ def fit_flight(
     return fit
 
 
-LAG_KEYS = ("command_scale", "command_offset", "tau_up", "tau_down")  # the rotor speeds' lag of the commands
-
-
 def through_speeds(by_speed: np.ndarray, speeds: Any, p: np.ndarray, indices: list[int]) -> np.ndarray:
     """The channels' Jacobian (rows·6 × len(indices)) in parameters that reach them through the rotor speeds
     alone: ∂channels/∂Ω (CasADi's: 6 × rotors for each row, the rows side by side) times ∂Ω/∂p_i, by central
-    differences of the lag over the whole log."""
-    out = []
-    for i in indices:
-        h = 1e-6 * max(abs(p[i]), 1e-3)
-        up, down = p.copy(), p.copy()
-        up[i], down[i] = p[i] + h, p[i] - h
-        d_speeds = (speeds(up) - speeds(down)) / (2 * h)  # row, rotor
-        d_channels = by_speed.reshape(6, *d_speeds.shape)  # channel, row, rotor
-        out.append(np.einsum("crw,rw->rc", d_channels, d_speeds).reshape(-1))
-    return np.column_stack(out)
+    differences of the lag over the whole log (every p_i up and down in one pass)."""
+    h = 1e-6 * np.maximum(np.abs(p[indices]), 1e-3)
+    steps = np.zeros((len(indices), len(p)))
+    steps[np.arange(len(indices)), indices] = h
+    moved = speeds(np.concatenate([p + steps, p - steps]))  # 2·len(indices) × rows × rotors
+    d_speeds = (moved[: len(indices)] - moved[len(indices) :]) / (2 * h[:, None, None])
+    d_channels = by_speed.reshape(6, *d_speeds.shape[1:])  # channel, row, rotor
+    return np.einsum("crw,irw->rci", d_channels, d_speeds).reshape(-1, len(indices))
 
 
 def _check_free(vehicle, free: list[str]) -> None:  # noqa: ANN001
