@@ -113,16 +113,20 @@ def around_loop(vehicle: Vehicle, repeats: int = 15) -> tuple[float, float, floa
     return float(best[0]), float(best[1]), float(best[2])
 
 
+PEER_RUNS = 3  # the NumPy-controller peer's runs: its best counts (one run moved 0.91-1.10 s between sessions)
+
+
 def report() -> list[str]:
     vehicle = Vehicle.load()
     rhs = lambdified_rhs(vehicle)
     lines = ["single 20 s paper flight against one solve_ivp call (LSODA, rtol = atol = 1e-8, lambdified RHS)"]
     fine, _, _ = continuous_loop(vehicle, rhs, 20.0, "Radau", 1e-11, 1e-11, "numpy")
-    peer, peer_wall, nfev = continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8, "numpy")
+    runs = [continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8, "numpy") for _ in range(PEER_RUNS)]
+    peer, peer_wall, nfev = min(runs, key=lambda run: run[1])  # its best, as quadsym's figure is its best of 7
     peer_error = float(np.degrees(np.abs(peer - fine)).max())
     lines.append(
-        f"  solve_ivp LSODA, controller in NumPy: {peer_wall:.3f} s, {nfev} evaluations, attitude error"
-        f" {peer_error:.1e}° (vs Radau 1e-11)"
+        f"  solve_ivp LSODA, controller in NumPy: {peer_wall:.3f} s (best of {PEER_RUNS}), {nfev} evaluations,"
+        f" attitude error {peer_error:.1e}° (vs Radau 1e-11)"
     )
     _, c_wall, _ = continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8)
     _, casadi_wall, _ = continuous_loop(vehicle, rhs, 20.0, "LSODA", 1e-8, 1e-8, "casadi")
