@@ -1,10 +1,10 @@
-"""python -m benchmarks [calls|scenario|single_flight|laws|float_c|fmu|batch|work_precision|all]"""
+"""python -m benchmarks [calls|scenario|single_flight|laws|float_c|fmu|batch|fit|work_precision|all]"""
 
 from __future__ import annotations
 
 import sys
 
-from benchmarks import batch, calls, float_c, fmu, laws, machine, scenario, single_flight, work_precision
+from benchmarks import batch, calls, fit, float_c, fmu, laws, machine, scenario, single_flight, work_precision
 
 
 def main(argv: list[str]) -> int:
@@ -17,6 +17,7 @@ def main(argv: list[str]) -> int:
         "float_c": float_c.report,
         "fmu": fmu.report,
         "batch": batch.report,
+        "fit": fit.report,
         "work_precision": work_precision.report,
     }
     for line in machine.describe():
