@@ -63,3 +63,16 @@ def test_the_numpy_peer_controller_is_the_paper_law() -> None:
         assert abs(xc_next[0] - hot.outputs[1][0]) < 1e-12
         clipped += bool(np.any((u == 0.0) | (u == 1.0)))
     assert clipped > 30  # the priorities and the command bounds were exercised
+
+
+def test_the_plain_least_squares_peers_of_the_fit_benchmark() -> None:
+    """benchmarks/fit.py's NumPy peers against the data's own truth: the stand's thrust against Σω² within 0.5 % of
+    the published 2.02e-8 (measured +0.2 %); on the iris log, with the mass and inertia given and no rotor lag,
+    k_F and k_m within 3 % of the SDF's (measured −2.1 % and −2.0 %, the README's plain least squares −2 %)."""
+    from benchmarks import fit
+
+    k_f, _ = fit.plain_stand()
+    assert abs(k_f / fit.STAND_K_F - 1) < 0.005
+    plain, _ = fit.plain_flight()
+    for name, truth in fit.IRIS.items():
+        assert abs(plain[name] / truth - 1) < 0.03, (name, plain[name])
