@@ -126,4 +126,8 @@ def test_identification_notebook() -> None:
     for channel in ("f_x", "f_z", "dw_z"):  # on the 15 s the fit never saw, no worse than twice its own
         fitted = number(out, channel + r"\s+RMSE fitted ([\d.]+)")
         assert number(out, channel + r"\s+RMSE fitted [\d.]+\s+held out ([\d.]+)") < 2 * fitted + 0.05
+    for name, truth in (("tau_up", 0.0125), ("tau_down", 0.025)):  # issue 21: within 30 % or said to be weak
+        value = number(out, name + r": ([\d.]+) ±")
+        line = next(line for line in out.splitlines() if line.startswith(name + ":"))
+        assert abs(value / truth - 1) < 0.3 or "weakly identified" in line, line
     assert "16 runs flown, 0 crashed" in out
