@@ -38,13 +38,16 @@ def test_flights_reuse_the_memory_the_last_one_freed() -> None:
     call: its 4 MB of states and the rest), none with the runtime's; QUADSYM_MALLOC=default leaves glibc's."""
     ours, glibcs = _probe(), _probe(QUADSYM_MALLOC="default")
     assert ours["set"] == ["MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_"] and glibcs["set"] == []
-    assert glibcs["faults"] > 100, glibcs
+    if glibcs["faults"] <= 100:  # e.g. transparent huge pages for every mapping: a fault per 2 MB
+        pytest.skip(f"glibc's own thresholds take {glibcs['faults']:.0f} faults a flight here: nothing to compare")
     assert ours["faults"] < glibcs["faults"] / 10, (ours, glibcs)
 
 
 def test_a_threshold_the_environment_sets_stands() -> None:
     """Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536 (runtime/study/sweep.py): the runtime sets
     the other threshold only, and the flights fault as with glibc's trimming."""
-    found = _probe(MALLOC_TRIM_THRESHOLD_="65536")
+    found, glibcs = _probe(MALLOC_TRIM_THRESHOLD_="65536"), _probe(QUADSYM_MALLOC="default")
     assert found["set"] == ["MALLOC_MMAP_THRESHOLD_"]
-    assert found["faults"] > 100, found
+    if glibcs["faults"] <= 100:
+        pytest.skip(f"glibc's own thresholds take {glibcs['faults']:.0f} faults a flight here: nothing to compare")
+    assert found["faults"] > glibcs["faults"] / 2, (found, glibcs)
