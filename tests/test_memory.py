@@ -33,20 +33,26 @@ def _probe(**environ: str) -> dict:
     return json.loads(run.stdout.splitlines()[-1])
 
 
-def test_flights_reuse_the_memory_the_last_one_freed() -> None:
+@pytest.fixture(scope="module")
+def glibcs() -> dict:
+    """A flight's page faults with glibc's own thresholds (QUADSYM_MALLOC=default)."""
+    return _probe(QUADSYM_MALLOC="default")
+
+
+def test_flights_reuse_the_memory_the_last_one_freed(glibcs: dict) -> None:
     """The paper flight's simulate() a page fault per fresh page with glibc's own thresholds (measured 339 a
     call: its 4 MB of states and the rest), none with the runtime's; QUADSYM_MALLOC=default leaves glibc's."""
-    ours, glibcs = _probe(), _probe(QUADSYM_MALLOC="default")
+    ours = _probe()
     assert ours["set"] == ["MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_"] and glibcs["set"] == []
     if glibcs["faults"] <= 100:  # e.g. transparent huge pages for every mapping: a fault per 2 MB
         pytest.skip(f"glibc's own thresholds take {glibcs['faults']:.0f} faults a flight here: nothing to compare")
     assert ours["faults"] < glibcs["faults"] / 10, (ours, glibcs)
 
 
-def test_a_threshold_the_environment_sets_stands() -> None:
+def test_a_threshold_the_environment_sets_stands(glibcs: dict) -> None:
     """Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536 (runtime/study/sweep.py): the runtime sets
     the other threshold only, and the flights fault as with glibc's trimming."""
-    found, glibcs = _probe(MALLOC_TRIM_THRESHOLD_="65536"), _probe(QUADSYM_MALLOC="default")
+    found = _probe(MALLOC_TRIM_THRESHOLD_="65536")
     assert found["set"] == ["MALLOC_MMAP_THRESHOLD_"]
     if glibcs["faults"] <= 100:
         pytest.skip(f"glibc's own thresholds take {glibcs['faults']:.0f} faults a flight here: nothing to compare")
