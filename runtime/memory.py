@@ -20,10 +20,20 @@ MALLOC = {"MALLOC_MMAP_THRESHOLD_": 32 * 2**20, "MALLOC_TRIM_THRESHOLD_": 128 * 
 _MALLOPT = {"MALLOC_TRIM_THRESHOLD_": -1, "MALLOC_MMAP_THRESHOLD_": -3}  # malloc.h: M_TRIM_THRESHOLD, M_MMAP_THRESHOLD
 
 
+def on_glibc() -> bool:
+    return platform.libc_ver()[0] == "glibc"
+
+
+def environment_thresholds() -> dict[str, str | None]:
+    """MALLOC's variables as this process's environment sets them (None: unset); none asked off glibc, which alone
+    reads them (what a Dask worker is asked: runtime/study/sweep.py)."""
+    return {name: os.environ.get(name) for name in MALLOC} if on_glibc() else {}
+
+
 @cache
 def keep_freed_memory() -> tuple[str, ...]:
     """Sets the thresholds the environment leaves unset, once a process; → the names of those it set."""
-    if os.environ.get("QUADSYM_MALLOC") == "default" or platform.libc_ver()[0] != "glibc":
+    if os.environ.get("QUADSYM_MALLOC") == "default" or not on_glibc():
         return ()
     mallopt = ctypes.CDLL(None).mallopt
     return tuple(name for name, size in MALLOC.items() if name not in os.environ and mallopt(_MALLOPT[name], size))

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 import subprocess
 import sys
 
 import pytest
 
-pytestmark = pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="glibc's malloc thresholds only")
+from quadsym.runtime.memory import on_glibc
+
+pytestmark = pytest.mark.skipif(not on_glibc(), reason="glibc's malloc thresholds only")
 
 PROBE = """
 import json, resource

@@ -436,43 +436,42 @@ def test_sweep_on_a_dask_local_cluster_matches_the_local_result(study_file: Path
 
 @pytest.fixture
 def malloc_environ(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Dask and glibc at hand, and WORKER_MALLOC's variables absent from this process for the test and restored
+    """Dask and glibc at hand, and MALLOC's variables absent from this process for the test and restored
     after it: a nanny writes its workers' variables into its own process's environment, where they would then
     override the configuration of every later cluster started here."""
     pytest.importorskip("dask.distributed")
-    import platform
+    from quadsym.runtime.memory import MALLOC, on_glibc
 
-    from quadsym.runtime.study.sweep import WORKER_MALLOC
-
-    if platform.libc_ver()[0] != "glibc":
+    if not on_glibc():
         pytest.skip("the settings are glibc's malloc tunables")
-    for name in WORKER_MALLOC:
+    for name in MALLOC:
         monkeypatch.setenv(name, "0")  # recorded as it was, then cleared
         monkeypatch.delenv(name)
 
 
 def test_the_local_clusters_workers_keep_their_freed_memory(malloc_environ: None) -> None:
     """Dask's nanny gives its workers MALLOC_TRIM_THRESHOLD_ = 65536, and each task's arrays of a few MB are then
-    fresh pages every time; quadsym's local cluster sets WORKER_MALLOC instead. Counted in a worker's own task
+    fresh pages every time; quadsym's local cluster sets MALLOC's instead. Counted in a worker's own task
     thread: a 1 MB array made and dropped 100 times faults its 256 pages in once, not each time (arrays of 2 MB
     and more mostly come as the kernel's huge pages, a few faults each, so a smaller one tells the two apart)."""
-    from quadsym.runtime.study.sweep import WORKER_MALLOC, executor_for
+    from quadsym.runtime.memory import MALLOC
+    from quadsym.runtime.study.sweep import executor_for
 
     def probe() -> tuple[dict[str, str | None], int]:
         import resource
 
         import numpy
 
-        from quadsym.runtime.study.sweep import _worker_malloc
+        from quadsym.runtime.memory import environment_thresholds
 
         before = resource.getrusage(resource.RUSAGE_THREAD).ru_minflt
         for _ in range(100):
             numpy.ones(2**17)  # 1 MB, written through
-        return _worker_malloc(), resource.getrusage(resource.RUSAGE_THREAD).ru_minflt - before
+        return environment_thresholds(), resource.getrusage(resource.RUSAGE_THREAD).ru_minflt - before
 
     with executor_for(1, "local") as executor:
         environ, faults = executor.submit(probe).result()
-    assert environ == {name: str(value) for name, value in WORKER_MALLOC.items()}
+    assert environ == {name: str(value) for name, value in MALLOC.items()}
     assert faults < 10 * 256, faults  # with Dask's own setting 25,700 (measured)
 
 
@@ -485,13 +484,14 @@ def test_a_cluster_whose_workers_keep_dasks_malloc_setting_is_noted(
 
     from dask.distributed import LocalCluster
 
-    from quadsym.runtime.study.sweep import WORKER_MALLOC, executor_for, local_cluster
+    from quadsym.runtime.memory import MALLOC
+    from quadsym.runtime.study.sweep import executor_for, local_cluster
 
     with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as plain:
         with pytest.warns(UserWarning, match=r"1 of the cluster's 1 workers keep less freed memory .* docs/studies.md"):
             with executor_for(1, plain.scheduler_address):
                 pass
-    for name in WORKER_MALLOC:
+    for name in MALLOC:
         monkeypatch.delenv(name, raising=False)  # the plain cluster's nanny set Dask's value here
     with local_cluster(1) as kept, warnings.catch_warnings():
         warnings.simplefilter("error")

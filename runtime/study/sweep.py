@@ -17,7 +17,7 @@ import pyarrow as pa
 from quadsym.runtime.errors import InputError
 from quadsym.runtime.flight.results import Flight
 from quadsym.runtime.flight.simulate import simulate
-from quadsym.runtime.memory import MALLOC
+from quadsym.runtime.memory import MALLOC, environment_thresholds
 from quadsym.runtime.progress import progress
 from quadsym.runtime.spec.study import Study
 from quadsym.runtime.study.runs import Batch, channel_names, envelope_step, fly, nominal
@@ -238,30 +238,19 @@ def executor_for(workers: int, dask: str | None, flag: str = "--workers") -> Ite
 # glibc's malloc in each worker of quadsym's local cluster: Dask's nanny starts its workers with
 # MALLOC_TRIM_THRESHOLD_ = 65536, which returns freed memory to the OS at once, so that a task's arrays of a few
 # MB (the batch's states, the Euler angles of every run, ...) are fresh pages each time: some 6,000 page faults
-# and 15-20 % more CPU for a 32-run task than in a process pool. The runtime's own sizes instead (runtime/memory.py,
-# which leaves a threshold the environment sets alone); docs/studies.md says how to start your own cluster's
-# workers so.
-WORKER_MALLOC = MALLOC
-
-
-def _worker_malloc() -> dict[str, str | None]:
-    """A worker's WORKER_MALLOC variables (none asked of a C library other than glibc, which ignores them)."""
-    import os
-    import platform
-
-    return {name: os.environ.get(name) for name in WORKER_MALLOC} if platform.libc_ver()[0] == "glibc" else {}
-
-
+# and 15-20 % more CPU for a 32-run task than in a process pool. The runtime's own sizes instead (MALLOC of
+# runtime/memory.py, which leaves a threshold the environment sets alone); docs/studies.md says how to start your
+# own cluster's workers so.
 def _short(setting: dict[str, str | None]) -> bool:
-    return any(not (v or "").isdigit() or int(v or 0) < WORKER_MALLOC[k] for k, v in setting.items())
+    return any(not (v or "").isdigit() or int(v or 0) < MALLOC[k] for k, v in setting.items())
 
 
 def _check_malloc(client: Any) -> None:
-    """A note where the cluster's workers run with Dask's own malloc setting (see WORKER_MALLOC)."""
+    """A note where the cluster's workers run with Dask's own malloc setting (see MALLOC)."""
     import warnings
 
     try:
-        found = client.run(_worker_malloc)
+        found = client.run(environment_thresholds)
     except Exception:  # noqa: BLE001 - a worker without quadsym, say: its first task will say what is wrong
         return
     short = [w for w in found.values() if _short(w)]
@@ -276,11 +265,11 @@ def _check_malloc(client: Any) -> None:
 
 @contextlib.contextmanager
 def local_cluster(workers: int) -> Iterator[Any]:
-    """A Dask LocalCluster of `workers` processes, one thread each, their malloc set by WORKER_MALLOC."""
+    """A Dask LocalCluster of `workers` processes, one thread each, their malloc set to MALLOC's sizes."""
     import dask
     from dask.distributed import LocalCluster
 
-    environ = dask.config.get("distributed.nanny.pre-spawn-environ", {}) | WORKER_MALLOC
+    environ = dask.config.get("distributed.nanny.pre-spawn-environ", {}) | MALLOC
     with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
         with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
             yield cluster
