@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from quadsym.runtime.errors import InputError
+from quadsym.runtime.fit.output import ROTOR_MODEL_KEYS
 from quadsym.runtime.fit.stand import Estimate
 from quadsym.runtime.spec import axes
 from quadsym.runtime.spec.quantities import Group
@@ -73,14 +74,11 @@ class FlightFit:
     derivative_lag: tuple[float, float] = (0.0, 0.0)  # s: the specific force's and ω̇'s behind the logged states
 
 
-LAG_KEYS = ("command_scale", "command_offset", "tau_up", "tau_down")  # the rotor speeds' lag of the commands
-
-
 def rotor_speeds(time: np.ndarray, command: np.ndarray, p: dict[str, Any]) -> np.ndarray:
     """The first-order lag of ω_ref(u) over the log (exact for u held over each sample; its up or down constant
     chosen by the sign of the step), from ω_ref at the first sample: rows × rotors, or with each of p's numbers
     an array of m sets, m × rows × rotors in one pass."""
-    lag = {n: np.asarray(p[n], dtype=float)[..., None] for n in LAG_KEYS}
+    lag = {n: np.asarray(p[n], dtype=float)[..., None] for n in ROTOR_MODEL_KEYS}
     reference = np.moveaxis(lag["command_scale"][..., None] * command + lag["command_offset"][..., None], -2, 0)
     out = np.empty_like(reference)
     out[0] = reference[0]
@@ -286,7 +284,7 @@ def fit_flight(
     else:
         x, r_cols, measured = _samples(data, states, omega[commands])
         w_cols = states.family("omega")
-        lagged = [j for j, name in enumerate(free) if name in LAG_KEYS]  # reach the channels through ω alone
+        lagged = [j for j, name in enumerate(free) if name in ROTOR_MODEL_KEYS]  # reach the channels through ω alone
         outputs = [channels, ca.jacobian(channels, ps)[:, k]] + [ca.jacobian(channels, xs[w_cols])] * bool(lagged)
         many = ca.Function("channels", [xs, us, ps, r9], outputs).map(data.rows)
 
@@ -378,6 +376,12 @@ def _objective(wr: np.ndarray, c: np.ndarray | None) -> float:
     return float(np.sum(np.where(a <= c, a**2, 2 * c * a - c**2)))  # Huber's ρ, doubled
 
 
+def relative(p: np.ndarray, k: list[int]) -> np.ndarray:
+    """The free numbers' sizes, by which the steps and the covariance take each relative to itself (k_F ~ 1e-6
+    beside command_scale ~ 1e3: unscaled, JᵀWJ is singular to round-off)."""
+    return np.maximum(np.abs(p[k]), 1e-30)
+
+
 def gauss_newton(evaluate: Any, p0: np.ndarray, k: list[int], iterations: int, loss: str) -> tuple:
     """Iterations of Gauss–Newton (iteratively reweighted for Huber's loss), each step halved until the loss
     falls; every channel weighted by its own scatter at the first evaluation. → (p, iterations done, residual,
@@ -393,7 +397,7 @@ def gauss_newton(evaluate: Any, p0: np.ndarray, k: list[int], iterations: int, l
         robust, c = _robust(wr, loss)
         root = np.sqrt(robust * weights**2).reshape(-1)
         a, b = jac * root[:, None], residual.reshape(-1) * root
-        scale = np.maximum(np.abs(p[k]), 1e-30)
+        scale = relative(p, k)
         delta = np.linalg.lstsq(a * scale, b, rcond=None)[0] * scale
         before, step = _objective(wr, c), 1.0
         while step >= 1 / 64:
@@ -430,7 +434,7 @@ def _summary(data: FlightData, vehicle, free: list[str], p0: np.ndarray, p: np.n
     if unreached:
         raise InputError(data.source, "--free", f"{unreached[0]} does not reach the fitted channels"
                          f" ({METHODS[method]}): the data cannot fix it")  # fmt: skip
-    scale = np.maximum(np.abs(p[k]), 1e-30)  # the numbers relative to themselves (k_F ~ 1e-6, command_scale ~ 1e3)
+    scale = relative(p, k)
     covariance = np.linalg.pinv((a * scale).T @ (a * scale)) * np.outer(scale, scale) * sigma2 * inflation
     std = np.sqrt(np.diag(covariance))
     corr = covariance / np.outer(std, std)
@@ -468,7 +472,7 @@ def _channel_stats(names: tuple[str, ...], measured: np.ndarray, predicted: np.n
 
 
 FLIGHT_KEYS = {"k_F": "propeller.k_F", "k_m": "propeller.k_m", "I_rot": "propeller.I_rot", "g": "environment.g"}
-FLIGHT_KEYS |= {n: f"rotor_model.{n}" for n in ("command_scale", "command_offset", "tau_up", "tau_down")}
+FLIGHT_KEYS |= {n: f"rotor_model.{n}" for n in ROTOR_MODEL_KEYS}
 FLIGHT_KEYS |= {"k_d": "aerodynamics.k_d", "k_z": "aerodynamics.k_z"}
 
 
