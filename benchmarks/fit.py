@@ -22,17 +22,22 @@ GOALS = {"stand": 1.0, "flight": 10.0}  # s end to end (issue 21)
 REPEATS = 3  # runs of each command: its best counts
 
 
-def command_seconds(args: list[str]) -> float:
-    """The best wall time of `quadsym ARGS` in a fresh interpreter, its outputs in a new folder each run."""
-    best = np.inf
+def run_fit(args: list[str]) -> tuple[float, dict[str, float]]:
+    """(the best wall time of `quadsym ARGS` in a fresh interpreter, its outputs in a new folder each run; the
+    fitted values its report gives)."""
+    import json
+
+    best, values = np.inf, {}
     for _ in range(REPEATS):
         with tempfile.TemporaryDirectory() as tmp:
-            outputs = ["--out", str(Path(tmp) / "fit.toml"), "--report", str(Path(tmp) / "fit.json")]
+            report = Path(tmp) / "fit.json"
+            outputs = ["--out", str(Path(tmp) / "fit.toml"), "--report", str(report)]
             start = time.perf_counter()
             subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args, *outputs], check=True,
                            capture_output=True)  # fmt: skip
             best = min(best, time.perf_counter() - start)
-    return best
+            values = {name: float(e["value"]) for name, e in json.loads(report.read_text())["parameters"].items()}
+    return best, values
 
 
 def plain_stand() -> tuple[float, float]:
@@ -66,18 +71,6 @@ def plain_flight() -> tuple[dict[str, float], float]:
     return {"k_F": k_f, "k_m": k_m}, time.perf_counter() - start
 
 
-def _fitted(args: list[str]) -> dict[str, float]:
-    """The fitted values of `quadsym ARGS` (the report's parameters)."""
-    import json
-
-    with tempfile.TemporaryDirectory() as tmp:
-        report = Path(tmp) / "fit.json"
-        subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args, "--out", str(Path(tmp) / "fit.toml"),
-                        "--report", str(report)], check=True, capture_output=True)  # fmt: skip
-        found = json.loads(report.read_text())["parameters"]
-    return {name: float(entry["value"]) for name, entry in found.items()}
-
-
 def _error(value: float, truth: float) -> str:
     return f"{value / truth - 1:+.1%}"
 
@@ -85,8 +78,8 @@ def _error(value: float, truth: float) -> str:
 def report() -> list[str]:
     lines = ["quadsym fit end to end (the command line in a fresh process, best of 3), beside a plain least squares"]
     stand_args = ["fit", "stand", str(STAND), "--format", "crazyflie21"]
-    seconds = command_seconds(stand_args)
-    k_f = next(v for k, v in _fitted(stand_args).items() if k.endswith("k_F"))
+    seconds, values = run_fit(stand_args)
+    k_f = next(v for k, v in values.items() if k.endswith("k_F"))
     plain, plain_s = plain_stand()
     lines.append(
         f"  stand (Crazyflie 2.1, 2,573 rows): {seconds:.2f} s (goal ≤ {GOALS['stand']:g} s:"
@@ -101,8 +94,7 @@ def report() -> list[str]:
     flight = ["fit", "flight", str(LOG), "--frame", "iris_gazebo"]
     for free, extra in (("k_F,k_m", []), ("k_F,k_m", ["--method", "output"]), ("k_F,k_m,tau_up,tau_down", [])):
         args = [*flight, "--free", free, *extra]
-        seconds = command_seconds(args)
-        values = _fitted(args)
+        seconds, values = run_fit(args)
         errors = ", ".join(f"{n} {_error(v, IRIS[n])}" for n, v in values.items() if n in IRIS)
         lags = ", ".join(f"{n} {_error(values[n], t)}" for n, t in (("tau_up", 0.0125), ("tau_down", 0.025))
                          if n in values)  # fmt: skip
