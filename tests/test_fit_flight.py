@@ -22,6 +22,12 @@ LOG = Path(__file__).parent / "data" / "sysid" / "iris_sitl_flight.csv"
 K_F, K_M = 5.84e-6, 3.504e-7  # the SDF's motorConstant and 0.06 × it
 
 
+def fit_cli(tmp_path: Path, args: list[str]) -> subprocess.CompletedProcess:
+    """`quadsym ARGS --out tmp_path/o.toml --report tmp_path/o.json`, run as a user runs it."""
+    args = [*args, "--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
+    return subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+
+
 @pytest.fixture(scope="module")
 def fitted(tmp_path_factory: pytest.TempPathFactory) -> tuple[object, dict, Path]:
     out = tmp_path_factory.mktemp("fit")
@@ -116,8 +122,7 @@ def test_bad_logs_are_one_line_exit_2(tmp_path: Path, edit, problem: str) -> Non
     log = tmp_path / "bad.csv"
     log.write_text("\n".join(edit(LOG.read_text().splitlines())) + "\n")
     args = ["fit", "flight", str(log), "--frame", "iris_gazebo", "--free", "k_F"]
-    args += ["--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
-    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    run = fit_cli(tmp_path, args)
     assert run.returncode == 2, run.stderr
     assert problem in run.stderr and "bad.csv" in run.stderr and len(run.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "o.toml").exists()
@@ -145,8 +150,7 @@ def test_a_fitted_number_the_frame_refuses_is_one_line_exit_2(tmp_path: Path) ->
     """I_rot freed on the iris log comes out negative (measured −2.67e-5 kg·m²): the frame's bound refuses it, and
     the message names the log, --free and the number, not the frame file that was never written."""
     args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "I_rot,k_m"]
-    args += ["--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
-    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    run = fit_cli(tmp_path, args)
     assert run.returncode == 2 and len(run.stderr.strip().splitlines()) == 1, run.stderr
     assert str(LOG) in run.stderr and "'--free'" in run.stderr and "I_rot: must be > 0" in run.stderr
     assert not list(tmp_path.iterdir())
@@ -294,8 +298,7 @@ def test_a_column_map_in_other_axes_and_units_reads_the_same_flight(tmp_path: Pa
 def test_a_map_without_units_or_axes_is_one_line_exit_2(tmp_path: Path, edit, key: str) -> None:  # noqa: ANN001
     (tmp_path / "map.toml").write_text(edit(ENU_FLU_MAP))
     args = ["fit", "flight", str(LOG), "--columns", str(tmp_path / "map.toml"), "--frame", "iris_gazebo"]
-    args += ["--free", "k_F", "--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
-    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    run = fit_cli(tmp_path, [*args, "--free", "k_F"])
     assert run.returncode == 2 and key in run.stderr and len(run.stderr.strip().splitlines()) == 1, run.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["map.toml"]
 
@@ -347,8 +350,7 @@ def test_the_time_offset_follows_a_known_shift_of_the_commands() -> None:
 
 def test_a_time_offset_out_of_range_is_one_line_exit_2(tmp_path: Path) -> None:
     args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F", "--time-offset", "0.5"]
-    args += ["--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
-    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    run = fit_cli(tmp_path, args)
     assert run.returncode == 2 and "--time-offset" in run.stderr and len(run.stderr.strip().splitlines()) == 1
     assert not list(tmp_path.iterdir())
 
@@ -484,8 +486,7 @@ def test_output_error_with_huber_on_the_iris_log(tmp_path: Path) -> None:
     the model's yaw damping (above), not the method. The report names the method and the nine channels, and
     REPORT.png is written."""
     args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F,k_m", "--method", "output"]
-    args += ["--loss", "huber", "--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
-    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    run = fit_cli(tmp_path, [*args, "--loss", "huber"])
     assert run.returncode == 0, run.stderr
     report = json.loads((tmp_path / "o.json").read_text())
     assert abs(report["parameters"]["k_F"]["value"] / K_F - 1) < 0.01
@@ -501,8 +502,7 @@ def test_output_error_with_huber_on_the_iris_log(tmp_path: Path) -> None:
 @pytest.mark.parametrize(("flag", "value"), [("--method", "shooting"), ("--loss", "cauchy")])
 def test_an_unknown_method_or_loss_is_one_line_exit_2(tmp_path: Path, flag: str, value: str) -> None:
     args = ["fit", "flight", str(LOG), "--frame", "iris_gazebo", "--free", "k_F", flag, value]
-    args += ["--out", str(tmp_path / "o.toml"), "--report", str(tmp_path / "o.json")]
-    run = subprocess.run([sys.executable, "-m", "quadsym.runtime.cli", *args], capture_output=True, text=True)
+    run = fit_cli(tmp_path, args)
     assert run.returncode == 2 and flag in run.stderr and value in run.stderr
     assert len(run.stderr.strip().splitlines()) == 1 and not list(tmp_path.iterdir())
 
